@@ -1,0 +1,99 @@
+cmake_minimum_required(VERSION 3.25)
+project(ffl VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(FFL_BUILD_TOOLS "Build the ffl command-line tool (needs OSMesa for --reference)" ON)
+option(FFL_BUILD_COMPAT_TESTS "Build the Catch2 tests, including the OSMesa diffs" ON)
+
+find_package(glm REQUIRED)
+
+# ---------------------------------------------------------------- core library: GLM + std only
+add_library(ffl
+  lib/state/state.cpp
+  lib/state/context.cpp
+  lib/cpu/reference.cpp
+  lib/script/parser.cpp
+  lib/script/replay.cpp
+  lib/script/glut_solids.cpp
+  lib/script/capture.cpp
+)
+add_library(ffl::ffl ALIAS ffl)
+target_include_directories(ffl PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(ffl PUBLIC glm::glm)
+target_compile_options(ffl PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(ffl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---------------------------------------------------------------- reference back ends (GL lives here)
+if(FFL_BUILD_TOOLS OR FFL_BUILD_COMPAT_TESTS)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  add_library(ffl_backends
+    tools/backends/osmesa_reference.cpp
+    tools/backends/shade.cpp
+  )
+  target_include_directories(ffl_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/backends)
+  target_link_libraries(ffl_backends PUBLIC ffl PkgConfig::OSMESA)
+  target_compile_options(ffl_backends PRIVATE -Wall -Wextra)
+endif()
+
+if(FFL_BUILD_TOOLS)
+  add_executable(ffl_cli tools/ffl/main.cpp)
+  set_target_properties(ffl_cli PROPERTIES OUTPUT_NAME ffl)
+  target_link_libraries(ffl_cli PRIVATE ffl_backends)
+  target_compile_options(ffl_cli PRIVATE -Wall -Wextra)
+endif()
+
+if(FFL_BUILD_COMPAT_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  add_executable(ffl_tests
+    compat_tests/main.cpp
+    compat_tests/unit/test_state.cpp
+    compat_tests/unit/test_cpu.cpp
+    compat_tests/unit/test_script.cpp
+    compat_tests/harness/random_scene.cpp
+    compat_tests/mesa/test_mesa_features.cpp
+    compat_tests/mesa/test_mesa_random.cpp
+  )
+  target_include_directories(ffl_tests PRIVATE compat_tests)
+  target_link_libraries(ffl_tests PRIVATE ffl_backends Catch2::Catch2)
+  target_compile_definitions(ffl_tests PRIVATE FFL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    FFL_REPORT_PATH="${CMAKE_BINARY_DIR}/measurements.txt")
+  catch_discover_tests(ffl_tests)
+
+  if(FFL_BUILD_TOOLS)
+    # The CLI itself, on every bundled scene, both ways (the numbers are checked in [mesa] tests).
+    file(GLOB FFL_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/samples/scripts/*.glc)
+    foreach(scene ${FFL_SCENES})
+      get_filename_component(name ${scene} NAME_WE)
+      add_test(NAME "cli.shade.${name}" COMMAND ffl_cli shade ${scene} --strict)
+      add_test(NAME "cli.shade_osmesa.${name}" COMMAND ffl_cli shade ${scene} --reference osmesa --strict)
+    endforeach()
+    add_test(NAME cli.help COMMAND ffl_cli help)
+  endif()
+endif()
+
+# ---------------------------------------------------------------- install: find_package(ffl) and pkg-config
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ffl EXPORT fflTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ffl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT fflTargets NAMESPACE ffl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ffl)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fflConfig.cmake.in
+  "@PACKAGE_INIT@\ninclude(CMakeFindDependencyMacro)\nfind_dependency(glm)\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/fflTargets.cmake\")\n")
+configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/fflConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/fflConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ffl)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fflConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fflConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fflConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ffl)
+configure_file(tools/ffl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ffl.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ffl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

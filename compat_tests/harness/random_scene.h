@@ -1,0 +1,21 @@
+// Test harness: seeded random lighting scenes, written as call-script text so that a failing
+// case can be saved as a .glc file and replayed by hand.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace ffl::test {
+
+struct RandomSceneOptions {
+  int max_lights = 8;
+  int vertices = 6;  // per scene, as GL_TRIANGLES
+};
+
+// The same seed always gives the same text.
+std::string random_scene(std::uint64_t seed, const RandomSceneOptions& options = {});
+
+// Appends "name value" to the measurement log that `./run test` prints after ctest.
+void report_measurement(const std::string& name, double value, const std::string& detail = "");
+
+}  // namespace ffl::test

@@ -1,0 +1,201 @@
+// [script]: the call-script contract of DESIGN.md section 4: C syntax, apitrace lines,
+// FILE:LINE:COL errors, GL-error warnings, and GLUT/GLU helpers.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "ffl/capture.h"
+#include "ffl/script.h"
+
+using namespace ffl;
+
+namespace {
+
+struct Replayed {
+  Context ctx;
+  Capture capture;
+  ReplayResult result;
+};
+
+std::unique_ptr<Replayed> run(const std::string& text) {
+  const ParseResult parsed = parse_script(text, "t.glc");
+  if (parsed.error) FAIL(parsed.error->format());
+  auto r = std::make_unique<Replayed>();
+  CaptureListener listener(r->capture);
+  r->ctx.set_vertex_listener(&listener);
+  r->result = replay(parsed.script, r->ctx);
+  r->ctx.set_vertex_listener(nullptr);
+  return r;
+}
+
+std::string parse_error(const std::string& text) {
+  const ParseResult parsed = parse_script(text, "bad.glc");
+  return parsed.error ? parsed.error->format() : "no error";
+}
+
+}  // namespace
+
+TEST_CASE("C syntax: comments, several calls per line, optional semicolons, literals", "[script]") {
+  const auto r = run(R"(// a comment
+    # a preprocessor-looking line
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0) /* block
+       comment */ glLightfv(GL_LIGHT0, GL_DIFFUSE, {0.5f, .25, 1e-1F, 0x1})
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, (GLfloat) 2.5f);
+    glMaterialfv(GL_FRONT, GL_AMBIENT, {-1, +2, -0.5e1, 1});
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  )");
+  CHECK_FALSE(r->result.error);
+  CHECK(r->result.warnings.empty());
+  const LightingState& s = r->ctx.state();
+  CHECK(s.lighting);
+  CHECK(s.lights[0].enabled);
+  CHECK(s.lights[0].diffuse == glm::vec4(0.5f, 0.25f, 0.1f, 1));
+  CHECK(s.lights[0].spot_exponent == 2.5f);
+  CHECK(s.front.ambient == glm::vec4(-1, 2, -5, 1));
+  CHECK(s.model.two_side);
+}
+
+TEST_CASE("apitrace dump lines: call numbers, named arguments, &pointers and results", "[script]") {
+  const auto r = run(R"(
+    12 glEnable(cap = GL_LIGHTING)
+    13 glLightfv(light = GL_LIGHT2, pname = GL_POSITION, params = {1, 2, 3, 0})
+    14 glMaterialfv(face = GL_FRONT, pname = GL_SHININESS, params = &30)
+    15 glGetError() = GL_NO_ERROR
+    16 glXMakeCurrent(dpy = 0x55d0, drawable = 1, ctx = 0x5f00) = True
+    17 glBegin(mode = GL_TRIANGLES)
+    18 glVertex3f(x = 1, y = 2, z = 3)
+    19 glEnd()
+  )");
+  CHECK_FALSE(r->result.error);
+  CHECK(r->ctx.state().lights[2].position == glm::vec4(1, 2, 3, 0));
+  CHECK(r->ctx.state().front.shininess == 30);
+  REQUIRE(r->capture.vertices.size() == 1);
+  CHECK(r->capture.vertices[0].position == glm::vec4(1, 2, 3, 1));
+  const ParseResult parsed = parse_script("5 glBindTexture(target = GL_TEXTURE_2D, texture = 1)\n", "t.glc");
+  REQUIRE(parsed.notes.size() == 1);
+  CHECK(parsed.notes[0].format() == "t.glc:1: note: skipped glBindTexture: it does not affect lighting or geometry");
+}
+
+TEST_CASE("syntax errors carry FILE:LINE:COL", "[script]") {
+  CHECK(parse_error("glEnable(GL_LIGHTING);\n  glEnable(GL_LIGHTNING);") ==
+        "bad.glc:2:12: error: unknown identifier 'GL_LIGHTNING' (scripts take literal values: write arrays as {...} "
+        "and enums by their GL_ name)");
+  CHECK(parse_error("glEnable(GL_LIGHTING") == "bad.glc:1:21: error: expected ')', found 'end of file'");
+  CHECK(parse_error("glLightfv(GL_LIGHT0, GL_POSITION, {1, 2 3})") ==
+        "bad.glc:1:40: error: expected ',' or '}', found '3'");
+  CHECK(parse_error("glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 1.5.2)") == "bad.glc:1:39: error: malformed number '1.5.2'");
+  CHECK(parse_error("glVertex3f(1, 2, 3x)") == "bad.glc:1:18: error: malformed number '3x'");
+  CHECK(parse_error("\n\n  42;") == "bad.glc:3:3: error: expected a GL call, found '42'");
+  CHECK(parse_error("glEnable(@)") == "bad.glc:1:10: error: unexpected character '@'");
+}
+
+TEST_CASE("argument errors are reported at the argument and stop the replay", "[script]") {
+  const ParseResult parsed = parse_script("glEnable(GL_LIGHTING)\nglLightfv(GL_LIGHT0, GL_POSITION, {1, 2, 3})\n", "a.glc");
+  REQUIRE_FALSE(parsed.error);
+  Context ctx;
+  const ReplayResult r = replay(parsed.script, ctx);
+  REQUIRE(r.error);
+  CHECK(r.error->format() == "a.glc:2:35: error: glLightfv reads 4 values here, the array has 3");
+  const ParseResult count = parse_script("glNormal3f(1, 2)", "a.glc");
+  REQUIRE(replay(count.script, ctx).error->format() == "a.glc:1:1: error: glNormal3f takes 3 arguments, got 2");
+  const ParseResult kind = parse_script("glLightfv(GL_LIGHT0, GL_POSITION, 1)", "a.glc");
+  REQUIRE(replay(kind.script, ctx).error->format() ==
+          "a.glc:1:35: error: argument 3 of glLightfv must be an array {...}");
+}
+
+TEST_CASE("GL errors become FILE:LINE warnings and the call is ignored", "[script]") {
+  const auto r = run("glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 100)\nglLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 30)\n"
+                     "glPopMatrix()\n");
+  REQUIRE(r->result.warnings.size() == 2);
+  CHECK(r->result.warnings[0].format() == "t.glc:1: warning: GL_INVALID_VALUE in glLightf");
+  CHECK(r->result.warnings[1].format() == "t.glc:3: warning: GL_STACK_UNDERFLOW in glPopMatrix");
+  CHECK(r->ctx.state().lights[0].spot_cutoff == 30);
+}
+
+TEST_CASE("every primitive mode and vertex form is captured with current normal, colour and modelview", "[script]") {
+  const auto r = run(R"(
+    glTranslatef(0, 0, -2)
+    glBegin(GL_POINTS) glVertex2f(1, 2) glEnd()
+    glBegin(GL_LINES) glVertex3d(1, 2, 3) glVertex4f(1, 2, 3, 2) glEnd()
+    glBegin(GL_LINE_LOOP) glVertex2fv({1, 1}) glEnd()
+    glBegin(GL_LINE_STRIP) glVertex3fv({1, 1, 1}) glEnd()
+    glBegin(GL_TRIANGLES) glNormal3b(127, -128, 0) glVertex4dv({0, 0, 0, 1}) glEnd()
+    glBegin(GL_TRIANGLE_STRIP) glColor4ub(255, 0, 51, 255) glVertex3f(0, 0, 0) glEnd()
+    glBegin(GL_TRIANGLE_FAN) glColor3f(0.5, 0.5, 0.5) glNormal3s(32767, 0, 0) glVertex3f(0, 0, 0) glEnd()
+    glBegin(GL_QUADS) glNormal3i(0, 0, -2147483648) glVertex3f(0, 0, 0) glEnd()
+    glBegin(GL_QUAD_STRIP) glColor4fv({0.1, 0.2, 0.3, 0.4}) glVertex3f(0, 0, 0) glEnd()
+    glBegin(GL_POLYGON) glNormal3dv({0, 1, 0}) glVertex3f(0, 0, 0) glEnd()
+  )");
+  CHECK_FALSE(r->result.error);
+  CHECK(r->result.warnings.empty());
+  const Capture& c = r->capture;
+  REQUIRE(c.primitives.size() == 10);
+  for (GLenum mode = gl::POINTS; mode <= gl::POLYGON; ++mode) CHECK(c.primitives[mode].mode == mode);
+  REQUIRE(c.vertices.size() == 11);
+  CHECK(c.vertices[0].position == glm::vec4(1, 2, 0, 1));
+  CHECK(c.vertices[2].position == glm::vec4(1, 2, 3, 2));
+  CHECK(c.vertices[0].modelview == glm::translate(glm::mat4(1), glm::vec3(0, 0, -2)));
+  CHECK(c.vertices[5].normal.x == 1.0f);  // (2*127+1)/255
+  CHECK(c.vertices[5].normal.y == -1.0f);
+  CHECK(c.vertices[6].color == glm::vec4(1, 0, 0.2f, 1));
+  CHECK(c.vertices[7].normal.x == 1.0f);
+  CHECK(c.vertices[8].normal.z == -1.0f);
+  CHECK(c.vertices[9].color == glm::vec4(0.1f, 0.2f, 0.3f, 0.4f));
+}
+
+TEST_CASE("gluPerspective and gluLookAt build GLU's matrices", "[script]") {
+  const auto r = run("glMatrixMode(GL_PROJECTION) gluPerspective(60, 1.5, 0.5, 40)\n"
+                     "glMatrixMode(GL_MODELVIEW) gluLookAt(1, 2, 3, 0, 0, 0, 0, 1, 0)");
+  const glm::mat4 p = glm::perspective(glm::radians(60.0f), 1.5f, 0.5f, 40.0f);
+  const glm::mat4 v = glm::lookAt(glm::vec3(1, 2, 3), glm::vec3(0), glm::vec3(0, 1, 0));
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      CHECK(r->ctx.projection()[i][j] == Approx(p[i][j]).margin(1e-6));
+      CHECK(r->ctx.modelview()[i][j] == Approx(v[i][j]).margin(1e-6));
+    }
+}
+
+TEST_CASE("transpose matrix calls load the transpose", "[script]") {
+  const auto r = run("glLoadTransposeMatrixf({1, 0, 0, 5, 0, 1, 0, 6, 0, 0, 1, 7, 0, 0, 0, 1})");
+  CHECK(r->ctx.modelview() == glm::translate(glm::mat4(1), glm::vec3(5, 6, 7)));
+}
+
+TEST_CASE("GLUT solids produce closed geometry with unit outward normals, wound CCW outside", "[script]") {
+  for (const char* call : {"glutSolidSphere(1.5, 16, 8)", "glutSolidCube(2)", "glutSolidTorus(0.3, 1, 8, 16)",
+                           "glutSolidCone(1, 2, 12, 3)", "glutSolidTeapot(1)"}) {
+    CAPTURE(call);
+    const auto r = run(std::string("glBegin(GL_POINTS) glEnd() ") + call);
+    const Capture& c = r->capture;
+    REQUIRE(c.vertices.size() > 20);
+    size_t checked = 0, outward = 0;
+    for (const CapturedPrimitive& p : c.primitives) {
+      if (p.mode != gl::TRIANGLE_STRIP) continue;
+      for (uint32_t i = p.first; i < p.first + p.count; ++i)
+        CHECK(glm::length(c.vertices[i].normal) == Approx(1.0f).margin(1e-5));
+      // Triangle k of a strip is (k, k+1, k+2) for even k and (k+1, k, k+2) for odd k.
+      for (uint32_t k = 0; k + 2 < p.count; ++k) {
+        const auto& a = c.vertices[p.first + k + (k % 2)];
+        const auto& b = c.vertices[p.first + k + 1 - (k % 2)];
+        const auto& d = c.vertices[p.first + k + 2];
+        const glm::vec3 n = glm::cross(glm::vec3(b.position - a.position), glm::vec3(d.position - a.position));
+        if (glm::length(n) < 1e-6f) continue;  // degenerate at poles and apexes
+        ++checked;
+        if (glm::dot(n, a.normal + b.normal + d.normal) > 0) ++outward;
+      }
+    }
+    REQUIRE(checked > 10);
+    // The teapot's patches meet at creases where a few triangles' normals disagree with their winding.
+    CHECK(static_cast<double>(outward) / static_cast<double>(checked) > 0.97);
+  }
+}
+
+TEST_CASE("the sphere's normals point away from its centre", "[script]") {
+  const auto r = run("glutSolidSphere(2, 12, 6)");
+  for (const CapturedVertex& v : r->capture.vertices) {
+    CHECK(glm::length(glm::vec3(v.position)) == Approx(2.0f).margin(1e-5));
+    CHECK(glm::dot(glm::vec3(v.position), v.normal) == Approx(2.0f).margin(1e-5));
+  }
+}

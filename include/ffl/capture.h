@@ -1,0 +1,46 @@
+// Script stage: records immediate-mode geometry from a Context together with everything GL
+// would light each vertex with, so any lighting path can be replayed on it later.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "ffl/context.h"
+
+namespace ffl {
+
+struct CapturedVertex {
+  glm::vec4 position;   // object coordinates, as given to glVertex
+  glm::vec3 normal;     // current normal, object coordinates
+  glm::vec4 color;      // current colour
+  glm::mat4 modelview;  // current at glVertex time
+  std::uint32_t state;  // index into Capture::states
+  std::uint32_t primitive;
+};
+
+struct CapturedPrimitive {
+  GLenum mode;
+  std::uint32_t first;
+  std::uint32_t count;
+};
+
+struct Capture {
+  std::vector<LightingState> states;  // one snapshot per distinct state seen at a vertex
+  std::vector<CapturedVertex> vertices;
+  std::vector<CapturedPrimitive> primitives;
+};
+
+class CaptureListener final : public VertexListener {
+ public:
+  explicit CaptureListener(Capture& out) : out_(out) {}
+  void on_begin(const Context& ctx, GLenum mode) override;
+  void on_vertex(const Context& ctx, const glm::vec4& object_position) override;
+
+ private:
+  Capture& out_;
+  std::uint64_t snapshot_version_ = ~0ull;
+};
+
+}  // namespace ffl

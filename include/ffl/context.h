@@ -1,0 +1,138 @@
+// State stage: a GL-shaped context. Every call validates first and changes state only when
+// valid (GL 2.1 section 2.5: "the command is ignored" on error); the apply step cannot fail.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "ffl/gl_api.h"
+#include "ffl/state.h"
+
+namespace ffl {
+
+class Context;
+
+// Receives immediate-mode geometry as it is specified. on_vertex sees the context exactly as GL
+// would light that vertex: current normal, colour, material and modelview.
+class VertexListener {
+ public:
+  virtual ~VertexListener() = default;
+  virtual void on_begin(const Context&, GLenum /*mode*/) {}
+  virtual void on_vertex(const Context&, const glm::vec4& object_position) = 0;
+  virtual void on_end(const Context&) {}
+};
+
+struct ContextLimits {
+  int max_lights = kDefaultMaxLights;  // reported as GL_MAX_LIGHTS
+  int max_modelview_depth = 32;        // Mesa's values; GL 2.1 requires at least 32 and 2
+  int max_projection_depth = 32;
+  int max_texture_depth = 10;
+};
+
+class Context final : public GlApi {
+ public:
+  explicit Context(ContextLimits limits = {});
+
+  // --- GlApi (the GL calls) ---
+  void Enable(GLenum cap) override;
+  void Disable(GLenum cap) override;
+  void Lightf(GLenum light, GLenum pname, GLfloat param) override;
+  void Lighti(GLenum light, GLenum pname, GLint param) override;
+  void Lightfv(GLenum light, GLenum pname, const GLfloat* params) override;
+  void Lightiv(GLenum light, GLenum pname, const GLint* params) override;
+  void Materialf(GLenum face, GLenum pname, GLfloat param) override;
+  void Materiali(GLenum face, GLenum pname, GLint param) override;
+  void Materialfv(GLenum face, GLenum pname, const GLfloat* params) override;
+  void Materialiv(GLenum face, GLenum pname, const GLint* params) override;
+  void LightModelf(GLenum pname, GLfloat param) override;
+  void LightModeli(GLenum pname, GLint param) override;
+  void LightModelfv(GLenum pname, const GLfloat* params) override;
+  void LightModeliv(GLenum pname, const GLint* params) override;
+  void ColorMaterial(GLenum face, GLenum mode) override;
+  void ShadeModel(GLenum mode) override;
+  void FrontFace(GLenum mode) override;
+  void MatrixMode(GLenum mode) override;
+  void LoadIdentity() override;
+  void LoadMatrixf(const GLfloat* m) override;
+  void LoadMatrixd(const GLdouble* m) override;
+  void MultMatrixf(const GLfloat* m) override;
+  void MultMatrixd(const GLdouble* m) override;
+  void PushMatrix() override;
+  void PopMatrix() override;
+  void Translatef(GLfloat x, GLfloat y, GLfloat z) override;
+  void Rotatef(GLfloat angle_degrees, GLfloat x, GLfloat y, GLfloat z) override;
+  void Scalef(GLfloat x, GLfloat y, GLfloat z) override;
+  void Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) override;
+  void Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) override;
+  void Begin(GLenum mode) override;
+  void End() override;
+  void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
+  void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
+  void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
+  void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void Clear(GLbitfield mask) override;
+  GLenum GetError() override;  // returns and clears the first recorded error
+
+  // --- Further GL calls ---
+  GLboolean IsEnabled(GLenum cap);
+  void GetLightfv(GLenum light, GLenum pname, GLfloat* params);
+  void GetLightiv(GLenum light, GLenum pname, GLint* params);
+  void GetMaterialfv(GLenum face, GLenum pname, GLfloat* params);
+  void GetMaterialiv(GLenum face, GLenum pname, GLint* params);
+  void GetFloatv(GLenum pname, GLfloat* params);
+  void GetIntegerv(GLenum pname, GLint* params);
+  void Translated(GLdouble x, GLdouble y, GLdouble z);
+  void Rotated(GLdouble angle_degrees, GLdouble x, GLdouble y, GLdouble z);
+  void Scaled(GLdouble x, GLdouble y, GLdouble z);
+  void Vertex3f(GLfloat x, GLfloat y, GLfloat z) { Vertex4f(x, y, z, 1.0f); }
+  void Color3f(GLfloat r, GLfloat g, GLfloat b) { Color4f(r, g, b, 1.0f); }
+
+  // --- Read access for the lighting paths ---
+  const LightingState& state() const { return state_; }
+  const glm::mat4& modelview() const { return stacks_[0].back(); }
+  const glm::mat4& projection() const { return stacks_[1].back(); }
+  const glm::vec3& current_normal() const { return current_normal_; }
+  const glm::vec4& current_color() const { return current_color_; }
+  const std::array<GLint, 4>& viewport() const { return viewport_; }
+  bool inside_begin_end() const { return begin_mode_ != kNoPrimitive; }
+  // Increments on every change to state(); lets observers snapshot the state only when needed.
+  std::uint64_t state_version() const { return state_version_; }
+  const ContextLimits& limits() const { return limits_; }
+
+  void set_vertex_listener(VertexListener* listener) { listener_ = listener; }
+
+ private:
+  static constexpr GLenum kNoPrimitive = 0xFFFFFFFFu;
+
+  void record_error(GLenum error);
+  bool reject_inside_begin_end();
+  Light* light_for(GLenum light);  // nullptr (and INVALID_ENUM) when out of range
+  void set_light(GLenum light, GLenum pname, const float* values, int count);
+  void set_material(GLenum face, GLenum pname, const float* values, int count);
+  void set_light_model(GLenum pname, const float* values, int count);
+  void apply_color_material();
+  bool set_capability(GLenum cap, bool value);
+  std::vector<glm::mat4>& current_stack();
+  void mult_current(const glm::mat4& m);
+
+  ContextLimits limits_;
+  LightingState state_;
+  std::array<std::vector<glm::mat4>, 3> stacks_;  // modelview, projection, texture
+  int matrix_mode_index_ = 0;
+  glm::vec3 current_normal_{0.0f, 0.0f, 1.0f};         // table 6.5
+  glm::vec4 current_color_{1.0f, 1.0f, 1.0f, 1.0f};    // table 6.5
+  std::array<GLint, 4> viewport_{0, 0, 0, 0};
+  glm::vec4 clear_color_{0.0f, 0.0f, 0.0f, 0.0f};
+  bool cull_face_ = false;
+  bool depth_test_ = false;
+  GLenum begin_mode_ = kNoPrimitive;
+  GLenum error_ = gl::NO_ERROR;
+  std::uint64_t state_version_ = 0;
+  VertexListener* listener_ = nullptr;
+};
+
+}  // namespace ffl

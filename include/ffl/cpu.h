@@ -1,0 +1,62 @@
+// CPU stage: the scalar reference evaluator of GL 2.1 section 2.14.1, templated on the working
+// precision (float, double, long double). Readable first; the fast kernels are checked against it.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "ffl/state.h"
+
+namespace ffl {
+
+template <class T>
+using Vec3 = glm::vec<3, T, glm::defaultp>;
+template <class T>
+using Vec4 = glm::vec<4, T, glm::defaultp>;
+template <class T>
+using Mat4 = glm::mat<4, 4, T, glm::defaultp>;
+
+// One vertex as GL lights it: object-space position and normal, the current colour (used by
+// GL_COLOR_MATERIAL), and the modelview that was current at glVertex time.
+template <class T>
+struct VertexInput {
+  Vec4<T> position{0, 0, 0, 1};
+  Vec3<T> normal{0, 0, 1};
+  Vec4<T> color{1, 1, 1, 1};
+  Mat4<T> modelview{1};
+};
+
+// Lit colours of one vertex. Back equals front unless two-sided lighting is on. The secondary
+// colour carries the specular sum under GL_SEPARATE_SPECULAR_COLOR and is zero otherwise.
+template <class T>
+struct LitColors {
+  Vec4<T> front_primary{0};
+  Vec4<T> back_primary{0};
+  Vec3<T> front_secondary{0};
+  Vec3<T> back_secondary{0};
+};
+
+struct ReferenceOptions {
+  bool clamp_output = true;       // GL clamps final colours to [0,1]; false gives the raw sums
+  bool clamp_attenuation = false; // the min(att, 1) variant some texts use; GL has no such clamp
+};
+
+// Accuracy contract: for T = long double this is the reference every other path is measured
+// against. T = float is the "textbook float" path: each step rounded to float, no fused or
+// compensated arithmetic.
+template <class T>
+LitColors<T> light_vertex(const LightingState& state, const VertexInput<T>& in,
+                          const ReferenceOptions& options = {});
+
+// The eye-space normal GL lights with: transformed by the inverse transpose of the modelview's
+// upper 3x3 (section 2.11.3), then rescaled and/or normalised as the enables say.
+template <class T>
+Vec3<T> eye_normal(const LightingState& state, const Mat4<T>& modelview, const Vec3<T>& normal);
+
+extern template LitColors<float> light_vertex(const LightingState&, const VertexInput<float>&, const ReferenceOptions&);
+extern template LitColors<double> light_vertex(const LightingState&, const VertexInput<double>&, const ReferenceOptions&);
+extern template LitColors<long double> light_vertex(const LightingState&, const VertexInput<long double>&, const ReferenceOptions&);
+extern template Vec3<float> eye_normal(const LightingState&, const Mat4<float>&, const Vec3<float>&);
+extern template Vec3<double> eye_normal(const LightingState&, const Mat4<double>&, const Vec3<double>&);
+extern template Vec3<long double> eye_normal(const LightingState&, const Mat4<long double>&, const Vec3<long double>&);
+
+}  // namespace ffl

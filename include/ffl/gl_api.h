@@ -1,0 +1,59 @@
+// State stage: the GL 1.x entry points that ffl models, as an interface. ffl's Context implements
+// it; the reference back ends implement it on a real GL, so one call script drives both.
+#pragma once
+
+#include "ffl/gl_enums.h"
+
+namespace ffl {
+
+class GlApi {
+ public:
+  virtual ~GlApi() = default;
+
+  virtual void Enable(GLenum cap) = 0;
+  virtual void Disable(GLenum cap) = 0;
+
+  virtual void Lightf(GLenum light, GLenum pname, GLfloat param) = 0;
+  virtual void Lighti(GLenum light, GLenum pname, GLint param) = 0;
+  virtual void Lightfv(GLenum light, GLenum pname, const GLfloat* params) = 0;
+  virtual void Lightiv(GLenum light, GLenum pname, const GLint* params) = 0;
+  virtual void Materialf(GLenum face, GLenum pname, GLfloat param) = 0;
+  virtual void Materiali(GLenum face, GLenum pname, GLint param) = 0;
+  virtual void Materialfv(GLenum face, GLenum pname, const GLfloat* params) = 0;
+  virtual void Materialiv(GLenum face, GLenum pname, const GLint* params) = 0;
+  virtual void LightModelf(GLenum pname, GLfloat param) = 0;
+  virtual void LightModeli(GLenum pname, GLint param) = 0;
+  virtual void LightModelfv(GLenum pname, const GLfloat* params) = 0;
+  virtual void LightModeliv(GLenum pname, const GLint* params) = 0;
+  virtual void ColorMaterial(GLenum face, GLenum mode) = 0;
+  virtual void ShadeModel(GLenum mode) = 0;
+  virtual void FrontFace(GLenum mode) = 0;
+
+  virtual void MatrixMode(GLenum mode) = 0;
+  virtual void LoadIdentity() = 0;
+  virtual void LoadMatrixf(const GLfloat* m) = 0;
+  virtual void LoadMatrixd(const GLdouble* m) = 0;
+  virtual void MultMatrixf(const GLfloat* m) = 0;
+  virtual void MultMatrixd(const GLdouble* m) = 0;
+  virtual void PushMatrix() = 0;
+  virtual void PopMatrix() = 0;
+  virtual void Translatef(GLfloat x, GLfloat y, GLfloat z) = 0;
+  virtual void Rotatef(GLfloat angle_degrees, GLfloat x, GLfloat y, GLfloat z) = 0;
+  virtual void Scalef(GLfloat x, GLfloat y, GLfloat z) = 0;
+  virtual void Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) = 0;
+  virtual void Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) = 0;
+
+  virtual void Begin(GLenum mode) = 0;
+  virtual void End() = 0;
+  virtual void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) = 0;
+  virtual void Normal3f(GLfloat x, GLfloat y, GLfloat z) = 0;
+  virtual void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) = 0;
+
+  virtual void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) = 0;
+  virtual void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) = 0;
+  virtual void Clear(GLbitfield mask) = 0;
+
+  virtual GLenum GetError() = 0;
+};
+
+}  // namespace ffl

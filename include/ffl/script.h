@@ -1,0 +1,70 @@
+// Script stage: call scripts (*.glc, DESIGN.md section 4). A script is parsed once into calls
+// with source locations, then replayed into any GlApi: ffl's Context or a real GL.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ffl/gl_api.h"
+
+namespace ffl {
+
+struct SourceLocation {
+  int line = 0;
+  int column = 0;
+};
+
+struct Diagnostic {
+  enum class Severity { Error, Warning, Note };
+  Severity severity = Severity::Error;
+  std::string file;
+  SourceLocation where;
+  bool has_column = true;  // GL-error warnings name the line only (DESIGN.md section 4)
+  std::string message;
+
+  // "FILE:LINE:COL: error: ..." or "FILE:LINE: warning: ..."
+  std::string format() const;
+};
+
+struct ScriptArg {
+  std::vector<double> values;  // one value for a scalar; the elements of a {...} array
+  bool is_array = false;
+  SourceLocation where;
+};
+
+struct ScriptCall {
+  std::string name;  // as written: "glLightfv"
+  std::vector<ScriptArg> args;
+  SourceLocation where;
+};
+
+struct Script {
+  std::string file;
+  std::vector<ScriptCall> calls;
+};
+
+struct ParseResult {
+  Script script;
+  std::vector<Diagnostic> notes;   // skipped calls
+  std::optional<Diagnostic> error; // the first syntax error; the script is unusable then
+};
+
+ParseResult parse_script(std::string_view text, std::string file_name);
+// Reads and parses a file; an unreadable file is reported as an error at line 0.
+ParseResult load_script(const std::string& path);
+
+struct ReplayResult {
+  std::vector<Diagnostic> warnings;  // one per call that GL rejected, "GL_INVALID_VALUE in glLightf"
+  std::optional<Diagnostic> error;   // malformed arguments (too few array values): replay stopped
+};
+
+// Issues every call to `api`, expanding GLU and GLUT helpers into core calls, and checks
+// api.GetError() after each call.
+ReplayResult replay(const Script& script, GlApi& api);
+
+// True when `name` is a call that replay() understands.
+bool is_supported_call(std::string_view name);
+
+}  // namespace ffl

@@ -1,0 +1,172 @@
+// CPU stage: the scalar reference of GL 2.1 section 2.14.1, written against the equation's
+// symbols (e_cm, a_cm, a_cs, att_i, spot_i, VP_i, h_i, f_i, s_rm). Choices the spec leaves open
+// follow Mesa; each is marked "Mesa:" and pinned by a [mesa] test.
+#include "ffl/cpu.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace ffl {
+namespace {
+
+template <class T>
+Vec4<T> to(const glm::vec4& v) { return Vec4<T>(v); }
+
+template <class T>
+T length3(const Vec3<T>& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+
+// Normalises; a zero vector stays zero rather than becoming NaN.
+template <class T>
+Vec3<T> unit(const Vec3<T>& v) {
+  const T len = length3(v);
+  return len > T(0) ? v / len : v;
+}
+
+template <class T>
+Vec4<T> clamp01(const Vec4<T>& c) { return glm::clamp(c, Vec4<T>(0), Vec4<T>(1)); }
+
+// Inverse of the upper 3x3 (GL 2.1 section 2.11.3 uses M^-1 of the upper-left 3x3).
+template <class T>
+glm::mat<3, 3, T> upper_inverse(const Mat4<T>& m) { return glm::inverse(glm::mat<3, 3, T>(m)); }
+
+template <class T>
+struct FaceMaterial {
+  Vec4<T> e_cm, a_cm, d_cm, s_cm;
+  T s_rm;
+};
+
+template <class T>
+FaceMaterial<T> face_material(const LightingState& s, bool back, const Vec4<T>& color) {
+  const Material& m = s.material(back);
+  FaceMaterial<T> f{to<T>(m.emission), to<T>(m.ambient), to<T>(m.diffuse), to<T>(m.specular), T(m.shininess)};
+  const ColorMaterialTargets cm = color_material_targets(s.color_material, back);
+  if (cm.emission) f.e_cm = color;
+  if (cm.ambient) f.a_cm = color;
+  if (cm.diffuse) f.d_cm = color;
+  if (cm.specular) f.s_cm = color;
+  return f;
+}
+
+template <class T>
+struct FaceResult {
+  Vec4<T> primary;
+  Vec3<T> secondary;
+};
+
+template <class T>
+FaceResult<T> light_face(const LightingState& s, const FaceMaterial<T>& mat, const Vec3<T>& V,
+                         const Vec3<T>& n, const ReferenceOptions& options) {
+  const Vec3<T> e_cm(mat.e_cm), a_cm(mat.a_cm), d_cm(mat.d_cm), s_cm(mat.s_cm);
+  Vec3<T> c_pri = e_cm + a_cm * Vec3<T>(to<T>(s.model.ambient));
+  Vec3<T> c_spec(0);
+
+  for (const Light& light : s.lights) {
+    if (!light.enabled) continue;
+    const Vec4<T> P = to<T>(light.position);
+
+    Vec3<T> VP;
+    T att_i = 1;
+    if (P.w != T(0)) {
+      const Vec3<T> to_light = Vec3<T>(P) / P.w - V;
+      const T d = length3(to_light);
+      VP = unit(to_light);
+      att_i = T(1) / (T(light.constant_attenuation) + T(light.linear_attenuation) * d +
+                      T(light.quadratic_attenuation) * d * d);
+      if (options.clamp_attenuation) att_i = std::min(att_i, T(1));
+    } else {
+      VP = unit(Vec3<T>(P));
+    }
+
+    T spot_i = 1;
+    if (light.spot_cutoff != 180.0f) {
+      const T cos_cutoff = std::cos(T(light.spot_cutoff) * std::numbers::pi_v<T> / T(180));
+      const T c = glm::dot(-VP, unit(Vec3<T>(light.spot_direction)));
+      // Mesa: lit only when strictly inside the cone (c > cos(cutoff)); the spec says c >= cos.
+      spot_i = c > cos_cutoff ? std::pow(c, T(light.spot_exponent)) : T(0);
+    }
+
+    const T n_dot_VP = glm::dot(n, VP);
+    Vec3<T> term = a_cm * Vec3<T>(to<T>(light.ambient)) +
+                   std::max(n_dot_VP, T(0)) * d_cm * Vec3<T>(to<T>(light.diffuse));
+    Vec3<T> spec(0);
+    if (n_dot_VP > T(0)) {  // f_i
+      const Vec3<T> eye_dir = s.model.local_viewer ? unit(-V) : Vec3<T>(0, 0, 1);
+      const Vec3<T> h_i = unit(VP + eye_dir);
+      // std::pow(0, 0) is 1: shininess 0 gives full specular even where n.h <= 0, as Mesa does.
+      spec = std::pow(std::max(glm::dot(n, h_i), T(0)), mat.s_rm) * s_cm * Vec3<T>(to<T>(light.specular));
+    }
+    const T scale = att_i * spot_i;
+    c_pri += scale * term;
+    c_spec += scale * spec;
+  }
+
+  FaceResult<T> r;
+  if (s.model.separate_specular) {
+    r.primary = Vec4<T>(c_pri, mat.d_cm.a);
+    r.secondary = c_spec;
+  } else {
+    r.primary = Vec4<T>(c_pri + c_spec, mat.d_cm.a);
+    r.secondary = Vec3<T>(0);
+  }
+  if (options.clamp_output) {
+    r.primary = clamp01(r.primary);
+    r.secondary = glm::clamp(r.secondary, Vec3<T>(0), Vec3<T>(1));
+  }
+  return r;
+}
+
+}  // namespace
+
+template <class T>
+Vec3<T> eye_normal(const LightingState& s, const Mat4<T>& modelview, const Vec3<T>& normal) {
+  const glm::mat<3, 3, T> inv = upper_inverse(modelview);
+  // n' = n M^-1 (row vector times the inverse), i.e. transpose(M^-1) * n.
+  Vec3<T> n = normal * inv;
+  if (s.normalize) return unit(n);
+  if (s.rescale_normal) {
+    // Section 2.11.3: f = 1 / sqrt(m31^2 + m32^2 + m33^2), the third row of M^-1.
+    const Vec3<T> row3(inv[0][2], inv[1][2], inv[2][2]);
+    const T len = length3(row3);
+    if (len > T(0)) n /= len;
+  }
+  return n;
+}
+
+template <class T>
+LitColors<T> light_vertex(const LightingState& s, const VertexInput<T>& in, const ReferenceOptions& options) {
+  LitColors<T> out;
+  if (!s.lighting) {
+    // Section 2.14: with lighting off the current colour passes through (then clamped).
+    const Vec4<T> c = options.clamp_output ? clamp01(in.color) : in.color;
+    out.front_primary = out.back_primary = c;
+    return out;
+  }
+  const Vec4<T> eye = in.modelview * in.position;
+  // Section 2.14.1 works with dehomogenised points: V = eye.xyz / eye.w.
+  const Vec3<T> V = Vec3<T>(eye) / eye.w;
+  const Vec3<T> n = eye_normal(s, in.modelview, in.normal);
+
+  const FaceResult<T> front = light_face(s, face_material(s, false, in.color), V, n, options);
+  out.front_primary = front.primary;
+  out.front_secondary = front.secondary;
+  if (s.model.two_side) {
+    // The back face is lit with the back material and the reversed normal.
+    const FaceResult<T> back = light_face(s, face_material(s, true, in.color), V, -n, options);
+    out.back_primary = back.primary;
+    out.back_secondary = back.secondary;
+  } else {
+    out.back_primary = out.front_primary;
+    out.back_secondary = out.front_secondary;
+  }
+  return out;
+}
+
+template LitColors<float> light_vertex(const LightingState&, const VertexInput<float>&, const ReferenceOptions&);
+template LitColors<double> light_vertex(const LightingState&, const VertexInput<double>&, const ReferenceOptions&);
+template LitColors<long double> light_vertex(const LightingState&, const VertexInput<long double>&, const ReferenceOptions&);
+template Vec3<float> eye_normal(const LightingState&, const Mat4<float>&, const Vec3<float>&);
+template Vec3<double> eye_normal(const LightingState&, const Mat4<double>&, const Vec3<double>&);
+template Vec3<long double> eye_normal(const LightingState&, const Mat4<long double>&, const Vec3<long double>&);
+
+}  // namespace ffl

@@ -1,0 +1,350 @@
+// Script stage: replays parsed calls into a GlApi (DESIGN.md section 4). Variants are folded
+// into the GlApi's core calls exactly as GL converts them (GL 2.1 table 2.9 for integer
+// normals and colours); GLU and GLUT helpers expand into matrices and immediate-mode geometry.
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "ffl/script.h"
+#include "glut_solids.h"
+
+namespace ffl {
+namespace {
+
+struct CallError {
+  SourceLocation where;
+  std::string message;
+};
+
+// Reads one call's arguments, failing with a located message.
+class Args {
+ public:
+  explicit Args(const ScriptCall& call) : call_(call) {}
+
+  std::optional<CallError> expect_count(size_t n) const {
+    if (call_.args.size() == n) return std::nullopt;
+    return CallError{call_.where, call_.name + " takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") +
+                                      ", got " + std::to_string(call_.args.size())};
+  }
+
+  // A scalar argument; an array here is an error.
+  std::optional<CallError> scalar(size_t i, double& out) const {
+    const ScriptArg& a = call_.args[i];
+    if (a.is_array || a.values.size() != 1)
+      return CallError{a.where, "argument " + std::to_string(i + 1) + " of " + call_.name + " must be a single value"};
+    out = a.values[0];
+    return std::nullopt;
+  }
+
+  // An array argument of at least `min_count` values.
+  std::optional<CallError> array(size_t i, size_t min_count, std::vector<double>& out) const {
+    const ScriptArg& a = call_.args[i];
+    if (!a.is_array)
+      return CallError{a.where, "argument " + std::to_string(i + 1) + " of " + call_.name + " must be an array {...}"};
+    if (a.values.size() < min_count)
+      return CallError{a.where, call_.name + " reads " + std::to_string(min_count) + " values here, the array has " +
+                                    std::to_string(a.values.size())};
+    out = a.values;
+    return std::nullopt;
+  }
+
+ private:
+  const ScriptCall& call_;
+};
+
+using Handler = std::function<std::optional<CallError>(const ScriptCall&, GlApi&)>;
+
+GLenum as_enum(double v) {
+  return v >= 0 && v <= std::numeric_limits<GLenum>::max() ? static_cast<GLenum>(v) : 0xFFFFFFFFu;
+}
+GLint as_int(double v) {
+  if (std::isnan(v)) return 0;
+  return static_cast<GLint>(std::clamp(v, -2147483648.0, 2147483647.0));
+}
+
+int light_values(GLenum pname) {
+  switch (pname) {
+    case gl::POSITION: case gl::AMBIENT: case gl::DIFFUSE: case gl::SPECULAR: return 4;
+    case gl::SPOT_DIRECTION: return 3;
+    default: return 1;
+  }
+}
+int material_values(GLenum pname) {
+  switch (pname) {
+    case gl::AMBIENT: case gl::DIFFUSE: case gl::SPECULAR: case gl::EMISSION: case gl::AMBIENT_AND_DIFFUSE: return 4;
+    case gl::COLOR_INDEXES: return 3;
+    default: return 1;
+  }
+}
+int light_model_values(GLenum pname) { return pname == gl::LIGHT_MODEL_AMBIENT ? 4 : 1; }
+
+// Signed integer to float for normals, GL 2.1 table 2.9: (2c + 1) / (2^b - 1).
+float signed_to_float(double c, int bits) { return static_cast<float>((2.0 * c + 1.0) / (std::ldexp(1.0, bits) - 1.0)); }
+
+// Vector parameter calls (glLightfv, glMaterialiv, glLightModelfv...): `lead` enum arguments,
+// the last of them the pname, then an array at least as long as that pname reads.
+template <class F>
+Handler vector_parameter(int lead, int (*count_of)(GLenum), F f) {
+  return [=](const ScriptCall& call, GlApi& api) -> std::optional<CallError> {
+    Args a(call);
+    if (auto e = a.expect_count(lead + 1)) return e;
+    std::array<double, 2> idx{};
+    for (int i = 0; i < lead; ++i)
+      if (auto e = a.scalar(i, idx[i])) return e;
+    std::vector<double> values;
+    if (auto e = a.array(lead, count_of(as_enum(idx[lead - 1])), values)) return e;
+    values.resize(std::max<size_t>(values.size(), 4), 0.0);  // GL never reads past 4 here
+    f(api, idx, values);
+    return std::nullopt;
+  };
+}
+
+std::vector<float> to_floats(const std::vector<double>& v) { return {v.begin(), v.end()}; }
+std::vector<GLint> to_ints(const std::vector<double>& v) {
+  std::vector<GLint> out(v.size());
+  for (size_t i = 0; i < v.size(); ++i) out[i] = as_int(v[i]);
+  return out;
+}
+
+// Calls taking N scalars, converted to double.
+template <size_t N, class F>
+Handler scalars(F f) {
+  return [=](const ScriptCall& call, GlApi& api) -> std::optional<CallError> {
+    Args a(call);
+    if (auto e = a.expect_count(N)) return e;
+    std::array<double, N> v{};
+    for (size_t i = 0; i < N; ++i)
+      if (auto e = a.scalar(i, v[i])) return e;
+    f(api, v);
+    return std::nullopt;
+  };
+}
+
+// Vector forms (glVertex3fv, glColor4ubv...): one array of N values, handed on as scalars.
+template <size_t N, class F>
+Handler vector_of(F f) {
+  return [=](const ScriptCall& call, GlApi& api) -> std::optional<CallError> {
+    Args a(call);
+    if (auto e = a.expect_count(1)) return e;
+    std::vector<double> values;
+    if (auto e = a.array(0, N, values)) return e;
+    std::array<double, N> v{};
+    std::copy_n(values.begin(), N, v.begin());
+    f(api, v);
+    return std::nullopt;
+  };
+}
+
+// A 4x4 matrix argument (column-major as GL; `transpose` for the *TransposeMatrix calls).
+template <class F>
+Handler matrix_call(bool transpose, F f) {
+  return [=](const ScriptCall& call, GlApi& api) -> std::optional<CallError> {
+    Args a(call);
+    if (auto e = a.expect_count(1)) return e;
+    std::vector<double> m;
+    if (auto e = a.array(0, 16, m)) return e;
+    m.resize(16);
+    if (transpose)
+      for (int r = 0; r < 4; ++r)
+        for (int c = r + 1; c < 4; ++c) std::swap(m[r * 4 + c], m[c * 4 + r]);
+    f(api, m.data());
+    return std::nullopt;
+  };
+}
+
+using A1 = std::array<double, 1>;
+using A2 = std::array<double, 2>;
+using A3 = std::array<double, 3>;
+using A4 = std::array<double, 4>;
+using A6 = std::array<double, 6>;
+using A9 = std::array<double, 9>;
+
+float f32(double v) { return static_cast<float>(v); }
+
+void vertex(GlApi& api, double x, double y, double z, double w) { api.Vertex4f(f32(x), f32(y), f32(z), f32(w)); }
+
+// gluPerspective and gluLookAt, computed in double as GLU does and issued as one glMultMatrixd.
+void glu_perspective(GlApi& api, const A4& v) {
+  const double fovy = v[0], aspect = v[1], z_near = v[2], z_far = v[3];
+  const double half = fovy * 0.5 * 3.14159265358979323846 / 180.0;
+  const double sine = std::sin(half), depth = z_far - z_near;
+  if (depth == 0.0 || sine == 0.0 || aspect == 0.0) return;  // GLU silently does nothing
+  const double cot = std::cos(half) / sine;
+  const double m[16] = {cot / aspect, 0, 0, 0, 0, cot, 0, 0, 0, 0, -(z_far + z_near) / depth, -1,
+                        0, 0, -2.0 * z_near * z_far / depth, 0};
+  api.MultMatrixd(m);
+}
+
+void glu_look_at(GlApi& api, const A9& v) {
+  const glm::dvec3 eye(v[0], v[1], v[2]), center(v[3], v[4], v[5]), up(v[6], v[7], v[8]);
+  auto unit = [](glm::dvec3 d) { const double l = glm::length(d); return l == 0.0 ? d : d / l; };
+  const glm::dvec3 forward = unit(center - eye);
+  const glm::dvec3 side = unit(glm::cross(forward, up));
+  const glm::dvec3 true_up = glm::cross(side, forward);
+  glm::dmat4 m(1.0);
+  m[0][0] = side.x; m[1][0] = side.y; m[2][0] = side.z;
+  m[0][1] = true_up.x; m[1][1] = true_up.y; m[2][1] = true_up.z;
+  m[0][2] = -forward.x; m[1][2] = -forward.y; m[2][2] = -forward.z;
+  m = glm::translate(m, -eye);
+  api.MultMatrixd(glm::value_ptr(m));
+}
+
+const std::map<std::string, Handler, std::less<>>& handlers() {
+  static const std::map<std::string, Handler, std::less<>> table = [] {
+    std::map<std::string, Handler, std::less<>> t;
+    t["glEnable"] = scalars<1>([](GlApi& api, const A1& v) { api.Enable(as_enum(v[0])); });
+    t["glDisable"] = scalars<1>([](GlApi& api, const A1& v) { api.Disable(as_enum(v[0])); });
+
+    // glLight*: (light, pname, value)
+    t["glLightf"] = scalars<3>([](GlApi& api, const A3& v) { api.Lightf(as_enum(v[0]), as_enum(v[1]), f32(v[2])); });
+    t["glLighti"] = scalars<3>([](GlApi& api, const A3& v) { api.Lighti(as_enum(v[0]), as_enum(v[1]), as_int(v[2])); });
+    t["glMaterialf"] = scalars<3>([](GlApi& api, const A3& v) { api.Materialf(as_enum(v[0]), as_enum(v[1]), f32(v[2])); });
+    t["glMateriali"] = scalars<3>([](GlApi& api, const A3& v) { api.Materiali(as_enum(v[0]), as_enum(v[1]), as_int(v[2])); });
+    t["glLightModelf"] = scalars<2>([](GlApi& api, const A2& v) { api.LightModelf(as_enum(v[0]), f32(v[1])); });
+    t["glLightModeli"] = scalars<2>([](GlApi& api, const A2& v) { api.LightModeli(as_enum(v[0]), as_int(v[1])); });
+    using V = std::vector<double>;
+    using I2 = std::array<double, 2>;
+    t["glLightfv"] = vector_parameter(2, light_values, [](GlApi& api, const I2& i, const V& v) {
+      api.Lightfv(as_enum(i[0]), as_enum(i[1]), to_floats(v).data());
+    });
+    t["glLightiv"] = vector_parameter(2, light_values, [](GlApi& api, const I2& i, const V& v) {
+      api.Lightiv(as_enum(i[0]), as_enum(i[1]), to_ints(v).data());
+    });
+    t["glMaterialfv"] = vector_parameter(2, material_values, [](GlApi& api, const I2& i, const V& v) {
+      api.Materialfv(as_enum(i[0]), as_enum(i[1]), to_floats(v).data());
+    });
+    t["glMaterialiv"] = vector_parameter(2, material_values, [](GlApi& api, const I2& i, const V& v) {
+      api.Materialiv(as_enum(i[0]), as_enum(i[1]), to_ints(v).data());
+    });
+    t["glLightModelfv"] = vector_parameter(1, light_model_values, [](GlApi& api, const I2& i, const V& v) {
+      api.LightModelfv(as_enum(i[0]), to_floats(v).data());
+    });
+    t["glLightModeliv"] = vector_parameter(1, light_model_values, [](GlApi& api, const I2& i, const V& v) {
+      api.LightModeliv(as_enum(i[0]), to_ints(v).data());
+    });
+    t["glColorMaterial"] = scalars<2>([](GlApi& api, const A2& v) { api.ColorMaterial(as_enum(v[0]), as_enum(v[1])); });
+    t["glShadeModel"] = scalars<1>([](GlApi& api, const A1& v) { api.ShadeModel(as_enum(v[0])); });
+    t["glFrontFace"] = scalars<1>([](GlApi& api, const A1& v) { api.FrontFace(as_enum(v[0])); });
+
+    t["glMatrixMode"] = scalars<1>([](GlApi& api, const A1& v) { api.MatrixMode(as_enum(v[0])); });
+    t["glLoadIdentity"] = scalars<0>([](GlApi& api, const std::array<double, 0>&) { api.LoadIdentity(); });
+    t["glPushMatrix"] = scalars<0>([](GlApi& api, const std::array<double, 0>&) { api.PushMatrix(); });
+    t["glPopMatrix"] = scalars<0>([](GlApi& api, const std::array<double, 0>&) { api.PopMatrix(); });
+    auto load_f = [](GlApi& api, const double* m) { api.LoadMatrixf(to_floats(V(m, m + 16)).data()); };
+    auto load_d = [](GlApi& api, const double* m) { api.LoadMatrixd(m); };
+    auto mult_f = [](GlApi& api, const double* m) { api.MultMatrixf(to_floats(V(m, m + 16)).data()); };
+    auto mult_d = [](GlApi& api, const double* m) { api.MultMatrixd(m); };
+    t["glLoadMatrixf"] = matrix_call(false, load_f);
+    t["glLoadMatrixd"] = matrix_call(false, load_d);
+    t["glMultMatrixf"] = matrix_call(false, mult_f);
+    t["glMultMatrixd"] = matrix_call(false, mult_d);
+    t["glLoadTransposeMatrixf"] = matrix_call(true, load_f);
+    t["glLoadTransposeMatrixd"] = matrix_call(true, load_d);
+    t["glMultTransposeMatrixf"] = matrix_call(true, mult_f);
+    t["glMultTransposeMatrixd"] = matrix_call(true, mult_d);
+    for (const char* suffix : {"f", "d"}) {
+      const std::string s = suffix;
+      t["glTranslate" + s] = scalars<3>([](GlApi& api, const A3& v) { api.Translatef(f32(v[0]), f32(v[1]), f32(v[2])); });
+      t["glScale" + s] = scalars<3>([](GlApi& api, const A3& v) { api.Scalef(f32(v[0]), f32(v[1]), f32(v[2])); });
+      t["glRotate" + s] =
+          scalars<4>([](GlApi& api, const A4& v) { api.Rotatef(f32(v[0]), f32(v[1]), f32(v[2]), f32(v[3])); });
+    }
+    t["glFrustum"] = scalars<6>([](GlApi& api, const A6& v) { api.Frustum(v[0], v[1], v[2], v[3], v[4], v[5]); });
+    t["glOrtho"] = scalars<6>([](GlApi& api, const A6& v) { api.Ortho(v[0], v[1], v[2], v[3], v[4], v[5]); });
+    t["gluPerspective"] = scalars<4>(glu_perspective);
+    t["gluLookAt"] = scalars<9>(glu_look_at);
+
+    t["glBegin"] = scalars<1>([](GlApi& api, const A1& v) { api.Begin(as_enum(v[0])); });
+    t["glEnd"] = scalars<0>([](GlApi& api, const std::array<double, 0>&) { api.End(); });
+    for (const char* suffix : {"f", "d"}) {
+      const std::string s = suffix;
+      t["glVertex2" + s] = scalars<2>([](GlApi& api, const A2& v) { vertex(api, v[0], v[1], 0, 1); });
+      t["glVertex3" + s] = scalars<3>([](GlApi& api, const A3& v) { vertex(api, v[0], v[1], v[2], 1); });
+      t["glVertex4" + s] = scalars<4>([](GlApi& api, const A4& v) { vertex(api, v[0], v[1], v[2], v[3]); });
+      t["glVertex2" + s + "v"] = vector_of<2>([](GlApi& api, const A2& v) { vertex(api, v[0], v[1], 0, 1); });
+      t["glVertex3" + s + "v"] = vector_of<3>([](GlApi& api, const A3& v) { vertex(api, v[0], v[1], v[2], 1); });
+      t["glVertex4" + s + "v"] = vector_of<4>([](GlApi& api, const A4& v) { vertex(api, v[0], v[1], v[2], v[3]); });
+      t["glNormal3" + s] = scalars<3>([](GlApi& api, const A3& v) { api.Normal3f(f32(v[0]), f32(v[1]), f32(v[2])); });
+      t["glNormal3" + s + "v"] =
+          vector_of<3>([](GlApi& api, const A3& v) { api.Normal3f(f32(v[0]), f32(v[1]), f32(v[2])); });
+      t["glColor3" + s] = scalars<3>([](GlApi& api, const A3& v) { api.Color4f(f32(v[0]), f32(v[1]), f32(v[2]), 1); });
+      t["glColor4" + s] =
+          scalars<4>([](GlApi& api, const A4& v) { api.Color4f(f32(v[0]), f32(v[1]), f32(v[2]), f32(v[3])); });
+      t["glColor3" + s + "v"] =
+          vector_of<3>([](GlApi& api, const A3& v) { api.Color4f(f32(v[0]), f32(v[1]), f32(v[2]), 1); });
+      t["glColor4" + s + "v"] =
+          vector_of<4>([](GlApi& api, const A4& v) { api.Color4f(f32(v[0]), f32(v[1]), f32(v[2]), f32(v[3])); });
+    }
+    // Integer normals map to [-1,1] and unsigned byte colours to [0,1] (GL 2.1 table 2.9).
+    const std::pair<const char*, int> normal_types[] = {{"b", 8}, {"s", 16}, {"i", 32}};
+    for (const auto& [suffix, bits] : normal_types) {
+      const int b = bits;
+      auto normal = [b](GlApi& api, const A3& v) {
+        api.Normal3f(signed_to_float(v[0], b), signed_to_float(v[1], b), signed_to_float(v[2], b));
+      };
+      t[std::string("glNormal3") + suffix] = scalars<3>(normal);
+      t[std::string("glNormal3") + suffix + "v"] = vector_of<3>(normal);
+    }
+    auto ub = [](double c) { return static_cast<float>(c / 255.0); };
+    auto color3ub = [ub](GlApi& api, const A3& v) { api.Color4f(ub(v[0]), ub(v[1]), ub(v[2]), 1); };
+    auto color4ub = [ub](GlApi& api, const A4& v) { api.Color4f(ub(v[0]), ub(v[1]), ub(v[2]), ub(v[3])); };
+    t["glColor3ub"] = scalars<3>(color3ub);
+    t["glColor3ubv"] = vector_of<3>(color3ub);
+    t["glColor4ub"] = scalars<4>(color4ub);
+    t["glColor4ubv"] = vector_of<4>(color4ub);
+
+    t["glViewport"] = scalars<4>([](GlApi& api, const A4& v) {
+      api.Viewport(as_int(v[0]), as_int(v[1]), as_int(v[2]), as_int(v[3]));
+    });
+    t["glClearColor"] = scalars<4>([](GlApi& api, const A4& v) { api.ClearColor(f32(v[0]), f32(v[1]), f32(v[2]), f32(v[3])); });
+    t["glClear"] = scalars<1>([](GlApi& api, const A1& v) { api.Clear(as_enum(v[0])); });
+
+    t["glutSolidSphere"] = scalars<3>([](GlApi& api, const A3& v) { glut_solid_sphere(api, v[0], as_int(v[1]), as_int(v[2])); });
+    t["glutSolidCube"] = scalars<1>([](GlApi& api, const A1& v) { glut_solid_cube(api, v[0]); });
+    t["glutSolidTorus"] = scalars<4>([](GlApi& api, const A4& v) {
+      glut_solid_torus(api, v[0], v[1], as_int(v[2]), as_int(v[3]));
+    });
+    t["glutSolidCone"] = scalars<4>([](GlApi& api, const A4& v) {
+      glut_solid_cone(api, v[0], v[1], as_int(v[2]), as_int(v[3]));
+    });
+    t["glutSolidTeapot"] = scalars<1>([](GlApi& api, const A1& v) { glut_solid_teapot(api, v[0]); });
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
+bool is_supported_call(std::string_view name) { return handlers().count(name) > 0; }
+
+ReplayResult replay(const Script& script, GlApi& api) {
+  ReplayResult result;
+  api.GetError();  // start from a clean error flag
+  for (const ScriptCall& call : script.calls) {
+    const auto it = handlers().find(call.name);
+    if (it == handlers().end()) {  // parse_script drops these; a hand-built Script may not
+      result.error = Diagnostic{Diagnostic::Severity::Error, script.file, call.where, true, "unsupported call " + call.name};
+      return result;
+    }
+    if (auto e = it->second(call, api)) {
+      result.error = Diagnostic{Diagnostic::Severity::Error, script.file, e->where, true, e->message};
+      return result;
+    }
+    // A real GL may hold several error flags; ffl's Context holds one. Report each once.
+    for (int flags = 0; flags < 8; ++flags) {
+      const GLenum err = api.GetError();
+      if (err == gl::NO_ERROR) break;
+      result.warnings.push_back(Diagnostic{Diagnostic::Severity::Warning, script.file, call.where, false,
+                                           enum_name(err) + " in " + call.name});
+    }
+  }
+  return result;
+}
+
+}  // namespace ffl

@@ -1,0 +1,595 @@
+// State stage: GL 2.1 sections 2.5 (errors), 2.11 (matrices), 2.14.1-2.14.3 (lighting state):
+// validate, then apply. A rejected call records its error and changes nothing.
+#include "ffl/context.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace ffl {
+namespace {
+
+constexpr float kMaxSpotExponent = 128.0f;  // GL_MAX_SPOT_EXPONENT is not in GL 2.1: fixed 128
+constexpr float kMaxShininess = 128.0f;
+
+// GL 2.1 table 2.9: a signed integer colour component c maps to (2c + 1) / (2^32 - 1).
+float int_to_color(GLint c) { return static_cast<float>((2.0 * c + 1.0) / 4294967295.0); }
+GLint color_to_int(float f) {
+  const double v = std::round((4294967295.0 * f - 1.0) / 2.0);
+  return static_cast<GLint>(std::clamp(v, -2147483648.0, 2147483647.0));
+}
+
+bool is_color_pname(GLenum pname) {
+  return pname == gl::AMBIENT || pname == gl::DIFFUSE || pname == gl::SPECULAR ||
+         pname == gl::EMISSION || pname == gl::AMBIENT_AND_DIFFUSE || pname == gl::LIGHT_MODEL_AMBIENT;
+}
+
+// Number of values a glLight pname takes; 0 for an unknown name.
+int light_value_count(GLenum pname) {
+  switch (pname) {
+    case gl::AMBIENT: case gl::DIFFUSE: case gl::SPECULAR: case gl::POSITION: return 4;
+    case gl::SPOT_DIRECTION: return 3;
+    case gl::SPOT_EXPONENT: case gl::SPOT_CUTOFF: case gl::CONSTANT_ATTENUATION:
+    case gl::LINEAR_ATTENUATION: case gl::QUADRATIC_ATTENUATION: return 1;
+    default: return 0;
+  }
+}
+
+int material_value_count(GLenum pname) {
+  switch (pname) {
+    case gl::AMBIENT: case gl::DIFFUSE: case gl::SPECULAR: case gl::EMISSION:
+    case gl::AMBIENT_AND_DIFFUSE: return 4;
+    case gl::COLOR_INDEXES: return 3;
+    case gl::SHININESS: return 1;
+    default: return 0;
+  }
+}
+
+int light_model_value_count(GLenum pname) {
+  switch (pname) {
+    case gl::LIGHT_MODEL_AMBIENT: return 4;
+    case gl::LIGHT_MODEL_LOCAL_VIEWER: case gl::LIGHT_MODEL_TWO_SIDE:
+    case gl::LIGHT_MODEL_COLOR_CONTROL: return 1;
+    default: return 0;
+  }
+}
+
+bool valid_face(GLenum face) { return face == gl::FRONT || face == gl::BACK || face == gl::FRONT_AND_BACK; }
+
+// Converts integer parameters the way GL 2.1 section 2.14.2 says: colours are mapped with
+// table 2.9, everything else converts directly.
+template <int N>
+std::array<float, N> ints_to_floats(GLenum pname, const GLint* params, int count) {
+  std::array<float, N> out{};
+  for (int i = 0; i < count; ++i)
+    out[i] = is_color_pname(pname) ? int_to_color(params[i]) : static_cast<float>(params[i]);
+  return out;
+}
+
+}  // namespace
+
+Context::Context(ContextLimits limits) : limits_(limits), state_(limits.max_lights) {
+  for (auto& stack : stacks_) stack.assign(1, glm::mat4(1.0f));
+}
+
+void Context::record_error(GLenum error) {
+  if (error_ == gl::NO_ERROR) error_ = error;  // GL keeps the first error until glGetError
+}
+
+GLenum Context::GetError() {
+  const GLenum e = error_;
+  error_ = gl::NO_ERROR;
+  return e;
+}
+
+bool Context::reject_inside_begin_end() {
+  if (!inside_begin_end()) return false;
+  record_error(gl::INVALID_OPERATION);
+  return true;
+}
+
+// ---------------------------------------------------------------- enables
+
+bool Context::set_capability(GLenum cap, bool value) {
+  if (cap >= gl::LIGHT0 && cap < gl::LIGHT0 + state_.lights.size()) {
+    state_.lights[cap - gl::LIGHT0].enabled = value;
+    return true;
+  }
+  switch (cap) {
+    case gl::LIGHTING: state_.lighting = value; return true;
+    case gl::NORMALIZE: state_.normalize = value; return true;
+    case gl::RESCALE_NORMAL: state_.rescale_normal = value; return true;
+    case gl::COLOR_MATERIAL:
+      state_.color_material.enabled = value;
+      // Section 2.14.3: while enabled, the tracked material follows the current colour, starting now.
+      if (value) apply_color_material();
+      return true;
+    case gl::CULL_FACE: cull_face_ = value; return true;
+    case gl::DEPTH_TEST: depth_test_ = value; return true;
+    default: return false;
+  }
+}
+
+void Context::Enable(GLenum cap) {
+  if (reject_inside_begin_end()) return;
+  if (!set_capability(cap, true)) return record_error(gl::INVALID_ENUM);
+  ++state_version_;
+}
+
+void Context::Disable(GLenum cap) {
+  if (reject_inside_begin_end()) return;
+  if (!set_capability(cap, false)) return record_error(gl::INVALID_ENUM);
+  ++state_version_;
+}
+
+GLboolean Context::IsEnabled(GLenum cap) {
+  if (reject_inside_begin_end()) return 0;
+  if (cap >= gl::LIGHT0 && cap < gl::LIGHT0 + state_.lights.size())
+    return state_.lights[cap - gl::LIGHT0].enabled;
+  switch (cap) {
+    case gl::LIGHTING: return state_.lighting;
+    case gl::NORMALIZE: return state_.normalize;
+    case gl::RESCALE_NORMAL: return state_.rescale_normal;
+    case gl::COLOR_MATERIAL: return state_.color_material.enabled;
+    case gl::CULL_FACE: return cull_face_;
+    case gl::DEPTH_TEST: return depth_test_;
+    default: record_error(gl::INVALID_ENUM); return 0;
+  }
+}
+
+// ---------------------------------------------------------------- lights
+
+Light* Context::light_for(GLenum light) {
+  if (light < gl::LIGHT0 || light >= gl::LIGHT0 + state_.lights.size()) {
+    record_error(gl::INVALID_ENUM);
+    return nullptr;
+  }
+  return &state_.lights[light - gl::LIGHT0];
+}
+
+void Context::set_light(GLenum light, GLenum pname, const float* v, int count) {
+  if (reject_inside_begin_end()) return;
+  Light* l = light_for(light);
+  if (!l) return;
+  const int needed = light_value_count(pname);
+  if (needed == 0 || (count == 1 && needed != 1)) return record_error(gl::INVALID_ENUM);
+  if (v == nullptr) return record_error(gl::INVALID_VALUE);
+  switch (pname) {
+    case gl::SPOT_EXPONENT:
+      if (v[0] < 0.0f || v[0] > kMaxSpotExponent) return record_error(gl::INVALID_VALUE);
+      break;
+    case gl::SPOT_CUTOFF:
+      if ((v[0] < 0.0f || v[0] > 90.0f) && v[0] != 180.0f) return record_error(gl::INVALID_VALUE);
+      break;
+    case gl::CONSTANT_ATTENUATION: case gl::LINEAR_ATTENUATION: case gl::QUADRATIC_ATTENUATION:
+      if (v[0] < 0.0f) return record_error(gl::INVALID_VALUE);
+      break;
+    default: break;
+  }
+  const glm::mat4& mv = modelview();
+  switch (pname) {
+    case gl::AMBIENT: l->ambient = glm::make_vec4(v); break;
+    case gl::DIFFUSE: l->diffuse = glm::make_vec4(v); break;
+    case gl::SPECULAR: l->specular = glm::make_vec4(v); break;
+    // Section 2.14.2: position and spot direction are transformed by the modelview current now.
+    case gl::POSITION: l->position = mv * glm::make_vec4(v); break;
+    case gl::SPOT_DIRECTION: l->spot_direction = glm::mat3(mv) * glm::make_vec3(v); break;
+    case gl::SPOT_EXPONENT: l->spot_exponent = v[0]; break;
+    case gl::SPOT_CUTOFF: l->spot_cutoff = v[0]; break;
+    case gl::CONSTANT_ATTENUATION: l->constant_attenuation = v[0]; break;
+    case gl::LINEAR_ATTENUATION: l->linear_attenuation = v[0]; break;
+    case gl::QUADRATIC_ATTENUATION: l->quadratic_attenuation = v[0]; break;
+    default: break;
+  }
+  ++state_version_;
+}
+
+void Context::Lightf(GLenum light, GLenum pname, GLfloat param) { set_light(light, pname, &param, 1); }
+void Context::Lighti(GLenum light, GLenum pname, GLint param) {
+  const float f = static_cast<float>(param);
+  set_light(light, pname, &f, 1);
+}
+void Context::Lightfv(GLenum light, GLenum pname, const GLfloat* params) { set_light(light, pname, params, 4); }
+void Context::Lightiv(GLenum light, GLenum pname, const GLint* params) {
+  if (params == nullptr) return set_light(light, pname, nullptr, 4);
+  const auto f = ints_to_floats<4>(pname, params, std::max(1, light_value_count(pname)));
+  set_light(light, pname, f.data(), 4);
+}
+
+void Context::GetLightfv(GLenum light, GLenum pname, GLfloat* params) {
+  if (reject_inside_begin_end()) return;
+  const Light* l = light_for(light);
+  if (!l) return;
+  if (light_value_count(pname) == 0) return record_error(gl::INVALID_ENUM);
+  if (params == nullptr) return record_error(gl::INVALID_VALUE);
+  auto put = [&](const float* src, int n) { std::copy(src, src + n, params); };
+  switch (pname) {
+    case gl::AMBIENT: put(glm::value_ptr(l->ambient), 4); break;
+    case gl::DIFFUSE: put(glm::value_ptr(l->diffuse), 4); break;
+    case gl::SPECULAR: put(glm::value_ptr(l->specular), 4); break;
+    case gl::POSITION: put(glm::value_ptr(l->position), 4); break;
+    case gl::SPOT_DIRECTION: put(glm::value_ptr(l->spot_direction), 3); break;
+    case gl::SPOT_EXPONENT: params[0] = l->spot_exponent; break;
+    case gl::SPOT_CUTOFF: params[0] = l->spot_cutoff; break;
+    case gl::CONSTANT_ATTENUATION: params[0] = l->constant_attenuation; break;
+    case gl::LINEAR_ATTENUATION: params[0] = l->linear_attenuation; break;
+    case gl::QUADRATIC_ATTENUATION: params[0] = l->quadratic_attenuation; break;
+    default: break;
+  }
+}
+
+void Context::GetLightiv(GLenum light, GLenum pname, GLint* params) {
+  float f[4];
+  const GLenum before = error_;
+  error_ = gl::NO_ERROR;
+  GetLightfv(light, pname, params ? f : nullptr);
+  const GLenum e = error_;
+  error_ = before;
+  if (e != gl::NO_ERROR) return record_error(e);
+  for (int i = 0; i < light_value_count(pname); ++i)
+    params[i] = is_color_pname(pname) ? color_to_int(f[i]) : static_cast<GLint>(std::lround(f[i]));
+}
+
+// ---------------------------------------------------------------- materials
+
+void Context::set_material(GLenum face, GLenum pname, const float* v, int count) {
+  // glMaterial is one of the few calls GL allows between glBegin and glEnd.
+  if (!valid_face(face)) return record_error(gl::INVALID_ENUM);
+  const int needed = material_value_count(pname);
+  if (needed == 0 || (count == 1 && needed != 1)) return record_error(gl::INVALID_ENUM);
+  if (v == nullptr) return record_error(gl::INVALID_VALUE);
+  if (pname == gl::SHININESS && (v[0] < 0.0f || v[0] > kMaxShininess)) return record_error(gl::INVALID_VALUE);
+  for (bool back : {false, true}) {
+    if (face == (back ? gl::FRONT : gl::BACK)) continue;
+    Material& m = back ? state_.back : state_.front;
+    // Mesa leaves parameters that GL_COLOR_MATERIAL is tracking untouched (vbo_exec_Materialfv):
+    // the current colour owns them until tracking stops.
+    const ColorMaterialTargets tracked = color_material_targets(state_.color_material, back);
+    switch (pname) {
+      case gl::AMBIENT: if (!tracked.ambient) m.ambient = glm::make_vec4(v); break;
+      case gl::DIFFUSE: if (!tracked.diffuse) m.diffuse = glm::make_vec4(v); break;
+      case gl::AMBIENT_AND_DIFFUSE:
+        if (!tracked.ambient) m.ambient = glm::make_vec4(v);
+        if (!tracked.diffuse) m.diffuse = glm::make_vec4(v);
+        break;
+      case gl::SPECULAR: if (!tracked.specular) m.specular = glm::make_vec4(v); break;
+      case gl::EMISSION: if (!tracked.emission) m.emission = glm::make_vec4(v); break;
+      case gl::SHININESS: m.shininess = v[0]; break;
+      case gl::COLOR_INDEXES: m.color_indexes = glm::make_vec3(v); break;
+      default: break;
+    }
+  }
+  ++state_version_;
+}
+
+void Context::Materialf(GLenum face, GLenum pname, GLfloat param) { set_material(face, pname, &param, 1); }
+void Context::Materiali(GLenum face, GLenum pname, GLint param) {
+  const float f = static_cast<float>(param);
+  set_material(face, pname, &f, 1);
+}
+void Context::Materialfv(GLenum face, GLenum pname, const GLfloat* params) { set_material(face, pname, params, 4); }
+void Context::Materialiv(GLenum face, GLenum pname, const GLint* params) {
+  if (params == nullptr) return set_material(face, pname, nullptr, 4);
+  const auto f = ints_to_floats<4>(pname, params, std::max(1, material_value_count(pname)));
+  set_material(face, pname, f.data(), 4);
+}
+
+void Context::GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
+  if (reject_inside_begin_end()) return;
+  // GL 2.1 section 6.1.8: GetMaterial takes GL_FRONT or GL_BACK, and not AMBIENT_AND_DIFFUSE.
+  if ((face != gl::FRONT && face != gl::BACK) || material_value_count(pname) == 0 ||
+      pname == gl::AMBIENT_AND_DIFFUSE)
+    return record_error(gl::INVALID_ENUM);
+  if (params == nullptr) return record_error(gl::INVALID_VALUE);
+  const Material& m = state_.material(face == gl::BACK);
+  auto put = [&](const float* src, int n) { std::copy(src, src + n, params); };
+  switch (pname) {
+    case gl::AMBIENT: put(glm::value_ptr(m.ambient), 4); break;
+    case gl::DIFFUSE: put(glm::value_ptr(m.diffuse), 4); break;
+    case gl::SPECULAR: put(glm::value_ptr(m.specular), 4); break;
+    case gl::EMISSION: put(glm::value_ptr(m.emission), 4); break;
+    case gl::SHININESS: params[0] = m.shininess; break;
+    case gl::COLOR_INDEXES: put(glm::value_ptr(m.color_indexes), 3); break;
+    default: break;
+  }
+}
+
+void Context::GetMaterialiv(GLenum face, GLenum pname, GLint* params) {
+  float f[4];
+  const GLenum before = error_;
+  error_ = gl::NO_ERROR;
+  GetMaterialfv(face, pname, params ? f : nullptr);
+  const GLenum e = error_;
+  error_ = before;
+  if (e != gl::NO_ERROR) return record_error(e);
+  for (int i = 0; i < material_value_count(pname); ++i)
+    params[i] = is_color_pname(pname) ? color_to_int(f[i]) : static_cast<GLint>(std::lround(f[i]));
+}
+
+void Context::apply_color_material() {
+  for (bool back : {false, true}) {
+    const ColorMaterialTargets t = color_material_targets(state_.color_material, back);
+    Material& m = back ? state_.back : state_.front;
+    if (t.emission) m.emission = current_color_;
+    if (t.ambient) m.ambient = current_color_;
+    if (t.diffuse) m.diffuse = current_color_;
+    if (t.specular) m.specular = current_color_;
+  }
+}
+
+void Context::ColorMaterial(GLenum face, GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  if (!valid_face(face)) return record_error(gl::INVALID_ENUM);
+  if (mode != gl::EMISSION && mode != gl::AMBIENT && mode != gl::DIFFUSE && mode != gl::SPECULAR &&
+      mode != gl::AMBIENT_AND_DIFFUSE)
+    return record_error(gl::INVALID_ENUM);
+  state_.color_material.face = face;
+  state_.color_material.mode = mode;
+  apply_color_material();
+  ++state_version_;
+}
+
+// ---------------------------------------------------------------- light model
+
+void Context::set_light_model(GLenum pname, const float* v, int count) {
+  if (reject_inside_begin_end()) return;
+  const int needed = light_model_value_count(pname);
+  if (needed == 0 || (count == 1 && needed != 1)) return record_error(gl::INVALID_ENUM);
+  if (v == nullptr) return record_error(gl::INVALID_VALUE);
+  switch (pname) {
+    case gl::LIGHT_MODEL_AMBIENT: state_.model.ambient = glm::make_vec4(v); break;
+    case gl::LIGHT_MODEL_LOCAL_VIEWER: state_.model.local_viewer = v[0] != 0.0f; break;
+    case gl::LIGHT_MODEL_TWO_SIDE: state_.model.two_side = v[0] != 0.0f; break;
+    case gl::LIGHT_MODEL_COLOR_CONTROL: {
+      const auto mode = static_cast<GLenum>(v[0]);
+      if (mode != gl::SINGLE_COLOR && mode != gl::SEPARATE_SPECULAR_COLOR) return record_error(gl::INVALID_ENUM);
+      state_.model.separate_specular = mode == gl::SEPARATE_SPECULAR_COLOR;
+      break;
+    }
+    default: break;
+  }
+  ++state_version_;
+}
+
+void Context::LightModelf(GLenum pname, GLfloat param) { set_light_model(pname, &param, 1); }
+void Context::LightModeli(GLenum pname, GLint param) {
+  const float f = static_cast<float>(param);
+  set_light_model(pname, &f, 1);
+}
+void Context::LightModelfv(GLenum pname, const GLfloat* params) { set_light_model(pname, params, 4); }
+void Context::LightModeliv(GLenum pname, const GLint* params) {
+  if (params == nullptr) return set_light_model(pname, nullptr, 4);
+  const auto f = ints_to_floats<4>(pname, params, std::max(1, light_model_value_count(pname)));
+  set_light_model(pname, f.data(), 4);
+}
+
+void Context::ShadeModel(GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  if (mode != gl::FLAT && mode != gl::SMOOTH) return record_error(gl::INVALID_ENUM);
+  state_.shade_model = mode;
+  ++state_version_;
+}
+
+void Context::FrontFace(GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  if (mode != gl::CW && mode != gl::CCW) return record_error(gl::INVALID_ENUM);
+  state_.front_face = mode;
+  ++state_version_;
+}
+
+// ---------------------------------------------------------------- matrices (section 2.11.2)
+
+std::vector<glm::mat4>& Context::current_stack() { return stacks_[matrix_mode_index_]; }
+
+void Context::MatrixMode(GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  switch (mode) {
+    case gl::MODELVIEW: matrix_mode_index_ = 0; break;
+    case gl::PROJECTION: matrix_mode_index_ = 1; break;
+    case gl::TEXTURE: matrix_mode_index_ = 2; break;
+    default: record_error(gl::INVALID_ENUM); break;
+  }
+}
+
+void Context::mult_current(const glm::mat4& m) {
+  if (reject_inside_begin_end()) return;
+  current_stack().back() = current_stack().back() * m;
+}
+
+void Context::LoadIdentity() {
+  if (reject_inside_begin_end()) return;
+  current_stack().back() = glm::mat4(1.0f);
+}
+
+void Context::LoadMatrixf(const GLfloat* m) {
+  if (reject_inside_begin_end()) return;
+  if (m == nullptr) return record_error(gl::INVALID_VALUE);
+  current_stack().back() = glm::make_mat4(m);  // column-major, as GL
+}
+
+void Context::LoadMatrixd(const GLdouble* m) {
+  if (m == nullptr) return LoadMatrixf(nullptr);
+  float f[16];
+  std::copy(m, m + 16, f);  // GL stores single precision (Mesa converts the same way)
+  LoadMatrixf(f);
+}
+
+void Context::MultMatrixf(const GLfloat* m) {
+  if (m == nullptr) {
+    if (!reject_inside_begin_end()) record_error(gl::INVALID_VALUE);
+    return;
+  }
+  mult_current(glm::make_mat4(m));
+}
+
+void Context::MultMatrixd(const GLdouble* m) {
+  if (m == nullptr) return MultMatrixf(nullptr);
+  float f[16];
+  std::copy(m, m + 16, f);
+  MultMatrixf(f);
+}
+
+void Context::PushMatrix() {
+  if (reject_inside_begin_end()) return;
+  const int max_depth = std::array{limits_.max_modelview_depth, limits_.max_projection_depth,
+                                   limits_.max_texture_depth}[matrix_mode_index_];
+  auto& stack = current_stack();
+  if (static_cast<int>(stack.size()) >= max_depth) return record_error(gl::STACK_OVERFLOW);
+  stack.push_back(stack.back());
+}
+
+void Context::PopMatrix() {
+  if (reject_inside_begin_end()) return;
+  auto& stack = current_stack();
+  if (stack.size() <= 1) return record_error(gl::STACK_UNDERFLOW);
+  stack.pop_back();
+}
+
+void Context::Translatef(GLfloat x, GLfloat y, GLfloat z) {
+  mult_current(glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z)));
+}
+
+void Context::Rotatef(GLfloat angle_degrees, GLfloat x, GLfloat y, GLfloat z) {
+  if (reject_inside_begin_end()) return;
+  const glm::vec3 axis(x, y, z);
+  // GL 2.1 section 2.11.2 normalises the axis; a zero axis leaves the matrix unchanged (Mesa).
+  if (glm::dot(axis, axis) == 0.0f) return;
+  mult_current(glm::rotate(glm::mat4(1.0f), glm::radians(angle_degrees), axis));
+}
+
+void Context::Scalef(GLfloat x, GLfloat y, GLfloat z) {
+  mult_current(glm::scale(glm::mat4(1.0f), glm::vec3(x, y, z)));
+}
+
+void Context::Translated(GLdouble x, GLdouble y, GLdouble z) {
+  Translatef(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+}
+void Context::Rotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
+  Rotatef(static_cast<float>(a), static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+}
+void Context::Scaled(GLdouble x, GLdouble y, GLdouble z) {
+  Scalef(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+}
+
+void Context::Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  if (reject_inside_begin_end()) return;
+  if (n <= 0.0 || f <= 0.0 || l == r || b == t || n == f) return record_error(gl::INVALID_VALUE);
+  mult_current(glm::mat4(glm::frustum(l, r, b, t, n, f)));
+}
+
+void Context::Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  if (reject_inside_begin_end()) return;
+  if (l == r || b == t || n == f) return record_error(gl::INVALID_VALUE);
+  mult_current(glm::mat4(glm::ortho(l, r, b, t, n, f)));
+}
+
+// ---------------------------------------------------------------- immediate mode
+
+void Context::Begin(GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  if (mode > gl::POLYGON) return record_error(gl::INVALID_ENUM);
+  begin_mode_ = mode;
+  if (listener_) listener_->on_begin(*this, mode);
+}
+
+void Context::End() {
+  if (!inside_begin_end()) return record_error(gl::INVALID_OPERATION);
+  begin_mode_ = kNoPrimitive;
+  if (listener_) listener_->on_end(*this);
+}
+
+void Context::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
+  // Outside glBegin/glEnd a vertex is undefined in GL 2.1; nothing is drawn.
+  if (inside_begin_end() && listener_) listener_->on_vertex(*this, glm::vec4(x, y, z, w));
+}
+
+void Context::Normal3f(GLfloat x, GLfloat y, GLfloat z) { current_normal_ = glm::vec3(x, y, z); }
+
+void Context::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  current_color_ = glm::vec4(r, g, b, a);
+  if (state_.color_material.enabled) {
+    apply_color_material();
+    ++state_version_;
+  }
+}
+
+void Context::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  if (reject_inside_begin_end()) return;
+  if (width < 0 || height < 0) return record_error(gl::INVALID_VALUE);
+  viewport_ = {x, y, width, height};
+}
+
+void Context::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  if (reject_inside_begin_end()) return;
+  clear_color_ = glm::clamp(glm::vec4(r, g, b, a), 0.0f, 1.0f);  // GL 2.1 clamps the clear colour
+}
+
+void Context::Clear(GLbitfield mask) {
+  if (reject_inside_begin_end()) return;
+  constexpr GLbitfield kAccumBufferBit = 0x0200;
+  if (mask & ~(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT | kAccumBufferBit))
+    record_error(gl::INVALID_VALUE);
+}
+
+// ---------------------------------------------------------------- glGet
+
+void Context::GetFloatv(GLenum pname, GLfloat* params) {
+  if (reject_inside_begin_end()) return;
+  if (params == nullptr) return record_error(gl::INVALID_VALUE);
+  auto put = [&](const float* src, int n) { std::copy(src, src + n, params); };
+  switch (pname) {
+    case gl::MAX_LIGHTS: params[0] = static_cast<float>(state_.lights.size()); break;
+    case gl::MAX_MODELVIEW_STACK_DEPTH: params[0] = static_cast<float>(limits_.max_modelview_depth); break;
+    case gl::MAX_PROJECTION_STACK_DEPTH: params[0] = static_cast<float>(limits_.max_projection_depth); break;
+    case gl::MAX_TEXTURE_STACK_DEPTH: params[0] = static_cast<float>(limits_.max_texture_depth); break;
+    case gl::MODELVIEW_STACK_DEPTH: params[0] = static_cast<float>(stacks_[0].size()); break;
+    case gl::PROJECTION_STACK_DEPTH: params[0] = static_cast<float>(stacks_[1].size()); break;
+    case gl::TEXTURE_STACK_DEPTH: params[0] = static_cast<float>(stacks_[2].size()); break;
+    case gl::MODELVIEW_MATRIX: put(glm::value_ptr(stacks_[0].back()), 16); break;
+    case gl::PROJECTION_MATRIX: put(glm::value_ptr(stacks_[1].back()), 16); break;
+    case gl::TEXTURE_MATRIX: put(glm::value_ptr(stacks_[2].back()), 16); break;
+    case gl::MATRIX_MODE:
+      params[0] = static_cast<float>(std::array{gl::MODELVIEW, gl::PROJECTION, gl::TEXTURE}[matrix_mode_index_]);
+      break;
+    case gl::CURRENT_COLOR: put(glm::value_ptr(current_color_), 4); break;
+    case gl::CURRENT_NORMAL: put(glm::value_ptr(current_normal_), 3); break;
+    case gl::LIGHT_MODEL_AMBIENT: put(glm::value_ptr(state_.model.ambient), 4); break;
+    case gl::LIGHT_MODEL_LOCAL_VIEWER: params[0] = state_.model.local_viewer; break;
+    case gl::LIGHT_MODEL_TWO_SIDE: params[0] = state_.model.two_side; break;
+    case gl::LIGHT_MODEL_COLOR_CONTROL:
+      params[0] = static_cast<float>(state_.model.separate_specular ? gl::SEPARATE_SPECULAR_COLOR : gl::SINGLE_COLOR);
+      break;
+    case gl::SHADE_MODEL: params[0] = static_cast<float>(state_.shade_model); break;
+    case gl::FRONT_FACE: params[0] = static_cast<float>(state_.front_face); break;
+    case gl::COLOR_MATERIAL_FACE: params[0] = static_cast<float>(state_.color_material.face); break;
+    case gl::COLOR_MATERIAL_PARAMETER: params[0] = static_cast<float>(state_.color_material.mode); break;
+    case gl::VIEWPORT:
+      for (int i = 0; i < 4; ++i) params[i] = static_cast<float>(viewport_[i]);
+      break;
+    default: record_error(gl::INVALID_ENUM); break;
+  }
+}
+
+void Context::GetIntegerv(GLenum pname, GLint* params) {
+  if (params == nullptr) return GetFloatv(pname, nullptr);
+  float f[16];
+  const GLenum before = error_;
+  error_ = gl::NO_ERROR;
+  GetFloatv(pname, f);
+  const GLenum e = error_;
+  error_ = before;
+  if (e != gl::NO_ERROR) return record_error(e);
+  int n = 1;
+  switch (pname) {
+    case gl::MODELVIEW_MATRIX: case gl::PROJECTION_MATRIX: case gl::TEXTURE_MATRIX: n = 16; break;
+    case gl::CURRENT_COLOR: case gl::LIGHT_MODEL_AMBIENT: case gl::VIEWPORT: n = 4; break;
+    case gl::CURRENT_NORMAL: n = 3; break;
+    default: break;
+  }
+  const bool color = pname == gl::CURRENT_COLOR || pname == gl::LIGHT_MODEL_AMBIENT;
+  for (int i = 0; i < n; ++i) params[i] = color ? color_to_int(f[i]) : static_cast<GLint>(std::lround(f[i]));
+}
+
+}  // namespace ffl

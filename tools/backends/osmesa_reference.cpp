@@ -1,0 +1,189 @@
+// Reference back end: OSMesa context and per-vertex feedback (DESIGN.md section 3).
+#include "osmesa_reference.h"
+
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace ffl {
+namespace {
+constexpr int kBufferSize = 32;  // pixels per side; feedback needs a drawable, not a large one
+}
+
+OsmesaContext::OsmesaContext() : buffer_(kBufferSize * kBufferSize * 4) {
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  context_ = ctx;
+  ok_ = ctx && OSMesaMakeCurrent(ctx, buffer_.data(), GL_FLOAT, kBufferSize, kBufferSize);
+}
+
+OsmesaContext::~OsmesaContext() {
+  if (context_) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+}
+
+std::string OsmesaContext::renderer() const {
+  if (!ok_) return "unavailable";
+  const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  return std::string(r ? r : "?") + " | " + (v ? v : "?");
+}
+
+FeedbackRecorder::FeedbackRecorder() : feedback_(256) {
+  // Facing must come from the window-space winding of our two triangles alone.
+  glDisable(GL_CULL_FACE);
+  glShadeModel(GL_SMOOTH);  // with GL_FLAT every corner would carry the provoking (last) one's colour
+  glViewport(0, 0, kBufferSize, kBufferSize);
+}
+
+void FeedbackRecorder::Enable(GLenum cap) { if (cap != GL_CULL_FACE) glEnable(cap); }
+void FeedbackRecorder::Disable(GLenum cap) { if (cap != GL_CULL_FACE) glDisable(cap); }
+void FeedbackRecorder::Lightf(GLenum l, GLenum p, GLfloat v) { glLightf(l, p, v); }
+void FeedbackRecorder::Lighti(GLenum l, GLenum p, GLint v) { glLighti(l, p, v); }
+void FeedbackRecorder::Lightfv(GLenum l, GLenum p, const GLfloat* v) { glLightfv(l, p, v); }
+void FeedbackRecorder::Lightiv(GLenum l, GLenum p, const GLint* v) { glLightiv(l, p, v); }
+void FeedbackRecorder::Materialf(GLenum f, GLenum p, GLfloat v) { glMaterialf(f, p, v); }
+void FeedbackRecorder::Materiali(GLenum f, GLenum p, GLint v) { glMateriali(f, p, v); }
+void FeedbackRecorder::Materialfv(GLenum f, GLenum p, const GLfloat* v) { glMaterialfv(f, p, v); }
+void FeedbackRecorder::Materialiv(GLenum f, GLenum p, const GLint* v) { glMaterialiv(f, p, v); }
+void FeedbackRecorder::LightModelf(GLenum p, GLfloat v) { glLightModelf(p, v); }
+void FeedbackRecorder::LightModeli(GLenum p, GLint v) { glLightModeli(p, v); }
+void FeedbackRecorder::LightModelfv(GLenum p, const GLfloat* v) { glLightModelfv(p, v); }
+void FeedbackRecorder::LightModeliv(GLenum p, const GLint* v) { glLightModeliv(p, v); }
+void FeedbackRecorder::ColorMaterial(GLenum f, GLenum m) { glColorMaterial(f, m); }
+// Shading model only matters after lighting; feedback stays smooth (see the constructor).
+void FeedbackRecorder::ShadeModel(GLenum mode) {
+  if (mode != GL_FLAT && mode != GL_SMOOTH) glShadeModel(mode);  // keep GL's error for bad values
+}
+void FeedbackRecorder::FrontFace(GLenum mode) { glFrontFace(mode); }
+void FeedbackRecorder::MatrixMode(GLenum mode) { glMatrixMode(mode); }
+void FeedbackRecorder::LoadIdentity() { glLoadIdentity(); }
+void FeedbackRecorder::LoadMatrixf(const GLfloat* m) { glLoadMatrixf(m); }
+void FeedbackRecorder::LoadMatrixd(const GLdouble* m) { glLoadMatrixd(m); }
+void FeedbackRecorder::MultMatrixf(const GLfloat* m) { glMultMatrixf(m); }
+void FeedbackRecorder::MultMatrixd(const GLdouble* m) { glMultMatrixd(m); }
+void FeedbackRecorder::PushMatrix() { glPushMatrix(); }
+void FeedbackRecorder::PopMatrix() { glPopMatrix(); }
+void FeedbackRecorder::Translatef(GLfloat x, GLfloat y, GLfloat z) { glTranslatef(x, y, z); }
+void FeedbackRecorder::Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { glRotatef(a, x, y, z); }
+void FeedbackRecorder::Scalef(GLfloat x, GLfloat y, GLfloat z) { glScalef(x, y, z); }
+void FeedbackRecorder::Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { glFrustum(l, r, b, t, n, f); }
+void FeedbackRecorder::Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { glOrtho(l, r, b, t, n, f); }
+void FeedbackRecorder::Normal3f(GLfloat x, GLfloat y, GLfloat z) { glNormal3f(x, y, z); }
+void FeedbackRecorder::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { glColor4f(r, g, b, a); }
+// The recorder owns the viewport and the framebuffer; these do not affect lighting.
+void FeedbackRecorder::Viewport(GLint, GLint, GLsizei w, GLsizei h) {
+  if (w < 0 || h < 0) glViewport(0, 0, w, h);  // let GL raise its GL_INVALID_VALUE
+}
+void FeedbackRecorder::ClearColor(GLfloat, GLfloat, GLfloat, GLfloat) {}
+void FeedbackRecorder::Clear(GLbitfield mask) { if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) glClear(mask); }
+
+GLenum FeedbackRecorder::GetError() {
+  if (begin_error_ != GL_NO_ERROR) {
+    const GLenum e = begin_error_;
+    begin_error_ = GL_NO_ERROR;
+    return e;
+  }
+  return glGetError();
+}
+
+void FeedbackRecorder::Begin(GLenum mode) {
+  // The real glBegin is never issued here; GL's own checks are reproduced instead.
+  if (in_begin_) { begin_error_ = GL_INVALID_OPERATION; return; }
+  if (mode > GL_POLYGON) { begin_error_ = GL_INVALID_ENUM; return; }
+  in_begin_ = true;
+  glGetDoublev(GL_MODELVIEW_MATRIX, glm::value_ptr(modelview_));
+  glGetDoublev(GL_PROJECTION_MATRIX, glm::value_ptr(projection_));
+}
+
+void FeedbackRecorder::End() {
+  if (!in_begin_) { begin_error_ = GL_INVALID_OPERATION; return; }
+  in_begin_ = false;
+}
+
+void FeedbackRecorder::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
+  if (!in_begin_) return;
+  const glm::vec4 v(x, y, z, w);
+  const glm::dvec4 V = modelview_ * glm::dvec4(v);
+
+  // Helper corners v + e_a and v + e_b (object basis vectors), whose eye-space offsets are
+  // columns of the modelview. Pick the pair and a fourth eye direction that keep the basis
+  // [V, M e_a, M e_b, d] best conditioned, then map it onto clip space so that V lands at the
+  // centre and the helpers to its right and above.
+  const glm::dvec4 eye_dirs[4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  double best = -1;
+  int best_a = 0, best_b = 1;
+  glm::dmat4 best_basis(1.0);
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) {
+      if (a == b) continue;
+      for (const glm::dvec4& d : eye_dirs) {
+        glm::dmat4 basis(V, modelview_[a], modelview_[b], d);
+        for (int c = 0; c < 4; ++c) {
+          const double len = glm::length(basis[c]);
+          if (len > 0) basis[c] /= len;
+        }
+        const double det = std::abs(glm::determinant(basis));
+        if (det > best) {
+          best = det;
+          best_a = a;
+          best_b = b;
+          best_basis = glm::dmat4(V, modelview_[a], modelview_[b], d);
+        }
+      }
+    }
+  const glm::dmat4 target(glm::dvec4(0, 0, 0, 1), glm::dvec4(0.5, 0, 0, 0), glm::dvec4(0, 0.5, 0, 0),
+                          glm::dvec4(0, 0, 0.5, 0));
+  const glm::dmat4 P = target * glm::inverse(best_basis);
+  glm::vec4 ha = v, hb = v;
+  ha[best_a] += 1.0f;
+  hb[best_b] += 1.0f;
+
+  GLint mode = GL_MODELVIEW;
+  glGetIntegerv(GL_MATRIX_MODE, &mode);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(glm::value_ptr(P));
+
+  glFeedbackBuffer(static_cast<GLsizei>(feedback_.size()), GL_3D_COLOR, feedback_.data());
+  glRenderMode(GL_FEEDBACK);
+  glBegin(GL_TRIANGLES);
+  glVertex4fv(glm::value_ptr(v)); glVertex4fv(glm::value_ptr(ha)); glVertex4fv(glm::value_ptr(hb));  // CCW
+  glVertex4fv(glm::value_ptr(v)); glVertex4fv(glm::value_ptr(hb)); glVertex4fv(glm::value_ptr(ha));  // CW
+  glEnd();
+  const GLint count = glRenderMode(GL_RENDER);
+
+  glLoadMatrixd(glm::value_ptr(projection_));
+  glMatrixMode(static_cast<GLenum>(mode));
+
+  // Each polygon: GL_POLYGON_TOKEN, n, then n vertices of (x, y, z, r, g, b, a). The vertex
+  // nearest the viewport centre is V itself.
+  std::array<glm::vec4, 2> colors{};
+  int polygons = 0;
+  for (GLint i = 0; i + 1 < count && polygons < 2;) {
+    if (feedback_[i] != GL_POLYGON_TOKEN) { failure_ = "unexpected feedback token"; return; }
+    const int n = static_cast<int>(feedback_[i + 1]);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < n; ++k) {
+      const float* p = &feedback_[i + 2 + 7 * k];
+      const double d = std::hypot(p[0] - kBufferSize / 2.0, p[1] - kBufferSize / 2.0);
+      if (d < nearest) { nearest = d; colors[polygons] = glm::vec4(p[3], p[4], p[5], p[6]); }
+    }
+    i += 2 + 7 * n;
+    ++polygons;
+  }
+  if (polygons != 2) {
+    failure_ = "feedback returned " + std::to_string(polygons) + " of 2 triangles";
+    vertices_.push_back({glm::vec4(std::nanf("")), glm::vec4(std::nanf(""))});
+    return;
+  }
+  GLint front_face = GL_CCW;
+  glGetIntegerv(GL_FRONT_FACE, &front_face);
+  const bool ccw_is_front = front_face == GL_CCW;
+  vertices_.push_back({ccw_is_front ? colors[0] : colors[1], ccw_is_front ? colors[1] : colors[0]});
+}
+
+}  // namespace ffl

@@ -1,0 +1,100 @@
+// Reference back end: Mesa's real fixed-function pipeline through OSMesa, read back per vertex
+// with GL_FEEDBACK (DESIGN.md section 3). Only the tools and compat_tests include this.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "ffl/gl_api.h"
+
+namespace ffl {
+
+// Lit, clamped primary colours of one glVertex as Mesa computes them. Feedback carries no
+// secondary colour.
+struct ReferenceVertex {
+  glm::vec4 front;
+  glm::vec4 back;
+};
+
+// A current OSMesa context with a small float colour buffer. One per thread at a time.
+class OsmesaContext {
+ public:
+  OsmesaContext();
+  ~OsmesaContext();
+  OsmesaContext(const OsmesaContext&) = delete;
+  OsmesaContext& operator=(const OsmesaContext&) = delete;
+  bool ok() const { return ok_; }
+  std::string renderer() const;
+
+ private:
+  void* context_ = nullptr;
+  std::vector<float> buffer_;
+  bool ok_ = false;
+};
+
+// A GlApi over the current GL context that forwards state calls to GL and, for every glVertex
+// between glBegin/glEnd, asks GL for that vertex's front and back colour: each vertex is fed
+// back twice as the first corner of a tiny triangle, once counter-clockwise and once clockwise,
+// under a projection built for that vertex so that nothing is clipped. The projection never
+// enters lighting, which works in eye space.
+class FeedbackRecorder final : public GlApi {
+ public:
+  FeedbackRecorder();
+  const std::vector<ReferenceVertex>& vertices() const { return vertices_; }
+  // Non-empty when feedback returned something unexpected; vertices() is unreliable then.
+  const std::string& failure() const { return failure_; }
+
+  void Enable(GLenum cap) override;
+  void Disable(GLenum cap) override;
+  void Lightf(GLenum light, GLenum pname, GLfloat param) override;
+  void Lighti(GLenum light, GLenum pname, GLint param) override;
+  void Lightfv(GLenum light, GLenum pname, const GLfloat* params) override;
+  void Lightiv(GLenum light, GLenum pname, const GLint* params) override;
+  void Materialf(GLenum face, GLenum pname, GLfloat param) override;
+  void Materiali(GLenum face, GLenum pname, GLint param) override;
+  void Materialfv(GLenum face, GLenum pname, const GLfloat* params) override;
+  void Materialiv(GLenum face, GLenum pname, const GLint* params) override;
+  void LightModelf(GLenum pname, GLfloat param) override;
+  void LightModeli(GLenum pname, GLint param) override;
+  void LightModelfv(GLenum pname, const GLfloat* params) override;
+  void LightModeliv(GLenum pname, const GLint* params) override;
+  void ColorMaterial(GLenum face, GLenum mode) override;
+  void ShadeModel(GLenum mode) override;
+  void FrontFace(GLenum mode) override;
+  void MatrixMode(GLenum mode) override;
+  void LoadIdentity() override;
+  void LoadMatrixf(const GLfloat* m) override;
+  void LoadMatrixd(const GLdouble* m) override;
+  void MultMatrixf(const GLfloat* m) override;
+  void MultMatrixd(const GLdouble* m) override;
+  void PushMatrix() override;
+  void PopMatrix() override;
+  void Translatef(GLfloat x, GLfloat y, GLfloat z) override;
+  void Rotatef(GLfloat angle_degrees, GLfloat x, GLfloat y, GLfloat z) override;
+  void Scalef(GLfloat x, GLfloat y, GLfloat z) override;
+  void Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) override;
+  void Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) override;
+  void Begin(GLenum mode) override;
+  void End() override;
+  void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
+  void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
+  void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
+  void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void Clear(GLbitfield mask) override;
+  GLenum GetError() override;
+
+ private:
+  bool in_begin_ = false;
+  GLenum begin_error_ = 0;    // errors ffl's recorder raised itself (glBegin inside glBegin...)
+  glm::dmat4 modelview_{1.0};  // fetched at glBegin; GL forbids changing it inside
+  glm::dmat4 projection_{1.0};
+  std::vector<ReferenceVertex> vertices_;
+  std::vector<float> feedback_;
+  std::string failure_;
+};
+
+}  // namespace ffl

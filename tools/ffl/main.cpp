@@ -1,0 +1,128 @@
+// The ffl command-line tool (DESIGN.md section 5). Exit status: 0 success, 1 a comparison
+// outside its tolerance, 2 bad usage or input, 3 a GL error with --strict.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "shade.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitUsage = 2;
+constexpr int kExitGlError = 3;
+
+constexpr const char* kUsage = R"(usage: ffl <command> [options]
+
+commands:
+  shade SCRIPT [--precision exact|double] [--reference osmesa] [--strict]
+        Light every glVertex of a call script and print CSV, one row per vertex:
+        vertex,r,g,b,a,back_r,...,back_sec_b (front/back primary, front/back secondary).
+        --precision exact   float evaluation of GL 2.1 section 2.14.1 (default)
+        --precision double  the same equation in double
+        --reference osmesa  print what Mesa's fixed-function pipeline computes instead
+                            (read back by GL_FEEDBACK; secondary columns are empty)
+        --strict            exit 3 if any call raised a GL error
+  help  Show this text.
+
+Not in this build yet: compare, render, glsl, explain, bench, and --precision fast.
+
+Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).
+)";
+
+int usage_error(const std::string& message) {
+  std::cerr << "ffl: " << message << "\n(run 'ffl help' for usage)\n";
+  return kExitUsage;
+}
+
+void print_number(std::string& out, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  out += buf;
+}
+
+int run_shade(const std::vector<std::string_view>& args) {
+  std::string script_path;
+  ffl::Precision precision = ffl::Precision::Exact;
+  bool osmesa = false, strict = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    auto value = [&](std::string_view flag) -> std::string_view {
+      if (i + 1 >= args.size()) return {};
+      (void)flag;
+      return args[++i];
+    };
+    if (a == "--precision") {
+      const std::string_view v = value(a);
+      if (v == "exact") precision = ffl::Precision::Exact;
+      else if (v == "double") precision = ffl::Precision::Double;
+      else if (v == "fast") return usage_error("--precision fast is not available in this build yet");
+      else return usage_error("--precision takes exact, fast or double");
+    } else if (a == "--reference") {
+      if (value(a) != "osmesa") return usage_error("--reference takes osmesa");
+      osmesa = true;
+    } else if (a == "--strict") {
+      strict = true;
+    } else if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return kExitOk;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage_error("unknown option " + std::string(a));
+    } else if (script_path.empty()) {
+      script_path = a;
+    } else {
+      return usage_error("shade takes one SCRIPT");
+    }
+  }
+  if (script_path.empty()) return usage_error("shade needs a SCRIPT");
+
+  const ffl::ParseResult parsed = ffl::load_script(script_path);
+  for (const ffl::Diagnostic& n : parsed.notes) std::cerr << n.format() << "\n";
+  if (parsed.error) {
+    std::cerr << parsed.error->format() << "\n";
+    return kExitUsage;
+  }
+  const ffl::ShadeRun run = osmesa ? ffl::shade_osmesa(parsed.script) : ffl::shade_ffl(parsed.script, precision);
+  for (const ffl::Diagnostic& w : run.warnings) std::cerr << w.format() << "\n";
+  if (run.error) {
+    std::cerr << run.error->format() << "\n";
+    return kExitUsage;
+  }
+
+  std::string out = "vertex,r,g,b,a,back_r,back_g,back_b,back_a,sec_r,sec_g,sec_b,back_sec_r,back_sec_g,back_sec_b\n";
+  for (size_t i = 0; i < run.rows.size(); ++i) {
+    const ffl::ShadeRow& r = run.rows[i];
+    out += std::to_string(i);
+    for (int c = 0; c < 4; ++c) { out += ','; print_number(out, r.front[c]); }
+    for (int c = 0; c < 4; ++c) { out += ','; print_number(out, r.back[c]); }
+    for (int c = 0; c < 3; ++c) { out += ','; if (r.has_secondary) print_number(out, r.front_secondary[c]); }
+    for (int c = 0; c < 3; ++c) { out += ','; if (r.has_secondary) print_number(out, r.back_secondary[c]); }
+    out += '\n';
+  }
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  return strict && !run.warnings.empty() ? kExitGlError : kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string_view> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::cerr << kUsage;
+    return kExitUsage;
+  }
+  const std::string_view command = args[0];
+  args.erase(args.begin());
+  if (command == "help" || command == "-h" || command == "--help") {
+    std::cout << kUsage;
+    return kExitOk;
+  }
+  if (command == "shade") return run_shade(args);
+  if (command == "compare" || command == "render" || command == "glsl" || command == "explain" || command == "bench")
+    return usage_error("'" + std::string(command) + "' is not available in this build yet");
+  return usage_error("unknown command '" + std::string(command) + "'");
+}
