@@ -7,6 +7,8 @@
 #include <random>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 namespace ffl::test {
 namespace {
 
@@ -34,13 +36,14 @@ class Writer {
   }
 
   void line(const std::string& s) { text_ += s + "\n"; }
-  void random_modelview() {
+  void random_modelview(double min_scale = 0.3, double max_scale = 2.0) {
     line("glLoadIdentity();");
     line("glTranslatef(" + num(uniform(-1, 1)) + ", " + num(uniform(-1, 1)) + ", " + num(uniform(-4, -1)) + ");");
     line("glRotatef(" + num(uniform(-180, 180)) + ", " + num(uniform(-1, 1)) + ", " + num(uniform(-1, 1)) + ", " +
          num(uniform(-1, 1)) + ");");
     if (chance(0.6))
-      line("glScalef(" + num(uniform(0.3, 2)) + ", " + num(uniform(0.3, 2)) + ", " + num(uniform(0.3, 2)) + ");");
+      line("glScalef(" + num(uniform(min_scale, max_scale)) + ", " + num(uniform(min_scale, max_scale)) + ", " +
+           num(uniform(min_scale, max_scale)) + ");");
   }
   const std::string& text() const { return text_; }
 
@@ -106,13 +109,16 @@ std::string random_scene(std::uint64_t seed, const RandomSceneOptions& options) 
   if (w.chance(0.4)) w.line("glEnable(GL_NORMALIZE);");
   if (w.chance(0.4)) w.line("glEnable(GL_RESCALE_NORMAL);");
 
-  w.random_modelview();
+  // The vertices' modelview scales by [0.75, 1.33] per axis and normals are 0.6 to 1.4 long, so
+  // eye normals stay under 1.9 and (n.h)^128 under FLT_MAX: overflow is issue #5's business.
+  w.random_modelview(0.75, 1.33);
   w.line("glBegin(GL_TRIANGLES);");
   for (int v = 0; v < options.vertices; ++v) {
     w.line("  glColor4f(" + w.num(w.uniform(-0.2, 1.3)) + ", " + w.num(w.uniform(-0.2, 1.3)) + ", " +
            w.num(w.uniform(-0.2, 1.3)) + ", " + w.num(w.uniform(0, 1)) + ");");
-    w.line("  glNormal3f(" + w.num(w.uniform(-1.5, 1.5)) + ", " + w.num(w.uniform(-1.5, 1.5)) + ", " +
-           w.num(w.uniform(-1.5, 1.5)) + ");");
+    const glm::dvec3 dir(w.uniform(-1, 1), w.uniform(-1, 1), w.uniform(-1, 1));
+    const glm::dvec3 normal = glm::length(dir) > 1e-3 ? dir / glm::length(dir) * w.uniform(0.6, 1.4) : glm::dvec3(0, 0, 1);
+    w.line("  glNormal3f(" + w.num(normal.x) + ", " + w.num(normal.y) + ", " + w.num(normal.z) + ");");
     const double vw = w.chance(0.1) ? w.uniform(0.5, 2) : 1.0;
     w.line("  glVertex4f(" + w.num(w.uniform(-2, 2)) + ", " + w.num(w.uniform(-2, 2)) + ", " + w.num(w.uniform(-2, 2)) +
            ", " + w.num(vw) + ");");

@@ -2,6 +2,7 @@
 // fixed-function pipeline through GL_FEEDBACK, tolerance 1e-4 absolute per channel.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -13,6 +14,9 @@ using namespace ffl;
 namespace {
 
 constexpr double kTolerance = 1e-4;
+// Mesa's two departures from the spec are reproduced here so that every other term is still
+// diffed; each departure is pinned by its own test below.
+constexpr ReferenceOptions kMatchMesa{.match_mesa = true};
 
 // A fixed spread of vertices and normals over the upper hemisphere and beyond, under a
 // modelview with rotation, translation and non-uniform scale.
@@ -57,6 +61,9 @@ const std::map<std::string, std::string>& features() {
       {"bright_colors", "glLightfv(GL_LIGHT0, GL_DIFFUSE, {1.8, -0.4, 0.6, 1}); glLightfv(GL_LIGHT0, GL_AMBIENT, {0.3, 0.2, -0.2, 1});"
                         "glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, {1.5, 0.5, -0.3, 1});"},
       {"shininess_0", "glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 0);"},
+      {"shininess_0_front_only", "glMaterialf(GL_FRONT, GL_SHININESS, 0); glMaterialf(GL_BACK, GL_SHININESS, 40);"},
+      {"vertex_w", "glMatrixMode(GL_MODELVIEW); glBegin(GL_POINTS); glNormal3f(0.2, 0.3, 0.9); glVertex4f(0.4, 0.2, 0.3, 2);"
+                   "glVertex4f(-0.3, 0.5, -0.2, 0.5); glEnd();"},
       {"shininess_128", "glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 128);"},
       {"eight_lights", "glEnable(GL_LIGHT1); glEnable(GL_LIGHT2); glEnable(GL_LIGHT3); glEnable(GL_LIGHT4); glEnable(GL_LIGHT5);"
                        "glEnable(GL_LIGHT6); glEnable(GL_LIGHT7);"
@@ -79,7 +86,7 @@ const std::map<std::string, std::string>& features() {
 double compare(const std::string& text, const std::string& name) {
   const ParseResult parsed = parse_script(text, name + ".glc");
   REQUIRE_FALSE(parsed.error);
-  const ShadeRun ours = shade_ffl(parsed.script, Precision::Exact);
+  const ShadeRun ours = shade_ffl(parsed.script, Precision::Exact, kMatchMesa);
   const ShadeRun mesa = shade_osmesa(parsed.script);
   REQUIRE_FALSE(ours.error);
   REQUIRE_FALSE(mesa.error);
@@ -137,7 +144,7 @@ TEST_CASE("bundled scene scripts match OSMesa per vertex within 1e-4", "[mesa]")
     if (entry.path().extension() != ".glc") continue;
     const ParseResult parsed = load_script(entry.path().string());
     REQUIRE_FALSE(parsed.error);
-    const ShadeRun ours = shade_ffl(parsed.script, Precision::Exact);
+    const ShadeRun ours = shade_ffl(parsed.script, Precision::Exact);  // the spec, exactly as `ffl shade`
     const ShadeRun mesa = shade_osmesa(parsed.script);
     REQUIRE(ours.rows.size() == mesa.rows.size());
     const ShadeDiff d = diff_rows(ours.rows, mesa.rows);
@@ -149,4 +156,83 @@ TEST_CASE("bundled scene scripts match OSMesa per vertex within 1e-4", "[mesa]")
     ++scenes;
   }
   CHECK(scenes >= 5);
+}
+
+TEST_CASE("Mesa's shininess-0 shortcut: (n.VP)^(n.VP) for attenuated lights where GL 2.1 says 1", "[mesa]") {
+  // GL 2.1 section 2.14.1: the specular term is f_i (n.h)^s_rm, which is f_i when s_rm = 0.
+  // Mesa's fixed-function vertex program, when the shininess is 0, fills every lane of LIT's
+  // input with n.VP; lights with a spot or distance attenuation go through LIT and get
+  // (n.VP)^(n.VP). ffl follows the spec by default and reproduces Mesa on request.
+  const std::string text = R"(
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, {0, 0, 0, 1});
+    glLightfv(GL_LIGHT0, GL_POSITION, {0, 0, 2, 1});
+    glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5);
+    glMaterialfv(GL_FRONT, GL_AMBIENT, {0, 0, 0, 1});
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, {0, 0, 0, 1});
+    glMaterialfv(GL_FRONT, GL_SPECULAR, {0.5, 0.5, 0.5, 1});
+    glMaterialf(GL_FRONT, GL_SHININESS, 0);
+    glBegin(GL_POINTS); glNormal3f(0, 0, 1); glVertex3f(1, 0, 0); glEnd();
+  )";
+  const Script script = parse_script(text, "shininess0.glc").script;
+  const ShadeRun spec = shade_ffl(script, Precision::Double);
+  const ShadeRun quirk = shade_ffl(script, Precision::Double, kMatchMesa);
+  const ShadeRun mesa = shade_osmesa(script);
+  const double d = std::sqrt(5.0), n_dot_VP = 2 / d, att = 1 / (1 + 0.5 * d);
+  CHECK(spec.rows[0].front.x == Approx(0.5 * att).epsilon(1e-12));
+  CHECK(quirk.rows[0].front.x == Approx(0.5 * att * std::pow(n_dot_VP, n_dot_VP)).epsilon(1e-12));
+  CHECK(std::abs(mesa.rows[0].front.x - quirk.rows[0].front.x) < kTolerance);
+  CHECK(std::abs(mesa.rows[0].front.x - spec.rows[0].front.x) > 0.01);
+  test::report_measurement("Mesa shininess-0 shortcut, |Mesa - spec| at n.VP = 0.894", std::abs(mesa.rows[0].front.x - spec.rows[0].front.x));
+}
+
+TEST_CASE("Mesa lights a vertex with w != 1 at its eye xyz, where GL 2.1 uses xyz/w", "[mesa]") {
+  // Section 2.14.1 defines VP between homogeneous points, i.e. between V/w and P/w. Mesa divides
+  // the light position by its w but uses the vertex's eye-space xyz as it is.
+  const std::string text = R"(
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, {0, 0, 0, 1});
+    glLightfv(GL_LIGHT0, GL_POSITION, {2, 0, 2, 2});
+    glMaterialfv(GL_FRONT, GL_AMBIENT, {0, 0, 0, 1});
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, {1, 1, 1, 1});
+    glBegin(GL_POINTS); glNormal3f(0, 0, 1); glVertex4f(1, 0, 0, 2); glVertex4f(0.5, 0, 0, 1); glEnd();
+  )";
+  const Script script = parse_script(text, "vertex_w.glc").script;
+  const ShadeRun spec = shade_ffl(script, Precision::Double);
+  const ShadeRun quirk = shade_ffl(script, Precision::Double, kMatchMesa);
+  const ShadeRun mesa = shade_osmesa(script);
+  // Light at (1,0,1). Spec: V = (0.5,0,0), the same as the second vertex, n.VP = 1/sqrt(1.25).
+  CHECK(spec.rows[0].front.x == Approx(1 / std::sqrt(1.25)).epsilon(1e-12));
+  CHECK(spec.rows[0].front.x == Approx(spec.rows[1].front.x).epsilon(1e-12));
+  // Mesa: V = (1,0,0), so VP = (0,0,1) and n.VP = 1.
+  CHECK(quirk.rows[0].front.x == Approx(1.0).epsilon(1e-12));
+  CHECK(std::abs(mesa.rows[0].front.x - 1.0) < kTolerance);
+  CHECK(std::abs(mesa.rows[1].front.x - spec.rows[1].front.x) < kTolerance);  // w = 1: no difference
+}
+
+TEST_CASE("llvmpipe's LIT gives pow(0, 0) = 0 for a face with shininess 0 beside one without", "[mesa]") {
+  // Two-sided, front shininess 0, back 10: Mesa's shortcut is off and LIT evaluates
+  // max(n.h, 0)^0. Where n.VP > 0 but n.h <= 0 that is 0^0: GL 2.1 (and ffl) give 1, llvmpipe 0.
+  const std::string text = R"(
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, {0, 0, 0, 1});
+    glLightfv(GL_LIGHT0, GL_POSITION, {1, 0, 0, 0});
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, {0, 0, 0, 1});
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, {0.25, 0.25, 0.25, 1});
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, {0.5, 0.5, 0.5, 1});
+    glMaterialf(GL_FRONT, GL_SHININESS, 0);
+    glMaterialf(GL_BACK, GL_SHININESS, 10);
+    glBegin(GL_POINTS);
+      glNormal3f(0.6, 0, -0.8); glVertex3f(0, 0, 0);   // n.VP = 0.6, n.h < 0
+      glNormal3f(0.6, 0, 0.8); glVertex3f(0, 0, 0);    // n.h > 0: both give 1
+    glEnd();
+  )";
+  const Script script = parse_script(text, "pow00.glc").script;
+  const ShadeRun spec = shade_ffl(script, Precision::Double);
+  const ShadeRun mesa = shade_osmesa(script);
+  CHECK(spec.rows[0].front.x == Approx(0.25 * 0.6 + 0.5).epsilon(1e-6));  // inputs are floats
+  CHECK(std::abs(mesa.rows[0].front.x - 0.25 * 0.6) < kTolerance);
+  CHECK(std::abs(mesa.rows[1].front.x - spec.rows[1].front.x) < kTolerance);
+  CHECK(diff_rows(shade_ffl(script, Precision::Exact, kMatchMesa).rows, mesa.rows).max_primary < kTolerance);
 }

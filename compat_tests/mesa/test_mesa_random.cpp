@@ -1,5 +1,6 @@
 // [mesa]: 2,000 seeded random states diffed per vertex against OSMesa, front and back colours,
-// tolerance 1e-4 absolute. A failing seed's script is written out for replay with `ffl shade`.
+// tolerance 1e-4 absolute, in four shards of 500 so that ctest can run them in parallel.
+// A failing seed's script is written out for replay with `ffl shade --match-mesa`.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -9,17 +10,23 @@
 
 using namespace ffl;
 
-TEST_CASE("2000 random states match OSMesa per vertex within 1e-4", "[mesa][random]") {
-  constexpr int kScenes = 2000;
-  constexpr double kTolerance = 1e-4;
+namespace {
+
+constexpr int kShardSize = 500;  // 4 shards: 2,000 states
+constexpr double kTolerance = 1e-4;
+
+void run_shard(int shard) {
   double worst = 0;
   std::uint64_t worst_seed = 0;
   size_t vertices = 0;
-  for (std::uint64_t seed = 1; seed <= kScenes; ++seed) {
+  const std::uint64_t first = 1 + static_cast<std::uint64_t>(shard) * kShardSize;
+  for (std::uint64_t seed = first; seed < first + kShardSize; ++seed) {
     const std::string text = test::random_scene(seed);
     const ParseResult parsed = parse_script(text, "random_" + std::to_string(seed) + ".glc");
     REQUIRE_FALSE(parsed.error);
-    const ShadeRun ours = shade_ffl(parsed.script, Precision::Exact);
+    // Mesa's departures from the spec (docs/MESA_DIFFERENCES.md) are reproduced, so that every
+    // other difference shows.
+    const ShadeRun ours = shade_ffl(parsed.script, Precision::Exact, {.match_mesa = true});
     const ShadeRun mesa = shade_osmesa(parsed.script);
     REQUIRE_FALSE(mesa.error);
     REQUIRE(ours.rows.size() == mesa.rows.size());
@@ -35,7 +42,14 @@ TEST_CASE("2000 random states match OSMesa per vertex within 1e-4", "[mesa][rand
       CHECK(d.max_primary <= kTolerance);
     }
   }
-  test::report_measurement("random states vs OSMesa, max abs", worst,
-                           std::to_string(kScenes) + " states, " + std::to_string(vertices) + " vertices, worst seed " +
-                               std::to_string(worst_seed));
+  test::report_measurement("random states vs OSMesa, shard " + std::to_string(shard + 1) + "/4, max abs", worst,
+                           std::to_string(kShardSize) + " states, " + std::to_string(vertices) +
+                               " vertices, worst seed " + std::to_string(worst_seed));
 }
+
+}  // namespace
+
+TEST_CASE("random states 1-500 match OSMesa per vertex within 1e-4", "[mesa][random]") { run_shard(0); }
+TEST_CASE("random states 501-1000 match OSMesa per vertex within 1e-4", "[mesa][random]") { run_shard(1); }
+TEST_CASE("random states 1001-1500 match OSMesa per vertex within 1e-4", "[mesa][random]") { run_shard(2); }
+TEST_CASE("random states 1501-2000 match OSMesa per vertex within 1e-4", "[mesa][random]") { run_shard(3); }

@@ -85,7 +85,7 @@ TEST_CASE("syntax errors carry FILE:LINE:COL", "[script]") {
         "and enums by their GL_ name)");
   CHECK(parse_error("glEnable(GL_LIGHTING") == "bad.glc:1:21: error: expected ')', found 'end of file'");
   CHECK(parse_error("glLightfv(GL_LIGHT0, GL_POSITION, {1, 2 3})") ==
-        "bad.glc:1:40: error: expected ',' or '}', found '3'");
+        "bad.glc:1:41: error: expected ',' or '}', found '3'");
   CHECK(parse_error("glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 1.5.2)") == "bad.glc:1:39: error: malformed number '1.5.2'");
   CHECK(parse_error("glVertex3f(1, 2, 3x)") == "bad.glc:1:18: error: malformed number '3x'");
   CHECK(parse_error("\n\n  42;") == "bad.glc:3:3: error: expected a GL call, found '42'");

@@ -38,6 +38,14 @@ struct LitColors {
 struct ReferenceOptions {
   bool clamp_output = true;       // GL clamps final colours to [0,1]; false gives the raw sums
   bool clamp_attenuation = false; // the min(att, 1) variant some texts use; GL has no such clamp
+  // Reproduce where OSMesa 22.3 (llvmpipe) departs from GL 2.1; see docs/MESA_DIFFERENCES.md.
+  // Off by default: ffl follows the spec.
+  //  1. Shininess 0 on every lit face: Mesa feeds n.VP into every lane of LIT, so a light with
+  //     a spot or distance attenuation gets the specular factor (n.VP)^(n.VP), not 1.
+  //  2. Shininess 0 on one face only (two-sided): LIT's pow(0, 0) is 0 on llvmpipe, so that
+  //     face loses its specular where n.VP > 0 but n.h <= 0.
+  //  3. Vertex w: Mesa lights with the eye-space xyz of the vertex, not xyz/w.
+  bool match_mesa = false;
 };
 
 // Accuracy contract: for T = long double this is the reference every other path is measured

@@ -54,9 +54,15 @@ struct FaceResult {
   Vec3<T> secondary;
 };
 
+// Mesa's state key bit material_shininess_is_zero: front shininess 0, and back too when two-sided.
+bool mesa_shininess_is_zero(const LightingState& s) {
+  return s.front.shininess == 0.0f && (!s.model.two_side || s.back.shininess == 0.0f);
+}
+
 template <class T>
 FaceResult<T> light_face(const LightingState& s, const FaceMaterial<T>& mat, const Vec3<T>& V,
                          const Vec3<T>& n, const ReferenceOptions& options) {
+  const bool mesa_zero_shortcut = options.match_mesa && mesa_shininess_is_zero(s);
   const Vec3<T> e_cm(mat.e_cm), a_cm(mat.a_cm), d_cm(mat.d_cm), s_cm(mat.s_cm);
   Vec3<T> c_pri = e_cm + a_cm * Vec3<T>(to<T>(s.model.ambient));
   Vec3<T> c_spec(0);
@@ -85,7 +91,14 @@ FaceResult<T> light_face(const LightingState& s, const FaceMaterial<T>& mat, con
       // Mesa: lit only when strictly inside the cone (c > cos(cutoff)); the spec says c >= cos.
       spot_i = c > cos_cutoff ? std::pow(c, T(light.spot_exponent)) : T(0);
     }
+    // A light outside its cone adds nothing, even where its specular term overflows to inf
+    // (a non-unit normal raised to shininess 128): the limit, not 0 * inf = NaN.
+    if (att_i * spot_i == T(0)) continue;
 
+    // Mesa computes a spot or distance attenuation factor only for these lights.
+    const bool mesa_attenuated = light.spot_cutoff != 180.0f ||
+                                 (P.w != T(0) && (light.constant_attenuation != 1.0f || light.linear_attenuation != 0.0f ||
+                                                  light.quadratic_attenuation != 0.0f));
     const T n_dot_VP = glm::dot(n, VP);
     Vec3<T> term = a_cm * Vec3<T>(to<T>(light.ambient)) +
                    std::max(n_dot_VP, T(0)) * d_cm * Vec3<T>(to<T>(light.diffuse));
@@ -93,8 +106,16 @@ FaceResult<T> light_face(const LightingState& s, const FaceMaterial<T>& mat, con
     if (n_dot_VP > T(0)) {  // f_i
       const Vec3<T> eye_dir = s.model.local_viewer ? unit(-V) : Vec3<T>(0, 0, 1);
       const Vec3<T> h_i = unit(VP + eye_dir);
-      // std::pow(0, 0) is 1: shininess 0 gives full specular even where n.h <= 0, as Mesa does.
-      spec = std::pow(std::max(glm::dot(n, h_i), T(0)), mat.s_rm) * s_cm * Vec3<T>(to<T>(light.specular));
+      const T n_dot_h = std::max(glm::dot(n, h_i), T(0));
+      // std::pow(0, 0) is 1: shininess 0 gives full specular even where n.h <= 0.
+      T specular_factor = std::pow(n_dot_h, mat.s_rm);
+      if (options.match_mesa) {
+        if (mesa_zero_shortcut)
+          specular_factor = mesa_attenuated ? std::pow(n_dot_VP, n_dot_VP) : T(1);
+        else if (n_dot_h == T(0) && mat.s_rm == T(0))
+          specular_factor = 0;  // llvmpipe's LIT: pow(0, 0) = exp2(NaN), clamped to 2^-127
+      }
+      spec = specular_factor * s_cm * Vec3<T>(to<T>(light.specular));
     }
     const T scale = att_i * spot_i;
     c_pri += scale * term;
@@ -143,8 +164,8 @@ LitColors<T> light_vertex(const LightingState& s, const VertexInput<T>& in, cons
     return out;
   }
   const Vec4<T> eye = in.modelview * in.position;
-  // Section 2.14.1 works with dehomogenised points: V = eye.xyz / eye.w.
-  const Vec3<T> V = Vec3<T>(eye) / eye.w;
+  // Section 2.14.1 works with dehomogenised points: V = eye.xyz / eye.w. Mesa drops the w.
+  const Vec3<T> V = options.match_mesa ? Vec3<T>(eye) : Vec3<T>(eye) / eye.w;
   const Vec3<T> n = eye_normal(s, in.modelview, in.normal);
 
   const FaceResult<T> front = light_face(s, face_material(s, false, in.color), V, n, options);

@@ -182,7 +182,7 @@ class Parser {
         continue;
       }
       // apitrace dump: "123 glLightfv(...)": a leading call number.
-      if (tok_.kind == Token::Kind::Number && tok_.starts_line) {
+      if (tok_.kind == Token::Kind::Number && tok_.starts_line && call_follows_on_line()) {
         if (!advance()) return fail(result);
         continue;
       }
@@ -276,6 +276,14 @@ class Parser {
       }
       return expect(")");
     }
+  }
+
+  // An identifier on the same line after the current token (apitrace's "123 glFoo(...)").
+  bool call_follows_on_line() {
+    Lexer copy = lexer_;
+    Token next;
+    std::string ignored;
+    return copy.next(next, ignored) && next.kind == Token::Kind::Ident && !next.starts_line;
   }
 
   // An identifier followed by '=' (apitrace's "name = value"). One token of lookahead is enough

@@ -4,20 +4,19 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ffl/cpu.h"
 #include "osmesa_reference.h"
 
 namespace ffl {
 namespace {
 
 template <class T>
-ShadeRow light_captured(const Capture& capture, const CapturedVertex& v) {
+ShadeRow light_captured(const Capture& capture, const CapturedVertex& v, const ReferenceOptions& options) {
   VertexInput<T> in;
   in.position = Vec4<T>(v.position);
   in.normal = Vec3<T>(v.normal);
   in.color = Vec4<T>(v.color);
   in.modelview = Mat4<T>(v.modelview);
-  const LitColors<T> c = light_vertex(capture.states[v.state], in);
+  const LitColors<T> c = light_vertex(capture.states[v.state], in, options);
   return {glm::dvec4(c.front_primary), glm::dvec4(c.back_primary), glm::dvec3(c.front_secondary),
           glm::dvec3(c.back_secondary), true};
 }
@@ -30,20 +29,20 @@ double max_abs(const glm::dvec4& a, const glm::dvec4& b) {
 
 }  // namespace
 
-std::vector<ShadeRow> shade_capture(const Capture& capture, Precision precision) {
+std::vector<ShadeRow> shade_capture(const Capture& capture, Precision precision, const ReferenceOptions& options) {
   std::vector<ShadeRow> rows;
   rows.reserve(capture.vertices.size());
   for (const CapturedVertex& v : capture.vertices) {
     switch (precision) {
-      case Precision::Exact: rows.push_back(light_captured<float>(capture, v)); break;
-      case Precision::Double: rows.push_back(light_captured<double>(capture, v)); break;
-      case Precision::LongDouble: rows.push_back(light_captured<long double>(capture, v)); break;
+      case Precision::Exact: rows.push_back(light_captured<float>(capture, v, options)); break;
+      case Precision::Double: rows.push_back(light_captured<double>(capture, v, options)); break;
+      case Precision::LongDouble: rows.push_back(light_captured<long double>(capture, v, options)); break;
     }
   }
   return rows;
 }
 
-ShadeRun shade_ffl(const Script& script, Precision precision) {
+ShadeRun shade_ffl(const Script& script, Precision precision, const ReferenceOptions& options) {
   ShadeRun run;
   Context ctx;
   Capture capture;
@@ -52,7 +51,7 @@ ShadeRun shade_ffl(const Script& script, Precision precision) {
   ReplayResult replayed = replay(script, ctx);
   run.warnings = std::move(replayed.warnings);
   run.error = std::move(replayed.error);
-  if (!run.error) run.rows = shade_capture(capture, precision);
+  if (!run.error) run.rows = shade_capture(capture, precision, options);
   return run;
 }
 

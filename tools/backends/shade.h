@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "ffl/capture.h"
+#include "ffl/cpu.h"
 #include "ffl/script.h"
 
 namespace ffl {
@@ -28,9 +29,10 @@ struct ShadeRun {
 };
 
 // Replays the script into an ffl Context and lights every captured vertex.
-ShadeRun shade_ffl(const Script& script, Precision precision);
+ShadeRun shade_ffl(const Script& script, Precision precision, const ReferenceOptions& options = {});
 // The same, from a capture already made.
-std::vector<ShadeRow> shade_capture(const Capture& capture, Precision precision);
+std::vector<ShadeRow> shade_capture(const Capture& capture, Precision precision,
+                                    const ReferenceOptions& options = {});
 // Replays the script into a fresh OSMesa context and reads every vertex back by feedback.
 ShadeRun shade_osmesa(const Script& script);
 

@@ -19,13 +19,15 @@ constexpr int kExitGlError = 3;
 constexpr const char* kUsage = R"(usage: ffl <command> [options]
 
 commands:
-  shade SCRIPT [--precision exact|double] [--reference osmesa] [--strict]
+  shade SCRIPT [--precision exact|double] [--reference osmesa] [--match-mesa] [--strict]
         Light every glVertex of a call script and print CSV, one row per vertex:
         vertex,r,g,b,a,back_r,...,back_sec_b (front/back primary, front/back secondary).
         --precision exact   float evaluation of GL 2.1 section 2.14.1 (default)
         --precision double  the same equation in double
         --reference osmesa  print what Mesa's fixed-function pipeline computes instead
                             (read back by GL_FEEDBACK; secondary columns are empty)
+        --match-mesa        reproduce where OSMesa departs from GL 2.1 (shininess 0
+                            specular, vertices with w != 1); docs/MESA_DIFFERENCES.md
         --strict            exit 3 if any call raised a GL error
   help  Show this text.
 
@@ -49,6 +51,7 @@ int run_shade(const std::vector<std::string_view>& args) {
   std::string script_path;
   ffl::Precision precision = ffl::Precision::Exact;
   bool osmesa = false, strict = false;
+  ffl::ReferenceOptions options;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     auto value = [&](std::string_view flag) -> std::string_view {
@@ -65,6 +68,8 @@ int run_shade(const std::vector<std::string_view>& args) {
     } else if (a == "--reference") {
       if (value(a) != "osmesa") return usage_error("--reference takes osmesa");
       osmesa = true;
+    } else if (a == "--match-mesa") {
+      options.match_mesa = true;
     } else if (a == "--strict") {
       strict = true;
     } else if (a == "-h" || a == "--help") {
@@ -86,7 +91,7 @@ int run_shade(const std::vector<std::string_view>& args) {
     std::cerr << parsed.error->format() << "\n";
     return kExitUsage;
   }
-  const ffl::ShadeRun run = osmesa ? ffl::shade_osmesa(parsed.script) : ffl::shade_ffl(parsed.script, precision);
+  const ffl::ShadeRun run = osmesa ? ffl::shade_osmesa(parsed.script) : ffl::shade_ffl(parsed.script, precision, options);
   for (const ffl::Diagnostic& w : run.warnings) std::cerr << w.format() << "\n";
   if (run.error) {
     std::cerr << run.error->format() << "\n";
