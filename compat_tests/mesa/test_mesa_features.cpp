@@ -119,10 +119,8 @@ TEST_CASE("every pair of features matches OSMesa per vertex within 1e-4", "[mesa
   test::report_measurement("feature pairs vs OSMesa, max abs", worst, std::to_string(scenes) + " scenes");
 }
 
-TEST_CASE("Mesa lights a spot only strictly inside the cone", "[mesa]") {
-  // Light at the origin pointing along -z with cutoff 45: a vertex at (1, 0, -1) sits exactly on
-  // the cone (cos = cos 45 in float to within rounding). Mesa and ffl both use c > cos(cutoff).
-  const std::string on_cone = R"(
+TEST_CASE("spot cone: GL 2.1 lights c >= cos(cutoff), Mesa only c > cos(cutoff)", "[mesa]") {
+  const std::string text = R"(
     glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, {0, 0, 0, 1});
     glLightfv(GL_LIGHT0, GL_POSITION, {0, 0, 0, 1});
@@ -131,10 +129,26 @@ TEST_CASE("Mesa lights a spot only strictly inside the cone", "[mesa]") {
     glMaterialfv(GL_FRONT, GL_AMBIENT, {1, 1, 1, 1});
     glBegin(GL_POINTS); glVertex3f(0.5, 0, -1); glVertex3f(2, 0, -1); glEnd();
   )";
-  compare(on_cone, "spot_cutoff_edge");
-  const ShadeRun ours = shade_ffl(parse_script(on_cone, "e.glc").script, Precision::Exact);
+  compare(text, "spot_inside_outside");
+  const ShadeRun ours = shade_ffl(parse_script(text, "e.glc").script, Precision::Exact);
   CHECK(ours.rows[0].front.x > 0.5);  // inside
   CHECK(ours.rows[1].front.x == 0);   // outside
+
+  // Cutoff 0: cos(0) = 1 exactly, and a vertex on the axis has c = 1 exactly. GL 2.1 lights it;
+  // Mesa does not.
+  const std::string on_axis = R"(
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, {0, 0, 0, 1});
+    glLightfv(GL_LIGHT0, GL_POSITION, {0, 0, 0, 1});
+    glLightfv(GL_LIGHT0, GL_AMBIENT, {1, 1, 1, 1});
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 0);
+    glMaterialfv(GL_FRONT, GL_AMBIENT, {1, 1, 1, 1});
+    glBegin(GL_POINTS); glVertex3f(0, 0, -2); glEnd();
+  )";
+  const Script axis = parse_script(on_axis, "cutoff0.glc").script;
+  CHECK(shade_ffl(axis, Precision::Exact).rows[0].front.x == 1.0);
+  CHECK(shade_ffl(axis, Precision::Exact, kMatchMesa).rows[0].front.x == 0.0);
+  CHECK(shade_osmesa(axis).rows[0].front.x == 0.0);
 }
 
 TEST_CASE("bundled scene scripts match OSMesa per vertex within 1e-4", "[mesa]") {

@@ -45,6 +45,7 @@ struct ReferenceOptions {
   //  2. Shininess 0 on one face only (two-sided): LIT's pow(0, 0) is 0 on llvmpipe, so that
   //     face loses its specular where n.VP > 0 but n.h <= 0.
   //  3. Vertex w: Mesa lights with the eye-space xyz of the vertex, not xyz/w.
+  //  4. Spot cone: Mesa lights c > cos(cutoff); GL 2.1 says c >= cos(cutoff).
   bool match_mesa = false;
 };
 

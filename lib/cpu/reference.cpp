@@ -88,8 +88,9 @@ FaceResult<T> light_face(const LightingState& s, const FaceMaterial<T>& mat, con
     if (light.spot_cutoff != 180.0f) {
       const T cos_cutoff = std::cos(T(light.spot_cutoff) * std::numbers::pi_v<T> / T(180));
       const T c = glm::dot(-VP, unit(Vec3<T>(light.spot_direction)));
-      // Mesa: lit only when strictly inside the cone (c > cos(cutoff)); the spec says c >= cos.
-      spot_i = c > cos_cutoff ? std::pow(c, T(light.spot_exponent)) : T(0);
+      // GL 2.1 lights the cone's surface too (c >= cos(cutoff)); Mesa only its inside (c > cos).
+      const bool inside = options.match_mesa ? c > cos_cutoff : c >= cos_cutoff;
+      spot_i = inside ? std::pow(c, T(light.spot_exponent)) : T(0);
     }
     // A light outside its cone adds nothing, even where its specular term overflows to inf
     // (a non-unit normal raised to shininess 128): the limit, not 0 * inf = NaN.
