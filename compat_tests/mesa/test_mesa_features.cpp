@@ -250,3 +250,44 @@ TEST_CASE("llvmpipe's LIT gives pow(0, 0) = 0 for a face with shininess 0 beside
   CHECK(std::abs(mesa.rows[1].front.x - spec.rows[1].front.x) < kTolerance);
   CHECK(diff_rows(shade_ffl(script, Precision::Exact, kMatchMesa).rows, mesa.rows).max_primary < kTolerance);
 }
+
+TEST_CASE("glMaterial on a parameter that GL_COLOR_MATERIAL tracks is ignored, as in Mesa", "[mesa]") {
+  // GL 2.1 leaves this open; Mesa keeps the current colour in control of tracked parameters.
+  const std::string text = R"(
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glColorMaterial(GL_FRONT, GL_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glBegin(GL_TRIANGLES);
+      glColor3f(1, 0, 0); glNormal3f(0, 0, 1);
+      glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, {0, 0, 1, 1});  // front tracked: ignored there
+      glMaterialfv(GL_FRONT, GL_AMBIENT, {0, 1, 0, 1});           // not tracked: applies
+      glVertex3f(0, 0, 0);
+      glDisable(GL_COLOR_MATERIAL);  // GL_INVALID_OPERATION inside glBegin/glEnd: ignored
+    glEnd();
+    glDisable(GL_COLOR_MATERIAL);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, {0, 0, 1, 1});  // no longer tracked: applies
+    glBegin(GL_POINTS); glVertex3f(0, 0, 0); glEnd();
+  )";
+  const double d = compare(text, "material_while_tracked");
+  const ShadeRun ours = shade_ffl(parse_script(text, "t.glc").script, Precision::Exact);
+  REQUIRE(ours.rows.size() == 2);
+  CHECK(ours.rows[0].front.x == Approx(1.0).margin(1e-6));  // red diffuse from the colour
+  CHECK(ours.rows[0].front.y == Approx(0.2).margin(1e-6));  // green ambient * global 0.2
+  CHECK(ours.rows[0].front.z == Approx(0.0).margin(1e-6));
+  CHECK(ours.rows[1].front.z == Approx(1.0).margin(1e-6));
+  CHECK(d <= kTolerance);
+}
+
+TEST_CASE("glRotate: a zero axis leaves the matrix alone, a tiny axis still rotates, as in Mesa", "[mesa]") {
+  const std::string text = R"(
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glPushMatrix(); glRotatef(90, 0, 0, 0); glLightfv(GL_LIGHT0, GL_POSITION, {1, 0, 1, 0}); glPopMatrix();
+    glBegin(GL_POINTS); glNormal3f(1, 0, 0); glVertex3f(0, 0, 0); glEnd();
+    glPushMatrix(); glRotatef(90, 0, 0, 1e-30); glLightfv(GL_LIGHT0, GL_POSITION, {1, 0, 1, 0}); glPopMatrix();
+    glBegin(GL_POINTS); glNormal3f(1, 0, 0); glVertex3f(0, 0, 0); glEnd();
+  )";
+  compare(text, "rotate_axes");
+  const ShadeRun ours = shade_ffl(parse_script(text, "r.glc").script, Precision::Exact);
+  CHECK(ours.rows[0].front.x > 0.5);                  // unrotated light: n.VP = 0.707
+  CHECK(ours.rows[1].front.x == Approx(0.04).margin(1e-6));  // rotated to (0, 1, 1): ambient only
+}

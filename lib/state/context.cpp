@@ -453,10 +453,12 @@ void Context::Translatef(GLfloat x, GLfloat y, GLfloat z) {
 
 void Context::Rotatef(GLfloat angle_degrees, GLfloat x, GLfloat y, GLfloat z) {
   if (reject_inside_begin_end()) return;
-  const glm::vec3 axis(x, y, z);
-  // GL 2.1 section 2.11.2 normalises the axis; a zero axis leaves the matrix unchanged (Mesa).
-  if (glm::dot(axis, axis) == 0.0f) return;
-  mult_current(glm::rotate(glm::mat4(1.0f), glm::radians(angle_degrees), axis));
+  // GL 2.1 section 2.11.2 rotates about the normalised axis. Normalising in double keeps a tiny
+  // axis such as (0, 0, 1e-30) a rotation, as in Mesa; a zero axis leaves the matrix unchanged.
+  const glm::dvec3 axis(x, y, z);
+  const double length = glm::length(axis);
+  if (length == 0.0) return;
+  mult_current(glm::mat4(glm::rotate(glm::dmat4(1.0), glm::radians(static_cast<double>(angle_degrees)), axis / length)));
 }
 
 void Context::Scalef(GLfloat x, GLfloat y, GLfloat z) {

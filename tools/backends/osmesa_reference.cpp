@@ -40,47 +40,57 @@ FeedbackRecorder::FeedbackRecorder() : feedback_(256) {
   glViewport(0, 0, kBufferSize, kBufferSize);
 }
 
-void FeedbackRecorder::Enable(GLenum cap) { if (cap != GL_CULL_FACE) glEnable(cap); }
-void FeedbackRecorder::Disable(GLenum cap) { if (cap != GL_CULL_FACE) glDisable(cap); }
-void FeedbackRecorder::Lightf(GLenum l, GLenum p, GLfloat v) { glLightf(l, p, v); }
-void FeedbackRecorder::Lighti(GLenum l, GLenum p, GLint v) { glLighti(l, p, v); }
-void FeedbackRecorder::Lightfv(GLenum l, GLenum p, const GLfloat* v) { glLightfv(l, p, v); }
-void FeedbackRecorder::Lightiv(GLenum l, GLenum p, const GLint* v) { glLightiv(l, p, v); }
+// GL's real glBegin is deferred, so GL cannot see the calls it forbids between glBegin and
+// glEnd (GL 2.1 section 2.6.3); this raises their GL_INVALID_OPERATION instead.
+bool FeedbackRecorder::reject_inside_begin_end() {
+  if (!in_begin_) return false;
+  if (begin_error_ == GL_NO_ERROR) begin_error_ = GL_INVALID_OPERATION;
+  return true;
+}
+
+void FeedbackRecorder::Enable(GLenum cap) { if (reject_inside_begin_end()) return; if (cap != GL_CULL_FACE) glEnable(cap); }
+void FeedbackRecorder::Disable(GLenum cap) { if (reject_inside_begin_end()) return; if (cap != GL_CULL_FACE) glDisable(cap); }
+void FeedbackRecorder::Lightf(GLenum l, GLenum p, GLfloat v) { if (reject_inside_begin_end()) return; glLightf(l, p, v); }
+void FeedbackRecorder::Lighti(GLenum l, GLenum p, GLint v) { if (reject_inside_begin_end()) return; glLighti(l, p, v); }
+void FeedbackRecorder::Lightfv(GLenum l, GLenum p, const GLfloat* v) { if (reject_inside_begin_end()) return; glLightfv(l, p, v); }
+void FeedbackRecorder::Lightiv(GLenum l, GLenum p, const GLint* v) { if (reject_inside_begin_end()) return; glLightiv(l, p, v); }
 void FeedbackRecorder::Materialf(GLenum f, GLenum p, GLfloat v) { glMaterialf(f, p, v); }
 void FeedbackRecorder::Materiali(GLenum f, GLenum p, GLint v) { glMateriali(f, p, v); }
 void FeedbackRecorder::Materialfv(GLenum f, GLenum p, const GLfloat* v) { glMaterialfv(f, p, v); }
 void FeedbackRecorder::Materialiv(GLenum f, GLenum p, const GLint* v) { glMaterialiv(f, p, v); }
-void FeedbackRecorder::LightModelf(GLenum p, GLfloat v) { glLightModelf(p, v); }
-void FeedbackRecorder::LightModeli(GLenum p, GLint v) { glLightModeli(p, v); }
-void FeedbackRecorder::LightModelfv(GLenum p, const GLfloat* v) { glLightModelfv(p, v); }
-void FeedbackRecorder::LightModeliv(GLenum p, const GLint* v) { glLightModeliv(p, v); }
-void FeedbackRecorder::ColorMaterial(GLenum f, GLenum m) { glColorMaterial(f, m); }
+void FeedbackRecorder::LightModelf(GLenum p, GLfloat v) { if (reject_inside_begin_end()) return; glLightModelf(p, v); }
+void FeedbackRecorder::LightModeli(GLenum p, GLint v) { if (reject_inside_begin_end()) return; glLightModeli(p, v); }
+void FeedbackRecorder::LightModelfv(GLenum p, const GLfloat* v) { if (reject_inside_begin_end()) return; glLightModelfv(p, v); }
+void FeedbackRecorder::LightModeliv(GLenum p, const GLint* v) { if (reject_inside_begin_end()) return; glLightModeliv(p, v); }
+void FeedbackRecorder::ColorMaterial(GLenum f, GLenum m) { if (reject_inside_begin_end()) return; glColorMaterial(f, m); }
 // Shading model only matters after lighting; feedback stays smooth (see the constructor).
 void FeedbackRecorder::ShadeModel(GLenum mode) {
+  if (reject_inside_begin_end()) return;
   if (mode != GL_FLAT && mode != GL_SMOOTH) glShadeModel(mode);  // keep GL's error for bad values
 }
-void FeedbackRecorder::FrontFace(GLenum mode) { glFrontFace(mode); }
-void FeedbackRecorder::MatrixMode(GLenum mode) { glMatrixMode(mode); }
-void FeedbackRecorder::LoadIdentity() { glLoadIdentity(); }
-void FeedbackRecorder::LoadMatrixf(const GLfloat* m) { glLoadMatrixf(m); }
-void FeedbackRecorder::LoadMatrixd(const GLdouble* m) { glLoadMatrixd(m); }
-void FeedbackRecorder::MultMatrixf(const GLfloat* m) { glMultMatrixf(m); }
-void FeedbackRecorder::MultMatrixd(const GLdouble* m) { glMultMatrixd(m); }
-void FeedbackRecorder::PushMatrix() { glPushMatrix(); }
-void FeedbackRecorder::PopMatrix() { glPopMatrix(); }
-void FeedbackRecorder::Translatef(GLfloat x, GLfloat y, GLfloat z) { glTranslatef(x, y, z); }
-void FeedbackRecorder::Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { glRotatef(a, x, y, z); }
-void FeedbackRecorder::Scalef(GLfloat x, GLfloat y, GLfloat z) { glScalef(x, y, z); }
-void FeedbackRecorder::Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { glFrustum(l, r, b, t, n, f); }
-void FeedbackRecorder::Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { glOrtho(l, r, b, t, n, f); }
+void FeedbackRecorder::FrontFace(GLenum mode) { if (reject_inside_begin_end()) return; glFrontFace(mode); }
+void FeedbackRecorder::MatrixMode(GLenum mode) { if (reject_inside_begin_end()) return; glMatrixMode(mode); }
+void FeedbackRecorder::LoadIdentity() { if (reject_inside_begin_end()) return; glLoadIdentity(); }
+void FeedbackRecorder::LoadMatrixf(const GLfloat* m) { if (reject_inside_begin_end()) return; glLoadMatrixf(m); }
+void FeedbackRecorder::LoadMatrixd(const GLdouble* m) { if (reject_inside_begin_end()) return; glLoadMatrixd(m); }
+void FeedbackRecorder::MultMatrixf(const GLfloat* m) { if (reject_inside_begin_end()) return; glMultMatrixf(m); }
+void FeedbackRecorder::MultMatrixd(const GLdouble* m) { if (reject_inside_begin_end()) return; glMultMatrixd(m); }
+void FeedbackRecorder::PushMatrix() { if (reject_inside_begin_end()) return; glPushMatrix(); }
+void FeedbackRecorder::PopMatrix() { if (reject_inside_begin_end()) return; glPopMatrix(); }
+void FeedbackRecorder::Translatef(GLfloat x, GLfloat y, GLfloat z) { if (reject_inside_begin_end()) return; glTranslatef(x, y, z); }
+void FeedbackRecorder::Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { if (reject_inside_begin_end()) return; glRotatef(a, x, y, z); }
+void FeedbackRecorder::Scalef(GLfloat x, GLfloat y, GLfloat z) { if (reject_inside_begin_end()) return; glScalef(x, y, z); }
+void FeedbackRecorder::Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { if (reject_inside_begin_end()) return; glFrustum(l, r, b, t, n, f); }
+void FeedbackRecorder::Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { if (reject_inside_begin_end()) return; glOrtho(l, r, b, t, n, f); }
 void FeedbackRecorder::Normal3f(GLfloat x, GLfloat y, GLfloat z) { glNormal3f(x, y, z); }
 void FeedbackRecorder::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { glColor4f(r, g, b, a); }
 // The recorder owns the viewport and the framebuffer; these do not affect lighting.
 void FeedbackRecorder::Viewport(GLint, GLint, GLsizei w, GLsizei h) {
+  if (reject_inside_begin_end()) return;
   if (w < 0 || h < 0) glViewport(0, 0, w, h);  // let GL raise its GL_INVALID_VALUE
 }
-void FeedbackRecorder::ClearColor(GLfloat, GLfloat, GLfloat, GLfloat) {}
-void FeedbackRecorder::Clear(GLbitfield mask) { if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) glClear(mask); }
+void FeedbackRecorder::ClearColor(GLfloat, GLfloat, GLfloat, GLfloat) { reject_inside_begin_end(); }
+void FeedbackRecorder::Clear(GLbitfield mask) { if (reject_inside_begin_end()) return; if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) glClear(mask); }
 
 GLenum FeedbackRecorder::GetError() {
   if (begin_error_ != GL_NO_ERROR) {
@@ -93,7 +103,7 @@ GLenum FeedbackRecorder::GetError() {
 
 void FeedbackRecorder::Begin(GLenum mode) {
   // The real glBegin is never issued here; GL's own checks are reproduced instead.
-  if (in_begin_) { begin_error_ = GL_INVALID_OPERATION; return; }
+  if (reject_inside_begin_end()) return;
   if (mode > GL_POLYGON) { begin_error_ = GL_INVALID_ENUM; return; }
   in_begin_ = true;
   glGetDoublev(GL_MODELVIEW_MATRIX, glm::value_ptr(modelview_));
@@ -101,7 +111,7 @@ void FeedbackRecorder::Begin(GLenum mode) {
 }
 
 void FeedbackRecorder::End() {
-  if (!in_begin_) { begin_error_ = GL_INVALID_OPERATION; return; }
+  if (!in_begin_) { if (begin_error_ == GL_NO_ERROR) begin_error_ = GL_INVALID_OPERATION; return; }
   in_begin_ = false;
 }
 

@@ -88,8 +88,10 @@ class FeedbackRecorder final : public GlApi {
   GLenum GetError() override;
 
  private:
+  bool reject_inside_begin_end();
+
   bool in_begin_ = false;
-  GLenum begin_error_ = 0;    // errors ffl's recorder raised itself (glBegin inside glBegin...)
+  GLenum begin_error_ = 0;    // errors the recorder raises for GL (calls inside glBegin/glEnd)
   glm::dmat4 modelview_{1.0};  // fetched at glBegin; GL forbids changing it inside
   glm::dmat4 projection_{1.0};
   std::vector<ReferenceVertex> vertices_;
