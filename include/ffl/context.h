@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -115,6 +116,7 @@ class Context final : public GlApi {
   void set_material(GLenum face, GLenum pname, const float* values, int count);
   void set_light_model(GLenum pname, const float* values, int count);
   void apply_color_material();
+  void get_as_ints(const std::function<void(float*)>& get_floats, GLint* params, int count, bool color);
   bool set_capability(GLenum cap, bool value);
   std::vector<glm::mat4>& current_stack();
   void mult_current(const glm::mat4& m);

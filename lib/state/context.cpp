@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -221,15 +222,20 @@ void Context::GetLightfv(GLenum light, GLenum pname, GLfloat* params) {
 }
 
 void Context::GetLightiv(GLenum light, GLenum pname, GLint* params) {
-  float f[4];
+  get_as_ints([&](float* f) { GetLightfv(light, pname, f); }, params, light_value_count(pname), is_color_pname(pname));
+}
+
+// The integer glGet forms: the float query with its own error flag, then GL 2.1's conversion
+// (table 2.9 for colours, rounding for everything else).
+void Context::get_as_ints(const std::function<void(float*)>& get_floats, GLint* params, int count, bool color) {
+  float f[16];
   const GLenum before = error_;
   error_ = gl::NO_ERROR;
-  GetLightfv(light, pname, params ? f : nullptr);
+  get_floats(params ? f : nullptr);
   const GLenum e = error_;
   error_ = before;
   if (e != gl::NO_ERROR) return record_error(e);
-  for (int i = 0; i < light_value_count(pname); ++i)
-    params[i] = is_color_pname(pname) ? color_to_int(f[i]) : static_cast<GLint>(std::lround(f[i]));
+  for (int i = 0; i < count; ++i) params[i] = color ? color_to_int(f[i]) : static_cast<GLint>(std::lround(f[i]));
 }
 
 // ---------------------------------------------------------------- materials
@@ -297,15 +303,8 @@ void Context::GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
 }
 
 void Context::GetMaterialiv(GLenum face, GLenum pname, GLint* params) {
-  float f[4];
-  const GLenum before = error_;
-  error_ = gl::NO_ERROR;
-  GetMaterialfv(face, pname, params ? f : nullptr);
-  const GLenum e = error_;
-  error_ = before;
-  if (e != gl::NO_ERROR) return record_error(e);
-  for (int i = 0; i < material_value_count(pname); ++i)
-    params[i] = is_color_pname(pname) ? color_to_int(f[i]) : static_cast<GLint>(std::lround(f[i]));
+  get_as_ints([&](float* f) { GetMaterialfv(face, pname, f); }, params, material_value_count(pname),
+              is_color_pname(pname));
 }
 
 void Context::apply_color_material() {
@@ -575,14 +574,6 @@ void Context::GetFloatv(GLenum pname, GLfloat* params) {
 }
 
 void Context::GetIntegerv(GLenum pname, GLint* params) {
-  if (params == nullptr) return GetFloatv(pname, nullptr);
-  float f[16];
-  const GLenum before = error_;
-  error_ = gl::NO_ERROR;
-  GetFloatv(pname, f);
-  const GLenum e = error_;
-  error_ = before;
-  if (e != gl::NO_ERROR) return record_error(e);
   int n = 1;
   switch (pname) {
     case gl::MODELVIEW_MATRIX: case gl::PROJECTION_MATRIX: case gl::TEXTURE_MATRIX: n = 16; break;
@@ -591,7 +582,7 @@ void Context::GetIntegerv(GLenum pname, GLint* params) {
     default: break;
   }
   const bool color = pname == gl::CURRENT_COLOR || pname == gl::LIGHT_MODEL_AMBIENT;
-  for (int i = 0; i < n; ++i) params[i] = color ? color_to_int(f[i]) : static_cast<GLint>(std::lround(f[i]));
+  get_as_ints([&](float* f) { GetFloatv(pname, f); }, params, n, color);
 }
 
 }  // namespace ffl
