@@ -17,6 +17,7 @@ find_package(glm REQUIRED)
 add_library(ffl
   lib/state/state.cpp
   lib/state/context.cpp
+  lib/key/key.cpp
   lib/cpu/reference.cpp
   lib/script/parser.cpp
   lib/script/replay.cpp
@@ -24,6 +25,22 @@ add_library(ffl
   lib/script/capture.cpp
 )
 add_library(ffl::ffl ALIAS ffl)
+
+# The batch kernel is one source compiled per instruction set; lib/cpu/batch.cpp dispatches.
+option(FFL_ENABLE_SIMD "Compile the batch kernel for AVX2 and AVX-512 too (x86-64)" ON)
+target_sources(ffl PRIVATE lib/cpu/batch.cpp lib/cpu/batch_kernel_baseline.cpp)
+set(FFL_KERNEL_FLAGS -O3 -fno-math-errno -fno-trapping-math)
+set_source_files_properties(lib/cpu/batch_kernel_baseline.cpp PROPERTIES COMPILE_OPTIONS "${FFL_KERNEL_FLAGS}")
+if(FFL_ENABLE_SIMD AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_sources(ffl PRIVATE lib/cpu/batch_kernel_avx2.cpp lib/cpu/batch_kernel_avx512.cpp)
+  set_source_files_properties(lib/cpu/batch_kernel_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "${FFL_KERNEL_FLAGS};-mavx2;-mfma")
+  set_source_files_properties(lib/cpu/batch_kernel_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "${FFL_KERNEL_FLAGS};-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mfma;-mprefer-vector-width=512")
+  target_compile_definitions(ffl PRIVATE FFL_HAVE_X86_KERNELS)
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(ffl PUBLIC Threads::Threads)
 target_include_directories(ffl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -60,6 +77,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/unit/test_state.cpp
     compat_tests/unit/test_cpu.cpp
     compat_tests/unit/test_script.cpp
+    compat_tests/unit/test_batch.cpp
     compat_tests/harness/random_scene.cpp
     compat_tests/mesa/test_mesa_features.cpp
     compat_tests/mesa/test_mesa_random.cpp

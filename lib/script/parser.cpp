@@ -71,7 +71,7 @@ class Lexer {
       t.text = std::string(1, c);
       return true;
     }
-    error = std::string("unexpected character '") + c + "'";
+    error = "unexpected character '" + std::string(1, c) + "'";
     return false;
   }
 
@@ -238,7 +238,7 @@ class Parser {
 
   bool expect(const char* p) {
     if (!is_punct(p)) {
-      error_at(tok_.where, std::string("expected '") + p + "', found '" + describe(tok_) + "'");
+      error_at(tok_.where, "expected '" + std::string(p) + "', found '" + describe(tok_) + "'");
       return false;
     }
     return advance();

@@ -1,0 +1,203 @@
+// [batch]: every tier's accuracy contract against the long double reference, for every ISA
+// compiled and supported here; results independent of the thread count and the input layout.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ffl/batch.h"
+#include "ffl/capture.h"
+#include "ffl/cpu.h"
+#include "ffl/key.h"
+#include "ffl/script.h"
+#include "harness/random_scene.h"
+
+using namespace ffl;
+
+namespace {
+
+struct Scene {
+  LightingState state;
+  glm::mat4 modelview;
+  std::vector<float> positions, normals, colors;  // AoS: 4, 3, 4 floats per vertex
+  float max_exponent = 0;
+};
+
+// A random scene from the harness, with GL_NORMALIZE on: the contracts are for unit normals.
+Scene scene_for(std::uint64_t seed, int vertices = 64) {
+  test::RandomSceneOptions options;
+  options.vertices = vertices;
+  const ParseResult parsed = parse_script(test::random_scene(seed, options), "random.glc");
+  REQUIRE_FALSE(parsed.error);
+  Context ctx;
+  Capture capture;
+  CaptureListener listener(capture);
+  ctx.set_vertex_listener(&listener);
+  REQUIRE_FALSE(replay(parsed.script, ctx).error);
+  Scene s{capture.states.front(), capture.vertices.front().modelview, {}, {}, {}, 0};
+  s.state.normalize = true;
+  for (const CapturedVertex& v : capture.vertices) {
+    s.positions.insert(s.positions.end(), {v.position.x, v.position.y, v.position.z, v.position.w});
+    s.normals.insert(s.normals.end(), {v.normal.x, v.normal.y, v.normal.z});
+    s.colors.insert(s.colors.end(), {v.color.r, v.color.g, v.color.b, v.color.a});
+  }
+  s.max_exponent = std::max(s.state.front.shininess, s.state.back.shininess);
+  for (const Light& l : s.state.lights)
+    if (l.enabled && l.spot_cutoff != 180.0f) s.max_exponent = std::max(s.max_exponent, l.spot_exponent);
+  return s;
+}
+
+struct Outputs {
+  std::vector<float> fp, bp, fs, bs;
+  explicit Outputs(size_t n) : fp(4 * n), bp(4 * n), fs(4 * n), bs(4 * n) {}
+  BatchOutput view() { return {fp.data(), bp.data(), fs.data(), bs.data()}; }
+};
+
+// Largest error of a batch run against light_vertex<long double> on the same inputs.
+double batch_error(const Scene& s, Tier tier, Isa isa) {
+  const size_t n = s.normals.size() / 3;
+  BatchLighter lighter;
+  lighter.prepare(s.state, s.modelview, tier, isa);
+  Outputs out(n);
+  lighter.run(BatchInput::aos(n, s.positions.data(), 4, s.normals.data(), s.colors.data()), out.view());
+  double worst = 0;
+  for (size_t i = 0; i < n; ++i) {
+    VertexInput<long double> in;
+    in.position = Vec4<long double>(s.positions[4 * i], s.positions[4 * i + 1], s.positions[4 * i + 2], s.positions[4 * i + 3]);
+    in.normal = Vec3<long double>(s.normals[3 * i], s.normals[3 * i + 1], s.normals[3 * i + 2]);
+    in.color = Vec4<long double>(s.colors[4 * i], s.colors[4 * i + 1], s.colors[4 * i + 2], s.colors[4 * i + 3]);
+    in.modelview = Mat4<long double>(s.modelview);
+    const LitColors<long double> ref = light_vertex(s.state, in);
+    for (int c = 0; c < 4; ++c) {
+      worst = std::max(worst, std::abs(double(out.fp[4 * i + c]) - double(ref.front_primary[c])));
+      worst = std::max(worst, std::abs(double(out.bp[4 * i + c]) - double(ref.back_primary[c])));
+    }
+    for (int c = 0; c < 3; ++c) {
+      worst = std::max(worst, std::abs(double(out.fs[4 * i + c]) - double(ref.front_secondary[c])));
+      worst = std::max(worst, std::abs(double(out.bs[4 * i + c]) - double(ref.back_secondary[c])));
+    }
+  }
+  return worst;
+}
+
+double contract(Tier tier, float max_exponent) {
+  switch (tier) {
+    case Tier::Double: return 1e-7;  // the float output's rounding (half an ulp <= 3e-8) dominates
+    case Tier::Exact: return 2e-6 + 1.5e-7 * std::max(max_exponent, 1.0f);
+    case Tier::Fast: return 0.5 / 255;
+  }
+  return 0;
+}
+
+std::vector<Isa> compiled_isas() {
+  std::vector<Isa> out;
+  for (Isa isa : {Isa::Baseline, Isa::Avx2, Isa::Avx512})
+    if (isa_supported(isa)) out.push_back(isa);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("every tier meets its accuracy contract on every supported ISA", "[batch]") {
+  for (Isa isa : compiled_isas()) {
+    for (Tier tier : {Tier::Double, Tier::Exact, Tier::Fast}) {
+      double worst = 0, worst_ratio = 0;
+      for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+        const Scene s = scene_for(seed);
+        const double e = batch_error(s, tier, isa);
+        CAPTURE(isa_name(isa), tier_name(tier), seed, s.max_exponent, to_string(make_key(s.state)));
+        CHECK(e <= contract(tier, s.max_exponent));
+        worst = std::max(worst, e);
+        worst_ratio = std::max(worst_ratio, e / contract(tier, s.max_exponent));
+      }
+      test::report_measurement(std::string("batch ") + tier_name(tier) + "/" + isa_name(isa) +
+                                   " vs long double, max abs (300 random scenes, unit normals)",
+                               worst, "largest fraction of contract " + std::to_string(worst_ratio));
+    }
+  }
+}
+
+TEST_CASE("batch results do not depend on the thread count or the input layout", "[batch]") {
+  const Scene s = scene_for(7, 6);
+  // Repeat the scene's vertices to 20,000 so that several threads get several blocks each.
+  const size_t n = 20000, base = s.normals.size() / 3;
+  std::vector<float> pos(4 * n), nrm(3 * n), col(4 * n);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t k = i % base;
+    std::copy_n(&s.positions[4 * k], 4, &pos[4 * i]);
+    std::copy_n(&s.normals[3 * k], 3, &nrm[3 * i]);
+    std::copy_n(&s.colors[4 * k], 4, &col[4 * i]);
+    pos[4 * i] += 1e-4f * static_cast<float>(i % 97);
+  }
+  for (Isa isa : compiled_isas()) {
+    for (Tier tier : {Tier::Exact, Tier::Fast}) {
+      CAPTURE(isa_name(isa), tier_name(tier));
+      BatchLighter lighter;
+      lighter.prepare(s.state, s.modelview, tier, isa);
+      const BatchInput aos = BatchInput::aos(n, pos.data(), 4, nrm.data(), col.data());
+      Outputs one(n), three(n);
+      lighter.run(aos, one.view(), 1);
+      lighter.run(aos, three.view(), 3);
+      CHECK(one.fp == three.fp);
+      CHECK(one.bp == three.bp);
+      CHECK(one.fs == three.fs);
+      // The same data as separate arrays.
+      std::vector<float> c[11];
+      for (size_t i = 0; i < n; ++i) {
+        for (int k = 0; k < 4; ++k) c[k].push_back(pos[4 * i + k]);
+        for (int k = 0; k < 3; ++k) c[4 + k].push_back(nrm[3 * i + k]);
+        for (int k = 0; k < 4; ++k) c[7 + k].push_back(col[4 * i + k]);
+      }
+      BatchInput soa = BatchInput::soa(n, c[0].data(), c[1].data(), c[2].data(), c[4].data(), c[5].data(), c[6].data(),
+                                       c[7].data(), c[8].data(), c[9].data(), c[10].data());
+      soa.position[3] = {c[3].data(), 1};
+      Outputs split(n);
+      lighter.run(soa, split.view(), 2);
+      CHECK(one.fp == split.fp);
+      CHECK(one.bs == split.bs);
+    }
+  }
+}
+
+TEST_CASE("RGBA8 outputs are the float outputs rounded to nearest", "[batch]") {
+  const Scene s = scene_for(11);
+  const size_t n = s.normals.size() / 3;
+  BatchLighter lighter;
+  lighter.prepare(s.state, s.modelview, Tier::Exact);
+  Outputs f(n);
+  std::vector<std::uint8_t> fp8(4 * n), bs8(4 * n);
+  BatchOutput out = f.view();
+  out.front_primary_rgba8 = fp8.data();
+  out.back_secondary_rgba8 = bs8.data();
+  lighter.run(BatchInput::aos(n, s.positions.data(), 4, s.normals.data(), s.colors.data()), out);
+  for (size_t i = 0; i < 4 * n; ++i) {
+    CHECK(int(fp8[i]) == int(std::lround(f.fp[i] * 255.0f)));
+    CHECK(int(bs8[i]) == int(std::lround(f.bs[i] * 255.0f)));
+  }
+}
+
+TEST_CASE("the plan picks a kernel per light from the key", "[batch][key]") {
+  LightingState s;
+  s.lighting = true;
+  s.lights[0].enabled = true;
+  s.lights[1].enabled = true;
+  s.lights[1].position = {1, 2, 3, 1};
+  s.lights[1].spot_cutoff = 30;
+  s.lights[1].linear_attenuation = 0.5f;
+  const ShadingKey key = make_key(s);
+  REQUIRE(key.lights.size() == 2);
+  CHECK_FALSE(key.lights[0].positional);
+  CHECK_FALSE(key.lights[0].specular);  // material specular is 0 by default
+  CHECK(key.lights[1].positional);
+  CHECK(key.lights[1].spot);
+  CHECK(key.lights[1].attenuated);
+  CHECK_FALSE(key.lights[1].diffuse);  // GL_LIGHT1's diffuse is 0 by default
+  CHECK(to_string(key) ==
+        "light0(directional,no_ambient,no_specular) light1(positional,spot,attenuated,no_ambient,no_diffuse,no_specular)");
+  LightingState t = s;
+  t.lights[0].diffuse = glm::vec4(0.5f);  // a value, not a decision: same key
+  CHECK(make_key(t) == key);
+  CHECK(ShadingKeyHash{}(make_key(t)) == ShadingKeyHash{}(key));
+  t.model.two_side = true;
+  CHECK_FALSE(make_key(t) == key);
+}

@@ -1,0 +1,104 @@
+// CPU stage: batch lighting of N vertices that share one LightingState and modelview. The
+// state is planned once (prepare), which picks per-light kernels from the ShadingKey and the
+// instruction set; run() then streams vertices through them, in blocks, optionally on threads.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "ffl/state.h"
+
+namespace ffl {
+
+// Precision tiers and their accuracy contracts, as absolute error per channel of the clamped
+// colours against light_vertex<long double>, for unit-length eye normals (GL_NORMALIZE, or unit
+// normals under a rotation-only modelview) and shininess/spot exponent up to 128. Pinned by the
+// [batch] tests and measured by `ffl bench`.
+enum class Tier {
+  // Reference-grade: double arithmetic throughout, std::pow/std::sqrt. Max error 1e-7, which is
+  // the rounding of the float outputs (half an ulp, <= 3e-8 below 1).
+  Double,
+  // float arithmetic with a polynomial pow accurate to ~2 ulp in log2 and exp2. The error is
+  // dominated by float rounding of n.h, which pow multiplies by the exponent:
+  //   max error <= 2e-6 + 1.5e-7 * max(shininess, spot exponent).  (2.1e-5 at 128)
+  Exact,
+  // Low-degree pow and a Newton-refined reciprocal square root. Max error 0.5/255 (1.96e-3).
+  Fast,
+};
+
+const char* tier_name(Tier tier);
+
+// Instruction sets the kernels are compiled for; run() uses the best the CPU has unless told.
+enum class Isa { Baseline, Avx2, Avx512 };
+const char* isa_name(Isa isa);
+bool isa_supported(Isa isa);
+Isa best_isa();
+
+// One vertex attribute component: element i is data[i * stride]. SoA arrays have stride 1;
+// interleaved (AoS) data points each component at its offset with the vertex size as stride.
+struct Strided {
+  const float* data = nullptr;
+  std::ptrdiff_t stride = 1;
+  float operator[](std::size_t i) const { return data[static_cast<std::ptrdiff_t>(i) * stride]; }
+};
+
+struct BatchInput {
+  std::size_t count = 0;
+  Strided position[4];  // x, y, z, w (w may be null: 1)
+  Strided normal[3];
+  Strided color[4];     // optional (null: the current colour below); used by GL_COLOR_MATERIAL
+  glm::vec4 current_color{1.0f};
+
+  // Interleaved positions (3 or 4 floats each), normals (3 floats), optional RGBA colours.
+  static BatchInput aos(std::size_t count, const float* positions, int position_components, const float* normals,
+                        const float* colors = nullptr);
+  // Separate arrays per component.
+  static BatchInput soa(std::size_t count, const float* x, const float* y, const float* z, const float* nx,
+                        const float* ny, const float* nz, const float* r = nullptr, const float* g = nullptr,
+                        const float* b = nullptr, const float* a = nullptr);
+};
+
+// Any pointer may be null to skip that output. Float outputs are RGBA (4 floats per vertex;
+// secondary alpha is written as 0, as GL stores it); 8-bit outputs are RGBA8 rounded to nearest.
+struct BatchOutput {
+  float* front_primary = nullptr;
+  float* back_primary = nullptr;
+  float* front_secondary = nullptr;
+  float* back_secondary = nullptr;
+  std::uint8_t* front_primary_rgba8 = nullptr;
+  std::uint8_t* back_primary_rgba8 = nullptr;
+  std::uint8_t* front_secondary_rgba8 = nullptr;
+  std::uint8_t* back_secondary_rgba8 = nullptr;
+};
+
+struct BatchPlanData;  // lib/cpu/batch_plan.h
+
+class BatchLighter {
+ public:
+  BatchLighter();
+  ~BatchLighter();
+  BatchLighter(BatchLighter&&) noexcept;
+  BatchLighter& operator=(BatchLighter&&) noexcept;
+
+  // Plans the state once: the kernels, the constants, the instruction set. Call again after any
+  // state change; run() never re-examines the state.
+  void prepare(const LightingState& state, const glm::mat4& modelview, Tier tier, Isa isa = best_isa());
+
+  // Lights input.count vertices. Blocks are split between `threads` workers at fixed block
+  // boundaries, so the results do not depend on the thread count.
+  void run(const BatchInput& input, const BatchOutput& output, int threads = 1) const;
+
+  Tier tier() const;
+  Isa isa() const;
+  // The kernels chosen, for logs and bench output ("dir1: light0 directional+half-vector").
+  std::string describe() const;
+
+ private:
+  std::unique_ptr<BatchPlanData> plan_;
+};
+
+}  // namespace ffl

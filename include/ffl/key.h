@@ -1,0 +1,69 @@
+// Key stage: the decisions derived from a LightingState that generated code or a batch kernel
+// branches on. Values (colours, positions, exponents) are not in the key; they are uniforms or
+// kernel constants. Two states with equal keys run the same code.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ffl/state.h"
+
+namespace ffl {
+
+// Bits of one enabled light. Maps to Mesa's ffvertex_prog state_key.unit[i] where noted.
+//
+// | bit          | meaning                                                        | Mesa state_key            |
+// |--------------|----------------------------------------------------------------|---------------------------|
+// | positional   | w != 0: VP from the vertex, distance available                 | !light_eyepos3_is_zero    |
+// | spot         | cutoff != 180: spot factor computed                            | !light_spotcutoff_is_180  |
+// | attenuated   | positional and (k0,k1,k2) != (1,0,0)                           | light_attenuated          |
+// | ambient      | a_cl * a_cm can be non-zero on a lit face                      | (none)                    |
+// | diffuse      | d_cl * d_cm can be non-zero on a lit face                      | (none)                    |
+// | specular     | s_cl * s_cm can be non-zero on a lit face                      | (none)                    |
+//
+// IMPORTANT: a new bit must be set in make_key(), printed by to_string(), packed by words(),
+// and honoured by every consumer (lib/cpu batch plan, lib/glsl generator).
+struct LightKey {
+  std::uint8_t index = 0;  // GL_LIGHT0 + index
+  bool positional = false;
+  bool spot = false;
+  bool attenuated = false;
+  bool ambient = false;
+  bool diffuse = false;
+  bool specular = false;
+
+  bool operator==(const LightKey&) const = default;
+};
+
+// Which material parameters follow the current colour, per face (Mesa: light_color_material_mask).
+struct ColorMaterialKey {
+  bool emission = false, ambient = false, diffuse = false, specular = false;
+  bool any() const { return emission || ambient || diffuse || specular; }
+  bool operator==(const ColorMaterialKey&) const = default;
+};
+
+struct ShadingKey {
+  bool lighting = false;           // Mesa: light_global_enabled
+  bool two_side = false;           // light_twoside
+  bool local_viewer = false;       // light_local_viewer
+  bool separate_specular = false;  // separate_specular
+  bool normalize = false;          // normalize
+  bool rescale_normal = false;     // rescale_normals (only when normalize is off)
+  ColorMaterialKey color_material[2];  // front, back
+  std::vector<LightKey> lights;        // enabled lights only, in index order
+
+  bool any_specular() const;
+  bool operator==(const ShadingKey&) const = default;
+  // The key packed into words, for hashing and caches (never raw struct bytes).
+  std::vector<std::uint64_t> words() const;
+};
+
+ShadingKey make_key(const LightingState& state);
+std::string to_string(const ShadingKey& key);
+
+struct ShadingKeyHash {
+  size_t operator()(const ShadingKey& key) const;
+};
+
+}  // namespace ffl

@@ -1,0 +1,221 @@
+// CPU stage: BatchLighter. prepare() turns a LightingState into a plan (constants in double,
+// one kernel per light chosen from its key bits, one ISA); run() splits the vertices into
+// fixed blocks and hands them to threads. The only place that picks an ISA.
+#include "ffl/batch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <thread>
+#include <vector>
+
+#include "batch_plan.h"
+
+namespace ffl {
+
+const char* tier_name(Tier tier) {
+  switch (tier) {
+    case Tier::Double: return "double";
+    case Tier::Exact: return "exact";
+    case Tier::Fast: return "fast";
+  }
+  return "?";
+}
+
+const char* isa_name(Isa isa) {
+  switch (isa) {
+    case Isa::Baseline: return "baseline";
+    case Isa::Avx2: return "avx2";
+    case Isa::Avx512: return "avx512";
+  }
+  return "?";
+}
+
+bool isa_supported(Isa isa) {
+#if defined(__x86_64__) && defined(FFL_HAVE_X86_KERNELS)
+  __builtin_cpu_init();
+  switch (isa) {
+    case Isa::Baseline: return true;
+    case Isa::Avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case Isa::Avx512:
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+             __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+  }
+  return false;
+#else
+  return isa == Isa::Baseline;
+#endif
+}
+
+Isa best_isa() {
+  for (Isa isa : {Isa::Avx512, Isa::Avx2})
+    if (isa_supported(isa)) return isa;
+  return Isa::Baseline;
+}
+
+int light_kernel_index(bool positional, bool spot, bool specular, bool local_viewer, bool two_side) {
+  return int(positional) | int(spot) << 1 | int(specular) << 2 | int(local_viewer) << 3 | int(two_side) << 4;
+}
+
+BatchInput BatchInput::aos(std::size_t count, const float* positions, int position_components, const float* normals,
+                           const float* colors) {
+  BatchInput in;
+  in.count = count;
+  for (int c = 0; c < std::min(position_components, 4); ++c) in.position[c] = {positions + c, position_components};
+  for (int c = 0; c < 3; ++c) in.normal[c] = {normals + c, 3};
+  if (colors)
+    for (int c = 0; c < 4; ++c) in.color[c] = {colors + c, 4};
+  return in;
+}
+
+BatchInput BatchInput::soa(std::size_t count, const float* x, const float* y, const float* z, const float* nx,
+                           const float* ny, const float* nz, const float* r, const float* g, const float* b,
+                           const float* a) {
+  BatchInput in;
+  in.count = count;
+  in.position[0] = {x, 1};
+  in.position[1] = {y, 1};
+  in.position[2] = {z, 1};
+  in.normal[0] = {nx, 1};
+  in.normal[1] = {ny, 1};
+  in.normal[2] = {nz, 1};
+  if (r && g && b && a) {
+    in.color[0] = {r, 1};
+    in.color[1] = {g, 1};
+    in.color[2] = {b, 1};
+    in.color[3] = {a, 1};
+  }
+  return in;
+}
+
+namespace {
+
+void store3(double out[3], const glm::dvec3& v) {
+  out[0] = v.x;
+  out[1] = v.y;
+  out[2] = v.z;
+}
+
+glm::dvec3 unit(const glm::dvec3& v) {
+  const double len = glm::length(v);
+  return len > 0 ? v / len : v;
+}
+
+BlockFunction block_for(Isa isa, Tier tier, bool lighting) {
+  switch (isa) {
+#if defined(FFL_HAVE_X86_KERNELS)
+    case Isa::Avx2: return block_function_avx2(tier, lighting);
+    case Isa::Avx512: return block_function_avx512(tier, lighting);
+#endif
+    default: return block_function_baseline(tier, lighting);
+  }
+}
+
+}  // namespace
+
+BatchLighter::BatchLighter() : plan_(std::make_unique<BatchPlanData>()) {}
+BatchLighter::~BatchLighter() = default;
+BatchLighter::BatchLighter(BatchLighter&&) noexcept = default;
+BatchLighter& BatchLighter::operator=(BatchLighter&&) noexcept = default;
+Tier BatchLighter::tier() const { return plan_->tier; }
+Isa BatchLighter::isa() const { return plan_->isa; }
+
+void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, Tier tier, Isa isa) {
+  BatchPlanData p;
+  p.tier = tier;
+  p.isa = isa_supported(isa) ? isa : Isa::Baseline;
+  p.key = make_key(s);
+  p.lighting = s.lighting;
+  p.faces = p.key.two_side ? 2 : 1;
+  const glm::dmat4 mv(modelview);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) p.modelview[c * 4 + r] = mv[c][r];
+  p.affine = mv[0][3] == 0 && mv[1][3] == 0 && mv[2][3] == 0 && mv[3][3] == 1;
+  // n_eye = transpose(M3^-1) n (section 2.11.3); rescale by the third row of M3^-1.
+  const glm::dmat3 inv = glm::inverse(glm::dmat3(mv));
+  const glm::dmat3 normal_matrix = glm::transpose(inv);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) p.normal_matrix[c * 3 + r] = normal_matrix[c][r];
+  p.normalize = p.key.normalize;
+  if (p.key.rescale_normal) {
+    const double len = glm::length(glm::dvec3(inv[0][2], inv[1][2], inv[2][2]));
+    p.normal_scale = len > 0 ? 1 / len : 1;
+  }
+  p.local_viewer = p.key.local_viewer;
+  p.separate_specular = p.key.separate_specular;
+  p.color_material[0] = p.key.color_material[0];
+  p.color_material[1] = p.key.color_material[1];
+  store3(p.scene_ambient, glm::dvec3(glm::dvec4(s.model.ambient)));
+  for (int f = 0; f < p.faces; ++f) {
+    const Material& m = s.material(f == 1);
+    store3(p.emission[f], glm::dvec3(glm::dvec4(m.emission)));
+    store3(p.ambient_material[f], glm::dvec3(glm::dvec4(m.ambient)));
+    p.alpha[f] = m.diffuse.a;
+    p.shininess[f] = m.shininess;
+  }
+
+  for (const LightKey& lk : p.key.lights) {
+    const Light& light = s.lights[lk.index];
+    PlannedLight l;
+    const glm::dvec4 P(light.position);
+    if (lk.positional) {
+      store3(l.position, glm::dvec3(P) / P.w);
+    } else {
+      const glm::dvec3 VP = unit(glm::dvec3(P));
+      store3(l.position, VP);
+      store3(l.half, unit(VP + glm::dvec3(0, 0, 1)));
+    }
+    l.attenuated = lk.attenuated;
+    l.k[0] = light.constant_attenuation;
+    l.k[1] = light.linear_attenuation;
+    l.k[2] = light.quadratic_attenuation;
+    if (lk.spot) {
+      store3(l.spot_direction, unit(glm::dvec3(light.spot_direction)));
+      l.cos_cutoff = std::cos(double(light.spot_cutoff) * std::numbers::pi / 180.0);
+      l.spot_exponent = light.spot_exponent;
+    }
+    for (int f = 0; f < p.faces; ++f) {
+      const Material& m = s.material(f == 1);
+      const ColorMaterialKey& cm = p.color_material[f];
+      const glm::dvec3 a_cl(glm::dvec4(light.ambient)), d_cl(glm::dvec4(light.diffuse)),
+          s_cl(glm::dvec4(light.specular));
+      store3(l.ambient[f], cm.ambient ? a_cl : a_cl * glm::dvec3(glm::dvec4(m.ambient)));
+      store3(l.diffuse[f], cm.diffuse ? d_cl : d_cl * glm::dvec3(glm::dvec4(m.diffuse)));
+      store3(l.specular[f], cm.specular ? s_cl : s_cl * glm::dvec3(glm::dvec4(m.specular)));
+    }
+    l.kernel = light_kernel_index(lk.positional, lk.spot, lk.specular, p.local_viewer, p.faces == 2);
+    p.lights.push_back(l);
+  }
+  p.block = block_for(p.isa, tier, p.lighting);
+  *plan_ = std::move(p);
+}
+
+void BatchLighter::run(const BatchInput& input, const BatchOutput& output, int threads) const {
+  const BatchPlanData& p = *plan_;
+  const std::size_t blocks = (input.count + kBlockSize - 1) / kBlockSize;
+  auto work = [&](std::size_t first_block, std::size_t end_block) {
+    for (std::size_t blk = first_block; blk < end_block; ++blk) {
+      const std::size_t first = blk * kBlockSize;
+      p.block(p, input, first, std::min(kBlockSize, input.count - first), output);
+    }
+  };
+  const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(blocks, 1));
+  if (workers == 1) return work(0, blocks);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 0; t < workers; ++t)
+    pool.emplace_back(work, blocks * t / workers, blocks * (t + 1) / workers);
+  for (std::thread& th : pool) th.join();
+}
+
+std::string BatchLighter::describe() const {
+  const BatchPlanData& p = *plan_;
+  std::string s = std::string(tier_name(p.tier)) + "/" + isa_name(p.isa) + ": " + to_string(p.key);
+  for (const PlannedLight& l : p.lights) {
+    const bool positional = l.kernel & 1, spot = l.kernel & 2, local = l.kernel & 8;
+    if (!positional && !local && (l.kernel & 4)) s += " [directional, half vector precomputed]";
+    (void)spot;
+  }
+  return s;
+}
+
+}  // namespace ffl
