@@ -55,6 +55,7 @@ if(FFL_BUILD_TOOLS OR FFL_BUILD_COMPAT_TESTS)
   add_library(ffl_backends
     tools/backends/osmesa_reference.cpp
     tools/backends/shade.cpp
+    tools/backends/osmesa_throughput.cpp
   )
   target_include_directories(ffl_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/backends)
   target_link_libraries(ffl_backends PUBLIC ffl PkgConfig::OSMESA)
@@ -62,7 +63,7 @@ if(FFL_BUILD_TOOLS OR FFL_BUILD_COMPAT_TESTS)
 endif()
 
 if(FFL_BUILD_TOOLS)
-  add_executable(ffl_cli tools/ffl/main.cpp)
+  add_executable(ffl_cli tools/ffl/main.cpp tools/ffl/bench.cpp tools/ffl/glm_baseline.cpp)
   set_target_properties(ffl_cli PROPERTIES OUTPUT_NAME ffl)
   target_link_libraries(ffl_cli PRIVATE ffl_backends)
   target_compile_options(ffl_cli PRIVATE -Wall -Wextra)

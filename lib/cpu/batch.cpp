@@ -136,7 +136,7 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
   const glm::dmat3 normal_matrix = glm::transpose(inv);
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) p.normal_matrix[c * 3 + r] = normal_matrix[c][r];
-  p.normalize = p.key.normalize;
+  p.normalize = p.key.normalize;  // normal_scale stays 1 then: scaling before normalising is moot
   if (p.key.rescale_normal) {
     const double len = glm::length(glm::dvec3(inv[0][2], inv[1][2], inv[2][2]));
     p.normal_scale = len > 0 ? 1 / len : 1;
@@ -165,7 +165,6 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
       store3(l.position, VP);
       store3(l.half, unit(VP + glm::dvec3(0, 0, 1)));
     }
-    l.attenuated = lk.attenuated;
     l.k[0] = light.constant_attenuation;
     l.k[1] = light.linear_attenuation;
     l.k[2] = light.quadratic_attenuation;

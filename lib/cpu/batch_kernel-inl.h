@@ -3,13 +3,15 @@
 // includes this file inside its own namespace (FFL_KERNEL_NAMESPACE) and compiles it with that
 // ISA's flags; the loops vectorise there. No include guard: that is the point.
 //
-// Per light, the kernel is specialised on (positional, spot, specular, local viewer, two-sided);
-// attenuation and colour material are loop-invariant flags the compiler unswitches.
+// Per light, the kernel is specialised on (positional, spot, specular, local viewer, two-sided).
+// Attenuation and colour material are arithmetic, not branches: GCC 12 vectorises none of these
+// loops with a runtime branch or a bool select in the body (checked with -fopt-info-vec).
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <utility>
 
 #include "batch_plan.h"
@@ -23,6 +25,12 @@ struct Math {
   static T pow(T x, T y) {
     if constexpr (kTier == Tier::Double) return x > T(0) ? std::pow(x, y) : (y == T(0) ? T(1) : T(0));
     else return fast_math::pow_nonnegative<kTier == Tier::Exact>(x, y);
+  }
+  // max(n.h, 0)^s, held below inf so that a light with att * spot = 0 adds exactly 0 (0 * inf
+  // would be NaN), as the reference's skip does. It only bites where the power overflowed.
+  static T specular_power(T n_dot_h, T s) {
+    const T p = pow(n_dot_h > T(0) ? n_dot_h : T(0), s);
+    return p < std::numeric_limits<T>::max() ? p : std::numeric_limits<T>::max();
   }
   static T rsqrt(T x) {
     if constexpr (kTier == Tier::Double) return T(1) / std::sqrt(x);
@@ -41,25 +49,49 @@ struct Block {
   alignas(64) T spec[2][3][kBlockSize];
 };
 
-// The three colour terms of one light for one face: constant, or light colour x vertex colour.
+// The three colour terms of one light for one face, each a constant times a per-vertex factor
+// k * colour + (1 - k): k = 1 where colour material tracks that parameter (the factor is exactly
+// the colour), k = 0 where it does not (exactly 1, for finite colours). Scalars only, and no
+// select: either would stop the vertex loop from vectorising.
 template <class T>
 struct Terms {
   T a[3], d[3], s[3];
-  bool cm_a, cm_d, cm_s;
+  T ka, kd, ks;
 };
 
 template <class T>
 Terms<T> terms_for(const BatchPlanData& p, const PlannedLight& l, int face) {
   Terms<T> t;
+  const ColorMaterialKey& cm = p.color_material[face];
   for (int c = 0; c < 3; ++c) {
     t.a[c] = T(l.ambient[face][c]);
     t.d[c] = T(l.diffuse[face][c]);
     t.s[c] = T(l.specular[face][c]);
   }
-  t.cm_a = p.color_material[face].ambient;
-  t.cm_d = p.color_material[face].diffuse;
-  t.cm_s = p.color_material[face].specular;
+  t.ka = cm.ambient ? T(1) : T(0);
+  t.kd = cm.diffuse ? T(1) : T(0);
+  t.ks = cm.specular ? T(1) : T(0);
   return t;
+}
+
+// One light's contribution to one face of vertex i. Channels are written out: a loop over them
+// here would become the inner loop. The sums come as restrict pointers so the compiler can
+// prove they do not alias.
+template <class T, bool kSpecular>
+[[gnu::always_inline]] inline void accumulate(T* __restrict out_r, T* __restrict out_g, T* __restrict out_b,
+                                              T* __restrict out_sr, T* __restrict out_sg, T* __restrict out_sb,
+                                              std::size_t i, const Terms<T>& t, T cr, T cg, T cb, T att,
+                                              T diff, T spec) {
+  const T ia = T(1) - t.ka, id = T(1) - t.kd;
+  out_r[i] += att * (t.a[0] * (t.ka * cr + ia) + diff * t.d[0] * (t.kd * cr + id));
+  out_g[i] += att * (t.a[1] * (t.ka * cg + ia) + diff * t.d[1] * (t.kd * cg + id));
+  out_b[i] += att * (t.a[2] * (t.ka * cb + ia) + diff * t.d[2] * (t.kd * cb + id));
+  if constexpr (kSpecular) {
+    const T k = att * spec, is = T(1) - t.ks;
+    out_sr[i] += k * t.s[0] * (t.ks * cr + is);
+    out_sg[i] += k * t.s[1] * (t.ks * cg + is);
+    out_sb[i] += k * t.s[2] * (t.ks * cb + is);
+  }
 }
 
 template <class T, Tier kTier, bool kPositional, bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide>
@@ -70,40 +102,62 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   const T Sx = T(l.spot_direction[0]), Sy = T(l.spot_direction[1]), Sz = T(l.spot_direction[2]);
   const T cos_cutoff = T(l.cos_cutoff), spot_exponent = T(l.spot_exponent);
   const T k0 = T(l.k[0]), k1 = T(l.k[1]), k2 = T(l.k[2]);
-  const bool attenuated = l.attenuated;
-  const Terms<T> f = terms_for<T>(p, l, 0);
-  const Terms<T> k = terms_for<T>(p, l, kTwoSide ? 1 : 0);
+  const Terms<T> front = terms_for<T>(p, l, 0);
+  const Terms<T> back = terms_for<T>(p, l, kTwoSide ? 1 : 0);
+  const T* __restrict cr = b.cr;
+  const T* __restrict cg = b.cg;
+  const T* __restrict cb = b.cb;
   const T s_front = T(p.shininess[0]), s_back = T(p.shininess[kTwoSide ? 1 : 0]);
+  const T* __restrict vx = b.vx;
+  const T* __restrict vy = b.vy;
+  const T* __restrict vz = b.vz;
+  const T* __restrict nx = b.nx;
+  const T* __restrict ny = b.ny;
+  const T* __restrict nz = b.nz;
+  T* __restrict fr = b.pri[0][0];
+  T* __restrict fg = b.pri[0][1];
+  T* __restrict fb = b.pri[0][2];
+  T* __restrict fsr = b.spec[0][0];
+  T* __restrict fsg = b.spec[0][1];
+  T* __restrict fsb = b.spec[0][2];
+  T* __restrict kr = b.pri[1][0];
+  T* __restrict kg = b.pri[1][1];
+  T* __restrict kb = b.pri[1][2];
+  T* __restrict ksr = b.spec[1][0];
+  T* __restrict ksg = b.spec[1][1];
+  T* __restrict ksb = b.spec[1][2];
 
   for (std::size_t i = 0; i < n; ++i) {
     T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
     if constexpr (kPositional) {
-      VPx = Px - b.vx[i];
-      VPy = Py - b.vy[i];
-      VPz = Pz - b.vz[i];
+      VPx = Px - vx[i];
+      VPy = Py - vy[i];
+      VPz = Pz - vz[i];
       const T d2 = VPx * VPx + VPy * VPy + VPz * VPz;
       const T inv_d = d2 > T(0) ? M::rsqrt(d2) : T(0);
       VPx *= inv_d;
       VPy *= inv_d;
       VPz *= inv_d;
-      if (attenuated) att = T(1) / (k0 + k1 * (d2 * inv_d) + k2 * d2);
+      // Always computed: for an unattenuated light k = (1,0,0) gives exactly 1, and a branch on
+      // the attenuated bit here would keep the loop from vectorising.
+      att = T(1) / (k0 + k1 * (d2 * inv_d) + k2 * d2);
     }
     if constexpr (kSpot) {
       const T c = -(VPx * Sx + VPy * Sy + VPz * Sz);
       att *= c >= cos_cutoff ? M::pow(c > T(0) ? c : T(0), spot_exponent) : T(0);
     }
-    const T n_dot_VP = b.nx[i] * VPx + b.ny[i] * VPy + b.nz[i] * VPz;
+    const T n_dot_VP = nx[i] * VPx + ny[i] * VPy + nz[i] * VPz;
     T n_dot_h = T(0);
     if constexpr (kSpecular) {
       T hx = Hx, hy = Hy, hz = Hz;
       if constexpr (kPositional || kLocalViewer) {
         T ex = T(0), ey = T(0), ez = T(1);
         if constexpr (kLocalViewer) {
-          const T e2 = b.vx[i] * b.vx[i] + b.vy[i] * b.vy[i] + b.vz[i] * b.vz[i];
+          const T e2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
           const T inv_e = e2 > T(0) ? M::rsqrt(e2) : T(0);
-          ex = -b.vx[i] * inv_e;
-          ey = -b.vy[i] * inv_e;
-          ez = -b.vz[i] * inv_e;
+          ex = -vx[i] * inv_e;
+          ey = -vy[i] * inv_e;
+          ez = -vz[i] * inv_e;
         }
         hx = VPx + ex;
         hy = VPy + ey;
@@ -114,28 +168,20 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
         hy *= inv_h;
         hz *= inv_h;
       }
-      n_dot_h = b.nx[i] * hx + b.ny[i] * hy + b.nz[i] * hz;
+      n_dot_h = nx[i] * hx + ny[i] * hy + nz[i] * hz;
     }
-    // A light with att * spot = 0 adds nothing, even where its specular term overflowed.
-    const bool lit = att != T(0);
-    const T color[3] = {b.cr[i], b.cg[i], b.cb[i]};
-
-    auto face = [&](int fi, const Terms<T>& t, T ndvp, T ndh, T shininess) {
-      const T diff = ndvp > T(0) ? ndvp : T(0);
+    {
+      const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
       T spec = T(0);
-      if constexpr (kSpecular) spec = ndvp > T(0) ? M::pow(ndh > T(0) ? ndh : T(0), shininess) : T(0);
-      for (int c = 0; c < 3; ++c) {
-        const T a = t.cm_a ? t.a[c] * color[c] : t.a[c];
-        const T d = t.cm_d ? t.d[c] * color[c] : t.d[c];
-        b.pri[fi][c][i] += lit ? att * (a + diff * d) : T(0);
-        if constexpr (kSpecular) {
-          const T s = t.cm_s ? t.s[c] * color[c] : t.s[c];
-          b.spec[fi][c][i] += lit ? att * spec * s : T(0);
-        }
-      }
-    };
-    face(0, f, n_dot_VP, n_dot_h, s_front);
-    if constexpr (kTwoSide) face(1, k, -n_dot_VP, -n_dot_h, s_back);
+      if constexpr (kSpecular) spec = n_dot_VP > T(0) ? M::specular_power(n_dot_h, s_front) : T(0);
+      accumulate<T, kSpecular>(fr, fg, fb, fsr, fsg, fsb, i, front, cr[i], cg[i], cb[i], att, diff, spec);
+    }
+    if constexpr (kTwoSide) {
+      const T diff = n_dot_VP < T(0) ? -n_dot_VP : T(0);
+      T spec = T(0);
+      if constexpr (kSpecular) spec = n_dot_VP < T(0) ? M::specular_power(-n_dot_h, s_back) : T(0);
+      accumulate<T, kSpecular>(kr, kg, kb, ksr, ksg, ksb, i, back, cr[i], cg[i], cb[i], att, diff, spec);
+    }
   }
 }
 
@@ -154,61 +200,100 @@ constexpr auto make_kernel_table(std::integer_sequence<int, kIndices...>) {
   return std::array<LightKernel<T, kTier>, sizeof...(kIndices)>{kernel_at<T, kTier, kIndices>()...};
 }
 
+// Copies `count` components of vertices [first, first + n) into SoA arrays. Interleaved data
+// (component c at base + c, stride = count) and separate arrays (stride 1) take loops with a
+// constant stride, which vectorise; anything else takes the general strided copy.
+template <class T, int kStride>
+void deinterleave(const float* __restrict base, int count, std::size_t n, const std::array<T*, 4>& dst) {
+  for (int c = 0; c < count; ++c) {
+    T* __restrict d = dst[c];
+    const float* __restrict src = base + c;
+    for (std::size_t i = 0; i < n; ++i) d[i] = T(src[kStride * i]);
+  }
+}
+
+template <class T>
+void gather_components(const Strided* src, int count, std::size_t first, std::size_t n, const std::array<T*, 4>& dst) {
+  bool interleaved = true;
+  for (int c = 0; c < count; ++c)
+    interleaved = interleaved && src[c].data == src[0].data + c && src[c].stride == count;
+  const float* base = src[0].data + static_cast<std::ptrdiff_t>(first) * src[0].stride;
+  if (interleaved && count == 3) return deinterleave<T, 3>(base, 3, n, dst);
+  if (interleaved && count == 4) return deinterleave<T, 4>(base, 4, n, dst);
+  for (int c = 0; c < count; ++c) {
+    const float* __restrict from = src[c].data + static_cast<std::ptrdiff_t>(first) * src[c].stride;
+    T* __restrict d = dst[c];
+    if (src[c].stride == 1) {
+      for (std::size_t i = 0; i < n; ++i) d[i] = T(from[i]);
+    } else {
+      const std::ptrdiff_t stride = src[c].stride;
+      for (std::size_t i = 0; i < n; ++i) d[i] = T(from[static_cast<std::ptrdiff_t>(i) * stride]);
+    }
+  }
+}
+
 template <class T, Tier kTier>
 void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, std::size_t n, const BatchOutput& out) {
   using M = Math<T, kTier>;
   static constexpr auto kKernels = make_kernel_table<T, kTier>(std::make_integer_sequence<int, 32>());
   static thread_local Block<T> b;
 
-  // Eye-space position (dehomogenised, section 2.14.1) and normal (section 2.11.3).
+  // 1. Copy the block's attributes into SoA arrays (strided reads, whatever the layout), then
+  // 2. transform them in place: eye-space position, dehomogenised (section 2.14.1), and normal
+  // (section 2.11.3). Keeping the strides out of the arithmetic lets step 2 vectorise.
+  const bool has_w = in.position[3].data != nullptr;
+  gather_components<T>(in.position, has_w ? 4 : 3, first, n, {b.vx, b.vy, b.vz, b.ca});  // ca: free until colours
+  gather_components<T>(in.normal, 3, first, n, {b.nx, b.ny, b.nz, nullptr});
+
   T mv[16], nm[9];
   for (int i = 0; i < 16; ++i) mv[i] = T(p.modelview[i]);
   for (int i = 0; i < 9; ++i) nm[i] = T(p.normal_matrix[i]);
-  const bool has_w = in.position[3].data != nullptr;
+  const bool divide = !p.affine || has_w;
+  const bool normalize = p.normalize;
+  const T normal_scale = T(p.normal_scale);
+  T* __restrict bvx = b.vx;
+  T* __restrict bvy = b.vy;
+  T* __restrict bvz = b.vz;
+  const T* __restrict bw = b.ca;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t v = first + i;
-    const T x = T(in.position[0][v]), y = T(in.position[1][v]), z = T(in.position[2][v]);
-    const T w = has_w ? T(in.position[3][v]) : T(1);
-    T ex = mv[0] * x + mv[4] * y + mv[8] * z + mv[12] * w;
-    T ey = mv[1] * x + mv[5] * y + mv[9] * z + mv[13] * w;
-    T ez = mv[2] * x + mv[6] * y + mv[10] * z + mv[14] * w;
-    if (!p.affine || has_w) {
-      const T ew = mv[3] * x + mv[7] * y + mv[11] * z + mv[15] * w;
-      const T inv_w = T(1) / ew;
-      ex *= inv_w;
-      ey *= inv_w;
-      ez *= inv_w;
-    }
-    b.vx[i] = ex;
-    b.vy[i] = ey;
-    b.vz[i] = ez;
-    const T a = T(in.normal[0][v]), bb = T(in.normal[1][v]), c = T(in.normal[2][v]);
-    T nx = nm[0] * a + nm[3] * bb + nm[6] * c;
-    T ny = nm[1] * a + nm[4] * bb + nm[7] * c;
-    T nz = nm[2] * a + nm[5] * bb + nm[8] * c;
-    if (p.normalize) {
-      const T len2 = nx * nx + ny * ny + nz * nz;
+    const T x = bvx[i], y = bvy[i], z = bvz[i];
+    const T w = has_w ? bw[i] : T(1);
+    const T ex = mv[0] * x + mv[4] * y + mv[8] * z + mv[12] * w;
+    const T ey = mv[1] * x + mv[5] * y + mv[9] * z + mv[13] * w;
+    const T ez = mv[2] * x + mv[6] * y + mv[10] * z + mv[14] * w;
+    const T ew = mv[3] * x + mv[7] * y + mv[11] * z + mv[15] * w;
+    const T inv_w = divide ? T(1) / ew : T(1);
+    bvx[i] = ex * inv_w;
+    bvy[i] = ey * inv_w;
+    bvz[i] = ez * inv_w;
+  }
+  T* __restrict bnx = b.nx;
+  T* __restrict bny = b.ny;
+  T* __restrict bnz = b.nz;
+  // Two loops rather than a select on `normalize` inside one, which would not vectorise.
+  for (std::size_t i = 0; i < n; ++i) {
+    const T a = bnx[i], c1 = bny[i], c2 = bnz[i];
+    bnx[i] = (nm[0] * a + nm[3] * c1 + nm[6] * c2) * normal_scale;
+    bny[i] = (nm[1] * a + nm[4] * c1 + nm[7] * c2) * normal_scale;
+    bnz[i] = (nm[2] * a + nm[5] * c1 + nm[8] * c2) * normal_scale;
+  }
+  if (normalize) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const T len2 = bnx[i] * bnx[i] + bny[i] * bny[i] + bnz[i] * bnz[i];
       const T inv = len2 > T(0) ? M::rsqrt(len2) : T(0);
-      nx *= inv;
-      ny *= inv;
-      nz *= inv;
-    } else {
-      const T scale = T(p.normal_scale);
-      nx *= scale;
-      ny *= scale;
-      nz *= scale;
+      bnx[i] *= inv;
+      bny[i] *= inv;
+      bnz[i] *= inv;
     }
-    b.nx[i] = nx;
-    b.ny[i] = ny;
-    b.nz[i] = nz;
   }
   const bool has_color = in.color[0].data != nullptr;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t v = first + i;
-    b.cr[i] = has_color ? T(in.color[0][v]) : T(in.current_color.r);
-    b.cg[i] = has_color ? T(in.color[1][v]) : T(in.current_color.g);
-    b.cb[i] = has_color ? T(in.color[2][v]) : T(in.current_color.b);
-    b.ca[i] = has_color ? T(in.color[3][v]) : T(in.current_color.a);
+  if (has_color) {
+    gather_components<T>(in.color, 4, first, n, {b.cr, b.cg, b.cb, b.ca});
+  } else {
+    std::fill_n(b.cr, n, T(in.current_color.r));
+    std::fill_n(b.cg, n, T(in.current_color.g));
+    std::fill_n(b.cb, n, T(in.current_color.b));
+    std::fill_n(b.ca, n, T(in.current_color.a));
   }
 
   // Scene colour e_cm + a_cm * a_cs per face, from constants or the vertex colour.
@@ -228,42 +313,65 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
 
   for (const PlannedLight& l : p.lights) kKernels[static_cast<std::size_t>(l.kernel)](p, l, b, n);
 
-  // Clamp and store: RGBA floats and/or RGBA8, primary and secondary, per face.
+  // Clamp in place (SoA, vectorised), then interleave into each requested output with one plain
+  // loop apiece. Without separate specular the specular sum joins the primary colour.
+  for (int f = 0; f < p.faces; ++f) {
+    const T merge = p.separate_specular ? T(0) : T(1);
+    const T keep = T(1) - merge;
+    T* __restrict r = b.pri[f][0];
+    T* __restrict g = b.pri[f][1];
+    T* __restrict bl = b.pri[f][2];
+    T* __restrict sr = b.spec[f][0];
+    T* __restrict sg = b.spec[f][1];
+    T* __restrict sb = b.spec[f][2];
+    auto clamp01 = [](T v) { return v < T(0) ? T(0) : (v > T(1) ? T(1) : v); };
+    for (std::size_t i = 0; i < n; ++i) {
+      r[i] = clamp01(r[i] + merge * sr[i]);
+      g[i] = clamp01(g[i] + merge * sg[i]);
+      bl[i] = clamp01(bl[i] + merge * sb[i]);
+      sr[i] = clamp01(keep * sr[i]);
+      sg[i] = clamp01(keep * sg[i]);
+      sb[i] = clamp01(keep * sb[i]);
+    }
+  }
+  T* __restrict alpha = b.vx;  // free now: the per-face alpha, d_cm's or the vertex colour's
   for (int f = 0; f < 2; ++f) {
     const int src = p.faces == 2 ? f : 0;  // one-sided: back = front
     float* pri_out = f == 0 ? out.front_primary : out.back_primary;
     float* sec_out = f == 0 ? out.front_secondary : out.back_secondary;
     std::uint8_t* pri8 = f == 0 ? out.front_primary_rgba8 : out.back_primary_rgba8;
     std::uint8_t* sec8 = f == 0 ? out.front_secondary_rgba8 : out.back_secondary_rgba8;
-    if (!pri_out && !sec_out && !pri8 && !sec8) continue;
-    const bool alpha_from_color = p.color_material[src].diffuse;
-    const T alpha = T(p.alpha[src]);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t v = (first + i) * 4;
-      T pr[4], sr[3];
-      for (int c = 0; c < 3; ++c) {
-        T pc = b.pri[src][c][i], sc = b.spec[src][c][i];
-        if (!p.separate_specular) {
-          pc += sc;
-          sc = T(0);
-        }
-        pr[c] = std::min(std::max(pc, T(0)), T(1));
-        sr[c] = std::min(std::max(sc, T(0)), T(1));
+    if (!pri_out && !pri8 && !sec_out && !sec8) continue;
+    const T a_const = T(p.alpha[src]);
+    const T* __restrict ca = b.ca;
+    if (p.color_material[src].diffuse)
+      for (std::size_t i = 0; i < n; ++i) alpha[i] = ca[i] < T(0) ? T(0) : (ca[i] > T(1) ? T(1) : ca[i]);
+    else
+      std::fill_n(alpha, n, a_const < T(0) ? T(0) : (a_const > T(1) ? T(1) : a_const));
+    auto store_f = [&](float* __restrict dst, const T* __restrict c0, const T* __restrict c1, const T* __restrict c2,
+                       const T* __restrict c3) {
+      dst += first * 4;
+      for (std::size_t i = 0; i < n; ++i) {
+        dst[4 * i] = float(c0[i]);
+        dst[4 * i + 1] = float(c1[i]);
+        dst[4 * i + 2] = float(c2[i]);
+        dst[4 * i + 3] = c3 ? float(c3[i]) : 0.0f;
       }
-      pr[3] = std::min(std::max(alpha_from_color ? b.ca[i] : alpha, T(0)), T(1));
-      if (pri_out)
-        for (int c = 0; c < 4; ++c) pri_out[v + c] = float(pr[c]);
-      if (sec_out) {
-        for (int c = 0; c < 3; ++c) sec_out[v + c] = float(sr[c]);
-        sec_out[v + 3] = 0.0f;
+    };
+    auto store_8 = [&](std::uint8_t* __restrict dst, const T* __restrict c0, const T* __restrict c1,
+                       const T* __restrict c2, const T* __restrict c3) {
+      dst += first * 4;
+      for (std::size_t i = 0; i < n; ++i) {
+        dst[4 * i] = static_cast<std::uint8_t>(float(c0[i]) * 255.0f + 0.5f);
+        dst[4 * i + 1] = static_cast<std::uint8_t>(float(c1[i]) * 255.0f + 0.5f);
+        dst[4 * i + 2] = static_cast<std::uint8_t>(float(c2[i]) * 255.0f + 0.5f);
+        dst[4 * i + 3] = c3 ? static_cast<std::uint8_t>(float(c3[i]) * 255.0f + 0.5f) : std::uint8_t(0);
       }
-      if (pri8)
-        for (int c = 0; c < 4; ++c) pri8[v + c] = static_cast<std::uint8_t>(float(pr[c]) * 255.0f + 0.5f);
-      if (sec8) {
-        for (int c = 0; c < 3; ++c) sec8[v + c] = static_cast<std::uint8_t>(float(sr[c]) * 255.0f + 0.5f);
-        sec8[v + 3] = 0;
-      }
-    }
+    };
+    if (pri_out) store_f(pri_out, b.pri[src][0], b.pri[src][1], b.pri[src][2], alpha);
+    if (sec_out) store_f(sec_out, b.spec[src][0], b.spec[src][1], b.spec[src][2], nullptr);
+    if (pri8) store_8(pri8, b.pri[src][0], b.pri[src][1], b.pri[src][2], alpha);
+    if (sec8) store_8(sec8, b.spec[src][0], b.spec[src][1], b.spec[src][2], nullptr);
   }
 }
 

@@ -12,7 +12,6 @@ namespace ffl {
 
 struct PlannedLight {
   int kernel = 0;            // index into the per-ISA light-kernel table (see batch_kernel-inl.h)
-  bool attenuated = false;
   double position[3] = {};   // positional: P/w in eye space; directional: unit VP
   double half[3] = {};       // directional with an infinite viewer: unit(VP + (0,0,1))
   double spot_direction[3] = {};  // unit

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bench.h"
 #include "shade.h"
 
 namespace {
@@ -29,9 +30,13 @@ commands:
         --match-mesa        reproduce where OSMesa departs from GL 2.1 (shininess 0
                             specular, vertices with w != 1); docs/MESA_DIFFERENCES.md
         --strict            exit 3 if any call raised a GL error
+  bench [--json] [--vertices N] [--threads N] [--repetitions N] [--out DIR] [--no-osmesa]
+        Time the double, exact and fast tiers, a plain GLM loop and OSMesa on the same
+        vertices (dir1, pos1, spot8, full8), with each one's largest error against long
+        double; check issue #4's targets; write DIR/bench.csv and DIR/bench.svg.
   help  Show this text.
 
-Not in this build yet: compare, render, glsl, explain, bench, and --precision fast.
+Not in this build yet: compare, render, glsl, explain.
 
 Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).
 )";
@@ -127,7 +132,8 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   if (command == "shade") return run_shade(args);
-  if (command == "compare" || command == "render" || command == "glsl" || command == "explain" || command == "bench")
+  if (command == "bench") return ffl::run_bench(args);
+  if (command == "compare" || command == "render" || command == "glsl" || command == "explain")
     return usage_error("'" + std::string(command) + "' is not available in this build yet");
   return usage_error("unknown command '" + std::string(command) + "'");
 }

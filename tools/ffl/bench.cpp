@@ -1,0 +1,355 @@
+// `ffl bench`: throughput as ratios within one run. Timings are best-of-N wall-clock on a
+// shared machine; the targets of issue #4 are checked on the ratios, never in unit tests.
+#include "bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <string>
+
+#include "ffl/batch.h"
+#include "ffl/capture.h"
+#include "ffl/cpu.h"
+#include "ffl/script.h"
+#include "glm_baseline.h"
+#include "osmesa_throughput.h"
+#include "shade.h"
+
+namespace ffl {
+namespace {
+
+struct Config {
+  const char* name;
+  const char* description;
+  std::string script;  // state only: the same calls go to ffl and to OSMesa
+  bool colors;         // per-vertex colours (colour material)
+  int outputs;         // colour outputs written per vertex (front/back x primary/secondary)
+};
+
+std::string spot_lights() {
+  std::string s;
+  for (int i = 0; i < 8; ++i) {
+    const double a = i * 0.785398, x = 2.5 * std::cos(a), y = 2.5 * std::sin(a), z = 1.0 + 0.25 * i;
+    char buf[640];
+    std::snprintf(buf, sizeof buf,
+                  "glEnable(GL_LIGHT%d); glLightfv(GL_LIGHT%d, GL_DIFFUSE, {0.5, 0.45, 0.4, 1});"
+                  "glLightfv(GL_LIGHT%d, GL_SPECULAR, {0.6, 0.6, 0.6, 1});"
+                  "glLightfv(GL_LIGHT%d, GL_POSITION, {%.4f, %.4f, %.4f, 1});"
+                  "glLightfv(GL_LIGHT%d, GL_SPOT_DIRECTION, {%.4f, %.4f, %.4f});"
+                  "glLightf(GL_LIGHT%d, GL_SPOT_CUTOFF, %d); glLightf(GL_LIGHT%d, GL_SPOT_EXPONENT, %d);"
+                  "glLightf(GL_LIGHT%d, GL_LINEAR_ATTENUATION, 0.3); glLightf(GL_LIGHT%d, GL_QUADRATIC_ATTENUATION, 0.1);\n",
+                  i, i, i, i, x, y, z, i, -x, -y, -z, i, 40 + 5 * i, i, 4 + 2 * i, i, i);
+    s += buf;
+  }
+  return s;
+}
+
+std::vector<Config> configs() {
+  const std::string view = "glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glTranslatef(0, 0, -4);\n"
+                           "glEnable(GL_LIGHTING);\n"
+                           "glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, {0.8, 0.8, 0.8, 1});\n"
+                           "glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 32);\n";
+  return {
+      {"dir1", "one directional light, diffuse and specular (shininess 32), infinite viewer",
+       view + "glEnable(GL_LIGHT0); glLightfv(GL_LIGHT0, GL_POSITION, {1, 1, 1, 0});", false, 1},
+      {"pos1", "one positional light, attenuation k0=1, k1=0.5, k2=0.25",
+       view + "glEnable(GL_LIGHT0); glLightfv(GL_LIGHT0, GL_POSITION, {1, 1, 1, 1});"
+              "glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5); glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.25);",
+       false, 1},
+      {"spot8", "eight positional spot lights with attenuation and specular", view + spot_lights(), false, 1},
+      {"full8", "spot8 + two-sided, local viewer, GL_NORMALIZE, separate specular, colour material",
+       view + spot_lights() +
+           "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1); glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);"
+           "glEnable(GL_NORMALIZE); glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);"
+           "glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE); glEnable(GL_COLOR_MATERIAL);",
+       true, 4},
+  };
+}
+
+struct Vertices {
+  std::vector<float> positions, normals, colors;  // AoS: 3, 3, 4
+};
+
+Vertices make_vertices(std::size_t n, bool colors) {
+  std::mt19937 rng(1234);
+  std::uniform_real_distribution<float> u(-1, 1), c(0, 1);
+  Vertices v;
+  v.positions.resize(3 * n);
+  v.normals.resize(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    glm::vec3 nrm;
+    do nrm = glm::vec3(u(rng), u(rng), u(rng));
+    while (glm::dot(nrm, nrm) < 1e-4f || glm::dot(nrm, nrm) > 1);
+    nrm = glm::normalize(nrm);
+    for (int k = 0; k < 3; ++k) {
+      v.positions[3 * i + k] = u(rng);
+      v.normals[3 * i + k] = nrm[k];
+    }
+  }
+  if (colors) {
+    v.colors.resize(4 * n);
+    for (float& x : v.colors) x = c(rng);
+  }
+  return v;
+}
+
+double best_seconds(int repetitions, const std::function<void()>& f) {
+  f();  // warm caches and page in outputs
+  double best = 1e30;
+  for (int r = 0; r < repetitions; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+// Single-core copy bandwidth: bytes read plus bytes written per second by memcpy, best of 5.
+double copy_bandwidth_bytes_per_s() {
+  const std::size_t bytes = std::size_t(256) << 20;
+  std::vector<char> a(bytes, 1), b(bytes, 2);
+  const double t = best_seconds(5, [&] { std::memcpy(b.data(), a.data(), bytes); });
+  return 2.0 * static_cast<double>(bytes) / t;
+}
+
+struct Row {
+  std::string config, tier, isa;
+  int threads = 1;
+  double mvps = 0, osmesa_mvps = 0, max_abs_error = -1;
+};
+
+// Largest error of front (and, two-sided, back) primary colours against long double.
+double error_vs_long_double(const LightingState& s, const glm::mat4& mv, const Vertices& v, std::size_t n,
+                            const float* front, const float* back) {
+  double worst = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    VertexInput<long double> in;
+    in.position = Vec4<long double>(v.positions[3 * i], v.positions[3 * i + 1], v.positions[3 * i + 2], 1);
+    in.normal = Vec3<long double>(v.normals[3 * i], v.normals[3 * i + 1], v.normals[3 * i + 2]);
+    if (!v.colors.empty())
+      in.color = Vec4<long double>(v.colors[4 * i], v.colors[4 * i + 1], v.colors[4 * i + 2], v.colors[4 * i + 3]);
+    in.modelview = Mat4<long double>(mv);
+    const LitColors<long double> ref = light_vertex(s, in);
+    for (int c = 0; c < 4; ++c) {
+      worst = std::max(worst, std::abs(double(front[4 * i + c]) - double(ref.front_primary[c])));
+      if (back) worst = std::max(worst, std::abs(double(back[4 * i + c]) - double(ref.back_primary[c])));
+    }
+  }
+  return worst;
+}
+
+// OSMesa's own error against long double, on a sample read back through feedback.
+double osmesa_error(const Config& cfg, const LightingState& s, const glm::mat4& mv, const Vertices& v, std::size_t n) {
+  std::string text = cfg.script + "\nglBegin(GL_POINTS);\n";
+  char buf[256];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!v.colors.empty()) {
+      std::snprintf(buf, sizeof buf, "glColor4f(%.9g, %.9g, %.9g, %.9g);", v.colors[4 * i], v.colors[4 * i + 1],
+                    v.colors[4 * i + 2], v.colors[4 * i + 3]);
+      text += buf;
+    }
+    std::snprintf(buf, sizeof buf, "glNormal3f(%.9g, %.9g, %.9g); glVertex3f(%.9g, %.9g, %.9g);\n", v.normals[3 * i],
+                  v.normals[3 * i + 1], v.normals[3 * i + 2], v.positions[3 * i], v.positions[3 * i + 1],
+                  v.positions[3 * i + 2]);
+    text += buf;
+  }
+  text += "glEnd();\n";
+  const ShadeRun mesa = shade_osmesa(parse_script(text, cfg.name).script);
+  if (mesa.error || mesa.rows.size() != n) return -1;
+  std::vector<float> front(4 * n), back(4 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 4; ++c) {
+      front[4 * i + c] = static_cast<float>(mesa.rows[i].front[c]);
+      back[4 * i + c] = static_cast<float>(mesa.rows[i].back[c]);
+    }
+  return error_vs_long_double(s, mv, v, n, front.data(), s.model.two_side ? back.data() : nullptr);
+}
+
+void write_svg(const std::string& path, const std::vector<Row>& rows) {
+  // Speed (Mvertices/s, log) against largest error (log), one marker per (config, tier).
+  const double W = 760, H = 480, L = 70, R = 170, T = 30, B = 50;
+  auto x_of = [&](double e) { return L + (std::log10(std::max(e, 1e-9)) + 9) / 8 * (W - L - R); };
+  auto y_of = [&](double m) { return H - B - (std::log10(std::max(m, 1.0)) - 0) / 4 * (H - T - B); };
+  const char* colors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a"};
+  std::ofstream out(path + ".tmp");
+  out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' font-family='sans-serif' font-size='12'>\n"
+      << "<rect width='100%' height='100%' fill='white'/>\n"
+      << "<text x='" << L << "' y='18' font-size='14'>ffl bench: speed against largest error vs long double (1 thread)</text>\n";
+  for (int d = -9; d <= -1; ++d)
+    out << "<line x1='" << x_of(std::pow(10, d)) << "' y1='" << T << "' x2='" << x_of(std::pow(10, d)) << "' y2='" << H - B
+        << "' stroke='#eee'/><text x='" << x_of(std::pow(10, d)) - 12 << "' y='" << H - B + 16 << "'>1e" << d << "</text>\n";
+  for (int p = 0; p <= 4; ++p)
+    out << "<line x1='" << L << "' y1='" << y_of(std::pow(10, p)) << "' x2='" << W - R << "' y2='" << y_of(std::pow(10, p))
+        << "' stroke='#eee'/><text x='" << L - 40 << "' y='" << y_of(std::pow(10, p)) + 4 << "'>" << std::pow(10, p) << "</text>\n";
+  out << "<text x='" << (L + W - R) / 2 - 80 << "' y='" << H - 12 << "'>largest |error| (float colours)</text>\n"
+      << "<text x='14' y='" << (T + H - B) / 2 << "' transform='rotate(-90 14 " << (T + H - B) / 2 << ")'>Mvertices/s</text>\n";
+  const char* cfg_names[] = {"dir1", "pos1", "spot8", "full8"};
+  for (int ci = 0; ci < 4; ++ci) {
+    out << "<text x='" << W - R + 20 << "' y='" << T + 20 + 18 * ci << "' fill='" << colors[ci] << "'>" << cfg_names[ci] << "</text>\n";
+    for (const Row& r : rows) {
+      if (r.config != cfg_names[ci] || r.threads != 1 || r.max_abs_error < 0) continue;
+      const double x = x_of(r.max_abs_error), y = y_of(r.tier == "osmesa" ? r.osmesa_mvps : r.mvps);
+      out << "<circle cx='" << x << "' cy='" << y << "' r='5' fill='" << colors[ci] << "'/>"
+          << "<text x='" << x + 7 << "' y='" << y - 5 << "' font-size='10'>" << r.tier << "</text>\n";
+    }
+  }
+  out << "</svg>\n";
+  out.close();
+  std::filesystem::rename(path + ".tmp", path);
+}
+
+}  // namespace
+
+int run_bench(const std::vector<std::string_view>& args) {
+  std::size_t vertices = 1'000'000;
+  int threads = 2, repetitions = 5;
+  bool json = false, with_osmesa = true;
+  std::string out_dir = "out";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    auto next = [&]() -> std::string { return i + 1 < args.size() ? std::string(args[++i]) : std::string(); };
+    if (args[i] == "--json") json = true;
+    else if (args[i] == "--no-osmesa") with_osmesa = false;
+    else if (args[i] == "--vertices") vertices = std::strtoull(next().c_str(), nullptr, 10);
+    else if (args[i] == "--threads") threads = std::atoi(next().c_str());
+    else if (args[i] == "--repetitions") repetitions = std::atoi(next().c_str());
+    else if (args[i] == "--out") out_dir = next();
+    else if (args[i] == "-h" || args[i] == "--help") {
+      std::cout << "usage: ffl bench [--json] [--vertices N] [--threads N] [--repetitions N] [--out DIR] [--no-osmesa]\n"
+                   "  Times every tier (double, exact, fast), a plain GLM loop and OSMesa's fixed-function\n"
+                   "  vertex stage on the same vertices for dir1, pos1, spot8 and full8; prints each one's\n"
+                   "  largest error against long double; writes DIR/bench.csv and DIR/bench.svg.\n"
+                   "  Defaults: 1,000,000 vertices, threads 1 and 2, best of 5, DIR = out.\n";
+      return 0;
+    } else {
+      std::cerr << "ffl bench: unknown option " << args[i] << "\n";
+      return 2;
+    }
+  }
+  if (vertices < 1024 || threads < 1 || repetitions < 1) {
+    std::cerr << "ffl bench: need --vertices >= 1024, --threads >= 1, --repetitions >= 1\n";
+    return 2;
+  }
+  constexpr std::size_t kErrorSample = 20000, kOsmesaSample = 400;
+  std::vector<Row> rows;
+  const double bandwidth = copy_bandwidth_bytes_per_s();
+  double dir1_bytes_per_s = 0;
+
+  for (const Config& cfg : configs()) {
+    if (!json) std::cerr << "bench: " << cfg.name << " (" << cfg.description << ")\n";
+    const ParseResult parsed = parse_script(cfg.script, cfg.name);
+    Context ctx;
+    replay(parsed.script, ctx);
+    const LightingState& state = ctx.state();
+    const glm::mat4 mv = ctx.modelview();
+    const Vertices v = make_vertices(vertices, cfg.colors);
+    const float* colors = cfg.colors ? v.colors.data() : nullptr;
+    const std::size_t sample = std::min(kErrorSample, vertices);
+
+    double osmesa_mvps = 0;
+    if (with_osmesa) {
+      const ThroughputResult t = osmesa_vertex_throughput(parsed.script, vertices, v.positions.data(), v.normals.data(),
+                                                          colors, repetitions);
+      if (t.error.empty()) osmesa_mvps = vertices / t.best_seconds / 1e6;
+      else std::cerr << "bench: OSMesa: " << t.error << "\n";
+    }
+    Row mesa_row{cfg.name, "osmesa", "llvmpipe", 1, 0, osmesa_mvps,
+                 with_osmesa ? osmesa_error(cfg, state, mv, v, kOsmesaSample) : -1};
+    mesa_row.mvps = osmesa_mvps;
+    rows.push_back(mesa_row);
+
+    std::vector<float> fp(4 * vertices), bp(4 * vertices), fs(4 * vertices), bs(4 * vertices);
+    {
+      const double t = best_seconds(repetitions, [&] {
+        glm_light_vertices(state, mv, vertices, v.positions.data(), v.normals.data(), colors, fp.data(), bp.data());
+      });
+      rows.push_back({cfg.name, "glm", "scalar", 1, vertices / t / 1e6, osmesa_mvps,
+                      error_vs_long_double(state, mv, v, sample, fp.data(), state.model.two_side ? bp.data() : nullptr)});
+    }
+    for (Tier tier : {Tier::Double, Tier::Exact, Tier::Fast}) {
+      BatchLighter lighter;
+      lighter.prepare(state, mv, tier);
+      const BatchInput in = BatchInput::aos(vertices, v.positions.data(), 3, v.normals.data(), colors);
+      BatchOutput out{fp.data()};
+      if (cfg.outputs == 4) out = {fp.data(), bp.data(), fs.data(), bs.data()};
+      double err = -1;
+      for (int th : {1, threads}) {
+        if (th != 1 && th == threads && threads == 1) break;
+        const double t = best_seconds(repetitions, [&] { lighter.run(in, out, th); });
+        if (err < 0) err = error_vs_long_double(state, mv, v, sample, fp.data(), state.model.two_side ? bp.data() : nullptr);
+        rows.push_back({cfg.name, tier_name(tier), isa_name(lighter.isa()), th, vertices / t / 1e6, osmesa_mvps, err});
+        if (std::string(cfg.name) == "dir1" && tier == Tier::Exact && th == 1)
+          dir1_bytes_per_s = vertices / t * (3 + 3 + 4) * sizeof(float);
+        if (threads == 1) break;
+      }
+    }
+  }
+
+  std::filesystem::create_directories(out_dir);
+  {
+    std::ofstream csv(out_dir + "/bench.csv.tmp");
+    csv << "config,tier,isa,threads,mvertices_per_s,osmesa_mvertices_per_s,max_abs_error\n";
+    for (const Row& r : rows)
+      csv << r.config << ',' << r.tier << ',' << r.isa << ',' << r.threads << ',' << r.mvps << ',' << r.osmesa_mvps << ','
+          << r.max_abs_error << '\n';
+    csv.close();
+    std::filesystem::rename(out_dir + "/bench.csv.tmp", out_dir + "/bench.csv");
+  }
+  write_svg(out_dir + "/bench.svg", rows);
+
+  auto find = [&](const std::string& cfg, const std::string& tier, int th) -> const Row* {
+    for (const Row& r : rows)
+      if (r.config == cfg && r.tier == tier && r.threads == th) return &r;
+    return nullptr;
+  };
+  if (json) {
+    std::cout << "[\n";
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const Row& r = rows[i];
+      std::printf("  {\"config\": \"%s\", \"tier\": \"%s\", \"isa\": \"%s\", \"threads\": %d, \"mvertices_per_s\": %.4g, "
+                  "\"osmesa_mvertices_per_s\": %.4g, \"max_abs_error\": %.3g}%s\n",
+                  r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads, r.mvps, r.osmesa_mvps, r.max_abs_error,
+                  i + 1 < rows.size() ? "," : "");
+    }
+    std::cout << "]\n";
+    return 0;
+  }
+  std::printf("\n%-6s %-7s %-9s %7s %12s %10s %12s\n", "config", "tier", "isa", "threads", "Mvertices/s", "x OSMesa",
+              "max |error|");
+  for (const Row& r : rows)
+    std::printf("%-6s %-7s %-9s %7d %12.1f %10.2f %12.3g\n", r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads,
+                r.tier == "osmesa" ? r.osmesa_mvps : r.mvps, r.osmesa_mvps > 0 ? r.mvps / r.osmesa_mvps : 0.0,
+                r.max_abs_error);
+  std::printf("\n%zu vertices per configuration, best of %d; errors against long double on %zu vertices "
+              "(OSMesa: %zu, read back by feedback).\n", vertices, repetitions, std::min(kErrorSample, vertices),
+              kOsmesaSample);
+  std::printf("copy bandwidth, one core: %.1f GB/s; dir1 exact moves 40 B/vertex: %.1f GB/s = %.0f%% of it\n",
+              bandwidth / 1e9, dir1_bytes_per_s / 1e9, 100 * dir1_bytes_per_s / bandwidth);
+
+  std::printf("\ntargets (issue #4):\n");
+  auto verdict = [](bool ok) { return ok ? "met" : "MISSED"; };
+  for (const char* cfg : {"dir1", "pos1", "spot8", "full8"}) {
+    const Row* e = find(cfg, "exact", 1);
+    if (e && e->osmesa_mvps > 0)
+      std::printf("  exact >= 4x OSMesa on %-5s: %5.2fx  %s\n", cfg, e->mvps / e->osmesa_mvps, verdict(e->mvps >= 4 * e->osmesa_mvps));
+  }
+  if (const Row *f = find("spot8", "fast", 1), *e = find("spot8", "exact", 1); f && e)
+    std::printf("  fast >= 1.5x exact on spot8:  %5.2fx  %s\n", f->mvps / e->mvps, verdict(f->mvps >= 1.5 * e->mvps));
+  if (threads > 1)
+    for (const char* cfg : {"spot8", "full8"})
+      if (const Row *one = find(cfg, "exact", 1), *many = find(cfg, "exact", threads); one && many)
+        std::printf("  %d threads >= 1.7x one (%s): %5.2fx  %s\n", threads, cfg, many->mvps / one->mvps,
+                    verdict(many->mvps >= 1.7 * one->mvps));
+  std::printf("  dir1 >= 50%% of copy bandwidth: %5.0f%%  %s\n", 100 * dir1_bytes_per_s / bandwidth,
+              verdict(dir1_bytes_per_s >= 0.5 * bandwidth));
+  std::printf("\nwrote %s/bench.csv and %s/bench.svg\n", out_dir.c_str(), out_dir.c_str());
+  return 0;
+}
+
+}  // namespace ffl
