@@ -201,3 +201,36 @@ TEST_CASE("the plan picks a kernel per light from the key", "[batch][key]") {
   t.model.two_side = true;
   CHECK_FALSE(make_key(t) == key);
 }
+
+TEST_CASE("the exact tier's error grows with the exponent no faster than its contract says", "[batch]") {
+  // One directional light, specular only, unit normals spread around the half vector, so the
+  // specular power carries the whole error: pow multiplies n.h's relative rounding by s.
+  for (float s : {1.0f, 8.0f, 32.0f, 64.0f, 128.0f}) {
+    LightingState st;
+    st.lighting = true;
+    st.model.ambient = glm::vec4(0, 0, 0, 1);
+    st.front.ambient = st.front.diffuse = glm::vec4(0, 0, 0, 1);
+    st.front.specular = glm::vec4(1);
+    st.front.shininess = s;
+    st.lights[0].enabled = true;
+    st.lights[0].position = glm::vec4(0.3f, 0.2f, 1, 0);
+    const size_t n = 4096;
+    std::vector<float> pos(3 * n, 0.0f), nrm(3 * n);
+    for (size_t i = 0; i < n; ++i) {
+      const double a = 0.002 * static_cast<double>(i) / n * 100, b = 0.37 * static_cast<double>(i);
+      const glm::dvec3 dir = glm::normalize(glm::dvec3(0.15, 0.1, 1) + glm::dvec3(a * std::cos(b), a * std::sin(b), 0));
+      nrm[3 * i] = float(dir.x);
+      nrm[3 * i + 1] = float(dir.y);
+      nrm[3 * i + 2] = float(dir.z);
+    }
+    Scene scene{st, glm::mat4(1), {}, nrm, {}, s};
+    for (size_t i = 0; i < n; ++i) scene.positions.insert(scene.positions.end(), {0.0f, 0.0f, -1.0f, 1.0f});
+    scene.colors.assign(4 * n, 1.0f);
+    double worst = 0;
+    for (Isa isa : compiled_isas()) worst = std::max(worst, batch_error(scene, Tier::Exact, isa));
+    CAPTURE(s);
+    CHECK(worst <= contract(Tier::Exact, s));
+    test::report_measurement("batch exact vs long double at shininess " + std::to_string(int(s)), worst,
+                             "contract " + std::to_string(contract(Tier::Exact, s)));
+  }
+}
