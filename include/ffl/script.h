@@ -2,6 +2,7 @@
 // with source locations, then replayed into any GlApi: ffl's Context or a real GL.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -50,6 +51,9 @@ struct ParseResult {
   std::vector<Diagnostic> notes;   // skipped calls
   std::optional<Diagnostic> error; // the first syntax error; the script is unusable then
 };
+
+// Scripts are held whole in memory; larger ones are refused with an error.
+inline constexpr std::size_t kMaxScriptBytes = std::size_t(64) << 20;
 
 ParseResult parse_script(std::string_view text, std::string file_name);
 // Reads and parses a file; an unreadable file is reported as an error at line 0.

@@ -403,17 +403,30 @@ class Parser {
 }  // namespace
 
 ParseResult parse_script(std::string_view text, std::string file_name) {
+  if (text.size() > kMaxScriptBytes) {
+    ParseResult r;
+    r.script.file = file_name;
+    r.error = Diagnostic{Diagnostic::Severity::Error, file_name, {0, 0}, false, "script exceeds 64 MiB"};
+    return r;
+  }
   return Parser(text, std::move(file_name)).run();
 }
 
 ParseResult load_script(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  auto fail = [&](std::string message) {
     ParseResult r;
     r.script.file = path;
-    r.error = Diagnostic{Diagnostic::Severity::Error, path, {0, 0}, false, "cannot open file"};
+    r.error = Diagnostic{Diagnostic::Severity::Error, path, {0, 0}, false, std::move(message)};
     return r;
-  }
+  };
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return fail("cannot open file");
+  // A script is parsed whole; refuse one too large to hold rather than exhaust memory.
+  const std::streamoff size = in.tellg();
+  if (size > static_cast<std::streamoff>(kMaxScriptBytes))
+    return fail("script is " + std::to_string(size) + " bytes; the limit is " + std::to_string(kMaxScriptBytes) +
+                " (64 MiB)");
+  in.seekg(0);
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return parse_script(buffer.str(), path);

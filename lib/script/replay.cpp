@@ -126,6 +126,27 @@ Handler scalars(F f) {
   };
 }
 
+// GLUT solids with two tessellation counts starting at argument `first`: each must lie in
+// [0, kMaxTessellation], so that one call cannot ask for billions of vertices.
+constexpr double kMaxTessellation = 4096;
+
+template <size_t N, class F>
+Handler tessellated(size_t first, F f) {
+  const Handler inner = scalars<N>(f);
+  return [=](const ScriptCall& call, GlApi& api) -> std::optional<CallError> {
+    Args a(call);
+    if (auto e = a.expect_count(N)) return e;
+    for (size_t i = first; i < first + 2; ++i) {
+      double v = 0;
+      if (auto e = a.scalar(i, v)) return e;
+      if (!(v >= 0 && v <= kMaxTessellation))
+        return CallError{call.args[i].where, call.name + ": argument " + std::to_string(i + 1) +
+                                                 " must be a tessellation count in [0, 4096]"};
+    }
+    return inner(call, api);
+  };
+}
+
 // Vector forms (glVertex3fv, glColor4ubv...): one array of N values, handed on as scalars.
 template <size_t N, class F>
 Handler vector_of(F f) {
@@ -305,12 +326,14 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     t["glClearColor"] = scalars<4>([](GlApi& api, const A4& v) { api.ClearColor(f32(v[0]), f32(v[1]), f32(v[2]), f32(v[3])); });
     t["glClear"] = scalars<1>([](GlApi& api, const A1& v) { api.Clear(as_enum(v[0])); });
 
-    t["glutSolidSphere"] = scalars<3>([](GlApi& api, const A3& v) { glut_solid_sphere(api, v[0], as_int(v[1]), as_int(v[2])); });
+    t["glutSolidSphere"] = tessellated<3>(1, [](GlApi& api, const A3& v) {
+      glut_solid_sphere(api, v[0], as_int(v[1]), as_int(v[2]));
+    });
     t["glutSolidCube"] = scalars<1>([](GlApi& api, const A1& v) { glut_solid_cube(api, v[0]); });
-    t["glutSolidTorus"] = scalars<4>([](GlApi& api, const A4& v) {
+    t["glutSolidTorus"] = tessellated<4>(2, [](GlApi& api, const A4& v) {
       glut_solid_torus(api, v[0], v[1], as_int(v[2]), as_int(v[3]));
     });
-    t["glutSolidCone"] = scalars<4>([](GlApi& api, const A4& v) {
+    t["glutSolidCone"] = tessellated<4>(2, [](GlApi& api, const A4& v) {
       glut_solid_cone(api, v[0], v[1], as_int(v[2]), as_int(v[3]));
     });
     t["glutSolidTeapot"] = scalars<1>([](GlApi& api, const A1& v) { glut_solid_teapot(api, v[0]); });

@@ -33,7 +33,7 @@ std::string OsmesaContext::renderer() const {
   return std::string(r ? r : "?") + " | " + (v ? v : "?");
 }
 
-FeedbackRecorder::FeedbackRecorder() : feedback_(256) {
+FeedbackRecorder::FeedbackRecorder(VertexSink sink) : feedback_(256), sink_(std::move(sink)) {
   // Facing must come from the window-space winding of our two triangles alone.
   glDisable(GL_CULL_FACE);
   glShadeModel(GL_SMOOTH);  // with GL_FLAT every corner would carry the provoking (last) one's colour
@@ -116,7 +116,7 @@ void FeedbackRecorder::End() {
 }
 
 void FeedbackRecorder::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
-  if (!in_begin_) return;
+  if (!in_begin_ || !sink_) return;
   const glm::vec4 v(x, y, z, w);
   const glm::dvec4 V = modelview_ * glm::dvec4(v);
 
@@ -187,13 +187,13 @@ void FeedbackRecorder::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   }
   if (polygons != 2) {
     failure_ = "feedback returned " + std::to_string(polygons) + " of 2 triangles";
-    vertices_.push_back({glm::vec4(std::nanf("")), glm::vec4(std::nanf(""))});
+    sink_({glm::vec4(std::nanf("")), glm::vec4(std::nanf(""))});
     return;
   }
   GLint front_face = GL_CCW;
   glGetIntegerv(GL_FRONT_FACE, &front_face);
   const bool ccw_is_front = front_face == GL_CCW;
-  vertices_.push_back({ccw_is_front ? colors[0] : colors[1], ccw_is_front ? colors[1] : colors[0]});
+  sink_({ccw_is_front ? colors[0] : colors[1], ccw_is_front ? colors[1] : colors[0]});
 }
 
 }  // namespace ffl

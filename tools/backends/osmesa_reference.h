@@ -2,6 +2,7 @@
 // with GL_FEEDBACK (DESIGN.md section 3). Only the tools and compat_tests include this.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,8 +43,10 @@ class OsmesaContext {
 // enters lighting, which works in eye space.
 class FeedbackRecorder final : public GlApi {
  public:
-  FeedbackRecorder();
-  const std::vector<ReferenceVertex>& vertices() const { return vertices_; }
+  using VertexSink = std::function<void(const ReferenceVertex&)>;
+  // Each vertex read back goes to `sink` (none: nothing is read back, the state calls alone
+  // reach GL, as the bench needs).
+  explicit FeedbackRecorder(VertexSink sink = nullptr);
   // Non-empty when feedback returned something unexpected; vertices() is unreliable then.
   const std::string& failure() const { return failure_; }
 
@@ -94,7 +97,7 @@ class FeedbackRecorder final : public GlApi {
   GLenum begin_error_ = 0;    // errors the recorder raises for GL (calls inside glBegin/glEnd)
   glm::dmat4 modelview_{1.0};  // fetched at glBegin; GL forbids changing it inside
   glm::dmat4 projection_{1.0};
-  std::vector<ReferenceVertex> vertices_;
+  VertexSink sink_;
   std::vector<float> feedback_;
   std::string failure_;
 };

@@ -4,72 +4,95 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ffl/context.h"
 #include "osmesa_reference.h"
 
 namespace ffl {
 namespace {
 
 template <class T>
-ShadeRow light_captured(const Capture& capture, const CapturedVertex& v, const ReferenceOptions& options) {
+ShadeRow light_one(const LightingState& state, const glm::vec4& position, const glm::vec3& normal,
+                   const glm::vec4& color, const glm::mat4& modelview, const ReferenceOptions& options) {
   VertexInput<T> in;
-  in.position = Vec4<T>(v.position);
-  in.normal = Vec3<T>(v.normal);
-  in.color = Vec4<T>(v.color);
-  in.modelview = Mat4<T>(v.modelview);
-  const LitColors<T> c = light_vertex(capture.states[v.state], in, options);
+  in.position = Vec4<T>(position);
+  in.normal = Vec3<T>(normal);
+  in.color = Vec4<T>(color);
+  in.modelview = Mat4<T>(modelview);
+  const LitColors<T> c = light_vertex(state, in, options);
   return {glm::dvec4(c.front_primary), glm::dvec4(c.back_primary), glm::dvec3(c.front_secondary),
           glm::dvec3(c.back_secondary), true};
 }
 
+// Lights each vertex with the context's state at the moment it is specified.
+class StreamingShader final : public VertexListener {
+ public:
+  StreamingShader(Precision precision, const ReferenceOptions& options, const RowSink& sink)
+      : precision_(precision), options_(options), sink_(sink) {}
+  void on_vertex(const Context& ctx, const glm::vec4& p) override {
+    const glm::vec3& n = ctx.current_normal();
+    const glm::vec4& c = ctx.current_color();
+    switch (precision_) {
+      case Precision::Exact: return sink_(light_one<float>(ctx.state(), p, n, c, ctx.modelview(), options_));
+      case Precision::Double: return sink_(light_one<double>(ctx.state(), p, n, c, ctx.modelview(), options_));
+      case Precision::LongDouble:
+        return sink_(light_one<long double>(ctx.state(), p, n, c, ctx.modelview(), options_));
+    }
+  }
+
+ private:
+  Precision precision_;
+  ReferenceOptions options_;
+  const RowSink& sink_;
+};
+
 double max_abs(const glm::dvec4& a, const glm::dvec4& b) {
   double m = 0;
   for (int i = 0; i < 4; ++i) m = std::max(m, std::isnan(a[i]) != std::isnan(b[i]) ? INFINITY : std::abs(a[i] - b[i]));
-  return std::isnan(m) ? 0 : m;
+  return m;
 }
 
 }  // namespace
 
-std::vector<ShadeRow> shade_capture(const Capture& capture, Precision precision, const ReferenceOptions& options) {
-  std::vector<ShadeRow> rows;
-  rows.reserve(capture.vertices.size());
-  for (const CapturedVertex& v : capture.vertices) {
-    switch (precision) {
-      case Precision::Exact: rows.push_back(light_captured<float>(capture, v, options)); break;
-      case Precision::Double: rows.push_back(light_captured<double>(capture, v, options)); break;
-      case Precision::LongDouble: rows.push_back(light_captured<long double>(capture, v, options)); break;
-    }
-  }
-  return rows;
-}
-
-ShadeRun shade_ffl(const Script& script, Precision precision, const ReferenceOptions& options) {
+ShadeRun shade_ffl(const Script& script, Precision precision, const ReferenceOptions& options, const RowSink& sink) {
   ShadeRun run;
   Context ctx;
-  Capture capture;
-  CaptureListener listener(capture);
-  ctx.set_vertex_listener(&listener);
+  StreamingShader shader(precision, options, sink);
+  ctx.set_vertex_listener(&shader);
   ReplayResult replayed = replay(script, ctx);
   run.warnings = std::move(replayed.warnings);
   run.error = std::move(replayed.error);
-  if (!run.error) run.rows = shade_capture(capture, precision, options);
   return run;
 }
 
-ShadeRun shade_osmesa(const Script& script) {
+ShadeRun shade_ffl(const Script& script, Precision precision, const ReferenceOptions& options) {
+  std::vector<ShadeRow> rows;
+  ShadeRun run = shade_ffl(script, precision, options, [&](const ShadeRow& r) { rows.push_back(r); });
+  if (!run.error) run.rows = std::move(rows);
+  return run;
+}
+
+ShadeRun shade_osmesa(const Script& script, const RowSink& sink) {
   ShadeRun run;
   OsmesaContext context;
   if (!context.ok()) {
     run.error = Diagnostic{Diagnostic::Severity::Error, script.file, {0, 0}, false, "could not create an OSMesa context"};
     return run;
   }
-  FeedbackRecorder recorder;
+  FeedbackRecorder recorder([&](const ReferenceVertex& v) {
+    sink({glm::dvec4(v.front), glm::dvec4(v.back), glm::dvec3(0), glm::dvec3(0), false});
+  });
   ReplayResult replayed = replay(script, recorder);
   run.warnings = std::move(replayed.warnings);
   run.error = std::move(replayed.error);
   if (!recorder.failure().empty() && !run.error)
     run.error = Diagnostic{Diagnostic::Severity::Error, script.file, {0, 0}, false, "OSMesa feedback: " + recorder.failure()};
-  for (const ReferenceVertex& v : recorder.vertices())
-    run.rows.push_back({glm::dvec4(v.front), glm::dvec4(v.back), glm::dvec3(0), glm::dvec3(0), false});
+  return run;
+}
+
+ShadeRun shade_osmesa(const Script& script) {
+  std::vector<ShadeRow> rows;
+  ShadeRun run = shade_osmesa(script, [&](const ShadeRow& r) { rows.push_back(r); });
+  run.rows = std::move(rows);
   return run;
 }
 

@@ -2,13 +2,13 @@
 // OSMesa, one row per glVertex in script order (the `ffl shade` contract, DESIGN.md section 5).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include "ffl/capture.h"
 #include "ffl/cpu.h"
 #include "ffl/script.h"
 
@@ -28,12 +28,17 @@ struct ShadeRun {
   std::optional<Diagnostic> error;    // the script could not be replayed
 };
 
-// Replays the script into an ffl Context and lights every captured vertex.
-ShadeRun shade_ffl(const Script& script, Precision precision, const ReferenceOptions& options = {});
-// The same, from a capture already made.
-std::vector<ShadeRow> shade_capture(const Capture& capture, Precision precision,
-                                    const ReferenceOptions& options = {});
+// Receives each row as soon as its vertex is lit; nothing is kept, so memory stays flat
+// however many vertices a script makes.
+using RowSink = std::function<void(const ShadeRow&)>;
+
+// Replays the script into an ffl Context and lights every vertex as it is specified.
+ShadeRun shade_ffl(const Script& script, Precision precision, const ReferenceOptions& options, const RowSink& sink);
 // Replays the script into a fresh OSMesa context and reads every vertex back by feedback.
+ShadeRun shade_osmesa(const Script& script, const RowSink& sink);
+
+// The same, with the rows collected into ShadeRun::rows.
+ShadeRun shade_ffl(const Script& script, Precision precision, const ReferenceOptions& options = {});
 ShadeRun shade_osmesa(const Script& script);
 
 // Largest absolute difference over the primary colours (front and back) of two runs, and over

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench.h"
+#include "ffl/context.h"
 #include "shade.h"
 
 namespace {
@@ -96,24 +97,39 @@ int run_shade(const std::vector<std::string_view>& args) {
     std::cerr << parsed.error->format() << "\n";
     return kExitUsage;
   }
-  const ffl::ShadeRun run = osmesa ? ffl::shade_osmesa(parsed.script) : ffl::shade_ffl(parsed.script, precision, options);
-  for (const ffl::Diagnostic& w : run.warnings) std::cerr << w.format() << "\n";
-  if (run.error) {
-    std::cerr << run.error->format() << "\n";
-    return kExitUsage;
+  // A dry replay into a bare Context finds argument errors before any row is printed; the real
+  // pass then streams rows out as vertices are lit, so memory stays flat.
+  {
+    ffl::Context dry;
+    const ffl::ReplayResult checked = ffl::replay(parsed.script, dry);
+    if (checked.error) {
+      std::cerr << checked.error->format() << "\n";
+      return kExitUsage;
+    }
   }
-
   std::string out = "vertex,r,g,b,a,back_r,back_g,back_b,back_a,sec_r,sec_g,sec_b,back_sec_r,back_sec_g,back_sec_b\n";
-  for (size_t i = 0; i < run.rows.size(); ++i) {
-    const ffl::ShadeRow& r = run.rows[i];
-    out += std::to_string(i);
+  std::size_t index = 0;
+  auto flush = [&] {
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    out.clear();
+  };
+  const ffl::RowSink print_row = [&](const ffl::ShadeRow& r) {
+    out += std::to_string(index++);
     for (int c = 0; c < 4; ++c) { out += ','; print_number(out, r.front[c]); }
     for (int c = 0; c < 4; ++c) { out += ','; print_number(out, r.back[c]); }
     for (int c = 0; c < 3; ++c) { out += ','; if (r.has_secondary) print_number(out, r.front_secondary[c]); }
     for (int c = 0; c < 3; ++c) { out += ','; if (r.has_secondary) print_number(out, r.back_secondary[c]); }
     out += '\n';
+    if (out.size() > (1u << 20)) flush();
+  };
+  const ffl::ShadeRun run =
+      osmesa ? ffl::shade_osmesa(parsed.script, print_row) : ffl::shade_ffl(parsed.script, precision, options, print_row);
+  flush();
+  for (const ffl::Diagnostic& w : run.warnings) std::cerr << w.format() << "\n";
+  if (run.error) {
+    std::cerr << run.error->format() << "\n";
+    return kExitUsage;
   }
-  std::fwrite(out.data(), 1, out.size(), stdout);
   return strict && !run.warnings.empty() ? kExitGlError : kExitOk;
 }
 
