@@ -79,6 +79,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/unit/test_cpu.cpp
     compat_tests/unit/test_script.cpp
     compat_tests/unit/test_batch.cpp
+    compat_tests/unit/test_threads.cpp
     compat_tests/harness/random_scene.cpp
     compat_tests/mesa/test_mesa_features.cpp
     compat_tests/mesa/test_mesa_random.cpp
@@ -99,6 +100,21 @@ if(FFL_BUILD_COMPAT_TESTS)
     endforeach()
     add_test(NAME cli.help COMMAND ffl_cli help)
   endif()
+endif()
+
+# ---------------------------------------------------------------- fuzzers (clang: -DFFL_BUILD_FUZZERS=ON)
+option(FFL_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+if(FFL_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FFL_BUILD_FUZZERS needs clang (CXX=clang++-14)")
+  endif()
+  target_compile_options(ffl PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  foreach(target fuzz_script fuzz_context)
+    add_executable(${target} compat_tests/fuzz/${target}.cpp)
+    target_link_libraries(${target} PRIVATE ffl)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
 endif()
 
 # ---------------------------------------------------------------- install: find_package(ffl) and pkg-config

@@ -218,6 +218,10 @@ TEST_CASE("bad names are GL_INVALID_ENUM and change nothing", "[state]") {
   check_rejected([&](Context& c) { c.Materialfv(gl::FRONT, gl::POSITION, v); }, gl::INVALID_ENUM);
   check_rejected([&](Context& c) { c.LightModelfv(gl::LIGHTING, v); }, gl::INVALID_ENUM);
   check_rejected([](Context& c) { c.LightModeli(gl::LIGHT_MODEL_COLOR_CONTROL, gl::FRONT); }, gl::INVALID_ENUM);
+  // Found by fuzz_context: a negative (or NaN, or huge) float used to be converted to GLenum first.
+  check_rejected([](Context& c) { c.LightModelf(gl::LIGHT_MODEL_COLOR_CONTROL, -32768.0f); }, gl::INVALID_ENUM);
+  check_rejected([](Context& c) { c.LightModelf(gl::LIGHT_MODEL_COLOR_CONTROL, kNaN); }, gl::INVALID_ENUM);
+  check_rejected([](Context& c) { c.LightModelf(gl::LIGHT_MODEL_COLOR_CONTROL, 1e30f); }, gl::INVALID_ENUM);
   check_rejected([](Context& c) { c.ColorMaterial(gl::FRONT, gl::SHININESS); }, gl::INVALID_ENUM);
   check_rejected([](Context& c) { c.ColorMaterial(gl::CCW, gl::DIFFUSE); }, gl::INVALID_ENUM);
   check_rejected([](Context& c) { c.ShadeModel(gl::CCW); }, gl::INVALID_ENUM);
@@ -375,6 +379,23 @@ TEST_CASE("NaN parameters pass GL's range checks as they do in Mesa", "[state]")
   // GL 2.1 gives no rule for NaN; Mesa's comparisons let it through, and so do ours.
   check_accepted([](Context& c) { c.Lightf(gl::LIGHT1, gl::SPOT_EXPONENT, kNaN); });
   check_accepted([](Context& c) { c.Materialf(gl::FRONT, gl::SHININESS, kNaN); });
+}
+
+TEST_CASE("integer queries of NaN or huge values saturate instead of converting undefinedly", "[state]") {
+  Context c;
+  c.Color4f(kNaN, 1e30f, -1e30f, 0.5f);
+  GLint color[4];
+  c.GetIntegerv(gl::CURRENT_COLOR, color);
+  CHECK(color[0] == 0);
+  CHECK(color[1] == 2147483647);
+  CHECK(color[2] == -2147483647 - 1);
+  c.Normal3f(kNaN, 3e9f, -3e9f);
+  GLint normal[3];
+  c.GetIntegerv(gl::CURRENT_NORMAL, normal);
+  CHECK(normal[0] == 0);
+  CHECK(normal[1] == 2147483647);
+  CHECK(normal[2] == -2147483647 - 1);
+  CHECK(c.GetError() == gl::NO_ERROR);
 }
 
 TEST_CASE("enum names round-trip, GL_LIGHTi for any i", "[state]") {

@@ -99,6 +99,10 @@ class Context final : public GlApi {
   const glm::vec3& current_normal() const { return current_normal_; }
   const glm::vec4& current_color() const { return current_color_; }
   const std::array<GLint, 4>& viewport() const { return viewport_; }
+  // Depths of the modelview, projection and texture stacks.
+  std::array<int, 3> stack_depths() const {
+    return {static_cast<int>(stacks_[0].size()), static_cast<int>(stacks_[1].size()), static_cast<int>(stacks_[2].size())};
+  }
   bool inside_begin_end() const { return begin_mode_ != kNoPrimitive; }
   // Increments on every change to state(); lets observers snapshot the state only when needed.
   std::uint64_t state_version() const { return state_version_; }

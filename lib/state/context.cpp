@@ -17,10 +17,12 @@ constexpr float kMaxShininess = 128.0f;
 
 // GL 2.1 table 2.9: a signed integer colour component c maps to (2c + 1) / (2^32 - 1).
 float int_to_color(GLint c) { return static_cast<float>((2.0 * c + 1.0) / 4294967295.0); }
-GLint color_to_int(float f) {
-  const double v = std::round((4294967295.0 * f - 1.0) / 2.0);
-  return static_cast<GLint>(std::clamp(v, -2147483648.0, 2147483647.0));
+// Rounds to the nearest GLint, saturating; NaN reads as 0 (converting it would be undefined).
+GLint round_to_int(double v) {
+  if (std::isnan(v)) return 0;
+  return static_cast<GLint>(std::clamp(std::round(v), -2147483648.0, 2147483647.0));
 }
+GLint color_to_int(float f) { return round_to_int((4294967295.0 * f - 1.0) / 2.0); }
 
 bool is_color_pname(GLenum pname) {
   return pname == gl::AMBIENT || pname == gl::DIFFUSE || pname == gl::SPECULAR ||
@@ -235,7 +237,7 @@ void Context::get_as_ints(const std::function<void(float*)>& get_floats, GLint* 
   const GLenum e = error_;
   error_ = before;
   if (e != gl::NO_ERROR) return record_error(e);
-  for (int i = 0; i < count; ++i) params[i] = color ? color_to_int(f[i]) : static_cast<GLint>(std::lround(f[i]));
+  for (int i = 0; i < count; ++i) params[i] = color ? color_to_int(f[i]) : round_to_int(f[i]);
 }
 
 // ---------------------------------------------------------------- materials
@@ -342,8 +344,9 @@ void Context::set_light_model(GLenum pname, const float* v, int count) {
     case gl::LIGHT_MODEL_LOCAL_VIEWER: state_.model.local_viewer = v[0] != 0.0f; break;
     case gl::LIGHT_MODEL_TWO_SIDE: state_.model.two_side = v[0] != 0.0f; break;
     case gl::LIGHT_MODEL_COLOR_CONTROL: {
+      // Compare as floats: converting a negative, huge or NaN float to GLenum is undefined.
+      if (v[0] != float(gl::SINGLE_COLOR) && v[0] != float(gl::SEPARATE_SPECULAR_COLOR)) return record_error(gl::INVALID_ENUM);
       const auto mode = static_cast<GLenum>(v[0]);
-      if (mode != gl::SINGLE_COLOR && mode != gl::SEPARATE_SPECULAR_COLOR) return record_error(gl::INVALID_ENUM);
       state_.model.separate_specular = mode == gl::SEPARATE_SPECULAR_COLOR;
       break;
     }

@@ -1,0 +1,54 @@
+// Fuzz target: the call-script parser and replayer, then every lighting path on what the script
+// drew. Any input must parse or fail with a located error, and replay and light without UB.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "ffl/batch.h"
+#include "ffl/capture.h"
+#include "ffl/cpu.h"
+#include "ffl/script.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > 1 << 16) return 0;
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const ffl::ParseResult parsed = ffl::parse_script(text, "fuzz.glc");
+  for (const ffl::Diagnostic& n : parsed.notes) (void)n.format();
+  if (parsed.error) {
+    if (parsed.error->format().empty()) __builtin_trap();
+    return 0;
+  }
+  ffl::Context ctx;
+  ffl::Capture capture;
+  ffl::CaptureListener listener(capture);
+  ctx.set_vertex_listener(&listener);
+  const ffl::ReplayResult replayed = ffl::replay(parsed.script, ctx);
+  for (const ffl::Diagnostic& w : replayed.warnings) (void)w.format();
+  // Light a bounded number of vertices in every precision and tier.
+  const std::size_t n = std::min<std::size_t>(capture.vertices.size(), 512);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ffl::CapturedVertex& v = capture.vertices[i];
+    const ffl::LightingState& s = capture.states[v.state];
+    ffl::light_vertex(s, ffl::VertexInput<float>{v.position, v.normal, v.color, v.modelview});
+    ffl::light_vertex(s, ffl::VertexInput<long double>{ffl::Vec4<long double>(v.position),
+                                                       ffl::Vec3<long double>(v.normal),
+                                                       ffl::Vec4<long double>(v.color),
+                                                       ffl::Mat4<long double>(v.modelview)},
+                      {.match_mesa = true});
+  }
+  if (n > 0) {
+    std::vector<float> pos, nrm, col, out(4 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const ffl::CapturedVertex& v = capture.vertices[i];
+      pos.insert(pos.end(), {v.position.x, v.position.y, v.position.z, v.position.w});
+      nrm.insert(nrm.end(), {v.normal.x, v.normal.y, v.normal.z});
+      col.insert(col.end(), {v.color.r, v.color.g, v.color.b, v.color.a});
+    }
+    for (ffl::Tier tier : {ffl::Tier::Double, ffl::Tier::Exact, ffl::Tier::Fast}) {
+      ffl::BatchLighter lighter;
+      lighter.prepare(capture.states.front(), capture.vertices.front().modelview, tier);
+      lighter.run(ffl::BatchInput::aos(n, pos.data(), 4, nrm.data(), col.data()), ffl::BatchOutput{out.data()});
+    }
+  }
+  return 0;
+}
