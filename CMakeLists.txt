@@ -18,6 +18,8 @@ add_library(ffl
   lib/state/state.cpp
   lib/state/context.cpp
   lib/key/key.cpp
+  lib/glsl/generator.cpp
+  lib/glsl/uniforms.cpp
   lib/cpu/reference.cpp
   lib/script/parser.cpp
   lib/script/replay.cpp
@@ -63,7 +65,7 @@ if(FFL_BUILD_TOOLS OR FFL_BUILD_COMPAT_TESTS)
 endif()
 
 if(FFL_BUILD_TOOLS)
-  add_executable(ffl_cli tools/ffl/main.cpp tools/ffl/bench.cpp tools/ffl/glm_baseline.cpp)
+  add_executable(ffl_cli tools/ffl/main.cpp tools/ffl/bench.cpp tools/ffl/glm_baseline.cpp tools/ffl/glsl_commands.cpp)
   set_target_properties(ffl_cli PROPERTIES OUTPUT_NAME ffl)
   target_link_libraries(ffl_cli PRIVATE ffl_backends)
   target_compile_options(ffl_cli PRIVATE -Wall -Wextra)
@@ -80,6 +82,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/unit/test_script.cpp
     compat_tests/unit/test_batch.cpp
     compat_tests/unit/test_threads.cpp
+    compat_tests/glsl/test_glsl_generator.cpp
     compat_tests/harness/random_scene.cpp
     compat_tests/mesa/test_mesa_features.cpp
     compat_tests/mesa/test_mesa_random.cpp
@@ -91,11 +94,12 @@ if(FFL_BUILD_COMPAT_TESTS)
   catch_discover_tests(ffl_tests)
 
   if(FFL_BUILD_TOOLS)
-    # The CLI itself, on every bundled scene, both ways (the numbers are checked in [mesa] tests).
+    # The CLI itself, on every bundled scene, each way (the numbers are checked in [mesa] and [batch] tests).
     file(GLOB FFL_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/samples/scripts/*.glc)
     foreach(scene ${FFL_SCENES})
       get_filename_component(name ${scene} NAME_WE)
       add_test(NAME "cli.shade.${name}" COMMAND ffl_cli shade ${scene} --strict)
+      add_test(NAME "cli.shade_fast.${name}" COMMAND ffl_cli shade ${scene} --precision fast --strict)
       add_test(NAME "cli.shade_osmesa.${name}" COMMAND ffl_cli shade ${scene} --reference osmesa --strict)
     endforeach()
     add_test(NAME cli.help COMMAND ffl_cli help)

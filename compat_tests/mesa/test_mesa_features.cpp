@@ -172,6 +172,24 @@ TEST_CASE("bundled scene scripts match OSMesa per vertex within 1e-4", "[mesa]")
   CHECK(scenes >= 5);
 }
 
+TEST_CASE("ffl shade --precision fast keeps the fast tier's contract on every bundled scene", "[batch]") {
+  constexpr double kFastContract = 0.5 / 255;  // ffl/batch.h, Tier::Fast
+  for (const auto& entry : std::filesystem::directory_iterator(FFL_SOURCE_DIR "/samples/scripts")) {
+    if (entry.path().extension() != ".glc") continue;
+    const ParseResult parsed = load_script(entry.path().string());
+    REQUIRE_FALSE(parsed.error);
+    const ShadeRun fast = shade_ffl(parsed.script, Precision::Fast);
+    const ShadeRun reference = shade_ffl(parsed.script, Precision::LongDouble);
+    REQUIRE(fast.rows.size() == reference.rows.size());
+    const ShadeDiff d = diff_rows(fast.rows, reference.rows);
+    CAPTURE(entry.path().string(), d.worst_row);
+    CHECK(d.max_primary <= kFastContract);
+    CHECK(d.max_secondary <= kFastContract);
+    test::report_measurement("shade --precision fast, scene " + entry.path().filename().string() + " vs long double, max abs",
+                             std::max(d.max_primary, d.max_secondary));
+  }
+}
+
 TEST_CASE("Mesa's shininess-0 shortcut: (n.VP)^(n.VP) for attenuated lights where GL 2.1 says 1", "[mesa]") {
   // GL 2.1 section 2.14.1: the specular term is f_i (n.h)^s_rm, which is f_i when s_rm = 0.
   // Mesa's fixed-function vertex program, when the shininess is 0, fills every lane of LIT's

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ffl/batch.h"
 #include "ffl/context.h"
 #include "osmesa_reference.h"
 
@@ -23,6 +24,17 @@ ShadeRow light_one(const LightingState& state, const glm::vec4& position, const 
           glm::dvec3(c.back_secondary), true};
 }
 
+ShadeRow light_one_fast(const LightingState& state, const glm::vec4& position, const glm::vec3& normal,
+                        const glm::vec4& color, const glm::mat4& modelview) {
+  BatchLighter lighter;  // planned per vertex: scripts are small, and the state may change anywhere
+  lighter.prepare(state, modelview, Tier::Fast);
+  float fp[4], bp[4], fs[4], bs[4];
+  BatchInput in = BatchInput::aos(1, &position.x, 4, &normal.x, &color.x);
+  lighter.run(in, BatchOutput{fp, bp, fs, bs});
+  return {glm::dvec4(fp[0], fp[1], fp[2], fp[3]), glm::dvec4(bp[0], bp[1], bp[2], bp[3]),
+          glm::dvec3(fs[0], fs[1], fs[2]), glm::dvec3(bs[0], bs[1], bs[2]), true};
+}
+
 // Lights each vertex with the context's state at the moment it is specified.
 class StreamingShader final : public VertexListener {
  public:
@@ -33,6 +45,7 @@ class StreamingShader final : public VertexListener {
     const glm::vec4& c = ctx.current_color();
     switch (precision_) {
       case Precision::Exact: return sink_(light_one<float>(ctx.state(), p, n, c, ctx.modelview(), options_));
+      case Precision::Fast: return sink_(light_one_fast(ctx.state(), p, n, c, ctx.modelview()));
       case Precision::Double: return sink_(light_one<double>(ctx.state(), p, n, c, ctx.modelview(), options_));
       case Precision::LongDouble:
         return sink_(light_one<long double>(ctx.state(), p, n, c, ctx.modelview(), options_));

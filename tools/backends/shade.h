@@ -1,4 +1,5 @@
-// Tool back end: per-vertex shading of a call script, by ffl's reference evaluator or by
+// Tool back end: per-vertex shading of a call script, by ffl's reference evaluator (or its fast
+// batch tier) or by
 // OSMesa, one row per glVertex in script order (the `ffl shade` contract, DESIGN.md section 5).
 #pragma once
 
@@ -14,7 +15,9 @@
 
 namespace ffl {
 
-enum class Precision { Exact, Double, LongDouble };
+// Exact, Double, LongDouble: the scalar reference evaluator in float, double, long double.
+// Fast: the batch lighter's fast tier (ffl/batch.h), one vertex at a time.
+enum class Precision { Exact, Fast, Double, LongDouble };
 
 struct ShadeRow {
   glm::dvec4 front{0}, back{0};

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench.h"
+#include "glsl_commands.h"
 #include "ffl/context.h"
 #include "shade.h"
 
@@ -21,10 +22,12 @@ constexpr int kExitGlError = 3;
 constexpr const char* kUsage = R"(usage: ffl <command> [options]
 
 commands:
-  shade SCRIPT [--precision exact|double] [--reference osmesa] [--match-mesa] [--strict]
+  shade SCRIPT [--precision exact|fast|double] [--reference osmesa] [--match-mesa] [--strict]
         Light every glVertex of a call script and print CSV, one row per vertex:
         vertex,r,g,b,a,back_r,...,back_sec_b (front/back primary, front/back secondary).
         --precision exact   float evaluation of GL 2.1 section 2.14.1 (default)
+        --precision fast    the batch lighter's fast tier (polynomial pow, error
+                            within 0.5/255; see ffl bench)
         --precision double  the same equation in double
         --reference osmesa  print what Mesa's fixed-function pipeline computes instead
                             (read back by GL_FEEDBACK; secondary columns are empty)
@@ -35,9 +38,15 @@ commands:
         Time the double, exact and fast tiers, a plain GLM loop and OSMesa on the same
         vertices (dir1, pos1, spot8, full8), with each one's largest error against long
         double; check issue #4's targets; write DIR/bench.csv and DIR/bench.svg.
+  glsl SCRIPT [--mode per-vertex|per-fragment] [--dialect 120|330|es300] [--uber]
+        Print the vertex and fragment shaders generated for the state at the script's
+        first glVertex (or at its end). --uber: the one program for every key.
+  explain SCRIPT
+        Print the shading key for that state: lights, their kind, the terms kept, and the
+        size of each generated program.
   help  Show this text.
 
-Not in this build yet: compare, render, glsl, explain.
+Not in this build yet: compare, render.
 
 Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).
 )";
@@ -69,7 +78,7 @@ int run_shade(const std::vector<std::string_view>& args) {
       const std::string_view v = value(a);
       if (v == "exact") precision = ffl::Precision::Exact;
       else if (v == "double") precision = ffl::Precision::Double;
-      else if (v == "fast") return usage_error("--precision fast is not available in this build yet");
+      else if (v == "fast") precision = ffl::Precision::Fast;
       else return usage_error("--precision takes exact, fast or double");
     } else if (a == "--reference") {
       if (value(a) != "osmesa") return usage_error("--reference takes osmesa");
@@ -90,6 +99,8 @@ int run_shade(const std::vector<std::string_view>& args) {
     }
   }
   if (script_path.empty()) return usage_error("shade needs a SCRIPT");
+  if (options.match_mesa && precision == ffl::Precision::Fast)
+    return usage_error("--match-mesa applies to --precision exact and double only");
 
   const ffl::ParseResult parsed = ffl::load_script(script_path);
   for (const ffl::Diagnostic& n : parsed.notes) std::cerr << n.format() << "\n";
@@ -149,7 +160,9 @@ int main(int argc, char** argv) {
   }
   if (command == "shade") return run_shade(args);
   if (command == "bench") return ffl::run_bench(args);
-  if (command == "compare" || command == "render" || command == "glsl" || command == "explain")
+  if (command == "glsl") return ffl::run_glsl(args);
+  if (command == "explain") return ffl::run_explain(args);
+  if (command == "compare" || command == "render")
     return usage_error("'" + std::string(command) + "' is not available in this build yet");
   return usage_error("unknown command '" + std::string(command) + "'");
 }

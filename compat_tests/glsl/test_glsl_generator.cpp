@@ -1,0 +1,180 @@
+// [glsl]: what the generator emits for a key (only the code the scene needs), and that every
+// shader it can emit compiles and links in each dialect under glslangValidator.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "ffl/context.h"
+#include "ffl/glsl.h"
+#include "ffl/key.h"
+
+using namespace ffl;
+
+namespace {
+
+bool declares(const GlslProgram& p, const std::string& name) {
+  for (const UniformSlot& s : p.uniforms)
+    if (s.name == name) return true;
+  return false;
+}
+
+bool mentions(const GlslProgram& p, const std::string& text) {
+  return p.vertex.find(text) != std::string::npos || p.fragment.find(text) != std::string::npos;
+}
+
+// A positional light with the given attenuation and cutoff, on top of GL's defaults.
+ShadingKey one_light_key(float k1, float cutoff, bool specular) {
+  Context ctx;
+  ctx.Enable(gl::LIGHTING);
+  ctx.Enable(gl::LIGHT0 + 2);
+  const float pos[] = {1, 2, 3, 1}, white[] = {1, 1, 1, 1}, black[] = {0, 0, 0, 1};
+  ctx.Lightfv(gl::LIGHT0 + 2, gl::POSITION, pos);
+  ctx.Lightfv(gl::LIGHT0 + 2, gl::DIFFUSE, white);
+  ctx.Lightfv(gl::LIGHT0 + 2, gl::SPECULAR, white);
+  ctx.Lightf(gl::LIGHT0 + 2, gl::LINEAR_ATTENUATION, k1);
+  ctx.Lightf(gl::LIGHT0 + 2, gl::SPOT_CUTOFF, cutoff);
+  ctx.Materialfv(gl::FRONT_AND_BACK, gl::SPECULAR, specular ? white : black);
+  return make_key(ctx.state());
+}
+
+const GlslDialect kDialects[] = {GlslDialect::Glsl120, GlslDialect::Glsl330, GlslDialect::Es300};
+const LightingMode kModes[] = {LightingMode::PerVertex, LightingMode::PerFragment};
+
+}  // namespace
+
+TEST_CASE("the generator emits code only for what the key needs", "[glsl]") {
+  for (LightingMode mode : kModes) {
+    GlslOptions o;
+    o.mode = mode;
+    const GlslProgram plain = generate_glsl(one_light_key(0, 180, false), o);
+    CHECK_FALSE(declares(plain, "ffl_light_attenuation"));  // k = (1, 0, 0)
+    CHECK_FALSE(mentions(plain, "spot"));                   // cutoff 180
+    CHECK_FALSE(mentions(plain, "n_dot_h"));                // material specular zero
+    CHECK_FALSE(mentions(plain, "ffl_v_front_secondary"));  // single colour
+    CHECK(declares(plain, "ffl_light_position"));
+    CHECK(mentions(plain, "// GL_LIGHT2"));
+    CHECK_FALSE(mentions(plain, "GL_LIGHT0"));  // only enabled lights
+
+    const GlslProgram full = generate_glsl(one_light_key(0.5f, 30, true), o);
+    CHECK(declares(full, "ffl_light_attenuation"));
+    CHECK(declares(full, "ffl_light_spot_cos_cutoff"));
+    CHECK(mentions(full, "n_dot_h"));
+    CHECK(full.uniforms.size() > plain.uniforms.size());
+  }
+}
+
+TEST_CASE("lighting off passes the colour through; uber mode declares every switch", "[glsl]") {
+  const GlslProgram off = generate_glsl(make_key(LightingState{}));
+  CHECK(off.vertex.find("clamp(color, 0.0, 1.0)") != std::string::npos);
+  CHECK_FALSE(mentions(off, "ffl_shade_front"));
+  GlslOptions uber;
+  uber.uber = true;
+  uber.max_lights = 8;
+  const GlslProgram u = generate_glsl(make_key(LightingState{}), uber);
+  for (const char* flag : {"ffl_lighting", "ffl_two_side", "ffl_local_viewer", "ffl_separate_specular", "ffl_normalize",
+                           "ffl_rescale", "ffl_light_enabled", "ffl_light_spot", "ffl_light_attenuated"})
+    CHECK(declares(u, flag));
+  CHECK(u.vertex.find("for (int i = 0; i < 8; ++i)") != std::string::npos);
+}
+
+TEST_CASE("the program cache returns one program per key and options", "[glsl]") {
+  GlslCache cache;
+  const ShadingKey a = one_light_key(0, 180, false), b = one_light_key(0.5f, 30, true);
+  const GlslProgram& first = cache.get(a, {});
+  CHECK(&cache.get(a, {}) == &first);
+  cache.get(b, {});
+  GlslOptions es;
+  es.dialect = GlslDialect::Es300;
+  cache.get(a, es);
+  CHECK(cache.size() == 3);
+}
+
+// The sweep: with lighting on, every global decision (two_side, local_viewer,
+// separate_specular, normalize, rescale when not normalize: 24) with every valid single-light key
+// (positional, spot, attenuated only when positional, ambient, diffuse, specular: 48), which is
+// 1,152 keys; lighting off; colour material in each of GL's five modes per face (20); an
+// eight-light key; and the uber programs for 1 and 8 lights. Each is generated in 3 dialects x 2
+// modes and compiled; 64 of them per dialect and mode (evenly spaced) are also linked as pairs.
+// Capped at 1,200 keys so that the test stays under a minute.
+TEST_CASE("every generated shader compiles and links under glslangValidator", "[glsl]") {
+  REQUIRE(std::system("command -v glslangValidator >/dev/null 2>&1") == 0);  // package glslang-tools
+  std::vector<ShadingKey> keys;
+  keys.push_back(ShadingKey{});  // lighting off
+  for (int g = 0; g < 32; ++g) {
+    ShadingKey k;
+    k.lighting = true;
+    k.two_side = g & 1;
+    k.local_viewer = g & 2;
+    k.separate_specular = g & 4;
+    k.normalize = g & 8;
+    k.rescale_normal = g & 16;
+    if (k.normalize && k.rescale_normal) continue;  // make_key never sets both
+    for (int l = 0; l < 64; ++l) {
+      const LightKey light{3, bool(l & 1), bool(l & 2), bool(l & 4), bool(l & 8), bool(l & 16), bool(l & 32)};
+      if (light.attenuated && !light.positional) continue;
+      k.lights = {light};
+      keys.push_back(k);
+    }
+  }
+  const ColorMaterialKey modes[] = {{true, false, false, false}, {false, true, false, false}, {false, false, true, false},
+                                    {false, false, false, true}, {false, true, true, false}};
+  for (const ColorMaterialKey& m : modes) {
+    for (int faces = 1; faces <= 3; faces += 2) {
+      for (bool two_side : {false, true}) {
+        ShadingKey k;
+        k.lighting = true;
+        k.two_side = two_side;
+        if (faces & 1) k.color_material[0] = m;
+        if ((faces & 2) && two_side) k.color_material[1] = m;
+        k.lights.push_back({0, true, false, false, true, true, true});
+        keys.push_back(k);
+      }
+    }
+  }
+  ShadingKey eight;
+  eight.lighting = eight.two_side = eight.separate_specular = true;
+  for (int i = 0; i < 8; ++i) eight.lights.push_back({std::uint8_t(i), true, true, true, true, true, true});
+  keys.push_back(eight);
+  REQUIRE(keys.size() == 1 + 24 * 48 + 20 + 1);
+  REQUIRE(keys.size() <= 1200);
+
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ffl_glsl_" + std::to_string(::getpid()));
+  int compiled = 0;
+  for (GlslDialect dialect : kDialects) {
+    for (LightingMode mode : kModes) {
+      std::filesystem::remove_all(dir);
+      std::filesystem::create_directories(dir);
+      std::vector<GlslProgram> programs;
+      for (const ShadingKey& k : keys) programs.push_back(generate_glsl(k, {dialect, mode, false, 8}));
+      for (int lights : {1, 8}) programs.push_back(generate_glsl(ShadingKey{}, {dialect, mode, true, lights}));
+      std::string files, pairs;
+      const size_t link_stride = programs.size() / 64;
+      for (size_t n = 0; n < programs.size(); ++n) {
+        const std::string name = std::to_string(n);
+        std::ofstream(dir / (name + ".vert")) << programs[n].vertex;
+        std::ofstream(dir / (name + ".frag")) << programs[n].fragment;
+        files += " " + name + ".vert " + name + ".frag";
+        if (n % link_stride == 0 || n + 2 >= programs.size()) pairs += " " + name;
+      }
+      // One process compiles every file (it names each file that fails); pairs are linked one by one.
+      const std::string cmd = "cd '" + dir.string() + "' && { glslangValidator" + files +
+                              " > compile.txt 2>&1 || { echo '== compile'; grep -B1 -A4 ERROR compile.txt | head -n 40; } > failures.txt; "
+                              "for n in" + pairs + "; do glslangValidator -l $n.vert $n.frag > link.txt 2>&1 || "
+                              "{ echo \"== link $n\"; head -n 8 link.txt; } >> failures.txt; done; touch failures.txt; }";
+      REQUIRE(std::system(cmd.c_str()) == 0);
+      std::ifstream in(dir / "failures.txt");
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      INFO(dialect_name(dialect) << " " << mode_name(mode) << ":\n" << text);
+      CHECK(text.empty());
+      compiled += static_cast<int>(programs.size());
+    }
+  }
+  std::filesystem::remove_all(dir);
+  CHECK(compiled == 6 * (static_cast<int>(keys.size()) + 2));
+}

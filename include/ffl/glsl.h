@@ -1,0 +1,138 @@
+// GLSL stage: vertex and fragment shaders generated from a ShadingKey, and the uniform values
+// computed from a LightingState. The core library emits text and numbers only; uploading goes
+// through a table of GL entry points that the caller supplies, so nothing here links GL.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "ffl/key.h"
+#include "ffl/state.h"
+
+namespace ffl {
+
+enum class GlslDialect { Glsl120, Glsl330, Es300 };
+enum class LightingMode { PerVertex, PerFragment };
+
+const char* dialect_name(GlslDialect dialect);  // "120", "330", "es300"
+const char* mode_name(LightingMode mode);       // "per-vertex", "per-fragment"
+
+struct GlslOptions {
+  GlslDialect dialect = GlslDialect::Glsl330;
+  LightingMode mode = LightingMode::PerVertex;
+  // One program for every key: each decision of the key becomes a uniform flag and lights are
+  // looped over up to max_lights. Slower per vertex, never recompiled.
+  bool uber = false;
+  int max_lights = kDefaultMaxLights;  // uber mode only
+};
+
+// Attribute locations every generated program uses (bind them before linking in GLSL 1.20).
+struct GlslAttributes {
+  static constexpr int kPosition = 0;  // vec4 ffl_position, object space
+  static constexpr int kNormal = 1;    // vec3 ffl_normal, object space
+  static constexpr int kColor = 2;     // vec4 ffl_color, the current colour (colour material)
+};
+
+// One uniform (or uniform array) a program declares, and where its value comes from in
+// GlslUniforms. The generator declares exactly these; upload_uniforms walks them.
+enum class UniformType { Int, Float, Vec3, Vec4, Mat3, Mat4 };
+enum class UniformField {
+  Modelview, Projection, NormalMatrix, RescaleLength, LightModelAmbient,
+  // per face: arrays indexed 0 front, 1 back
+  SceneColor, Emission, Ambient, Diffuse, Specular, Shininess, Alpha,
+  TracksEmission, TracksAmbient, TracksDiffuse, TracksSpecular,
+  // per light: arrays indexed by the key's light order (uber: by light number)
+  LightPosition, LightDirection, LightHalfVector, LightSpotDirection, LightSpotExponent, LightSpotCosCutoff,
+  LightAttenuation, LightAmbient, LightDiffuse, LightSpecular,
+  LightAmbientProduct, LightDiffuseProduct, LightSpecularProduct,  // per light and face
+  LightEnabled, LightPositional, LightSpot, LightAttenuated,
+  // uber-mode switches
+  Lighting, TwoSide, LocalViewer, SeparateSpecular, Normalize, Rescale,
+};
+struct UniformSlot {
+  std::string name;
+  UniformType type;
+  UniformField field;
+  int count = 0;  // array length; 0 for a plain uniform
+  int face = 0;   // light-and-face fields: which face
+};
+
+struct GlslProgram {
+  std::string vertex, fragment;
+  std::vector<UniformSlot> uniforms;
+};
+
+GlslProgram generate_glsl(const ShadingKey& key, const GlslOptions& options = {});
+
+// Values the programs read, computed from the state the way Mesa's fixed-function programs
+// precompute them: products of light and material colours where colour material does not
+// replace the material term (one float multiply either way, so the result is the same), unit
+// light directions and infinite-viewer half vectors for directional lights.
+struct GlslLightUniforms {
+  glm::vec4 position{0};       // eye space; w = 0 for directional
+  glm::vec3 direction{0};      // unit(position.xyz) for directional lights
+  glm::vec3 half_vector{0};    // unit(direction + (0,0,1)), directional + infinite viewer
+  glm::vec3 spot_direction{0}; // unit
+  float spot_exponent = 0, spot_cos_cutoff = -1;
+  glm::vec3 attenuation{1, 0, 0};  // k0, k1, k2
+  glm::vec3 ambient{0}, diffuse{0}, specular{0};  // light colours (colour material multiplies them)
+  glm::vec3 ambient_product[2]{}, diffuse_product[2]{}, specular_product[2]{};  // per face
+  // Uber mode flags (1 or 0).
+  int enabled = 0, positional = 0, spot = 0, attenuated = 0;
+};
+
+struct GlslFaceUniforms {
+  glm::vec3 scene_color{0};  // e_cm + a_cm * a_cs where colour material replaces neither
+  glm::vec4 emission{0}, ambient{0}, diffuse{0}, specular{0};
+  float shininess = 0;
+  float alpha = 1;           // d_cm.a
+  int tracks_emission = 0, tracks_ambient = 0, tracks_diffuse = 0, tracks_specular = 0;  // colour material
+};
+
+struct GlslUniforms {
+  glm::mat4 modelview{1}, projection{1};
+  glm::mat3 normal_matrix{1};  // inverse transpose of the modelview's upper 3x3
+  float rescale_length = 1;    // GL_RESCALE_NORMAL divides by this: 1/f of section 2.11.3
+  glm::vec4 light_model_ambient{0};
+  GlslFaceUniforms face[2];
+  std::vector<GlslLightUniforms> lights;  // the key's lights in order (uber: every light)
+  // Uber mode flags.
+  int lighting = 0, two_side = 0, local_viewer = 0, separate_specular = 0, normalize = 0, rescale = 0;
+};
+
+GlslUniforms make_uniforms(const LightingState& state, const glm::mat4& modelview, const glm::mat4& projection,
+                           const GlslOptions& options = {});
+
+// The few GL entry points upload_uniforms needs, with GL's signatures (GLuint/GLint as unsigned
+// and int). Fill it from the caller's loader (eglGetProcAddress, SDL, a static GL).
+struct GlUniformFunctions {
+  int (*GetUniformLocation)(unsigned program, const char* name) = nullptr;
+  void (*Uniform1iv)(int location, int count, const int* v) = nullptr;
+  void (*Uniform1fv)(int location, int count, const float* v) = nullptr;
+  void (*Uniform3fv)(int location, int count, const float* v) = nullptr;
+  void (*Uniform4fv)(int location, int count, const float* v) = nullptr;
+  void (*UniformMatrix3fv)(int location, int count, unsigned char transpose, const float* v) = nullptr;
+  void (*UniformMatrix4fv)(int location, int count, unsigned char transpose, const float* v) = nullptr;
+};
+
+// Sets every uniform that `generated` declares in `program` (GL's program object linked from
+// generated's sources). Uniforms the linker removed are skipped. The program must be current.
+void upload_uniforms(const GlUniformFunctions& gl, unsigned program, const GlslProgram& generated,
+                     const GlslUniforms& uniforms);
+
+// A small cache of generated programs by (key, options), for callers that compile lazily.
+class GlslCache {
+ public:
+  const GlslProgram& get(const ShadingKey& key, const GlslOptions& options);
+  std::size_t size() const { return entries_.size(); }
+
+ private:
+  std::map<std::vector<std::uint64_t>, GlslProgram> entries_;  // key words + options word
+};
+
+}  // namespace ffl

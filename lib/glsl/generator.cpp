@@ -1,0 +1,473 @@
+// GLSL stage: shader text from a ShadingKey. The equation is written once, in emit_face(); each
+// decision of the key is a Cond that is either known (the code is kept or dropped) or, in uber
+// mode, a uniform flag tested at run time. Statement order follows lib/cpu/reference.cpp so that
+// float rounding matches it as closely as a GLSL compiler allows.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "ffl/glsl.h"
+
+namespace ffl {
+namespace {
+
+// A decision of the key: known at generation time, or read from a uniform in uber mode.
+struct Cond {
+  enum Kind { False, True, Dynamic } kind;
+  std::string expr;  // Dynamic only: a GLSL bool expression
+  static Cond known(bool b) { return {b ? True : False, {}}; }
+  static Cond flag(const std::string& uniform) { return {Dynamic, "(" + uniform + " != 0)"}; }
+};
+
+class Writer {
+ public:
+  void line(const std::string& s) { text_ += std::string(2 * indent_, ' ') + s + "\n"; }
+  void open(const std::string& s) { line(s.empty() ? "{" : s + " {"); ++indent_; }
+  void close(const std::string& tail = "") { --indent_; line("}" + tail); }
+  // Emits body() under `c`: nothing when false, inline when true, an if when dynamic.
+  template <class F>
+  void when(const Cond& c, F body) {
+    if (c.kind == Cond::False) return;
+    if (c.kind == Cond::True) return body();
+    open("if " + c.expr);
+    body();
+    close();
+  }
+  // Either branch's code, chosen at generation time or at run time.
+  template <class A, class B>
+  void choose(const Cond& c, A if_true, B if_false) {
+    if (c.kind == Cond::True) return if_true();
+    if (c.kind == Cond::False) return if_false();
+    open("if " + c.expr);
+    if_true();
+    close(" else {");
+    ++indent_;
+    if_false();
+    close();
+  }
+  std::string str() const { return text_; }
+
+ private:
+  std::string text_;
+  int indent_ = 0;
+};
+
+// A value that is one expression or another by a Cond (the ternary only when dynamic). The
+// branches are functions so that a branch not taken declares no uniforms.
+template <class A, class B>
+std::string pick(const Cond& c, A a, B b) {
+  if (c.kind == Cond::True) return a();
+  if (c.kind == Cond::False) return b();
+  return "(" + c.expr + " ? " + a() + " : " + b() + ")";
+}
+auto text(const char* s) {
+  return [s] { return std::string(s); };
+}
+
+const char* type_name(UniformType t) {
+  switch (t) {
+    case UniformType::Int: return "int";
+    case UniformType::Float: return "float";
+    case UniformType::Vec3: return "vec3";
+    case UniformType::Vec4: return "vec4";
+    case UniformType::Mat3: return "mat3";
+    case UniformType::Mat4: return "mat4";
+  }
+  return "?";
+}
+
+const char* kFaceSuffix[2] = {"_front", "_back"};
+
+// Everything one generation needs, and the uniforms it has declared so far.
+class Generator {
+ public:
+  Generator(const ShadingKey& key, const GlslOptions& options) : key_(key), opt_(options) {
+    light_count_ = opt_.uber ? std::max(1, opt_.max_lights) : static_cast<int>(key_.lights.size());
+  }
+
+  GlslProgram run() {
+    GlslProgram p;
+    const std::string helpers = helper_functions();
+    std::string lighting_code;
+    stage_ = per_fragment() ? kFragment : kVertex;
+    if (lit()) {
+      lighting_code = face_function(0);
+      if (two_side().kind != Cond::False) lighting_code += face_function(1);
+    }
+    p.vertex = vertex_shader(helpers, lighting_code);
+    p.fragment = fragment_shader(helpers, lighting_code);
+    p.uniforms = slots_;
+    return p;
+  }
+
+ private:
+  bool per_fragment() const { return opt_.mode == LightingMode::PerFragment; }
+  bool lit() const { return opt_.uber || key_.lighting; }
+  Cond lighting() { return opt_.uber ? Cond::flag(global("ffl_lighting", UniformField::Lighting)) : Cond::known(key_.lighting); }
+  Cond two_side() { return opt_.uber ? Cond::flag(global("ffl_two_side", UniformField::TwoSide)) : Cond::known(key_.two_side); }
+  Cond separate_specular() {
+    return opt_.uber ? Cond::flag(global("ffl_separate_specular", UniformField::SeparateSpecular))
+                     : Cond::known(key_.separate_specular);
+  }
+  // Whether colour material can change a face's colour: then the vertex colour is needed.
+  bool needs_color() const {
+    if (opt_.uber || !key_.lighting) return true;
+    return key_.color_material[0].any() || (key_.two_side && key_.color_material[1].any());
+  }
+  bool needs_secondary() const { return opt_.uber || (key_.lighting && key_.separate_specular); }
+
+  // ---- uniform declarations: each is declared once, on first use
+  enum Stage { kVertex = 1, kFragment = 2 };
+  std::string declare(const std::string& name, UniformType type, UniformField field, int count, int face = 0) {
+    for (size_t k = 0; k < slots_.size(); ++k)
+      if (slots_[k].name == name) {
+        stages_[k] |= stage_;
+        return name;
+      }
+    slots_.push_back({name, type, field, count, face});
+    stages_.push_back(stage_);
+    return name;
+  }
+  std::string global(const std::string& name, UniformField field, UniformType type = UniformType::Int) {
+    return declare(name, type, field, 0);
+  }
+  std::string face_uniform(const char* base, UniformField field, UniformType type, int face) {
+    return declare(std::string("ffl_") + base + kFaceSuffix[face], type, field, 0, face);
+  }
+  std::string light_uniform(const char* base, UniformField field, UniformType type, const std::string& index,
+                            int face = -1) {
+    std::string name = std::string("ffl_light_") + base + (face >= 0 ? kFaceSuffix[face] : "");
+    declare(name, type, field, light_count_, std::max(face, 0));
+    return name + "[" + index + "]";
+  }
+
+  // ---- the equation (GL 2.1 section 2.14.1) for one face; `face` 1 is lit with -n
+  Cond tracks(int face, int which) {
+    static const char* names[] = {"tracks_emission", "tracks_ambient", "tracks_diffuse", "tracks_specular"};
+    static const UniformField fields[] = {UniformField::TracksEmission, UniformField::TracksAmbient,
+                                          UniformField::TracksDiffuse, UniformField::TracksSpecular};
+    if (opt_.uber) return Cond::flag(face_uniform(names[which], fields[which], UniformType::Int, face));
+    const ColorMaterialKey& cm = key_.color_material[face];
+    const bool b[] = {cm.emission, cm.ambient, cm.diffuse, cm.specular};
+    return Cond::known(b[which]);
+  }
+
+  std::string face_function(int face) {
+    Writer w;
+    w.open(std::string("vec4 ffl_shade") + kFaceSuffix[face] + "(vec3 V, vec3 n, vec4 color, out vec3 secondary)");
+    const Cond e_cm = tracks(face, 0), a_cm = tracks(face, 1), d_cm = tracks(face, 2), s_cm = tracks(face, 3);
+    // e_cm + a_cm * a_cs: precomputed unless colour material replaces either.
+    const Cond either{(e_cm.kind == Cond::True || a_cm.kind == Cond::True) ? Cond::True
+                      : (e_cm.kind == Cond::False && a_cm.kind == Cond::False) ? Cond::False
+                                                                                : Cond::Dynamic,
+                      "(" + e_cm.expr + (e_cm.expr.empty() || a_cm.expr.empty() ? "" : " || ") + a_cm.expr + ")"};
+    w.line("vec3 c_pri;");
+    w.choose(
+        either,
+        [&] {
+          const std::string e = pick(e_cm, text("color.rgb"), [&] { return face_uniform("emission", UniformField::Emission, UniformType::Vec4, face) + ".rgb"; });
+          const std::string a = pick(a_cm, text("color.rgb"), [&] { return face_uniform("ambient", UniformField::Ambient, UniformType::Vec4, face) + ".rgb"; });
+          w.line("c_pri = " + e + " + " + a + " * " + global("ffl_light_model_ambient", UniformField::LightModelAmbient, UniformType::Vec4) + ".rgb;");
+        },
+        [&] { w.line("c_pri = " + face_uniform("scene_color", UniformField::SceneColor, UniformType::Vec3, face) + ";"); });
+    w.line("vec3 c_spec = vec3(0.0);");
+    const bool any_specular = opt_.uber || key_.any_specular();
+    const Cond local_viewer = opt_.uber ? Cond::flag(global("ffl_local_viewer", UniformField::LocalViewer))
+                                        : Cond::known(key_.local_viewer);
+    if (any_specular && local_viewer.kind != Cond::False) w.line("vec3 eye_dir = " + pick(local_viewer, text("ffl_unit(-V)"), text("vec3(0.0, 0.0, 1.0)")) + ";");
+
+    if (opt_.uber) {
+      w.open("for (int i = 0; i < " + std::to_string(light_count_) + "; ++i)");
+      w.when(Cond{Cond::Dynamic, "(" + light_uniform("enabled", UniformField::LightEnabled, UniformType::Int, "i") + " == 0)"},
+             [&] { w.line("continue;"); });
+      LightKey all{0, true, true, true, true, true, true};
+      emit_light(w, face, "i", all, e_cm, a_cm, d_cm, s_cm, local_viewer);
+      w.close();
+    } else {
+      for (size_t k = 0; k < key_.lights.size(); ++k) {
+        w.line("// GL_LIGHT" + std::to_string(key_.lights[k].index));
+        w.open("");
+        emit_light(w, face, std::to_string(k), key_.lights[k], e_cm, a_cm, d_cm, s_cm, local_viewer);
+        w.close();
+      }
+    }
+    const std::string alpha = pick(d_cm, text("color.a"), [&] { return face_uniform("alpha", UniformField::Alpha, UniformType::Float, face); });
+    w.choose(
+        separate_specular(), [&] { w.line("secondary = c_spec;"); w.line("return vec4(c_pri, " + alpha + ");"); },
+        [&] { w.line("secondary = vec3(0.0);"); w.line("return vec4(c_pri + c_spec, " + alpha + ");"); });
+    w.close();
+    return w.str();
+  }
+
+  void emit_light(Writer& w, int face, const std::string& i, const LightKey& lk, const Cond& e_cm, const Cond& a_cm,
+                  const Cond& d_cm, const Cond& s_cm, const Cond& local_viewer) {
+    (void)e_cm;
+    auto flag = [&](const char* name, UniformField field, bool bit) {
+      return opt_.uber ? Cond::flag(light_uniform(name, field, UniformType::Int, i)) : Cond::known(bit);
+    };
+    const Cond positional = flag("positional", UniformField::LightPositional, lk.positional);
+    const Cond attenuated = flag("attenuated", UniformField::LightAttenuated, lk.attenuated);
+    const Cond spot = flag("spot", UniformField::LightSpot, lk.spot);
+
+    // att_i and spot_i exist only where the key says they can differ from 1.
+    std::string scale;
+    w.line("vec3 VP;");
+    if (attenuated.kind != Cond::False) {
+      w.line("float att = 1.0;");
+      scale = "att";
+    }
+    w.choose(
+        positional,
+        [&] {
+          const std::string P = light_uniform("position", UniformField::LightPosition, UniformType::Vec4, i);
+          w.line("vec3 to_light = " + P + ".xyz / " + P + ".w - V;");
+          w.line("VP = ffl_unit(to_light);");
+          w.when(attenuated, [&] {
+            const std::string k = light_uniform("attenuation", UniformField::LightAttenuation, UniformType::Vec3, i);
+            w.line("float d = length(to_light);");
+            w.line("att = 1.0 / (" + k + ".x + " + k + ".y * d + " + k + ".z * d * d);");
+          });
+        },
+        [&] { w.line("VP = " + light_uniform("direction", UniformField::LightDirection, UniformType::Vec3, i) + ";"); });
+    if (spot.kind != Cond::False) {
+      w.line("float spot = 1.0;");
+      scale += scale.empty() ? "spot" : " * spot";
+    }
+    w.when(spot, [&] {
+      w.line("float c = dot(-VP, " + light_uniform("spot_direction", UniformField::LightSpotDirection, UniformType::Vec3, i) + ");");
+      // GL 2.1 lights the cone's surface too: c >= cos(cutoff).
+      w.line("spot = c >= " + light_uniform("spot_cos_cutoff", UniformField::LightSpotCosCutoff, UniformType::Float, i) +
+             " ? ffl_pow(c, " + light_uniform("spot_exponent", UniformField::LightSpotExponent, UniformType::Float, i) + ") : 0.0;");
+    });
+    auto scaled = [&](const std::string& term) { return scale.empty() ? term : scale + " * (" + term + ")"; };
+    // A light outside its cone adds nothing, even where its specular term would overflow.
+    if (!scale.empty()) w.open("if (" + scale + " != 0.0)");
+    w.line("float n_dot_VP = dot(n, VP);");
+    std::string term;
+    if (opt_.uber || lk.ambient)
+      term = pick(a_cm, [&] { return "color.rgb * " + light_uniform("ambient", UniformField::LightAmbient, UniformType::Vec3, i); },
+                  [&] { return light_uniform("ambient_product", UniformField::LightAmbientProduct, UniformType::Vec3, i, face); });
+    if (opt_.uber || lk.diffuse) {
+      const std::string d =
+          pick(d_cm, [&] { return "color.rgb * " + light_uniform("diffuse", UniformField::LightDiffuse, UniformType::Vec3, i); },
+               [&] { return light_uniform("diffuse_product", UniformField::LightDiffuseProduct, UniformType::Vec3, i, face); });
+      term += (term.empty() ? "" : " + ") + std::string("max(n_dot_VP, 0.0) * ") + d;
+    }
+    if (!term.empty()) w.line("c_pri += " + scaled(term) + ";");
+    if (opt_.uber || lk.specular) {
+      w.open("if (n_dot_VP > 0.0)");
+      // Directional light, infinite viewer: the half vector is constant and precomputed.
+      const Cond constant_half = opt_.uber ? Cond{Cond::Dynamic, "(" + light_uniform("positional", UniformField::LightPositional, UniformType::Int, i) +
+                                                                    " == 0 && !" + local_viewer.expr + ")"}
+                                           : Cond::known(!lk.positional && !key_.local_viewer);
+      const std::string eye_dir = local_viewer.kind == Cond::False ? "vec3(0.0, 0.0, 1.0)" : "eye_dir";
+      w.line("vec3 h = " + pick(constant_half, [&] { return light_uniform("half_vector", UniformField::LightHalfVector, UniformType::Vec3, i); },
+                                [&] { return "ffl_unit(VP + " + eye_dir + ")"; }) + ";");
+      w.line("float n_dot_h = max(dot(n, h), 0.0);");
+      const std::string sp =
+          pick(s_cm, [&] { return "color.rgb * " + light_uniform("specular", UniformField::LightSpecular, UniformType::Vec3, i); },
+               [&] { return light_uniform("specular_product", UniformField::LightSpecularProduct, UniformType::Vec3, i, face); });
+      w.line("c_spec += " + scaled("ffl_pow(n_dot_h, " + face_uniform("shininess", UniformField::Shininess, UniformType::Float, face) + ") * " + sp) + ";");
+      w.close();
+    }
+    if (!scale.empty()) w.close();
+  }
+
+  // ---- shader assembly
+  std::string version_header(bool fragment) const {
+    switch (opt_.dialect) {
+      case GlslDialect::Glsl120: return "#version 120\n";
+      case GlslDialect::Glsl330: return "#version 330 core\n";
+      case GlslDialect::Es300: return std::string("#version 300 es\nprecision highp float;\nprecision highp int;\n") + (fragment ? "" : "");
+    }
+    return {};
+  }
+  bool legacy() const { return opt_.dialect == GlslDialect::Glsl120; }
+  std::string attribute(int location, const char* type, const char* name) const {
+    if (legacy()) return std::string("attribute ") + type + " " + name + ";\n";
+    return "layout(location = " + std::to_string(location) + ") in " + type + " " + name + ";\n";
+  }
+  std::string varying(bool fragment, const char* type, const char* name) const {
+    if (legacy()) return std::string("varying ") + type + " " + name + ";\n";
+    return std::string(fragment ? "in " : "out ") + type + " " + name + ";\n";
+  }
+
+  std::string helper_functions() const {
+    return "// Unit vector; a zero vector stays zero (GLSL's normalize would give NaN).\n"
+           "vec3 ffl_unit(vec3 v) { float len = length(v); return len > 0.0 ? v / len : v; }\n"
+           "// GL's power: x^0 = 1 for every x (GLSL leaves pow(0, 0) undefined).\n"
+           "float ffl_pow(float x, float y) { return y == 0.0 ? 1.0 : (x > 0.0 ? pow(x, y) : 0.0); }\n";
+  }
+
+  std::string declarations(Stage stage) const {
+    std::string s;
+    for (size_t k = 0; k < slots_.size(); ++k) {
+      if (!(stages_[k] & stage)) continue;
+      const UniformSlot& u = slots_[k];
+      s += std::string("uniform ") + type_name(u.type) + " " + u.name + (u.count ? "[" + std::to_string(u.count) + "]" : "") + ";\n";
+    }
+    return s;
+  }
+
+  // Eye-space normal as GL lights it (section 2.11.3).
+  void emit_eye_normal(Writer& w) {
+    w.line("vec3 n = " + global("ffl_normal_matrix", UniformField::NormalMatrix, UniformType::Mat3) + " * ffl_normal;");
+    const Cond normalize = opt_.uber ? Cond::flag(global("ffl_normalize", UniformField::Normalize)) : Cond::known(key_.normalize);
+    const Cond rescale = opt_.uber ? Cond::flag(global("ffl_rescale", UniformField::Rescale)) : Cond::known(key_.rescale_normal);
+    w.choose(normalize, [&] { w.line("n = ffl_unit(n);"); },
+             [&] { w.when(rescale, [&] { w.line("n /= " + global("ffl_rescale_length", UniformField::RescaleLength, UniformType::Float) + ";"); }); });
+  }
+
+  // Lights V and n for both faces into the named outputs (lighting off: the colour passes).
+  void emit_shading(Writer& w, const std::string& front, const std::string& back, const std::string& front_sec,
+                    const std::string& back_sec, bool back_wanted) {
+    const bool secondary = needs_secondary();
+    w.choose(
+        lighting(),
+        [&] {
+          w.line("vec3 sec;");
+          w.line(front + " = clamp(ffl_shade_front(V, n, color, sec), 0.0, 1.0);");
+          if (secondary) w.line(front_sec + " = clamp(sec, 0.0, 1.0);");
+          if (!back_wanted) return;
+          w.choose(
+              two_side(),
+              [&] {
+                w.line(back + " = clamp(ffl_shade_back(V, -n, color, sec), 0.0, 1.0);");
+                if (secondary) w.line(back_sec + " = clamp(sec, 0.0, 1.0);");
+              },
+              [&] {
+                w.line(back + " = " + front + ";");
+                if (secondary) w.line(back_sec + " = " + front_sec + ";");
+              });
+        },
+        [&] {
+          w.line(front + " = clamp(color, 0.0, 1.0);");
+          if (back_wanted) w.line(back + " = " + front + ";");
+          if (secondary) {
+            w.line(front_sec + " = vec3(0.0);");
+            if (back_wanted) w.line(back_sec + " = vec3(0.0);");
+          }
+        });
+  }
+
+  std::string vertex_shader(const std::string& helpers, const std::string& lighting_code) {
+    stage_ = kVertex;
+    Writer body;
+    body.open("void main()");
+    const std::string mv = global("ffl_modelview", UniformField::Modelview, UniformType::Mat4);
+    body.line("vec4 eye = " + mv + " * ffl_position;");
+    body.line("gl_Position = " + global("ffl_projection", UniformField::Projection, UniformType::Mat4) + " * eye;");
+    std::string outputs;
+    const bool sec = needs_secondary();
+    if (per_fragment()) {
+      body.line("ffl_v_eye = eye.xyz / eye.w;");
+      if (lit()) {
+        // The fragment stage renormalises; here n only gets the modelview and GL's rescale.
+        emit_eye_normal(body);
+        body.line("ffl_v_normal = n;");
+      } else {
+        body.line("ffl_v_normal = vec3(0.0, 0.0, 1.0);");
+      }
+      if (needs_color()) body.line("ffl_v_color = ffl_color;");
+      outputs = varying(false, "vec3", "ffl_v_eye") + varying(false, "vec3", "ffl_v_normal") +
+                (needs_color() ? varying(false, "vec4", "ffl_v_color") : "");
+    } else {
+      const bool color = needs_color();
+      body.line("vec3 V = eye.xyz / eye.w;");
+      body.line(std::string("vec4 color = ") + (color ? "ffl_color" : "vec4(1.0)") + ";");
+      if (lit()) emit_eye_normal(body);
+      emit_shading(body, "ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary", true);
+      outputs = varying(false, "vec4", "ffl_v_front") + varying(false, "vec4", "ffl_v_back") +
+                (sec ? varying(false, "vec3", "ffl_v_front_secondary") + varying(false, "vec3", "ffl_v_back_secondary") : "");
+    }
+    body.close();
+    std::string inputs = attribute(GlslAttributes::kPosition, "vec4", "ffl_position");
+    if (lit()) inputs += attribute(GlslAttributes::kNormal, "vec3", "ffl_normal");
+    if (needs_color()) inputs += attribute(GlslAttributes::kColor, "vec4", "ffl_color");
+    const bool lights_here = !per_fragment() && lit();
+    return version_header(false) + "// ffl " + std::string(mode_name(opt_.mode)) + (opt_.uber ? ", uber" : "") + " vertex shader\n" +
+           inputs + outputs + declarations(kVertex) + helpers_if(lit(), helpers) + (lights_here ? lighting_code : "") + body.str();
+  }
+
+  std::string helpers_if(bool used, const std::string& helpers) const { return used ? helpers : ""; }
+
+  std::string fragment_shader(const std::string& helpers, const std::string& lighting_code) {
+    stage_ = kFragment;
+    Writer body;
+    body.open("void main()");
+    const std::string out = legacy() ? "gl_FragColor" : "ffl_frag_color";
+    const bool sec = needs_secondary();
+    if (per_fragment()) {
+      body.line("vec3 V = ffl_v_eye;");
+      body.line("vec3 n = ffl_unit(ffl_v_normal);");
+      body.line(std::string("vec4 color = ") + (needs_color() ? "ffl_v_color" : "vec4(1.0)") + ";");
+      body.line("vec4 primary;");
+      body.line("vec3 secondary = vec3(0.0);");
+      // Two-sided: only the face that is seen is lit (gl_FrontFacing follows glFrontFace).
+      body.choose(
+          two_side(),
+          [&] {
+            body.open("if (gl_FrontFacing)");
+            emit_shading(body, "primary", "", "secondary", "", false);
+            body.close(" else {");
+            body.line("  vec3 sec;");
+            body.line("  primary = clamp(ffl_shade_back(V, -n, color, sec), 0.0, 1.0);");
+            if (sec) body.line("  secondary = clamp(sec, 0.0, 1.0);");
+            body.line("}");
+          },
+          [&] { emit_shading(body, "primary", "", "secondary", "", false); });
+    } else {
+      body.line("vec4 primary = gl_FrontFacing ? ffl_v_front : ffl_v_back;");
+      body.line(std::string("vec3 secondary = ") + (sec ? "gl_FrontFacing ? ffl_v_front_secondary : ffl_v_back_secondary" : "vec3(0.0)") + ";");
+    }
+    // GL's colour sum (section 3.9): primary + secondary, then clamped.
+    body.line(out + " = clamp(vec4(primary.rgb + secondary, primary.a), 0.0, 1.0);");
+    body.close();
+    std::string inputs;
+    if (per_fragment()) {
+      inputs = varying(true, "vec3", "ffl_v_eye") + varying(true, "vec3", "ffl_v_normal") +
+               (needs_color() ? varying(true, "vec4", "ffl_v_color") : "");
+    } else {
+      inputs = varying(true, "vec4", "ffl_v_front") + varying(true, "vec4", "ffl_v_back") +
+               (sec ? varying(true, "vec3", "ffl_v_front_secondary") + varying(true, "vec3", "ffl_v_back_secondary") : "");
+    }
+    if (!legacy()) inputs += "layout(location = 0) out vec4 ffl_frag_color;\n";
+    const bool lights_here = per_fragment();
+    return version_header(true) + "// ffl " + std::string(mode_name(opt_.mode)) + (opt_.uber ? ", uber" : "") + " fragment shader\n" +
+           inputs + declarations(kFragment) + helpers_if(lights_here, helpers) +
+           (lights_here && lit() ? lighting_code : "") + body.str();
+  }
+
+  const ShadingKey& key_;
+  GlslOptions opt_;
+  int light_count_;
+  std::vector<UniformSlot> slots_;
+  std::vector<int> stages_;  // per slot: the stages that read it
+  int stage_ = kVertex;      // the stage being written
+};
+
+}  // namespace
+
+const char* dialect_name(GlslDialect dialect) {
+  switch (dialect) {
+    case GlslDialect::Glsl120: return "120";
+    case GlslDialect::Glsl330: return "330";
+    case GlslDialect::Es300: return "es300";
+  }
+  return "?";
+}
+
+const char* mode_name(LightingMode mode) { return mode == LightingMode::PerVertex ? "per-vertex" : "per-fragment"; }
+
+GlslProgram generate_glsl(const ShadingKey& key, const GlslOptions& options) { return Generator(key, options).run(); }
+
+const GlslProgram& GlslCache::get(const ShadingKey& key, const GlslOptions& options) {
+  std::vector<std::uint64_t> id = key.words();
+  id.push_back(std::uint64_t(options.dialect) | std::uint64_t(options.mode) << 4 | std::uint64_t(options.uber) << 8 |
+               std::uint64_t(options.uber ? options.max_lights : 0) << 16);
+  auto it = entries_.find(id);
+  if (it == entries_.end()) it = entries_.emplace(std::move(id), generate_glsl(key, options)).first;
+  return it->second;
+}
+
+}  // namespace ffl
