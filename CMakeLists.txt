@@ -54,18 +54,22 @@ set_target_properties(ffl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(FFL_BUILD_TOOLS OR FFL_BUILD_COMPAT_TESTS)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+  find_package(PNG REQUIRED)
   add_library(ffl_backends
     tools/backends/osmesa_reference.cpp
+    tools/backends/render.cpp
     tools/backends/shade.cpp
     tools/backends/osmesa_throughput.cpp
   )
   target_include_directories(ffl_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/backends)
-  target_link_libraries(ffl_backends PUBLIC ffl PkgConfig::OSMESA)
+  target_link_libraries(ffl_backends PUBLIC ffl PkgConfig::OSMESA PkgConfig::EGL PNG::PNG)
   target_compile_options(ffl_backends PRIVATE -Wall -Wextra)
 endif()
 
 if(FFL_BUILD_TOOLS)
-  add_executable(ffl_cli tools/ffl/main.cpp tools/ffl/bench.cpp tools/ffl/glm_baseline.cpp tools/ffl/glsl_commands.cpp)
+  add_executable(ffl_cli tools/ffl/main.cpp tools/ffl/bench.cpp tools/ffl/glm_baseline.cpp tools/ffl/glsl_commands.cpp
+    tools/ffl/render_commands.cpp)
   set_target_properties(ffl_cli PROPERTIES OUTPUT_NAME ffl)
   target_link_libraries(ffl_cli PRIVATE ffl_backends)
   target_compile_options(ffl_cli PRIVATE -Wall -Wextra)

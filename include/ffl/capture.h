@@ -24,6 +24,7 @@ struct CapturedPrimitive {
   GLenum mode;
   std::uint32_t first;
   std::uint32_t count;
+  glm::mat4 projection;  // current at glBegin (GL forbids changing it before glEnd)
 };
 
 struct Capture {

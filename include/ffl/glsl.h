@@ -42,7 +42,7 @@ struct GlslAttributes {
 // GlslUniforms. The generator declares exactly these; upload_uniforms walks them.
 enum class UniformType { Int, Float, Vec3, Vec4, Mat3, Mat4 };
 enum class UniformField {
-  Modelview, Projection, NormalMatrix, RescaleLength, LightModelAmbient,
+  Modelview, ModelviewProjection, NormalMatrix, RescaleLength, LightModelAmbient,
   // per face: arrays indexed 0 front, 1 back
   SceneColor, Emission, Ambient, Diffuse, Specular, Shininess, Alpha,
   TracksEmission, TracksAmbient, TracksDiffuse, TracksSpecular,
@@ -95,7 +95,8 @@ struct GlslFaceUniforms {
 };
 
 struct GlslUniforms {
-  glm::mat4 modelview{1}, projection{1};
+  glm::mat4 modelview{1};
+  glm::mat4 modelview_projection{1};  // projection * modelview in float, as Mesa's fixed function forms it
   glm::mat3 normal_matrix{1};  // inverse transpose of the modelview's upper 3x3
   float rescale_length = 1;    // GL_RESCALE_NORMAL divides by this: 1/f of section 2.11.3
   glm::vec4 light_model_ambient{0};

@@ -356,7 +356,10 @@ class Generator {
     body.open("void main()");
     const std::string mv = global("ffl_modelview", UniformField::Modelview, UniformType::Mat4);
     body.line("vec4 eye = " + mv + " * ffl_position;");
-    body.line("gl_Position = " + global("ffl_projection", UniformField::Projection, UniformType::Mat4) + " * eye;");
+    // The clip position from the combined matrix, as Mesa's fixed function forms it, so that
+    // both rasterise the same pixels.
+    body.line("gl_Position = " + global("ffl_modelview_projection", UniformField::ModelviewProjection, UniformType::Mat4) +
+              " * ffl_position;");
     std::string outputs;
     const bool sec = needs_secondary();
     if (per_fragment()) {

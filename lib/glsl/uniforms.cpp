@@ -47,7 +47,7 @@ GlslUniforms make_uniforms(const LightingState& s, const glm::mat4& modelview, c
   const ShadingKey key = make_key(s);
   GlslUniforms u;
   u.modelview = modelview;
-  u.projection = projection;
+  u.modelview_projection = projection * modelview;
   const glm::mat3 inv = glm::inverse(glm::mat3(modelview));
   u.normal_matrix = glm::transpose(inv);
   const float len = std::sqrt(inv[0][2] * inv[0][2] + inv[1][2] * inv[1][2] + inv[2][2] * inv[2][2]);
@@ -97,7 +97,9 @@ void gather(const GlslUniforms& u, const UniformSlot& slot, int element, std::ve
   const GlslLightUniforms& l = light_field && element < static_cast<int>(u.lights.size()) ? u.lights[element] : kNoLight;
   switch (slot.field) {
     case UniformField::Modelview: out.insert(out.end(), &u.modelview[0][0], &u.modelview[0][0] + 16); break;
-    case UniformField::Projection: out.insert(out.end(), &u.projection[0][0], &u.projection[0][0] + 16); break;
+    case UniformField::ModelviewProjection:
+      out.insert(out.end(), &u.modelview_projection[0][0], &u.modelview_projection[0][0] + 16);
+      break;
     case UniformField::NormalMatrix: out.insert(out.end(), &u.normal_matrix[0][0], &u.normal_matrix[0][0] + 9); break;
     case UniformField::RescaleLength: out.push_back(u.rescale_length); break;
     case UniformField::LightModelAmbient: v4(u.light_model_ambient); break;

@@ -16,10 +16,10 @@ namespace {
 constexpr int kBufferSize = 32;  // pixels per side; feedback needs a drawable, not a large one
 }
 
-OsmesaContext::OsmesaContext() : buffer_(kBufferSize * kBufferSize * 4) {
+OsmesaContext::OsmesaContext(int width, int height) : buffer_(static_cast<size_t>(width) * height * 4) {
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   context_ = ctx;
-  ok_ = ctx && OSMesaMakeCurrent(ctx, buffer_.data(), GL_FLOAT, kBufferSize, kBufferSize);
+  ok_ = ctx && OSMesaMakeCurrent(ctx, buffer_.data(), GL_FLOAT, width, height);
 }
 
 OsmesaContext::~OsmesaContext() {
@@ -93,6 +93,7 @@ void FeedbackRecorder::ClearColor(GLfloat, GLfloat, GLfloat, GLfloat) { reject_i
 void FeedbackRecorder::Clear(GLbitfield mask) { if (reject_inside_begin_end()) return; if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) glClear(mask); }
 
 GLenum FeedbackRecorder::GetError() {
+  if (in_begin_) return GL_NO_ERROR;  // glGetError is itself an error inside glBegin/glEnd; ask after glEnd
   if (begin_error_ != GL_NO_ERROR) {
     const GLenum e = begin_error_;
     begin_error_ = GL_NO_ERROR;
@@ -194,6 +195,32 @@ void FeedbackRecorder::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   glGetIntegerv(GL_FRONT_FACE, &front_face);
   const bool ccw_is_front = front_face == GL_CCW;
   sink_({ccw_is_front ? colors[0] : colors[1], ccw_is_front ? colors[1] : colors[0]});
+}
+
+FixedFunctionDrawer::FixedFunctionDrawer(int width, int height) : FeedbackRecorder(nullptr) {
+  glViewport(0, 0, width, height);
+}
+
+void FixedFunctionDrawer::Begin(GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  if (mode > GL_POLYGON) { begin_error_ = GL_INVALID_ENUM; return; }
+  glBegin(mode);
+  in_begin_ = true;
+}
+
+void FixedFunctionDrawer::End() {
+  if (!in_begin_) { if (begin_error_ == GL_NO_ERROR) begin_error_ = GL_INVALID_OPERATION; return; }
+  glEnd();
+  in_begin_ = false;
+}
+
+void FixedFunctionDrawer::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
+  if (in_begin_) glVertex4f(x, y, z, w);
+}
+
+void FixedFunctionDrawer::ShadeModel(GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  glShadeModel(mode);
 }
 
 }  // namespace ffl

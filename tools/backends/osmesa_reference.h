@@ -20,15 +20,18 @@ struct ReferenceVertex {
   glm::vec4 back;
 };
 
-// A current OSMesa context with a small float colour buffer. One per thread at a time.
+// A current OSMesa context (compatibility profile) drawing into a float RGBA buffer, with a
+// depth buffer. One per thread at a time. Feedback needs only the small default size.
 class OsmesaContext {
  public:
-  OsmesaContext();
+  explicit OsmesaContext(int width = 32, int height = 32);
   ~OsmesaContext();
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
   bool ok() const { return ok_; }
   std::string renderer() const;
+  // The colour buffer, bottom row first, as GL wrote it (call glFinish first).
+  const std::vector<float>& pixels() const { return buffer_; }
 
  private:
   void* context_ = nullptr;
@@ -41,7 +44,7 @@ class OsmesaContext {
 // back twice as the first corner of a tiny triangle, once counter-clockwise and once clockwise,
 // under a projection built for that vertex so that nothing is clipped. The projection never
 // enters lighting, which works in eye space.
-class FeedbackRecorder final : public GlApi {
+class FeedbackRecorder : public GlApi {
  public:
   using VertexSink = std::function<void(const ReferenceVertex&)>;
   // Each vertex read back goes to `sink` (none: nothing is read back, the state calls alone
@@ -90,16 +93,29 @@ class FeedbackRecorder final : public GlApi {
   void Clear(GLbitfield mask) override;
   GLenum GetError() override;
 
- private:
+ protected:
   bool reject_inside_begin_end();
 
   bool in_begin_ = false;
   GLenum begin_error_ = 0;    // errors the recorder raises for GL (calls inside glBegin/glEnd)
+
+ private:
   glm::dmat4 modelview_{1.0};  // fetched at glBegin; GL forbids changing it inside
   glm::dmat4 projection_{1.0};
   VertexSink sink_;
   std::vector<float> feedback_;
   std::string failure_;
+};
+
+// The same calls drawn for real by Mesa's fixed-function pipeline into the current context's
+// framebuffer: the reference image. Viewport and clears stay the renderer's (see render.h).
+class FixedFunctionDrawer final : public FeedbackRecorder {
+ public:
+  FixedFunctionDrawer(int width, int height);
+  void Begin(GLenum mode) override;
+  void End() override;
+  void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
+  void ShadeModel(GLenum mode) override;
 };
 
 }  // namespace ffl

@@ -10,6 +10,7 @@
 
 #include "bench.h"
 #include "glsl_commands.h"
+#include "render_commands.h"
 #include "ffl/context.h"
 #include "shade.h"
 
@@ -44,9 +45,17 @@ commands:
   explain SCRIPT
         Print the shading key for that state: lights, their kind, the terms kept, and the
         size of each generated program.
+  render SCRIPT --out FILE.png [--backend glsl|osmesa] [--mode per-vertex|per-fragment]
+        [--context osmesa|egl] [--dialect 120|330] [--uber] [--size WxH]
+        Draw the script with ffl's generated GLSL (in OSMesa's compatibility context, or an
+        EGL surfaceless core context) or with OSMesa's fixed function; 256x256 by default.
+  compare SCRIPT [--mode ...] [--backend glsl] [--context ...] [--size WxH] [--out DIR] [--json]
+        Draw it both ways and compare pixel by pixel (float read-back). Prints max and mean
+        |difference|, and the count of pixels more than one 8-bit level apart (exit 1 if any).
+        --out DIR writes SCRIPT.reference.png, SCRIPT.ffl.png and SCRIPT.diff.png (white = 4/255).
   help  Show this text.
 
-Not in this build yet: compare, render.
+Not in this build yet: --backend cpu.
 
 Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).
 )";
@@ -162,7 +171,7 @@ int main(int argc, char** argv) {
   if (command == "bench") return ffl::run_bench(args);
   if (command == "glsl") return ffl::run_glsl(args);
   if (command == "explain") return ffl::run_explain(args);
-  if (command == "compare" || command == "render")
-    return usage_error("'" + std::string(command) + "' is not available in this build yet");
+  if (command == "render") return ffl::run_render(args);
+  if (command == "compare") return ffl::run_compare(args);
   return usage_error("unknown command '" + std::string(command) + "'");
 }

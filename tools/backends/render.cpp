@@ -1,0 +1,487 @@
+// Rendering back end: fixed function through OSMesa, generated GLSL through OSMesa or EGL.
+#include "render.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "ffl/capture.h"
+#include "osmesa_reference.h"
+
+namespace ffl {
+namespace {
+
+Diagnostic error_at(const Script& script, const std::string& message) {
+  return Diagnostic{Diagnostic::Severity::Error, script.file, {0, 0}, false, message};
+}
+
+// The GL entry points the GLSL path calls, loaded from the context's own loader so that the
+// same code runs on OSMesa and on EGL.
+struct GlFunctions {
+  PFNGLCREATESHADERPROC CreateShader;
+  PFNGLSHADERSOURCEPROC ShaderSource;
+  PFNGLCOMPILESHADERPROC CompileShader;
+  PFNGLGETSHADERIVPROC GetShaderiv;
+  PFNGLGETSHADERINFOLOGPROC GetShaderInfoLog;
+  PFNGLCREATEPROGRAMPROC CreateProgram;
+  PFNGLATTACHSHADERPROC AttachShader;
+  PFNGLBINDATTRIBLOCATIONPROC BindAttribLocation;
+  PFNGLLINKPROGRAMPROC LinkProgram;
+  PFNGLGETPROGRAMIVPROC GetProgramiv;
+  PFNGLGETPROGRAMINFOLOGPROC GetProgramInfoLog;
+  PFNGLUSEPROGRAMPROC UseProgram;
+  PFNGLDELETESHADERPROC DeleteShader;
+  PFNGLDELETEPROGRAMPROC DeleteProgram;
+  PFNGLGENBUFFERSPROC GenBuffers;
+  PFNGLBINDBUFFERPROC BindBuffer;
+  PFNGLBUFFERDATAPROC BufferData;
+  PFNGLDELETEBUFFERSPROC DeleteBuffers;
+  PFNGLGENVERTEXARRAYSPROC GenVertexArrays;
+  PFNGLBINDVERTEXARRAYPROC BindVertexArray;
+  PFNGLDELETEVERTEXARRAYSPROC DeleteVertexArrays;
+  PFNGLVERTEXATTRIBPOINTERPROC VertexAttribPointer;
+  PFNGLENABLEVERTEXATTRIBARRAYPROC EnableVertexAttribArray;
+  PFNGLGENFRAMEBUFFERSPROC GenFramebuffers;
+  PFNGLBINDFRAMEBUFFERPROC BindFramebuffer;
+  PFNGLDELETEFRAMEBUFFERSPROC DeleteFramebuffers;
+  PFNGLGENRENDERBUFFERSPROC GenRenderbuffers;
+  PFNGLBINDRENDERBUFFERPROC BindRenderbuffer;
+  PFNGLDELETERENDERBUFFERSPROC DeleteRenderbuffers;
+  PFNGLRENDERBUFFERSTORAGEPROC RenderbufferStorage;
+  PFNGLFRAMEBUFFERRENDERBUFFERPROC FramebufferRenderbuffer;
+  PFNGLCHECKFRAMEBUFFERSTATUSPROC CheckFramebufferStatus;
+  PFNGLGETUNIFORMLOCATIONPROC GetUniformLocation;
+  PFNGLUNIFORM1IVPROC Uniform1iv;
+  PFNGLUNIFORM1FVPROC Uniform1fv;
+  PFNGLUNIFORM3FVPROC Uniform3fv;
+  PFNGLUNIFORM4FVPROC Uniform4fv;
+  PFNGLUNIFORMMATRIX3FVPROC UniformMatrix3fv;
+  PFNGLUNIFORMMATRIX4FVPROC UniformMatrix4fv;
+  void (*Enable)(GLenum);
+  void (*DepthFunc)(GLenum);
+  void (*FrontFace)(GLenum);
+  void (*Viewport)(GLint, GLint, GLsizei, GLsizei);
+  void (*ClearColor)(GLfloat, GLfloat, GLfloat, GLfloat);
+  void (*Clear)(GLbitfield);
+  void (*DrawArrays)(GLenum, GLint, GLsizei);
+  void (*DrawElements)(GLenum, GLsizei, GLenum, const void*);
+  void (*ReadPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*);
+  void (*Finish)();
+  GLenum (*GetError)();
+  const GLubyte* (*GetString)(GLenum);
+
+  // Fills every pointer; returns the first name the loader did not know, or empty.
+  template <class Loader>
+  std::string load(Loader get) {
+    std::string missing;
+    auto one = [&](auto& fn, const char* name) {
+      fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(get(name));
+      if (!fn && missing.empty()) missing = name;
+    };
+#define FFL_GL(name) one(name, "gl" #name)
+    FFL_GL(CreateShader); FFL_GL(ShaderSource); FFL_GL(CompileShader); FFL_GL(GetShaderiv); FFL_GL(GetShaderInfoLog);
+    FFL_GL(CreateProgram); FFL_GL(AttachShader); FFL_GL(BindAttribLocation); FFL_GL(LinkProgram); FFL_GL(GetProgramiv);
+    FFL_GL(GetProgramInfoLog); FFL_GL(UseProgram); FFL_GL(DeleteShader); FFL_GL(DeleteProgram); FFL_GL(GenBuffers);
+    FFL_GL(BindBuffer); FFL_GL(BufferData); FFL_GL(DeleteBuffers); FFL_GL(GenVertexArrays); FFL_GL(BindVertexArray);
+    FFL_GL(DeleteVertexArrays); FFL_GL(VertexAttribPointer); FFL_GL(EnableVertexAttribArray); FFL_GL(GenFramebuffers);
+    FFL_GL(BindFramebuffer); FFL_GL(DeleteFramebuffers); FFL_GL(GenRenderbuffers); FFL_GL(BindRenderbuffer);
+    FFL_GL(DeleteRenderbuffers); FFL_GL(RenderbufferStorage); FFL_GL(FramebufferRenderbuffer);
+    FFL_GL(CheckFramebufferStatus); FFL_GL(GetUniformLocation); FFL_GL(Uniform1iv); FFL_GL(Uniform1fv);
+    FFL_GL(Uniform3fv); FFL_GL(Uniform4fv); FFL_GL(UniformMatrix3fv); FFL_GL(UniformMatrix4fv); FFL_GL(Enable);
+    FFL_GL(DepthFunc); FFL_GL(FrontFace); FFL_GL(Viewport); FFL_GL(ClearColor); FFL_GL(Clear); FFL_GL(DrawArrays);
+    FFL_GL(DrawElements); FFL_GL(ReadPixels); FFL_GL(Finish); FFL_GL(GetError); FFL_GL(GetString);
+#undef FFL_GL
+    return missing;
+  }
+
+  GlUniformFunctions uniform_table() const {
+    GlUniformFunctions u;
+    u.GetUniformLocation = [](unsigned p, const char* n) -> int { return current->GetUniformLocation(p, n); };
+    u.Uniform1iv = [](int l, int c, const int* v) { current->Uniform1iv(l, c, v); };
+    u.Uniform1fv = [](int l, int c, const float* v) { current->Uniform1fv(l, c, v); };
+    u.Uniform3fv = [](int l, int c, const float* v) { current->Uniform3fv(l, c, v); };
+    u.Uniform4fv = [](int l, int c, const float* v) { current->Uniform4fv(l, c, v); };
+    u.UniformMatrix3fv = [](int l, int c, unsigned char t, const float* v) { current->UniformMatrix3fv(l, c, t, v); };
+    u.UniformMatrix4fv = [](int l, int c, unsigned char t, const float* v) { current->UniformMatrix4fv(l, c, t, v); };
+    return u;
+  }
+  static thread_local const GlFunctions* current;  // the table uniform_table() forwards to
+};
+thread_local const GlFunctions* GlFunctions::current = nullptr;
+
+// An EGL surfaceless core-profile context with a float colour and a depth renderbuffer.
+class EglTarget {
+ public:
+  EglTarget(int width, int height, GlFunctions& gl) : width_(width), height_(height), gl_(gl) {
+    auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (!get_display) { error_ = "EGL has no eglGetPlatformDisplayEXT"; return; }
+    display_ = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLint major = 0, minor = 0;
+    if (!display_ || !eglInitialize(display_, &major, &minor)) { error_ = "no EGL surfaceless display"; return; }
+    eglBindAPI(EGL_OPENGL_API);
+    const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint configs = 0;
+    eglChooseConfig(display_, config_attribs, &config, 1, &configs);
+    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                      EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    context_ = eglCreateContext(display_, configs ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attribs);
+    if (!context_ || !eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+      error_ = "could not make an EGL core 3.3 context current";
+      return;
+    }
+    error_ = gl_.load([](const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); });
+    if (!error_.empty()) { error_ = "EGL has no " + error_; return; }
+    gl_.GenFramebuffers(1, &fbo_);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    gl_.GenRenderbuffers(2, rbo_);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, rbo_[0]);
+    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rbo_[0]);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, rbo_[1]);
+    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rbo_[1]);
+    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) error_ = "float framebuffer incomplete";
+  }
+  ~EglTarget() {
+    if (fbo_) {
+      gl_.DeleteFramebuffers(1, &fbo_);
+      gl_.DeleteRenderbuffers(2, rbo_);
+    }
+    if (context_) {
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      eglDestroyContext(display_, context_);
+    }
+  }
+  const std::string& error() const { return error_; }
+  std::vector<float> read() const {
+    std::vector<float> out(static_cast<size_t>(width_) * height_ * 4);
+    gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, out.data());
+    return out;
+  }
+
+ private:
+  int width_, height_;
+  GlFunctions& gl_;
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+  EGLContext context_ = EGL_NO_CONTEXT;
+  GLuint fbo_ = 0, rbo_[2] = {0, 0};
+  std::string error_;
+};
+
+// GL has no quads or polygons in the core profile: the same vertices as triangles. Quads are
+// split along the diagonal from their second to fourth vertex, as Mesa splits them, so that
+// colours interpolate the same way.
+std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count) {
+  std::vector<GLuint> idx;
+  if (mode == GL_QUADS) {
+    for (GLuint q = 0; q + 4 <= count; q += 4)
+      for (GLuint k : {0u, 1u, 3u, 1u, 2u, 3u}) idx.push_back(first + q + k);
+  } else if (mode == GL_POLYGON) {
+    for (GLuint k = 1; k + 1 < count; ++k) idx.insert(idx.end(), {first, first + k, first + k + 1});
+  }
+  return idx;
+}
+
+class GlslDrawer {
+ public:
+  GlslDrawer(GlFunctions& gl, const GlslRenderOptions& o) : gl_(gl), o_(o) {}
+  ~GlslDrawer() {
+    for (auto& [id, program] : programs_) gl_.DeleteProgram(program);
+  }
+
+  // Draws every captured primitive; returns an error, or empty.
+  std::string draw(const Capture& capture, std::vector<std::string>& notes) {
+    GlFunctions::current = &gl_;
+    std::vector<float> attribs;
+    attribs.reserve(capture.vertices.size() * 11);
+    for (const CapturedVertex& v : capture.vertices) {
+      attribs.insert(attribs.end(), {v.position.x, v.position.y, v.position.z, v.position.w, v.normal.x, v.normal.y,
+                                     v.normal.z, v.color.r, v.color.g, v.color.b, v.color.a});
+    }
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    gl_.GenVertexArrays(1, &vao);
+    gl_.BindVertexArray(vao);
+    gl_.GenBuffers(1, &vbo);
+    gl_.GenBuffers(1, &ibo);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(attribs.size() * sizeof(float)), attribs.data(), GL_STATIC_DRAW);
+    const GLsizei stride = 11 * sizeof(float);
+    gl_.VertexAttribPointer(GlslAttributes::kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
+    gl_.VertexAttribPointer(GlslAttributes::kNormal, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(4 * sizeof(float)));
+    gl_.VertexAttribPointer(GlslAttributes::kColor, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(7 * sizeof(float)));
+    for (int a : {GlslAttributes::kPosition, GlslAttributes::kNormal, GlslAttributes::kColor}) gl_.EnableVertexAttribArray(a);
+    gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+
+    std::string error;
+    bool warned_mid_primitive = false, warned_flat = false;
+    for (const CapturedPrimitive& prim : capture.primitives) {
+      if (prim.count == 0) continue;
+      const CapturedVertex& first = capture.vertices[prim.first];
+      const LightingState& state = capture.states[first.state];
+      for (GLuint k = 1; k < prim.count && !warned_mid_primitive; ++k)
+        if (capture.vertices[prim.first + k].state != first.state) {
+          notes.push_back("the lighting state changes inside a glBegin/glEnd; the GLSL path draws each primitive with its first vertex's state");
+          warned_mid_primitive = true;
+        }
+      if (state.shade_model == gl::FLAT && !warned_flat) {
+        notes.push_back("GL_FLAT is not modelled by the generated shaders; drawn smooth");
+        warned_flat = true;
+      }
+      GlslOptions go;
+      go.dialect = o_.dialect;
+      go.mode = o_.mode;
+      go.uber = o_.uber;
+      go.max_lights = static_cast<int>(state.lights.size());
+      const ShadingKey key = make_key(state);
+      const GlslProgram& generated = cache_.get(key, go);
+      const GLuint program = program_for(generated, error);
+      if (!error.empty()) break;
+      gl_.UseProgram(program);
+      upload_uniforms(gl_.uniform_table(), program, generated, make_uniforms(state, first.modelview, prim.projection, go));
+      gl_.FrontFace(state.front_face);
+      const std::vector<GLuint> tris = o_.context == GlslContext::EglCore ? triangles_for(prim.mode, prim.first, prim.count)
+                                                                          : std::vector<GLuint>{};
+      if (!tris.empty()) {
+        gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(GLuint)), tris.data(), GL_STREAM_DRAW);
+        gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
+      } else {
+        gl_.DrawArrays(prim.mode, static_cast<GLint>(prim.first), static_cast<GLsizei>(prim.count));
+      }
+    }
+    gl_.Finish();
+    gl_.DeleteBuffers(1, &vbo);
+    gl_.DeleteBuffers(1, &ibo);
+    gl_.DeleteVertexArrays(1, &vao);
+    return error;
+  }
+
+  int programs() const { return static_cast<int>(programs_.size()); }
+
+ private:
+  GLuint program_for(const GlslProgram& generated, std::string& error) {
+    auto it = programs_.find(&generated);
+    if (it != programs_.end()) return it->second;
+    const GLuint program = gl_.CreateProgram();
+    for (auto [type, source] : {std::pair{GLenum(GL_VERTEX_SHADER), &generated.vertex},
+                                std::pair{GLenum(GL_FRAGMENT_SHADER), &generated.fragment}}) {
+      const GLuint shader = gl_.CreateShader(type);
+      const char* text = source->c_str();
+      gl_.ShaderSource(shader, 1, &text, nullptr);
+      gl_.CompileShader(shader);
+      GLint ok = 0;
+      gl_.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+      if (!ok) {
+        char log[2048] = {0};
+        gl_.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+        error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader did not compile: " + log;
+      }
+      gl_.AttachShader(program, shader);
+      gl_.DeleteShader(shader);
+    }
+    gl_.BindAttribLocation(program, GlslAttributes::kPosition, "ffl_position");
+    gl_.BindAttribLocation(program, GlslAttributes::kNormal, "ffl_normal");
+    gl_.BindAttribLocation(program, GlslAttributes::kColor, "ffl_color");
+    gl_.LinkProgram(program);
+    GLint linked = 0;
+    gl_.GetProgramiv(program, GL_LINK_STATUS, &linked);
+    if (!linked && error.empty()) {
+      char log[2048] = {0};
+      gl_.GetProgramInfoLog(program, sizeof log, nullptr, log);
+      error = std::string("program did not link: ") + log;
+    }
+    programs_[&generated] = program;
+    return program;
+  }
+
+  GlFunctions& gl_;
+  GlslRenderOptions o_;
+  GlslCache cache_;
+  std::map<const GlslProgram*, GLuint> programs_;  // cache_ entries never move
+};
+
+void prepare_framebuffer(const GlFunctions& gl, int width, int height) {
+  gl.Viewport(0, 0, width, height);
+  gl.ClearColor(0, 0, 0, 0);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+}
+
+std::string renderer_of(const GlFunctions& gl) {
+  const auto* r = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
+  const auto* v = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+  return std::string(r ? r : "?") + " | " + (v ? v : "?");
+}
+
+}  // namespace
+
+RenderResult render_fixed_function(const Script& script, int width, int height) {
+  RenderResult out;
+  OsmesaContext context(width, height);
+  if (!context.ok()) {
+    out.error = error_at(script, "could not create an OSMesa context");
+    return out;
+  }
+  out.renderer = context.renderer();
+  // A float colour buffer leaves fragment colours unclamped by default (GL_FIXED_ONLY); clamp
+  // them as the fixed-point framebuffers that fixed-function programs were written for do.
+  glClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  FixedFunctionDrawer drawer(width, height);
+  ReplayResult replayed = replay(script, drawer);
+  out.warnings = std::move(replayed.warnings);
+  out.error = std::move(replayed.error);
+  glFinish();
+  out.image = {width, height, context.pixels()};
+  // Mesa leaves the colour sum (primary + secondary) unclamped in a float buffer even so; GL 2.1
+  // section 3.9 clamps it. Clamp here, as a fixed-point framebuffer would store it
+  // (docs/MESA_DIFFERENCES.md).
+  for (float& c : out.image.rgba) c = std::clamp(c, 0.0f, 1.0f);
+  return out;
+}
+
+RenderResult render_glsl(const Script& script, const GlslRenderOptions& o) {
+  RenderResult out;
+  // The geometry and the state at each vertex, from ffl's own Context.
+  Context ctx;
+  Capture capture;
+  CaptureListener listener(capture);
+  ctx.set_vertex_listener(&listener);
+  ReplayResult replayed = replay(script, ctx);
+  out.warnings = std::move(replayed.warnings);
+  if (replayed.error) {
+    out.error = std::move(replayed.error);
+    return out;
+  }
+  if (o.context == GlslContext::EglCore && o.dialect != GlslDialect::Glsl330) {
+    out.error = error_at(script, "the EGL core-profile context runs GLSL 3.30 only");
+    return out;
+  }
+  GlFunctions gl{};
+  std::vector<std::string> notes;
+  std::string error;
+  auto draw = [&](auto read_back) {
+    out.renderer = renderer_of(gl);
+    prepare_framebuffer(gl, o.width, o.height);
+    GlslDrawer drawer(gl, o);
+    error = drawer.draw(capture, notes);
+    out.programs = drawer.programs();
+    out.image = {o.width, o.height, read_back()};
+  };
+  if (o.context == GlslContext::Osmesa) {
+    OsmesaContext context(o.width, o.height);
+    if (!context.ok()) {
+      out.error = error_at(script, "could not create an OSMesa context");
+      return out;
+    }
+    error = gl.load([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
+    if (!error.empty()) {
+      out.error = error_at(script, "OSMesa has no " + error);
+      return out;
+    }
+    draw([&] { return context.pixels(); });
+  } else {
+    EglTarget target(o.width, o.height, gl);
+    if (!target.error().empty()) {
+      out.error = error_at(script, target.error());
+      return out;
+    }
+    draw([&] { return target.read(); });
+  }
+  for (const std::string& n : notes) out.warnings.push_back({Diagnostic::Severity::Note, script.file, {0, 0}, false, n});
+  if (!error.empty()) out.error = error_at(script, error);
+  return out;
+}
+
+ImageDiff diff_images(const Image& a, const Image& b) {
+  ImageDiff d;
+  if (a.width != b.width || a.height != b.height) return d;
+  double sum = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const size_t i = (static_cast<size_t>(y) * a.width + x) * 4;
+      const bool ca = a.rgba[i + 3] > 0, cb = b.rgba[i + 3] > 0;
+      if (ca != cb) { ++d.coverage_mismatch; continue; }
+      if (!ca) continue;
+      ++d.pixels;
+      double m = 0;
+      for (int c = 0; c < 4; ++c) {
+        const double e = std::abs(double(a.rgba[i + c]) - double(b.rgba[i + c]));
+        m = std::isnan(e) ? INFINITY : std::max(m, e);
+        sum += std::isnan(e) ? 0 : e;
+      }
+      if (m > d.max_abs) { d.max_abs = m; d.worst_x = x; d.worst_y = y; }
+      if (m > 1.0 / 255) ++d.pixels_over_1_level;
+    }
+  d.mean_abs = d.pixels ? sum / (4.0 * d.pixels) : 0;
+  return d;
+}
+
+Image diff_heatmap(const Image& a, const Image& b, double full_scale) {
+  Image h{a.width, a.height, std::vector<float>(a.rgba.size(), 0.0f)};
+  for (size_t i = 0; i + 3 < a.rgba.size() && i + 3 < b.rgba.size(); i += 4) {
+    double m = 0;
+    for (int c = 0; c < 4; ++c) m = std::max(m, std::abs(double(a.rgba[i + c]) - double(b.rgba[i + c])));
+    const float t = static_cast<float>(std::min(1.0, m / full_scale));
+    // black -> red -> yellow -> white as the difference grows
+    h.rgba[i] = std::min(1.0f, 3 * t);
+    h.rgba[i + 1] = std::clamp(3 * t - 1, 0.0f, 1.0f);
+    h.rgba[i + 2] = std::clamp(3 * t - 2, 0.0f, 1.0f);
+    h.rgba[i + 3] = 1;
+  }
+  return h;
+}
+
+std::string write_png(const Image& image, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) return "cannot write " + path;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(f);
+    std::remove(tmp.c_str());
+    return "libpng failed writing " + path;
+  }
+  png_init_io(png, f);
+  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  std::vector<png_byte> row(static_cast<size_t>(image.width) * 4);
+  for (int y = image.height - 1; y >= 0; --y) {
+    for (int x = 0; x < image.width * 4; ++x) {
+      const float v = image.rgba[static_cast<size_t>(y) * image.width * 4 + x];
+      row[x] = static_cast<png_byte>(std::lround(std::clamp(std::isnan(v) ? 0.0f : v, 0.0f, 1.0f) * 255.0f));
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(f) != 0) {
+    std::remove(tmp.c_str());
+    return "cannot write " + path;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  return ec ? "cannot rename " + tmp + ": " + ec.message() : "";
+}
+
+}  // namespace ffl

@@ -1,0 +1,66 @@
+// Rendering back end: a call script drawn to a float image, either by Mesa's fixed-function
+// pipeline (OSMesa) or with ffl's generated GLSL, in OSMesa's compatibility context or in an
+// EGL surfaceless core-profile context (llvmpipe here, any EGL driver elsewhere). Images are read
+// back as floats so that differences below one 8-bit level are visible.
+//
+// The renderer owns the framebuffer: it clears colour to (0,0,0,0) and depth to 1, tests depth
+// with GL_LESS, and the viewport is the whole image. A script's glViewport, glClear and
+// glClearColor are ignored by both paths alike.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ffl/glsl.h"
+#include "ffl/script.h"
+
+namespace ffl {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<float> rgba;  // bottom row first, 4 floats per pixel
+};
+
+enum class GlslContext { Osmesa, EglCore };
+
+struct GlslRenderOptions {
+  int width = 256, height = 256;
+  LightingMode mode = LightingMode::PerVertex;
+  bool uber = false;
+  GlslContext context = GlslContext::Osmesa;
+  // Osmesa: 120 or 330; EglCore: 330. (ES 3.00 is validated offline only.)
+  GlslDialect dialect = GlslDialect::Glsl120;
+};
+
+struct RenderResult {
+  Image image;
+  std::string renderer;               // GL_RENDERER | GL_VERSION
+  std::vector<Diagnostic> warnings;   // GL errors while replaying; what the renderer could not honour
+  std::optional<Diagnostic> error;    // nothing was drawn
+  int programs = 0;                   // GLSL programs compiled (one per distinct key)
+};
+
+RenderResult render_fixed_function(const Script& script, int width, int height);
+RenderResult render_glsl(const Script& script, const GlslRenderOptions& options);
+
+// Differences over the pixels that both images cover (alpha > 0 in both); pixels that only one
+// covers are counted apart, since they come from rasterisation, not lighting.
+struct ImageDiff {
+  double max_abs = 0, mean_abs = 0;  // float colours, 0..1, RGBA channels
+  std::size_t pixels = 0;            // covered by both
+  std::size_t pixels_over_1_level = 0;  // some channel differs by more than 1/255
+  std::size_t coverage_mismatch = 0;
+  int worst_x = 0, worst_y = 0;
+};
+ImageDiff diff_images(const Image& reference, const Image& test);
+
+// A heat map of |reference - test| (largest channel), scaled so that `full_scale` is white.
+Image diff_heatmap(const Image& reference, const Image& test, double full_scale);
+
+// Writes an 8-bit RGBA PNG (top row first, as viewers expect) through a temporary file and a
+// rename, so a failed write leaves nothing behind. Returns an error message, or empty.
+std::string write_png(const Image& image, const std::string& path);
+
+}  // namespace ffl
