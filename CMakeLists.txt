@@ -87,6 +87,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/unit/test_batch.cpp
     compat_tests/unit/test_threads.cpp
     compat_tests/glsl/test_glsl_generator.cpp
+    compat_tests/glsl/test_glsl_mesa.cpp
     compat_tests/harness/random_scene.cpp
     compat_tests/mesa/test_mesa_features.cpp
     compat_tests/mesa/test_mesa_random.cpp

@@ -151,8 +151,8 @@ TEST_CASE("every generated shader compiles and links under glslangValidator", "[
       std::filesystem::remove_all(dir);
       std::filesystem::create_directories(dir);
       std::vector<GlslProgram> programs;
-      for (const ShadingKey& k : keys) programs.push_back(generate_glsl(k, {dialect, mode, false, 8}));
-      for (int lights : {1, 8}) programs.push_back(generate_glsl(ShadingKey{}, {dialect, mode, true, lights}));
+      for (const ShadingKey& k : keys) programs.push_back(generate_glsl(k, {.dialect = dialect, .mode = mode, .uber = false, .max_lights = 8}));
+      for (int lights : {1, 8}) programs.push_back(generate_glsl(ShadingKey{}, {.dialect = dialect, .mode = mode, .uber = true, .max_lights = lights}));
       std::string files, pairs;
       const size_t link_stride = programs.size() / 64;
       for (size_t n = 0; n < programs.size(); ++n) {

@@ -97,10 +97,14 @@ std::string random_scene(std::uint64_t seed, const RandomSceneOptions& options) 
 
   for (const char* face : {"GL_FRONT", "GL_BACK"}) {
     w.line(std::string("glMaterialfv(") + face + ", GL_AMBIENT, " + w.color(-0.2, 1.2) + ");");
-    w.line(std::string("glMaterialfv(") + face + ", GL_DIFFUSE, " + w.color(-0.2, 1.2) + ");");
+    // Images tell covered pixels by alpha > 0, so a sphere keeps its diffuse alpha positive.
+    const std::string diffuse = options.sphere ? w.vec({w.uniform(-0.2, 1.2), w.uniform(-0.2, 1.2), w.uniform(-0.2, 1.2), w.uniform(0.2, 1)})
+                                               : w.color(-0.2, 1.2);
+    w.line(std::string("glMaterialfv(") + face + ", GL_DIFFUSE, " + diffuse + ");");
     w.line(std::string("glMaterialfv(") + face + ", GL_SPECULAR, " + w.color(-0.2, 1.2) + ");");
     w.line(std::string("glMaterialfv(") + face + ", GL_EMISSION, " + w.color(-0.2, 0.5) + ");");
-    w.line(std::string("glMaterialf(") + face + ", GL_SHININESS, " + w.num(w.chance(0.1) ? 0.0 : w.uniform(0, 128)) + ");");
+    const bool zero = w.chance(0.1) && !options.avoid_mesa_departures;
+    w.line(std::string("glMaterialf(") + face + ", GL_SHININESS, " + w.num(zero ? 0.0 : w.uniform(0, 128)) + ");");
   }
   if (w.chance(0.4)) {
     w.line(std::string("glColorMaterial(") + kFaces[w.integer(0, 2)] + ", " + kColorModes[w.integer(0, 4)] + ");");
@@ -109,6 +113,14 @@ std::string random_scene(std::uint64_t seed, const RandomSceneOptions& options) 
   if (w.chance(0.4)) w.line("glEnable(GL_NORMALIZE);");
   if (w.chance(0.4)) w.line("glEnable(GL_RESCALE_NORMAL);");
 
+  if (options.sphere) {
+    w.line("glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(40, 1, 0.5, 20);");
+    w.line("glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glTranslatef(0, 0, -4);");
+    w.line("glRotatef(" + w.num(w.uniform(-180, 180)) + ", 0.3, 1, 0.2);");
+    w.line("glColor4f(" + w.num(w.uniform(0, 1)) + ", " + w.num(w.uniform(0, 1)) + ", " + w.num(w.uniform(0, 1)) + ", 1);");
+    w.line("glutSolidSphere(1.3, 24, 16);");
+    return w.text();
+  }
   // The vertices' modelview scales by [0.75, 1.33] per axis and normals are 0.6 to 1.4 long, so
   // eye normals stay under 1.9 and (n.h)^128 under FLT_MAX: overflow is issue #5's business.
   w.random_modelview(0.75, 1.33);

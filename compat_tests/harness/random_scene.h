@@ -10,6 +10,11 @@ namespace ffl::test {
 struct RandomSceneOptions {
   int max_lights = 8;
   int vertices = 6;  // per scene, as GL_TRIANGLES
+  // Draw one glutSolidSphere under a perspective projection instead, for image comparisons.
+  bool sphere = false;
+  // Never shininess exactly 0 (docs/MESA_DIFFERENCES.md 1 and 2), for comparisons against
+  // OSMesa of paths that follow GL 2.1 only.
+  bool avoid_mesa_departures = false;
 };
 
 // The same seed always gives the same text.

@@ -22,9 +22,19 @@ enum class LightingMode { PerVertex, PerFragment };
 const char* dialect_name(GlslDialect dialect);  // "120", "330", "es300"
 const char* mode_name(LightingMode mode);       // "per-vertex", "per-fragment"
 
+// Per-fragment debug passes: the fragment shader writes one of its lighting inputs instead of
+// the colour, so that tests can evaluate the CPU reference on exactly what it lit.
+enum class DebugOutput {
+  None,
+  EyePosition,  // (V, 1)
+  EyeNormal,    // (renormalised n, 1 front-facing or 0.5 back-facing)
+  Color,        // the interpolated vertex colour
+};
+
 struct GlslOptions {
   GlslDialect dialect = GlslDialect::Glsl330;
   LightingMode mode = LightingMode::PerVertex;
+  DebugOutput debug = DebugOutput::None;  // per-fragment only
   // One program for every key: each decision of the key becomes a uniform flag and lights are
   // looped over up to max_lights. Slower per vertex, never recompiled.
   bool uber = false;

@@ -424,7 +424,12 @@ class Generator {
       body.line(std::string("vec3 secondary = ") + (sec ? "gl_FrontFacing ? ffl_v_front_secondary : ffl_v_back_secondary" : "vec3(0.0)") + ";");
     }
     // GL's colour sum (section 3.9): primary + secondary, then clamped.
-    body.line(out + " = clamp(vec4(primary.rgb + secondary, primary.a), 0.0, 1.0);");
+    switch (per_fragment() ? opt_.debug : DebugOutput::None) {
+      case DebugOutput::None: body.line(out + " = clamp(vec4(primary.rgb + secondary, primary.a), 0.0, 1.0);"); break;
+      case DebugOutput::EyePosition: body.line(out + " = vec4(V, 1.0);"); break;
+      case DebugOutput::EyeNormal: body.line(out + " = vec4(n, gl_FrontFacing ? 1.0 : 0.5);"); break;
+      case DebugOutput::Color: body.line(out + " = color;"); break;
+    }
     body.close();
     std::string inputs;
     if (per_fragment()) {
@@ -467,7 +472,7 @@ GlslProgram generate_glsl(const ShadingKey& key, const GlslOptions& options) { r
 const GlslProgram& GlslCache::get(const ShadingKey& key, const GlslOptions& options) {
   std::vector<std::uint64_t> id = key.words();
   id.push_back(std::uint64_t(options.dialect) | std::uint64_t(options.mode) << 4 | std::uint64_t(options.uber) << 8 |
-               std::uint64_t(options.uber ? options.max_lights : 0) << 16);
+               std::uint64_t(options.uber ? options.max_lights : 0) << 16 | std::uint64_t(options.debug) << 32);
   auto it = entries_.find(id);
   if (it == entries_.end()) it = entries_.emplace(std::move(id), generate_glsl(key, options)).first;
   return it->second;

@@ -70,7 +70,13 @@ struct GlFunctions {
   PFNGLUNIFORM4FVPROC Uniform4fv;
   PFNGLUNIFORMMATRIX3FVPROC UniformMatrix3fv;
   PFNGLUNIFORMMATRIX4FVPROC UniformMatrix4fv;
+  PFNGLTRANSFORMFEEDBACKVARYINGSPROC TransformFeedbackVaryings;
+  PFNGLBEGINTRANSFORMFEEDBACKPROC BeginTransformFeedback;
+  PFNGLENDTRANSFORMFEEDBACKPROC EndTransformFeedback;
+  PFNGLBINDBUFFERBASEPROC BindBufferBase;
+  PFNGLGETBUFFERSUBDATAPROC GetBufferSubData;
   void (*Enable)(GLenum);
+  void (*Disable)(GLenum);
   void (*DepthFunc)(GLenum);
   void (*FrontFace)(GLenum);
   void (*Viewport)(GLint, GLint, GLsizei, GLsizei);
@@ -100,7 +106,9 @@ struct GlFunctions {
     FFL_GL(BindFramebuffer); FFL_GL(DeleteFramebuffers); FFL_GL(GenRenderbuffers); FFL_GL(BindRenderbuffer);
     FFL_GL(DeleteRenderbuffers); FFL_GL(RenderbufferStorage); FFL_GL(FramebufferRenderbuffer);
     FFL_GL(CheckFramebufferStatus); FFL_GL(GetUniformLocation); FFL_GL(Uniform1iv); FFL_GL(Uniform1fv);
-    FFL_GL(Uniform3fv); FFL_GL(Uniform4fv); FFL_GL(UniformMatrix3fv); FFL_GL(UniformMatrix4fv); FFL_GL(Enable);
+    FFL_GL(Uniform3fv); FFL_GL(Uniform4fv); FFL_GL(UniformMatrix3fv); FFL_GL(UniformMatrix4fv); FFL_GL(Enable); FFL_GL(Disable);
+    FFL_GL(TransformFeedbackVaryings); FFL_GL(BeginTransformFeedback); FFL_GL(EndTransformFeedback);
+    FFL_GL(BindBufferBase); FFL_GL(GetBufferSubData);
     FFL_GL(DepthFunc); FFL_GL(FrontFace); FFL_GL(Viewport); FFL_GL(ClearColor); FFL_GL(Clear); FFL_GL(DrawArrays);
     FFL_GL(DrawElements); FFL_GL(ReadPixels); FFL_GL(Finish); FFL_GL(GetError); FFL_GL(GetString);
 #undef FFL_GL
@@ -198,7 +206,10 @@ std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count) {
 
 class GlslDrawer {
  public:
-  GlslDrawer(GlFunctions& gl, const GlslRenderOptions& o) : gl_(gl), o_(o) {}
+  // With `outputs`, nothing is rasterised: every vertex's front and back colours are captured
+  // from the vertex shader by transform feedback instead (per-vertex mode).
+  GlslDrawer(GlFunctions& gl, const GlslRenderOptions& o, std::vector<ShadeRow>* outputs = nullptr)
+      : gl_(gl), o_(o), outputs_(outputs) {}
   ~GlslDrawer() {
     for (auto& [id, program] : programs_) gl_.DeleteProgram(program);
   }
@@ -244,6 +255,7 @@ class GlslDrawer {
       GlslOptions go;
       go.dialect = o_.dialect;
       go.mode = o_.mode;
+      go.debug = o_.debug;
       go.uber = o_.uber;
       go.max_lights = static_cast<int>(state.lights.size());
       const ShadingKey key = make_key(state);
@@ -255,7 +267,9 @@ class GlslDrawer {
       gl_.FrontFace(state.front_face);
       const std::vector<GLuint> tris = o_.context == GlslContext::EglCore ? triangles_for(prim.mode, prim.first, prim.count)
                                                                           : std::vector<GLuint>{};
-      if (!tris.empty()) {
+      if (outputs_) {
+        capture_outputs(generated, prim);
+      } else if (!tris.empty()) {
         gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(GLuint)), tris.data(), GL_STREAM_DRAW);
         gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
       } else {
@@ -272,6 +286,36 @@ class GlslDrawer {
   int programs() const { return static_cast<int>(programs_.size()); }
 
  private:
+  static bool has_secondary(const GlslProgram& p) { return p.vertex.find("ffl_v_front_secondary") != std::string::npos; }
+
+  void capture_outputs(const GlslProgram& generated, const CapturedPrimitive& prim) {
+    const bool secondary = has_secondary(generated);
+    const size_t floats = secondary ? 14 : 8;  // vec4 front, vec4 back [, vec3, vec3]
+    GLuint tfb = 0;
+    gl_.GenBuffers(1, &tfb);
+    gl_.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, tfb);
+    const GLsizeiptr bytes = static_cast<GLsizeiptr>(prim.count * floats * sizeof(float));
+    gl_.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
+    gl_.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, tfb);
+    gl_.Enable(GL_RASTERIZER_DISCARD);
+    gl_.BeginTransformFeedback(GL_POINTS);
+    gl_.DrawArrays(GL_POINTS, static_cast<GLint>(prim.first), static_cast<GLsizei>(prim.count));
+    gl_.EndTransformFeedback();
+    gl_.Disable(GL_RASTERIZER_DISCARD);
+    std::vector<float> data(prim.count * floats);
+    gl_.GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, bytes, data.data());
+    for (size_t v = 0; v < prim.count; ++v) {
+      const float* d = &data[v * floats];
+      ShadeRow row{glm::dvec4(d[0], d[1], d[2], d[3]), glm::dvec4(d[4], d[5], d[6], d[7]), glm::dvec3(0), glm::dvec3(0), true};
+      if (secondary) {
+        row.front_secondary = glm::dvec3(d[8], d[9], d[10]);
+        row.back_secondary = glm::dvec3(d[11], d[12], d[13]);
+      }
+      outputs_->push_back(row);
+    }
+    gl_.DeleteBuffers(1, &tfb);
+  }
+
   GLuint program_for(const GlslProgram& generated, std::string& error) {
     auto it = programs_.find(&generated);
     if (it != programs_.end()) return it->second;
@@ -295,6 +339,10 @@ class GlslDrawer {
     gl_.BindAttribLocation(program, GlslAttributes::kPosition, "ffl_position");
     gl_.BindAttribLocation(program, GlslAttributes::kNormal, "ffl_normal");
     gl_.BindAttribLocation(program, GlslAttributes::kColor, "ffl_color");
+    if (outputs_) {
+      const char* names[] = {"ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary"};
+      gl_.TransformFeedbackVaryings(program, has_secondary(generated) ? 4 : 2, names, GL_INTERLEAVED_ATTRIBS);
+    }
     gl_.LinkProgram(program);
     GLint linked = 0;
     gl_.GetProgramiv(program, GL_LINK_STATUS, &linked);
@@ -309,6 +357,7 @@ class GlslDrawer {
 
   GlFunctions& gl_;
   GlslRenderOptions o_;
+  std::vector<ShadeRow>* outputs_;
   GlslCache cache_;
   std::map<const GlslProgram*, GLuint> programs_;  // cache_ entries never move
 };
@@ -357,57 +406,90 @@ RenderResult render_fixed_function(const Script& script, int width, int height) 
   return out;
 }
 
-RenderResult render_glsl(const Script& script, const GlslRenderOptions& o) {
-  RenderResult out;
-  // The geometry and the state at each vertex, from ffl's own Context.
+namespace {
+
+// Captures the script with ffl's Context, makes a GLSL-capable context current, and runs
+// `work(gl, read_back)` in it. Errors go to out.error.
+template <class Work>
+void in_glsl_context(const Script& script, const GlslRenderOptions& o, RenderResult& out, Capture& capture, Work work) {
   Context ctx;
-  Capture capture;
   CaptureListener listener(capture);
   ctx.set_vertex_listener(&listener);
   ReplayResult replayed = replay(script, ctx);
   out.warnings = std::move(replayed.warnings);
   if (replayed.error) {
     out.error = std::move(replayed.error);
-    return out;
+    return;
   }
   if (o.context == GlslContext::EglCore && o.dialect != GlslDialect::Glsl330) {
     out.error = error_at(script, "the EGL core-profile context runs GLSL 3.30 only");
-    return out;
+    return;
   }
   GlFunctions gl{};
-  std::vector<std::string> notes;
   std::string error;
-  auto draw = [&](auto read_back) {
-    out.renderer = renderer_of(gl);
-    prepare_framebuffer(gl, o.width, o.height);
-    GlslDrawer drawer(gl, o);
-    error = drawer.draw(capture, notes);
-    out.programs = drawer.programs();
-    out.image = {o.width, o.height, read_back()};
-  };
   if (o.context == GlslContext::Osmesa) {
     OsmesaContext context(o.width, o.height);
     if (!context.ok()) {
       out.error = error_at(script, "could not create an OSMesa context");
-      return out;
+      return;
     }
     error = gl.load([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
     if (!error.empty()) {
       out.error = error_at(script, "OSMesa has no " + error);
-      return out;
+      return;
     }
-    draw([&] { return context.pixels(); });
+    out.renderer = renderer_of(gl);
+    error = work(gl, [&] { return context.pixels(); });
   } else {
     EglTarget target(o.width, o.height, gl);
     if (!target.error().empty()) {
       out.error = error_at(script, target.error());
-      return out;
+      return;
     }
-    draw([&] { return target.read(); });
+    out.renderer = renderer_of(gl);
+    error = work(gl, [&] { return target.read(); });
   }
-  for (const std::string& n : notes) out.warnings.push_back({Diagnostic::Severity::Note, script.file, {0, 0}, false, n});
   if (!error.empty()) out.error = error_at(script, error);
+}
+
+void add_notes(const Script& script, const std::vector<std::string>& notes, RenderResult& out) {
+  for (const std::string& n : notes) out.warnings.push_back({Diagnostic::Severity::Note, script.file, {0, 0}, false, n});
+}
+
+}  // namespace
+
+RenderResult render_glsl(const Script& script, const GlslRenderOptions& o) {
+  RenderResult out;
+  Capture capture;
+  std::vector<std::string> notes;
+  in_glsl_context(script, o, out, capture, [&](GlFunctions& gl, auto read_back) {
+    prepare_framebuffer(gl, o.width, o.height);
+    GlslDrawer drawer(gl, o);
+    const std::string error = drawer.draw(capture, notes);
+    out.programs = drawer.programs();
+    out.image = {o.width, o.height, read_back()};
+    return error;
+  });
+  add_notes(script, notes, out);
   return out;
+}
+
+ShadeRun shade_glsl(const Script& script, const GlslRenderOptions& o) {
+  RenderResult out;
+  Capture capture;
+  std::vector<std::string> notes;
+  ShadeRun run;
+  GlslRenderOptions per_vertex = o;
+  per_vertex.mode = LightingMode::PerVertex;
+  per_vertex.width = per_vertex.height = 1;
+  in_glsl_context(script, per_vertex, out, capture, [&](GlFunctions& gl, auto) {
+    GlslDrawer drawer(gl, per_vertex, &run.rows);
+    return drawer.draw(capture, notes);
+  });
+  add_notes(script, notes, out);
+  run.warnings = std::move(out.warnings);
+  run.error = std::move(out.error);
+  return run;
 }
 
 ImageDiff diff_images(const Image& a, const Image& b) {

@@ -15,6 +15,7 @@
 
 #include "ffl/glsl.h"
 #include "ffl/script.h"
+#include "shade.h"
 
 namespace ffl {
 
@@ -32,6 +33,7 @@ struct GlslRenderOptions {
   GlslContext context = GlslContext::Osmesa;
   // Osmesa: 120 or 330; EglCore: 330. (ES 3.00 is validated offline only.)
   GlslDialect dialect = GlslDialect::Glsl120;
+  DebugOutput debug = DebugOutput::None;  // per-fragment lighting inputs instead of colours
 };
 
 struct RenderResult {
@@ -44,6 +46,9 @@ struct RenderResult {
 
 RenderResult render_fixed_function(const Script& script, int width, int height);
 RenderResult render_glsl(const Script& script, const GlslRenderOptions& options);
+// The generated per-vertex vertex shader's outputs for every glVertex, read back by transform
+// feedback: front and back colours (and secondaries where the program has them), clamped.
+ShadeRun shade_glsl(const Script& script, const GlslRenderOptions& options);
 
 // Differences over the pixels that both images cover (alpha > 0 in both); pixels that only one
 // covers are counted apart, since they come from rasterisation, not lighting.

@@ -1,0 +1,222 @@
+// [glsl][mesa]: the generated shaders drawn on llvmpipe against Mesa's fixed function.
+//  - per-vertex images, pixel by pixel, within one 8-bit level (float read-back);
+//  - per-vertex shader outputs (transform feedback) against OSMesa's feedback colours, 1e-4;
+//  - per-fragment: the fragment shader's colour against the CPU reference evaluated on the
+//    interpolated inputs that the shader itself saw (debug passes), 1e-5;
+//  - per-fragment against per-vertex, both measured against a 16x finer per-vertex mesh.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ffl/capture.h"
+#include "ffl/cpu.h"
+#include "harness/random_scene.h"
+#include "render.h"
+#include "shade.h"
+
+using namespace ffl;
+
+namespace {
+
+constexpr double kOneLevel = 1.0 / 255;
+
+struct Scene {
+  std::string name;
+  Script script;
+};
+
+// Every bundled image scene (those that draw surfaces) and seeded random states on a sphere.
+std::vector<Scene> image_scenes(int random_count) {
+  std::vector<Scene> scenes;
+  for (const char* name : {"directional_sphere", "spot_attenuation", "teapot_scaled", "two_sided_torus",
+                           "color_material_spheres"}) {
+    const ParseResult p = load_script(std::string(FFL_SOURCE_DIR "/samples/scripts/") + name + ".glc");
+    REQUIRE_FALSE(p.error);
+    scenes.push_back({name, p.script});
+  }
+  test::RandomSceneOptions options;
+  options.sphere = true;
+  options.avoid_mesa_departures = true;
+  for (int seed = 1; seed <= random_count; ++seed) {
+    const std::string name = "random seed " + std::to_string(seed);
+    const ParseResult p = parse_script(test::random_scene(static_cast<std::uint64_t>(seed), options), name);
+    REQUIRE_FALSE(p.error);
+    scenes.push_back({name, p.script});
+  }
+  return scenes;
+}
+
+struct Path {
+  const char* name;
+  GlslRenderOptions options;
+};
+
+std::vector<Path> per_vertex_paths() {
+  GlslRenderOptions o120, o330, egl, uber;
+  o330.dialect = GlslDialect::Glsl330;
+  egl.context = GlslContext::EglCore;
+  egl.dialect = GlslDialect::Glsl330;
+  uber.uber = true;
+  return {{"OSMesa GLSL 1.20", o120}, {"OSMesa GLSL 3.30", o330}, {"EGL core GLSL 3.30", egl}, {"OSMesa GLSL 1.20 uber", uber}};
+}
+
+}  // namespace
+
+TEST_CASE("per-vertex GLSL images match OSMesa's fixed function within one 8-bit level", "[glsl][mesa]") {
+  const std::vector<Scene> scenes = image_scenes(24);
+  for (const Path& path : per_vertex_paths()) {
+    double worst = 0;
+    size_t pixels = 0, mismatched_coverage = 0;
+    for (const Scene& scene : scenes) {
+      const RenderResult reference = render_fixed_function(scene.script, 128, 128);
+      const RenderResult ours = render_glsl(scene.script, [&] { GlslRenderOptions o = path.options; o.width = o.height = 128; return o; }());
+      REQUIRE_FALSE(reference.error);
+      INFO(path.name << ", " << scene.name << (ours.error ? ": " + ours.error->format() : ""));
+      REQUIRE_FALSE(ours.error);
+      const ImageDiff d = diff_images(reference.image, ours.image);
+      CHECK(d.pixels > 500);  // the scene drew something
+      CHECK(d.pixels_over_1_level == 0);
+      CHECK(d.coverage_mismatch == 0);
+      worst = std::max(worst, d.max_abs);
+      pixels += d.pixels;
+      mismatched_coverage += d.coverage_mismatch;
+    }
+    test::report_measurement(std::string("GLSL per-vertex images vs OSMesa, ") + path.name + ", max abs", worst,
+                             std::to_string(scenes.size()) + " scenes, " + std::to_string(pixels) + " pixels");
+  }
+}
+
+TEST_CASE("per-vertex shader outputs match OSMesa's feedback colours within 1e-4", "[glsl][mesa]") {
+  std::vector<Scene> scenes = image_scenes(24);
+  // Every bundled script, points and quads included.
+  for (const auto& entry : std::filesystem::directory_iterator(FFL_SOURCE_DIR "/samples/scripts")) {
+    if (entry.path().extension() != ".glc") continue;
+    const ParseResult p = load_script(entry.path().string());
+    REQUIRE_FALSE(p.error);
+    scenes.push_back({entry.path().filename().string(), p.script});
+  }
+  for (const Path& path : per_vertex_paths()) {
+    double worst = 0;
+    size_t vertices = 0;
+    for (const Scene& scene : scenes) {
+      const ShadeRun ours = shade_glsl(scene.script, path.options);
+      const ShadeRun mesa = shade_osmesa(scene.script);
+      INFO(path.name << ", " << scene.name << (ours.error ? ": " + ours.error->format() : ""));
+      REQUIRE_FALSE(ours.error);
+      REQUIRE(ours.rows.size() == mesa.rows.size());
+      const ShadeDiff d = diff_rows(ours.rows, mesa.rows);
+      CAPTURE(d.worst_row);
+      CHECK(d.max_primary <= 1e-4);
+      worst = std::max(worst, d.max_primary);
+      vertices += ours.rows.size();
+    }
+    test::report_measurement(std::string("GLSL per-vertex outputs (transform feedback) vs OSMesa feedback, ") + path.name +
+                                 ", max abs", worst, std::to_string(vertices) + " vertices");
+  }
+}
+
+TEST_CASE("per-fragment colours match the CPU reference on the interpolated inputs within 1e-5", "[glsl]") {
+  double worst = 0;
+  size_t pixels = 0;
+  for (const Scene& scene : image_scenes(16)) {
+    // The reference needs one state for the whole image.
+    Context ctx;
+    Capture capture;
+    CaptureListener listener(capture);
+    ctx.set_vertex_listener(&listener);
+    REQUIRE_FALSE(replay(scene.script, ctx).error);
+    if (capture.states.size() != 1) continue;
+    const LightingState& state = capture.states[0];
+
+    for (bool uber : {false, true}) {
+      GlslRenderOptions o;
+      o.width = o.height = 96;
+      o.mode = LightingMode::PerFragment;
+      o.uber = uber;
+      auto pass = [&](DebugOutput debug) {
+        o.debug = debug;
+        const RenderResult r = render_glsl(scene.script, o);
+        REQUIRE_FALSE(r.error);
+        return r.image;
+      };
+      const Image color = pass(DebugOutput::None), eye = pass(DebugOutput::EyePosition),
+                  normal = pass(DebugOutput::EyeNormal), vertex_color = pass(DebugOutput::Color);
+      double scene_worst = 0;
+      for (size_t i = 0; i < color.rgba.size(); i += 4) {
+        if (eye.rgba[i + 3] == 0) continue;  // not covered
+        VertexInput<float> in;
+        in.position = {eye.rgba[i], eye.rgba[i + 1], eye.rgba[i + 2], 1};
+        in.normal = {normal.rgba[i], normal.rgba[i + 1], normal.rgba[i + 2]};
+        in.color = {vertex_color.rgba[i], vertex_color.rgba[i + 1], vertex_color.rgba[i + 2], vertex_color.rgba[i + 3]};
+        in.modelview = glm::mat4(1.0f);  // the inputs are in eye space already
+        const LitColors<float> c = light_vertex(state, in);
+        const bool front = normal.rgba[i + 3] == 1.0f;
+        const glm::vec4 primary = front ? c.front_primary : c.back_primary;
+        const glm::vec3 secondary = front ? c.front_secondary : c.back_secondary;
+        const glm::vec4 expected = glm::clamp(glm::vec4(glm::vec3(primary) + secondary, primary.a), 0.0f, 1.0f);
+        for (int k = 0; k < 4; ++k) scene_worst = std::max(scene_worst, double(std::abs(expected[k] - color.rgba[i + k])));
+        ++pixels;
+      }
+      INFO(scene.name << (uber ? " (uber)" : ""));
+      CHECK(scene_worst <= 1e-5);
+      worst = std::max(worst, scene_worst);
+    }
+  }
+  CHECK(pixels > 10000);
+  test::report_measurement("GLSL per-fragment vs CPU reference on the same inputs, max abs", worst,
+                           std::to_string(pixels) + " pixels");
+}
+
+namespace {
+
+std::string sphere_script(const std::string& light, int slices) {
+  return "glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(30, 1, 1, 20);\n"
+         "glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glTranslatef(0, 0, -5);\n"
+         "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);\n" + light +
+         "glMaterialfv(GL_FRONT, GL_SPECULAR, {0.8, 0.8, 0.8, 1}); glMaterialf(GL_FRONT, GL_SHININESS, 50);\n"
+         "glutSolidSphere(1.5, " + std::to_string(slices) + ", " + std::to_string(slices / 2) + ");\n";
+}
+
+// RMS of |a - b| (RGB) over the pixels that all three images cover.
+double rms(const Image& a, const Image& b, const Image& c) {
+  double sum = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < a.rgba.size(); i += 4) {
+    if (a.rgba[i + 3] == 0 || b.rgba[i + 3] == 0 || c.rgba[i + 3] == 0) continue;
+    for (int k = 0; k < 3; ++k) sum += std::pow(double(a.rgba[i + k]) - double(b.rgba[i + k]), 2);
+    n += 3;
+  }
+  return n ? std::sqrt(sum / n) : INFINITY;
+}
+
+}  // namespace
+
+TEST_CASE("per-fragment lighting on an N-segment sphere is closer to a 16x finer mesh than per-vertex", "[glsl][mesa]") {
+  const std::pair<const char*, std::string> lights[] = {
+      {"directional", "glLightfv(GL_LIGHT0, GL_POSITION, {1, 1, 2, 0});\n"},
+      {"positional, attenuated", "glLightfv(GL_LIGHT0, GL_POSITION, {1, 1, 2, 1}); glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.3);\n"},
+      {"spot (cutoff 25, exponent 10)",
+       "glLightfv(GL_LIGHT0, GL_POSITION, {0.3, 0.3, 3, 1}); glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, {0, 0, -1});\n"
+       "glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 25); glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 10);\n"}};
+  constexpr int kSize = 192;
+  for (const auto& [name, light] : lights) {
+    for (int n : {8, 16, 32}) {
+      auto script = [&](int slices) { return parse_script(sphere_script(light, slices), "sphere.glc").script; };
+      const Image fine = render_fixed_function(script(16 * n), kSize, kSize).image;
+      const Image per_vertex = render_fixed_function(script(n), kSize, kSize).image;
+      GlslRenderOptions o;
+      o.width = o.height = kSize;
+      o.mode = LightingMode::PerFragment;
+      const RenderResult per_fragment = render_glsl(script(n), o);
+      REQUIRE_FALSE(per_fragment.error);
+      const double pv = rms(fine, per_vertex, per_fragment.image), pf = rms(fine, per_fragment.image, per_vertex);
+      INFO(name << ", N = " << n << ": per-vertex RMS " << pv << ", per-fragment RMS " << pf);
+      CHECK(pf < pv);
+      test::report_measurement(std::string("sphere RMS vs 16N per-vertex, ") + name + ", N = " + std::to_string(n),
+                               pf, "per-fragment; per-vertex " + std::to_string(pv));
+    }
+  }
+}
