@@ -13,7 +13,12 @@
 
 #include "ffl/capture.h"
 #include "ffl/cpu.h"
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
 #include "harness/random_scene.h"
+#include "osmesa_reference.h"
 #include "render.h"
 #include "shade.h"
 
@@ -32,7 +37,7 @@ struct Scene {
 std::vector<Scene> image_scenes(int random_count) {
   std::vector<Scene> scenes;
   for (const char* name : {"directional_sphere", "spot_attenuation", "teapot_scaled", "two_sided_torus",
-                           "color_material_spheres"}) {
+                           "color_material_spheres", "eight_spots"}) {
     const ParseResult p = load_script(std::string(FFL_SOURCE_DIR "/samples/scripts/") + name + ".glc");
     REQUIRE_FALSE(p.error);
     scenes.push_back({name, p.script});
@@ -219,4 +224,27 @@ TEST_CASE("per-fragment lighting on an N-segment sphere is closer to a 16x finer
                                pf, "per-fragment; per-vertex " + std::to_string(pv));
     }
   }
+}
+
+TEST_CASE("Mesa leaves the colour sum unclamped in a float buffer, even with GL_CLAMP_FRAGMENT_COLOR", "[glsl][mesa]") {
+  // GL 2.1 section 3.9 clamps primary + secondary to [0, 1]. llvmpipe's fixed-function fragment
+  // stage stores the raw sum in a float colour buffer; render_fixed_function clamps on read-back
+  // (docs/MESA_DIFFERENCES.md). If Mesa changes, this test says so.
+  OsmesaContext context(4, 4);
+  REQUIRE(context.ok());
+  glClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  const float three[] = {3, 3, 3, 1};
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, three);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, three);
+  glMaterialfv(GL_FRONT, GL_DIFFUSE, three);
+  glMaterialfv(GL_FRONT, GL_SPECULAR, three);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  glBegin(GL_TRIANGLES);
+  glNormal3f(0, 0, 1);
+  glVertex2f(-1, -1); glVertex2f(3, -1); glVertex2f(-1, 3);
+  glEnd();
+  glFinish();
+  CHECK(context.pixels()[0] == 2.0f);  // primary 1 (clamped) + secondary 1 (clamped), not clamped again
 }

@@ -11,19 +11,27 @@
 
 namespace ffl {
 
-// Bits of one enabled light. Maps to Mesa's ffvertex_prog state_key.unit[i] where noted.
+// Bits of one enabled light, what they map to in Mesa's ffvertex_prog state_key.unit[i], and
+// the code the GLSL generator (lib/glsl/generator.cpp) leaves out when the bit is false. The
+// batch kernels (lib/cpu/batch_plan.h) skip the same work.
 //
-// | bit          | meaning                                                        | Mesa state_key            |
-// |--------------|----------------------------------------------------------------|---------------------------|
-// | positional   | w != 0: VP from the vertex, distance available                 | !light_eyepos3_is_zero    |
-// | spot         | cutoff != 180: spot factor computed                            | !light_spotcutoff_is_180  |
-// | attenuated   | positional and (k0,k1,k2) != (1,0,0)                           | light_attenuated          |
-// | ambient      | a_cl * a_cm can be non-zero on a lit face                      | (none)                    |
-// | diffuse      | d_cl * d_cm can be non-zero on a lit face                      | (none)                    |
-// | specular     | s_cl * s_cm can be non-zero on a lit face                      | (none)                    |
+// | bit          | meaning                                         | Mesa state_key           | GLSL when false                          |
+// |--------------|-------------------------------------------------|--------------------------|------------------------------------------|
+// | positional   | w != 0: VP from the vertex, distance available  | !light_eyepos3_is_zero   | VP and, with an infinite viewer, h are   |
+// |              |                                                 |                          | uniforms (unit direction, half vector)   |
+// | spot         | cutoff != 180: spot factor computed             | !light_spotcutoff_is_180 | no spot code, no spot uniforms           |
+// | attenuated   | positional and (k0,k1,k2) != (1,0,0)            | light_attenuated         | no distance or attenuation code          |
+// | ambient      | a_cl * a_cm can be non-zero on a lit face       | (none)                   | no ambient term                          |
+// | diffuse      | d_cl * d_cm can be non-zero on a lit face       | (none)                   | no diffuse term                          |
+// | specular     | s_cl * s_cm can be non-zero on a lit face       | (none)                   | no half vector, pow or specular uniforms |
 //
-// IMPORTANT: a new bit must be set in make_key(), printed by to_string(), packed by words(),
-// and honoured by every consumer (lib/cpu batch plan, lib/glsl generator).
+// ShadingKey's own bits: lighting (off: the colour passes through, no normal attribute),
+// two_side (off: no back-face function, back = front), local_viewer (off: eye direction is
+// (0,0,1)), separate_specular (off: no secondary varyings), normalize / rescale_normal (off: no
+// code), and color_material per face (off: no colour attribute; the light x material products
+// are uniforms, where on the tracked term multiplies the vertex colour in the shader).
+// A light that is not enabled emits nothing at all.
+//
 struct LightKey {
   std::uint8_t index = 0;  // GL_LIGHT0 + index
   bool positional = false;

@@ -354,8 +354,10 @@ class Generator {
     stage_ = kVertex;
     Writer body;
     body.open("void main()");
-    const std::string mv = global("ffl_modelview", UniformField::Modelview, UniformType::Mat4);
-    body.line("vec4 eye = " + mv + " * ffl_position;");
+    // The eye position is needed by positional lights, a local viewer and per-fragment lighting.
+    bool needs_eye = opt_.uber || per_fragment() || key_.local_viewer;
+    for (const LightKey& l : key_.lights) needs_eye |= l.positional;
+    if (needs_eye) body.line("vec4 eye = " + global("ffl_modelview", UniformField::Modelview, UniformType::Mat4) + " * ffl_position;");
     // The clip position from the combined matrix, as Mesa's fixed function forms it, so that
     // both rasterise the same pixels.
     body.line("gl_Position = " + global("ffl_modelview_projection", UniformField::ModelviewProjection, UniformType::Mat4) +
@@ -376,7 +378,7 @@ class Generator {
                 (needs_color() ? varying(false, "vec4", "ffl_v_color") : "");
     } else {
       const bool color = needs_color();
-      body.line("vec3 V = eye.xyz / eye.w;");
+      body.line(needs_eye ? "vec3 V = eye.xyz / eye.w;" : "vec3 V = vec3(0.0);  // not read: directional lights, infinite viewer");
       body.line(std::string("vec4 color = ") + (color ? "ffl_color" : "vec4(1.0)") + ";");
       if (lit()) emit_eye_normal(body);
       emit_shading(body, "ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary", true);

@@ -128,7 +128,7 @@ int run_explain(const std::vector<std::string_view>& args) {
               << "; terms:" << (l.ambient ? " ambient" : "") << (l.diffuse ? " diffuse" : "")
               << (l.specular ? " specular" : "") << "\n";
   }
-  std::cout << "generated programs (lines vertex+fragment, uniforms):\n";
+  std::cout << "generated programs, GLSL 3.30 (lines vertex+fragment, uniforms):\n";
   for (LightingMode mode : {LightingMode::PerVertex, LightingMode::PerFragment}) {
     for (bool uber : {false, true}) {
       GlslOptions o;
@@ -136,8 +136,11 @@ int run_explain(const std::vector<std::string_view>& args) {
       o.uber = uber;
       o.max_lights = static_cast<int>(state->lights.size());
       const GlslProgram g = generate_glsl(key, o);
+      size_t elements = 0;
+      for (const UniformSlot& u : g.uniforms) elements += static_cast<size_t>(std::max(u.count, 1));
       std::cout << "  " << mode_name(mode) << (uber ? " uber" : "") << ": " << count_lines(g.vertex) << "+"
-                << count_lines(g.fragment) << " lines, " << g.uniforms.size() << " uniforms\n";
+                << count_lines(g.fragment) << " lines, " << g.uniforms.size() << " uniforms (" << elements
+                << " with array elements)\n";
     }
   }
   return kExitOk;
