@@ -20,10 +20,11 @@ add_library(ffl
   lib/key/key.cpp
   lib/glsl/generator.cpp
   lib/glsl/uniforms.cpp
+  lib/capi/gl.cpp
   lib/cpu/reference.cpp
   lib/script/parser.cpp
   lib/script/replay.cpp
-  lib/script/glut_solids.cpp
+  lib/script/glu.cpp
   lib/script/capture.cpp
 )
 add_library(ffl::ffl ALIAS ffl)

@@ -110,10 +110,13 @@ class Context final : public GlApi {
 
   void set_vertex_listener(VertexListener* listener) { listener_ = listener; }
 
+  // Records a GL error (the first one sticks until GetError), for front ends that validate
+  // arguments of their own: the C API's null pointers and tessellation counts.
+  void record_error(GLenum error);
+
  private:
   static constexpr GLenum kNoPrimitive = 0xFFFFFFFFu;
 
-  void record_error(GLenum error);
   bool reject_inside_begin_end();
   Light* light_for(GLenum light);  // nullptr (and INVALID_ENUM) when out of range
   void set_light(GLenum light, GLenum pname, const float* values, int count);

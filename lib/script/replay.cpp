@@ -12,7 +12,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "ffl/script.h"
-#include "glut_solids.h"
+#include "ffl/glu.h"
 
 namespace ffl {
 namespace {
@@ -85,8 +85,6 @@ int material_values(GLenum pname) {
 int light_model_values(GLenum pname) { return pname == gl::LIGHT_MODEL_AMBIENT ? 4 : 1; }
 
 // Signed integer to float for normals, GL 2.1 table 2.9: (2c + 1) / (2^b - 1).
-float signed_to_float(double c, int bits) { return static_cast<float>((2.0 * c + 1.0) / (std::ldexp(1.0, bits) - 1.0)); }
-
 // Vector parameter calls (glLightfv, glMaterialiv, glLightModelfv...): `lead` enum arguments,
 // the last of them the pname, then an array at least as long as that pname reads.
 template <class F>
@@ -190,31 +188,8 @@ float f32(double v) { return static_cast<float>(v); }
 
 void vertex(GlApi& api, double x, double y, double z, double w) { api.Vertex4f(f32(x), f32(y), f32(z), f32(w)); }
 
-// gluPerspective and gluLookAt, computed in double as GLU does and issued as one glMultMatrixd.
-void glu_perspective(GlApi& api, const A4& v) {
-  const double fovy = v[0], aspect = v[1], z_near = v[2], z_far = v[3];
-  const double half = fovy * 0.5 * 3.14159265358979323846 / 180.0;
-  const double sine = std::sin(half), depth = z_far - z_near;
-  if (depth == 0.0 || sine == 0.0 || aspect == 0.0) return;  // GLU silently does nothing
-  const double cot = std::cos(half) / sine;
-  const double m[16] = {cot / aspect, 0, 0, 0, 0, cot, 0, 0, 0, 0, -(z_far + z_near) / depth, -1,
-                        0, 0, -2.0 * z_near * z_far / depth, 0};
-  api.MultMatrixd(m);
-}
-
-void glu_look_at(GlApi& api, const A9& v) {
-  const glm::dvec3 eye(v[0], v[1], v[2]), center(v[3], v[4], v[5]), up(v[6], v[7], v[8]);
-  auto unit = [](glm::dvec3 d) { const double l = glm::length(d); return l == 0.0 ? d : d / l; };
-  const glm::dvec3 forward = unit(center - eye);
-  const glm::dvec3 side = unit(glm::cross(forward, up));
-  const glm::dvec3 true_up = glm::cross(side, forward);
-  glm::dmat4 m(1.0);
-  m[0][0] = side.x; m[1][0] = side.y; m[2][0] = side.z;
-  m[0][1] = true_up.x; m[1][1] = true_up.y; m[2][1] = true_up.z;
-  m[0][2] = -forward.x; m[1][2] = -forward.y; m[2][2] = -forward.z;
-  m = glm::translate(m, -eye);
-  api.MultMatrixd(glm::value_ptr(m));
-}
+void glu_perspective_call(GlApi& api, const A4& v) { glu_perspective(api, v[0], v[1], v[2], v[3]); }
+void glu_look_at_call(GlApi& api, const A9& v) { glu_look_at(api, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]); }
 
 const std::map<std::string, Handler, std::less<>>& handlers() {
   static const std::map<std::string, Handler, std::less<>> table = [] {
@@ -278,8 +253,8 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     }
     t["glFrustum"] = scalars<6>([](GlApi& api, const A6& v) { api.Frustum(v[0], v[1], v[2], v[3], v[4], v[5]); });
     t["glOrtho"] = scalars<6>([](GlApi& api, const A6& v) { api.Ortho(v[0], v[1], v[2], v[3], v[4], v[5]); });
-    t["gluPerspective"] = scalars<4>(glu_perspective);
-    t["gluLookAt"] = scalars<9>(glu_look_at);
+    t["gluPerspective"] = scalars<4>(glu_perspective_call);
+    t["gluLookAt"] = scalars<9>(glu_look_at_call);
 
     t["glBegin"] = scalars<1>([](GlApi& api, const A1& v) { api.Begin(as_enum(v[0])); });
     t["glEnd"] = scalars<0>([](GlApi& api, const std::array<double, 0>&) { api.End(); });

@@ -1,0 +1,224 @@
+// The C drop-in API (include/ffl/gl.h): each ffl* call forwards to the current thread's
+// ffl::Context, converting GL's other argument types the way GL does (table 2.9 for integer
+// normals and colours, transposes for the *TransposeMatrix calls).
+#include "ffl/gl.h"
+
+#include <algorithm>
+
+#include <glm/glm.hpp>
+
+#include "ffl/capture.h"
+#include "ffl/context.h"
+#include "ffl/cpu.h"
+#include "ffl/glu.h"
+
+struct FflContext {
+  explicit FflContext(int max_lights) : context(ffl::ContextLimits{.max_lights = max_lights}), listener(capture) {
+    context.set_vertex_listener(&listener);
+  }
+  ffl::Context context;
+  ffl::Capture capture;
+  ffl::CaptureListener listener;
+};
+
+namespace {
+
+thread_local FflContext* g_current = nullptr;
+
+// Runs `f` on the current context; without one, does nothing.
+template <class F>
+void with_context(F f) {
+  if (g_current) f(g_current->context);
+}
+// The same for queries: without a context the answer is `none`.
+template <class F, class R>
+R query(F f, R none) {
+  return g_current ? f(g_current->context) : none;
+}
+
+// A pointer GL would read: null is GL_INVALID_VALUE here, where GL would crash.
+template <class T>
+bool readable(ffl::Context& c, const T* p) {
+  if (!p) c.record_error(ffl::gl::INVALID_VALUE);
+  return p != nullptr;
+}
+
+// GLUT tessellation counts, bounded as in call scripts so that no call can exhaust memory.
+bool tessellation_ok(ffl::Context& c, GLint a, GLint b) {
+  const bool ok = a >= 0 && b >= 0 && a <= 4096 && b <= 4096;
+  if (!ok) c.record_error(ffl::gl::INVALID_VALUE);
+  return ok;
+}
+
+template <class T>
+void load_transposed(ffl::Context& c, const T* m, bool multiply) {
+  if (!readable(c, m)) return;
+  glm::dmat4 t;
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) t[k][r] = static_cast<double>(m[r * 4 + k]);
+  if (multiply) c.MultMatrixd(&t[0][0]);
+  else c.LoadMatrixd(&t[0][0]);
+}
+
+float ub(GLubyte c) { return static_cast<float>(c / 255.0); }
+
+}  // namespace
+
+namespace ffl {
+const Capture* current_capture() { return g_current ? &g_current->capture : nullptr; }
+}  // namespace ffl
+
+extern "C" {
+
+FflContext* fflCreateContext(int max_lights) { return new FflContext(max_lights > 0 ? max_lights : ffl::kDefaultMaxLights); }
+void fflDestroyContext(FflContext* context) {
+  if (g_current == context) g_current = nullptr;
+  delete context;
+}
+void fflMakeCurrent(FflContext* context) { g_current = context; }
+FflContext* fflGetCurrentContext(void) { return g_current; }
+
+size_t fflCapturedVertexCount(void) { return g_current ? g_current->capture.vertices.size() : 0; }
+void fflClearCapture(void) {
+  if (!g_current) return;
+  // Between glBegin and glEnd the open primitive would lose its record: refused, as GL would.
+  if (g_current->context.inside_begin_end()) return g_current->context.record_error(ffl::gl::INVALID_OPERATION);
+  g_current->capture = {};  // the listener sees an empty state list and snapshots afresh
+}
+
+size_t fflLightCaptured(GLfloat* front, GLfloat* back, GLfloat* front_secondary, GLfloat* back_secondary, size_t count) {
+  if (!g_current) return 0;
+  const ffl::Capture& cap = g_current->capture;
+  const size_t n = std::min(count, cap.vertices.size());
+  auto put = [](GLfloat* out, size_t i, const glm::vec4& c) {
+    if (out) std::copy(&c[0], &c[0] + 4, out + 4 * i);
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const ffl::CapturedVertex& v = cap.vertices[i];
+    const ffl::LitColors<float> c =
+        ffl::light_vertex(cap.states[v.state], ffl::VertexInput<float>{v.position, v.normal, v.color, v.modelview});
+    put(front, i, c.front_primary);
+    put(back, i, c.back_primary);
+    put(front_secondary, i, glm::vec4(c.front_secondary, 0));
+    put(back_secondary, i, glm::vec4(c.back_secondary, 0));
+  }
+  return n;
+}
+
+void fflEnable(GLenum cap) { with_context([&](ffl::Context& c) { c.Enable(cap); }); }
+void fflDisable(GLenum cap) { with_context([&](ffl::Context& c) { c.Disable(cap); }); }
+GLboolean fflIsEnabled(GLenum cap) { return query([&](ffl::Context& c) { return c.IsEnabled(cap); }, GLboolean(0)); }
+
+void fflLightf(GLenum l, GLenum p, GLfloat v) { with_context([&](ffl::Context& c) { c.Lightf(l, p, v); }); }
+void fflLighti(GLenum l, GLenum p, GLint v) { with_context([&](ffl::Context& c) { c.Lighti(l, p, v); }); }
+void fflLightfv(GLenum l, GLenum p, const GLfloat* v) { with_context([&](ffl::Context& c) { c.Lightfv(l, p, v); }); }
+void fflLightiv(GLenum l, GLenum p, const GLint* v) { with_context([&](ffl::Context& c) { c.Lightiv(l, p, v); }); }
+void fflGetLightfv(GLenum l, GLenum p, GLfloat* v) { with_context([&](ffl::Context& c) { c.GetLightfv(l, p, v); }); }
+void fflGetLightiv(GLenum l, GLenum p, GLint* v) { with_context([&](ffl::Context& c) { c.GetLightiv(l, p, v); }); }
+void fflMaterialf(GLenum f, GLenum p, GLfloat v) { with_context([&](ffl::Context& c) { c.Materialf(f, p, v); }); }
+void fflMateriali(GLenum f, GLenum p, GLint v) { with_context([&](ffl::Context& c) { c.Materiali(f, p, v); }); }
+void fflMaterialfv(GLenum f, GLenum p, const GLfloat* v) { with_context([&](ffl::Context& c) { c.Materialfv(f, p, v); }); }
+void fflMaterialiv(GLenum f, GLenum p, const GLint* v) { with_context([&](ffl::Context& c) { c.Materialiv(f, p, v); }); }
+void fflGetMaterialfv(GLenum f, GLenum p, GLfloat* v) { with_context([&](ffl::Context& c) { c.GetMaterialfv(f, p, v); }); }
+void fflGetMaterialiv(GLenum f, GLenum p, GLint* v) { with_context([&](ffl::Context& c) { c.GetMaterialiv(f, p, v); }); }
+void fflLightModelf(GLenum p, GLfloat v) { with_context([&](ffl::Context& c) { c.LightModelf(p, v); }); }
+void fflLightModeli(GLenum p, GLint v) { with_context([&](ffl::Context& c) { c.LightModeli(p, v); }); }
+void fflLightModelfv(GLenum p, const GLfloat* v) { with_context([&](ffl::Context& c) { c.LightModelfv(p, v); }); }
+void fflLightModeliv(GLenum p, const GLint* v) { with_context([&](ffl::Context& c) { c.LightModeliv(p, v); }); }
+void fflColorMaterial(GLenum f, GLenum m) { with_context([&](ffl::Context& c) { c.ColorMaterial(f, m); }); }
+void fflShadeModel(GLenum m) { with_context([&](ffl::Context& c) { c.ShadeModel(m); }); }
+void fflFrontFace(GLenum m) { with_context([&](ffl::Context& c) { c.FrontFace(m); }); }
+
+void fflMatrixMode(GLenum m) { with_context([&](ffl::Context& c) { c.MatrixMode(m); }); }
+void fflLoadIdentity(void) { with_context([&](ffl::Context& c) { c.LoadIdentity(); }); }
+void fflLoadMatrixf(const GLfloat* m) { with_context([&](ffl::Context& c) { c.LoadMatrixf(m); }); }
+void fflLoadMatrixd(const GLdouble* m) { with_context([&](ffl::Context& c) { c.LoadMatrixd(m); }); }
+void fflMultMatrixf(const GLfloat* m) { with_context([&](ffl::Context& c) { c.MultMatrixf(m); }); }
+void fflMultMatrixd(const GLdouble* m) { with_context([&](ffl::Context& c) { c.MultMatrixd(m); }); }
+void fflLoadTransposeMatrixf(const GLfloat* m) { with_context([&](ffl::Context& c) { load_transposed(c, m, false); }); }
+void fflLoadTransposeMatrixd(const GLdouble* m) { with_context([&](ffl::Context& c) { load_transposed(c, m, false); }); }
+void fflMultTransposeMatrixf(const GLfloat* m) { with_context([&](ffl::Context& c) { load_transposed(c, m, true); }); }
+void fflMultTransposeMatrixd(const GLdouble* m) { with_context([&](ffl::Context& c) { load_transposed(c, m, true); }); }
+void fflPushMatrix(void) { with_context([&](ffl::Context& c) { c.PushMatrix(); }); }
+void fflPopMatrix(void) { with_context([&](ffl::Context& c) { c.PopMatrix(); }); }
+void fflTranslatef(GLfloat x, GLfloat y, GLfloat z) { with_context([&](ffl::Context& c) { c.Translatef(x, y, z); }); }
+void fflTranslated(GLdouble x, GLdouble y, GLdouble z) { with_context([&](ffl::Context& c) { c.Translated(x, y, z); }); }
+void fflRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { with_context([&](ffl::Context& c) { c.Rotatef(a, x, y, z); }); }
+void fflRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) { with_context([&](ffl::Context& c) { c.Rotated(a, x, y, z); }); }
+void fflScalef(GLfloat x, GLfloat y, GLfloat z) { with_context([&](ffl::Context& c) { c.Scalef(x, y, z); }); }
+void fflScaled(GLdouble x, GLdouble y, GLdouble z) { with_context([&](ffl::Context& c) { c.Scaled(x, y, z); }); }
+void fflFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  with_context([&](ffl::Context& c) { c.Frustum(l, r, b, t, n, f); });
+}
+void fflOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  with_context([&](ffl::Context& c) { c.Ortho(l, r, b, t, n, f); });
+}
+
+void fflBegin(GLenum mode) { with_context([&](ffl::Context& c) { c.Begin(mode); }); }
+void fflEnd(void) { with_context([&](ffl::Context& c) { c.End(); }); }
+void fflVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { with_context([&](ffl::Context& c) { c.Vertex4f(x, y, z, w); }); }
+void fflVertex2f(GLfloat x, GLfloat y) { fflVertex4f(x, y, 0, 1); }
+void fflVertex3f(GLfloat x, GLfloat y, GLfloat z) { fflVertex4f(x, y, z, 1); }
+void fflVertex2d(GLdouble x, GLdouble y) { fflVertex4f(GLfloat(x), GLfloat(y), 0, 1); }
+void fflVertex3d(GLdouble x, GLdouble y, GLdouble z) { fflVertex4f(GLfloat(x), GLfloat(y), GLfloat(z), 1); }
+void fflVertex4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w) { fflVertex4f(GLfloat(x), GLfloat(y), GLfloat(z), GLfloat(w)); }
+void fflVertex2fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(v[0], v[1], 0, 1); }); }
+void fflVertex3fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(v[0], v[1], v[2], 1); }); }
+void fflVertex4fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(v[0], v[1], v[2], v[3]); }); }
+void fflVertex2dv(const GLdouble* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), 0, 1); }); }
+void fflVertex3dv(const GLdouble* v) {
+  with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), 1); });
+}
+void fflVertex4dv(const GLdouble* v) {
+  with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), GLfloat(v[3])); });
+}
+void fflNormal3f(GLfloat x, GLfloat y, GLfloat z) { with_context([&](ffl::Context& c) { c.Normal3f(x, y, z); }); }
+void fflNormal3d(GLdouble x, GLdouble y, GLdouble z) { fflNormal3f(GLfloat(x), GLfloat(y), GLfloat(z)); }
+void fflNormal3b(GLbyte x, GLbyte y, GLbyte z) { fflNormal3f(ffl::signed_to_float(x, 8), ffl::signed_to_float(y, 8), ffl::signed_to_float(z, 8)); }
+void fflNormal3s(GLshort x, GLshort y, GLshort z) { fflNormal3f(ffl::signed_to_float(x, 16), ffl::signed_to_float(y, 16), ffl::signed_to_float(z, 16)); }
+void fflNormal3i(GLint x, GLint y, GLint z) { fflNormal3f(ffl::signed_to_float(x, 32), ffl::signed_to_float(y, 32), ffl::signed_to_float(z, 32)); }
+void fflNormal3fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Normal3f(v[0], v[1], v[2]); }); }
+void fflNormal3dv(const GLdouble* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Normal3f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2])); }); }
+void fflNormal3bv(const GLbyte* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflNormal3b(v[0], v[1], v[2]); }); }
+void fflNormal3sv(const GLshort* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflNormal3s(v[0], v[1], v[2]); }); }
+void fflNormal3iv(const GLint* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflNormal3i(v[0], v[1], v[2]); }); }
+void fflColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { with_context([&](ffl::Context& c) { c.Color4f(r, g, b, a); }); }
+void fflColor3f(GLfloat r, GLfloat g, GLfloat b) { fflColor4f(r, g, b, 1); }
+void fflColor3d(GLdouble r, GLdouble g, GLdouble b) { fflColor4f(GLfloat(r), GLfloat(g), GLfloat(b), 1); }
+void fflColor4d(GLdouble r, GLdouble g, GLdouble b, GLdouble a) { fflColor4f(GLfloat(r), GLfloat(g), GLfloat(b), GLfloat(a)); }
+void fflColor3ub(GLubyte r, GLubyte g, GLubyte b) { fflColor4f(ub(r), ub(g), ub(b), 1); }
+void fflColor4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) { fflColor4f(ub(r), ub(g), ub(b), ub(a)); }
+void fflColor3fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Color4f(v[0], v[1], v[2], 1); }); }
+void fflColor4fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Color4f(v[0], v[1], v[2], v[3]); }); }
+void fflColor3dv(const GLdouble* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflColor3d(v[0], v[1], v[2]); }); }
+void fflColor4dv(const GLdouble* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflColor4d(v[0], v[1], v[2], v[3]); }); }
+void fflColor3ubv(const GLubyte* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflColor3ub(v[0], v[1], v[2]); }); }
+void fflColor4ubv(const GLubyte* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflColor4ub(v[0], v[1], v[2], v[3]); }); }
+
+void fflViewport(GLint x, GLint y, GLsizei w, GLsizei h) { with_context([&](ffl::Context& c) { c.Viewport(x, y, w, h); }); }
+void fflClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { with_context([&](ffl::Context& c) { c.ClearColor(r, g, b, a); }); }
+void fflClear(GLbitfield mask) { with_context([&](ffl::Context& c) { c.Clear(mask); }); }
+GLenum fflGetError(void) { return query([&](ffl::Context& c) { return c.GetError(); }, GLenum(0)); }
+void fflGetFloatv(GLenum p, GLfloat* v) { with_context([&](ffl::Context& c) { c.GetFloatv(p, v); }); }
+void fflGetIntegerv(GLenum p, GLint* v) { with_context([&](ffl::Context& c) { c.GetIntegerv(p, v); }); }
+
+void fflgluPerspective(GLdouble fovy, GLdouble aspect, GLdouble n, GLdouble f) {
+  with_context([&](ffl::Context& c) { ffl::glu_perspective(c, fovy, aspect, n, f); });
+}
+void fflgluLookAt(GLdouble ex, GLdouble ey, GLdouble ez, GLdouble cx, GLdouble cy, GLdouble cz, GLdouble ux, GLdouble uy,
+                  GLdouble uz) {
+  with_context([&](ffl::Context& c) { ffl::glu_look_at(c, ex, ey, ez, cx, cy, cz, ux, uy, uz); });
+}
+void fflglutSolidSphere(GLdouble r, GLint slices, GLint stacks) {
+  with_context([&](ffl::Context& c) { if (tessellation_ok(c, slices, stacks)) ffl::glut_solid_sphere(c, r, slices, stacks); });
+}
+void fflglutSolidCube(GLdouble size) { with_context([&](ffl::Context& c) { ffl::glut_solid_cube(c, size); }); }
+void fflglutSolidTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
+  with_context([&](ffl::Context& c) { if (tessellation_ok(c, sides, rings)) ffl::glut_solid_torus(c, inner, outer, sides, rings); });
+}
+void fflglutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks) {
+  with_context([&](ffl::Context& c) { if (tessellation_ok(c, slices, stacks)) ffl::glut_solid_cone(c, base, height, slices, stacks); });
+}
+void fflglutSolidTeapot(GLdouble size) { with_context([&](ffl::Context& c) { ffl::glut_solid_teapot(c, size); }); }
+
+}  // extern "C"
