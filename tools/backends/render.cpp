@@ -19,6 +19,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "ffl/capture.h"
+#include "ffl/cpu.h"
 #include "osmesa_reference.h"
 
 namespace ffl {
@@ -408,85 +409,148 @@ RenderResult render_fixed_function(const Script& script, int width, int height) 
 
 namespace {
 
-// Captures the script with ffl's Context, makes a GLSL-capable context current, and runs
-// `work(gl, read_back)` in it. Errors go to out.error.
-template <class Work>
-void in_glsl_context(const Script& script, const GlslRenderOptions& o, RenderResult& out, Capture& capture, Work work) {
+// Replays the script into ffl's Context and records what it draws. False (with out.error) on
+// an error.
+bool capture_script(const Script& script, Capture& capture, RenderResult& out) {
   Context ctx;
   CaptureListener listener(capture);
   ctx.set_vertex_listener(&listener);
   ReplayResult replayed = replay(script, ctx);
   out.warnings = std::move(replayed.warnings);
-  if (replayed.error) {
-    out.error = std::move(replayed.error);
-    return;
-  }
-  if (o.context == GlslContext::EglCore && o.dialect != GlslDialect::Glsl330) {
-    out.error = error_at(script, "the EGL core-profile context runs GLSL 3.30 only");
-    return;
-  }
-  GlFunctions gl{};
-  std::string error;
-  if (o.context == GlslContext::Osmesa) {
-    OsmesaContext context(o.width, o.height);
-    if (!context.ok()) {
-      out.error = error_at(script, "could not create an OSMesa context");
-      return;
-    }
-    error = gl.load([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
-    if (!error.empty()) {
-      out.error = error_at(script, "OSMesa has no " + error);
-      return;
-    }
-    out.renderer = renderer_of(gl);
-    error = work(gl, [&] { return context.pixels(); });
-  } else {
-    EglTarget target(o.width, o.height, gl);
-    if (!target.error().empty()) {
-      out.error = error_at(script, target.error());
-      return;
-    }
-    out.renderer = renderer_of(gl);
-    error = work(gl, [&] { return target.read(); });
-  }
-  if (!error.empty()) out.error = error_at(script, error);
+  if (replayed.error) out.error = std::move(replayed.error);
+  return !out.error;
 }
 
-void add_notes(const Script& script, const std::vector<std::string>& notes, RenderResult& out) {
-  for (const std::string& n : notes) out.warnings.push_back({Diagnostic::Severity::Note, script.file, {0, 0}, false, n});
+// Makes a GLSL-capable context current and runs `work(gl, read_back)` in it; returns an error
+// message, or empty.
+template <class Work>
+std::string in_glsl_context(const GlslRenderOptions& o, std::string& renderer, Work work) {
+  if (o.context == GlslContext::EglCore && o.dialect != GlslDialect::Glsl330)
+    return "the EGL core-profile context runs GLSL 3.30 only";
+  GlFunctions gl{};
+  if (o.context == GlslContext::Osmesa) {
+    OsmesaContext context(o.width, o.height);
+    if (!context.ok()) return "could not create an OSMesa context";
+    const std::string missing = gl.load([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
+    if (!missing.empty()) return "OSMesa has no " + missing;
+    renderer = renderer_of(gl);
+    return work(gl, [&] { return context.pixels(); });
+  }
+  EglTarget target(o.width, o.height, gl);
+  if (!target.error().empty()) return target.error();
+  renderer = renderer_of(gl);
+  return work(gl, [&] { return target.read(); });
+}
+
+void add_notes(const std::string& file, const std::vector<std::string>& notes, RenderResult& out) {
+  for (const std::string& n : notes) out.warnings.push_back({Diagnostic::Severity::Note, file, {0, 0}, false, n});
 }
 
 }  // namespace
 
+RenderResult render_capture_glsl(const Capture& capture, const GlslRenderOptions& o, const std::string& file) {
+  RenderResult out;
+  std::vector<std::string> notes;
+  const std::string error = in_glsl_context(o, out.renderer, [&](GlFunctions& gl, auto read_back) {
+    prepare_framebuffer(gl, o.width, o.height);
+    GlslDrawer drawer(gl, o);
+    const std::string e = drawer.draw(capture, notes);
+    out.programs = drawer.programs();
+    out.image = {o.width, o.height, read_back()};
+    return e;
+  });
+  add_notes(file, notes, out);
+  if (!error.empty()) out.error = Diagnostic{Diagnostic::Severity::Error, file, {0, 0}, false, error};
+  return out;
+}
+
 RenderResult render_glsl(const Script& script, const GlslRenderOptions& o) {
   RenderResult out;
   Capture capture;
-  std::vector<std::string> notes;
-  in_glsl_context(script, o, out, capture, [&](GlFunctions& gl, auto read_back) {
-    prepare_framebuffer(gl, o.width, o.height);
-    GlslDrawer drawer(gl, o);
-    const std::string error = drawer.draw(capture, notes);
-    out.programs = drawer.programs();
-    out.image = {o.width, o.height, read_back()};
-    return error;
-  });
-  add_notes(script, notes, out);
+  if (!capture_script(script, capture, out)) return out;
+  RenderResult drawn = render_capture_glsl(capture, o, script.file);
+  drawn.warnings.insert(drawn.warnings.begin(), out.warnings.begin(), out.warnings.end());
+  return drawn;
+}
+
+RenderResult render_capture_cpu(const Capture& capture, int width, int height, const std::string& file) {
+  RenderResult out;
+  OsmesaContext context(width, height);
+  if (!context.ok()) {
+    out.error = Diagnostic{Diagnostic::Severity::Error, file, {0, 0}, false, "could not create an OSMesa context"};
+    return out;
+  }
+  out.renderer = "ffl CPU reference (float), drawn by " + context.renderer();
+  std::vector<LitColors<float>> lit;
+  lit.reserve(capture.vertices.size());
+  for (const CapturedVertex& v : capture.vertices)
+    lit.push_back(light_vertex(capture.states[v.state], VertexInput<float>{v.position, v.normal, v.color, v.modelview}));
+  glViewport(0, 0, width, height);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_COLOR_SUM);  // lit colours are given; GL only sums primary and secondary
+  glEnable(GL_CULL_FACE);
+  for (const CapturedPrimitive& prim : capture.primitives) {
+    if (prim.count == 0) continue;
+    const CapturedVertex& first = capture.vertices[prim.first];
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixf(glm::value_ptr(prim.projection));
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixf(glm::value_ptr(first.modelview));
+    glFrontFace(capture.states[first.state].front_face);
+    // Front faces get the front colours, back faces the back colours: one pass each.
+    for (bool back : {false, true}) {
+      glCullFace(back ? GL_FRONT : GL_BACK);
+      if (prim.mode <= GL_LINE_STRIP) {  // points and lines have no face: front colours, once
+        if (back) break;
+        glDisable(GL_CULL_FACE);
+      }
+      glBegin(prim.mode);
+      for (std::uint32_t k = 0; k < prim.count; ++k) {
+        const LitColors<float>& c = lit[prim.first + k];
+        const glm::vec4& primary = back ? c.back_primary : c.front_primary;
+        const glm::vec3& secondary = back ? c.back_secondary : c.front_secondary;
+        glColor4fv(glm::value_ptr(primary));
+        glSecondaryColor3fv(glm::value_ptr(secondary));
+        glVertex4fv(glm::value_ptr(capture.vertices[prim.first + k].position));
+      }
+      glEnd();
+      glEnable(GL_CULL_FACE);
+    }
+  }
+  glFinish();
+  out.image = {width, height, context.pixels()};
+  for (float& c : out.image.rgba) c = std::clamp(c, 0.0f, 1.0f);  // as render_fixed_function
   return out;
+}
+
+RenderResult render_cpu(const Script& script, int width, int height) {
+  RenderResult out;
+  Capture capture;
+  if (!capture_script(script, capture, out)) return out;
+  RenderResult drawn = render_capture_cpu(capture, width, height, script.file);
+  drawn.warnings.insert(drawn.warnings.begin(), out.warnings.begin(), out.warnings.end());
+  return drawn;
 }
 
 ShadeRun shade_glsl(const Script& script, const GlslRenderOptions& o) {
   RenderResult out;
   Capture capture;
-  std::vector<std::string> notes;
   ShadeRun run;
-  GlslRenderOptions per_vertex = o;
-  per_vertex.mode = LightingMode::PerVertex;
-  per_vertex.width = per_vertex.height = 1;
-  in_glsl_context(script, per_vertex, out, capture, [&](GlFunctions& gl, auto) {
-    GlslDrawer drawer(gl, per_vertex, &run.rows);
-    return drawer.draw(capture, notes);
-  });
-  add_notes(script, notes, out);
+  if (capture_script(script, capture, out)) {
+    std::vector<std::string> notes;
+    GlslRenderOptions per_vertex = o;
+    per_vertex.mode = LightingMode::PerVertex;
+    per_vertex.width = per_vertex.height = 1;
+    const std::string error = in_glsl_context(per_vertex, out.renderer, [&](GlFunctions& gl, auto) {
+      GlslDrawer drawer(gl, per_vertex, &run.rows);
+      return drawer.draw(capture, notes);
+    });
+    add_notes(script.file, notes, out);
+    if (!error.empty()) out.error = error_at(script, error);
+  }
   run.warnings = std::move(out.warnings);
   run.error = std::move(out.error);
   return run;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "ffl/capture.h"
 #include "ffl/glsl.h"
 #include "ffl/script.h"
 #include "shade.h"
@@ -46,6 +47,13 @@ struct RenderResult {
 
 RenderResult render_fixed_function(const Script& script, int width, int height);
 RenderResult render_glsl(const Script& script, const GlslRenderOptions& options);
+// ffl's CPU reference lights every vertex; GL only rasterises the lit colours (lighting off,
+// front and back faces in separate culled passes, colour sum on).
+RenderResult render_cpu(const Script& script, int width, int height);
+
+// The same from geometry captured already (the C API's fflDraw*); `file` names it in messages.
+RenderResult render_capture_glsl(const Capture& capture, const GlslRenderOptions& options, const std::string& file);
+RenderResult render_capture_cpu(const Capture& capture, int width, int height, const std::string& file);
 // The generated per-vertex vertex shader's outputs for every glVertex, read back by transform
 // feedback: front and back colours (and secondaries where the program has them), clamped.
 ShadeRun shade_glsl(const Script& script, const GlslRenderOptions& options);

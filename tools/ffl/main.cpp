@@ -45,17 +45,16 @@ commands:
   explain SCRIPT
         Print the shading key for that state: lights, their kind, the terms kept, and the
         size of each generated program.
-  render SCRIPT --out FILE.png [--backend glsl|osmesa] [--mode per-vertex|per-fragment]
+  render SCRIPT --out FILE.png [--backend glsl|cpu|osmesa] [--mode per-vertex|per-fragment]
         [--context osmesa|egl] [--dialect 120|330] [--uber] [--size WxH]
         Draw the script with ffl's generated GLSL (in OSMesa's compatibility context, or an
-        EGL surfaceless core context) or with OSMesa's fixed function; 256x256 by default.
-  compare SCRIPT [--mode ...] [--backend glsl] [--context ...] [--size WxH] [--out DIR] [--json]
+        EGL surfaceless core context), with ffl's CPU lighting (GL only rasterises), or with
+        OSMesa's fixed function; 256x256 by default.
+  compare SCRIPT [--mode ...] [--backend glsl|cpu] [--context ...] [--size WxH] [--out DIR] [--json]
         Draw it both ways and compare pixel by pixel (float read-back). Prints max and mean
         |difference|, and the count of pixels more than one 8-bit level apart (exit 1 if any).
         --out DIR writes SCRIPT.reference.png, SCRIPT.ffl.png and SCRIPT.diff.png (white = 4/255).
   help  Show this text.
-
-Not in this build yet: --backend cpu.
 
 Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).
 )";

@@ -38,8 +38,8 @@ Args parse(const std::vector<std::string_view>& args, bool compare) {
     };
     if (f == "--backend") {
       a.backend = value();
-      const bool ok = compare ? (a.backend == "glsl") : (a.backend == "glsl" || a.backend == "osmesa");
-      if (!ok && a.error.empty()) a.error = compare ? "--backend takes glsl (cpu is not in this build yet)" : "--backend takes glsl or osmesa (cpu is not in this build yet)";
+      const bool ok = a.backend == "glsl" || a.backend == "cpu" || (!compare && a.backend == "osmesa");
+      if (!ok && a.error.empty()) a.error = compare ? "--backend takes glsl or cpu" : "--backend takes glsl, cpu or osmesa";
     } else if (f == "--mode") {
       const std::string_view v = value();
       if (v == "per-vertex") a.glsl.mode = LightingMode::PerVertex;
@@ -109,6 +109,7 @@ int run_render(const std::vector<std::string_view>& args) {
   const std::optional<Script> script = load(a.script);
   if (!script) return kExitUsage;
   const RenderResult r = a.backend == "osmesa" ? render_fixed_function(*script, a.glsl.width, a.glsl.height)
+                         : a.backend == "cpu"  ? render_cpu(*script, a.glsl.width, a.glsl.height)
                                                : render_glsl(*script, a.glsl);
   if (!report(r)) return kExitUsage;
   const std::string e = write_png(r.image, a.out);
@@ -127,7 +128,7 @@ int run_compare(const std::vector<std::string_view>& args) {
   if (!script) return kExitUsage;
   const RenderResult reference = render_fixed_function(*script, a.glsl.width, a.glsl.height);
   if (!report(reference)) return kExitUsage;
-  const RenderResult ours = render_glsl(*script, a.glsl);
+  const RenderResult ours = a.backend == "cpu" ? render_cpu(*script, a.glsl.width, a.glsl.height) : render_glsl(*script, a.glsl);
   if (!report(ours)) return kExitUsage;
   const ImageDiff d = diff_images(reference.image, ours.image);
   if (!a.out.empty()) {
@@ -142,13 +143,14 @@ int run_compare(const std::vector<std::string_view>& args) {
     if (!e.empty()) { std::cerr << "ffl: " << e << "\n"; return kExitUsage; }
   }
   if (a.json) {
-    std::printf("{\"script\": \"%s\", \"mode\": \"%s\", \"backend\": \"glsl\", \"max_abs\": %.9g, \"mean_abs\": %.9g, "
+    std::printf("{\"script\": \"%s\", \"mode\": \"%s\", \"backend\": \"%s\", \"max_abs\": %.9g, \"mean_abs\": %.9g, "
                 "\"pixels\": %zu, \"pixels_over_1_level\": %zu, \"coverage_mismatch\": %zu, \"programs\": %d}\n",
-                a.script.c_str(), mode_name(a.glsl.mode), d.max_abs, d.mean_abs, d.pixels, d.pixels_over_1_level,
+                a.script.c_str(), mode_name(a.glsl.mode), a.backend.c_str(), d.max_abs, d.mean_abs, d.pixels, d.pixels_over_1_level,
                 d.coverage_mismatch, ours.programs);
   } else {
-    std::printf("%s, %s GLSL %s (%s) vs OSMesa fixed function (%s)\n", a.script.c_str(), mode_name(a.glsl.mode),
-                dialect_name(a.glsl.dialect), ours.renderer.c_str(), reference.renderer.c_str());
+    const std::string path = a.backend == "cpu" ? std::string("per-vertex CPU") : std::string(mode_name(a.glsl.mode)) + " GLSL " + dialect_name(a.glsl.dialect);
+    std::printf("%s, %s (%s) vs OSMesa fixed function (%s)\n", a.script.c_str(), path.c_str(), ours.renderer.c_str(),
+                reference.renderer.c_str());
     std::printf("  pixels compared %zu, max |d| %.3g at (%d, %d), mean |d| %.3g, over 1/255: %zu, covered by one only: %zu\n",
                 d.pixels, d.max_abs, d.worst_x, d.worst_y, d.mean_abs, d.pixels_over_1_level, d.coverage_mismatch);
     if (!a.out.empty()) std::printf("  images in %s/\n", a.out.c_str());
