@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(ffl VERSION 0.1.0 LANGUAGES CXX)
+project(ffl VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -66,6 +66,29 @@ if(FFL_BUILD_TOOLS OR FFL_BUILD_COMPAT_TESTS)
   target_include_directories(ffl_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/backends)
   target_link_libraries(ffl_backends PUBLIC ffl PkgConfig::OSMESA PkgConfig::EGL PNG::PNG)
   target_compile_options(ffl_backends PRIVATE -Wall -Wextra)
+endif()
+
+# The C drop-in API's drawing half (links GL through the back ends).
+if(FFL_BUILD_TOOLS OR FFL_BUILD_COMPAT_TESTS)
+  add_library(ffl_draw lib/draw/gl_draw.cpp)
+  target_link_libraries(ffl_draw PUBLIC ffl_backends)
+endif()
+
+# Classic GL 1.x programs, each built twice from one source: against OSMesa's GL, and against
+# ffl's drop-in header (FFL_DROP_IN). Each writes PNGs into the directory it is given.
+option(FFL_BUILD_SAMPLES "Build the legacy sample programs both ways" ON)
+if(FFL_BUILD_SAMPLES AND FFL_BUILD_TOOLS)
+  set(FFL_SAMPLES directional_light materials color_material moving_light spotlights two_sided)
+  foreach(sample ${FFL_SAMPLES})
+    add_executable(sample_${sample}_osmesa samples/legacy/${sample}.c samples/legacy/geometry.c samples/legacy/main_osmesa.cpp)
+    target_include_directories(sample_${sample}_osmesa PRIVATE samples/legacy)
+    target_link_libraries(sample_${sample}_osmesa PRIVATE ffl_backends m)
+    add_executable(sample_${sample}_ffl samples/legacy/${sample}.c samples/legacy/geometry.c samples/legacy/main_ffl.cpp)
+    target_include_directories(sample_${sample}_ffl PRIVATE samples/legacy)
+    target_compile_definitions(sample_${sample}_ffl PRIVATE FFL_DROP_IN)
+    target_link_libraries(sample_${sample}_ffl PRIVATE ffl_draw m)
+    set_target_properties(sample_${sample}_osmesa sample_${sample}_ffl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/samples)
+  endforeach()
 endif()
 
 if(FFL_BUILD_TOOLS)

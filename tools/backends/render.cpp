@@ -199,6 +199,10 @@ std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count) {
   if (mode == GL_QUADS) {
     for (GLuint q = 0; q + 4 <= count; q += 4)
       for (GLuint k : {0u, 1u, 3u, 1u, 2u, 3u}) idx.push_back(first + q + k);
+  } else if (mode == GL_QUAD_STRIP) {
+    // Quad i is (2i, 2i+1, 2i+3, 2i+2); split along 2i to 2i+3, as Mesa splits it.
+    for (GLuint q = 0; q + 4 <= count; q += 2)
+      for (GLuint k : {0u, 1u, 3u, 0u, 3u, 2u}) idx.push_back(first + q + k);
   } else if (mode == GL_POLYGON) {
     for (GLuint k = 1; k + 1 < count; ++k) idx.insert(idx.end(), {first, first + k, first + k + 1});
   }
@@ -275,6 +279,11 @@ class GlslDrawer {
         gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
       } else {
         gl_.DrawArrays(prim.mode, static_cast<GLint>(prim.first), static_cast<GLsizei>(prim.count));
+      }
+      if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR && error.empty()) {
+        char text[64];
+        std::snprintf(text, sizeof text, "GL error 0x%04x drawing a primitive of mode %u", e, prim.mode);
+        error = text;
       }
     }
     gl_.Finish();
