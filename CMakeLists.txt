@@ -93,7 +93,7 @@ endif()
 
 if(FFL_BUILD_TOOLS)
   add_executable(ffl_cli tools/ffl/main.cpp tools/ffl/bench.cpp tools/ffl/glm_baseline.cpp tools/ffl/glsl_commands.cpp
-    tools/ffl/render_commands.cpp)
+    tools/ffl/render_commands.cpp tools/ffl/report.cpp)
   set_target_properties(ffl_cli PROPERTIES OUTPUT_NAME ffl)
   target_link_libraries(ffl_cli PRIVATE ffl_backends)
   target_compile_options(ffl_cli PRIVATE -Wall -Wextra)
@@ -132,6 +132,11 @@ if(FFL_BUILD_COMPAT_TESTS)
       add_test(NAME "cli.shade_osmesa.${name}" COMMAND ffl_cli shade ${scene} --reference osmesa --strict)
     endforeach()
     add_test(NAME cli.help COMMAND ffl_cli help)
+    if(FFL_BUILD_SAMPLES)
+      # The report page in headless Chromium: it loads and every image on it decodes.
+      add_test(NAME report.chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/report/check_report.sh
+               ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+    endif()
   endif()
 endif()
 

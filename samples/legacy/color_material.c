@@ -13,7 +13,7 @@ void sample_display(void) {
 
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  glFrustum(-0.6, 0.6, -0.6, 0.6, 2.0, 30.0);
+  glFrustum(-0.8, 0.8, -0.8, 0.8, 2.0, 30.0);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glTranslatef(0.0f, 0.0f, -8.0f);

@@ -583,7 +583,7 @@ ImageDiff diff_images(const Image& a, const Image& b) {
         sum += std::isnan(e) ? 0 : e;
       }
       if (m > d.max_abs) { d.max_abs = m; d.worst_x = x; d.worst_y = y; }
-      if (m > 1.0 / 255) ++d.pixels_over_1_level;
+      if (m > 1.0001 / 255) ++d.pixels_over_1_level;  // a ten-thousandth of a level for rounding to 8 bits
     }
   d.mean_abs = d.pixels ? sum / (4.0 * d.pixels) : 0;
   return d;
@@ -637,6 +637,26 @@ std::string write_png(const Image& image, const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   return ec ? "cannot rename " + tmp + ": " + ec.message() : "";
+}
+
+std::string read_png(const std::string& path, Image& image) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) return "cannot read " + path + ": " + png.message;
+  png.format = PNG_FORMAT_RGBA;
+  std::vector<png_byte> bytes(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, bytes.data(), 0, nullptr)) {
+    png_image_free(&png);
+    return "cannot decode " + path + ": " + png.message;
+  }
+  image.width = static_cast<int>(png.width);
+  image.height = static_cast<int>(png.height);
+  image.rgba.resize(bytes.size());
+  const size_t row = static_cast<size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)  // PNG rows run top to bottom
+    for (size_t x = 0; x < row; ++x)
+      image.rgba[static_cast<size_t>(image.height - 1 - y) * row + x] = bytes[static_cast<size_t>(y) * row + x] / 255.0f;
+  return {};
 }
 
 }  // namespace ffl

@@ -63,7 +63,7 @@ ShadeRun shade_glsl(const Script& script, const GlslRenderOptions& options);
 struct ImageDiff {
   double max_abs = 0, mean_abs = 0;  // float colours, 0..1, RGBA channels
   std::size_t pixels = 0;            // covered by both
-  std::size_t pixels_over_1_level = 0;  // some channel differs by more than 1/255
+  std::size_t pixels_over_1_level = 0;  // some channel differs by more than 1/255 (1.0001/255)
   std::size_t coverage_mismatch = 0;
   int worst_x = 0, worst_y = 0;
 };
@@ -75,5 +75,8 @@ Image diff_heatmap(const Image& reference, const Image& test, double full_scale)
 // Writes an 8-bit RGBA PNG (top row first, as viewers expect) through a temporary file and a
 // rename, so a failed write leaves nothing behind. Returns an error message, or empty.
 std::string write_png(const Image& image, const std::string& path);
+// Reads an 8-bit (or 16-bit) PNG of any colour type into `image` (floats 0..1, bottom row
+// first). Returns an error message, or empty.
+std::string read_png(const std::string& path, Image& image);
 
 }  // namespace ffl

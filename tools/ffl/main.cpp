@@ -11,6 +11,7 @@
 #include "bench.h"
 #include "glsl_commands.h"
 #include "render_commands.h"
+#include "report.h"
 #include "ffl/context.h"
 #include "shade.h"
 
@@ -54,6 +55,11 @@ commands:
         Draw it both ways and compare pixel by pixel (float read-back). Prints max and mean
         |difference|, and the count of pixels more than one 8-bit level apart (exit 1 if any).
         --out DIR writes SCRIPT.reference.png, SCRIPT.ffl.png and SCRIPT.diff.png (white = 4/255).
+  report [--out DIR] [--scripts DIR] [--samples DIR] [--bench DIR] [--size N]
+        Every scene script (samples/scripts) and every sample's PNGs (--samples: the
+        directory the sample programs wrote) through OSMesa fixed function, ffl CPU
+        per-vertex, ffl GLSL per-vertex and per-fragment, into DIR/report.html (default out)
+        with heat maps and numbers, and ffl bench's table and plot from --bench (default DIR).
   help  Show this text.
 
 Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).
@@ -172,5 +178,6 @@ int main(int argc, char** argv) {
   if (command == "explain") return ffl::run_explain(args);
   if (command == "render") return ffl::run_render(args);
   if (command == "compare") return ffl::run_compare(args);
+  if (command == "report") return ffl::run_report(args);
   return usage_error("unknown command '" + std::string(command) + "'");
 }
