@@ -110,6 +110,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/unit/test_script.cpp
     compat_tests/unit/test_batch.cpp
     compat_tests/unit/test_threads.cpp
+    compat_tests/unit/test_capi.cpp
     compat_tests/glsl/test_glsl_generator.cpp
     compat_tests/glsl/test_glsl_mesa.cpp
     compat_tests/harness/random_scene.cpp
@@ -136,6 +137,9 @@ if(FFL_BUILD_COMPAT_TESTS)
       # The report page in headless Chromium: it loads and every image on it decodes.
       add_test(NAME report.chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/report/check_report.sh
                ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+      # Each sample built both ways draws the same picture (per-vertex paths within 1/255).
+      add_test(NAME samples.both_builds_agree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/report/check_samples.sh
+               ${CMAKE_BINARY_DIR})
     endif()
   endif()
 endif()

@@ -60,6 +60,7 @@ commands:
         directory the sample programs wrote) through OSMesa fixed function, ffl CPU
         per-vertex, ffl GLSL per-vertex and per-fragment, into DIR/report.html (default out)
         with heat maps and numbers, and ffl bench's table and plot from --bench (default DIR).
+        Exit 1 if a per-vertex path is more than one 8-bit level from OSMesa anywhere.
   help  Show this text.
 
 Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).

@@ -21,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kExitOk = 0;
+constexpr int kExitOutside = 1;  // a per-vertex path more than one 8-bit level from OSMesa somewhere
 constexpr int kExitUsage = 2;
 
 // The four paths, in page order; the first is the reference.
@@ -242,8 +243,9 @@ int run_report(const std::vector<std::string_view>& args) {
   write_html(out / "report.html", scenes, bench_section(bench));
 
   std::printf("%-24s %-7s %12s %12s %12s %10s\n", "scene", "kind", "cpu max|d|", "glsl-v max|d|", "glsl-f max|d|", "over 1/255");
-  bool all_ok = true;
+  bool all_ok = true, within = true;
   for (const SceneResult& s : scenes) {
+    within = within && s.diff[1].pixels_over_1_level == 0 && s.diff[2].pixels_over_1_level == 0;
     std::printf("%-24s %-7s %12s %12s %12s %10zu%s\n", s.name.c_str(), s.kind.c_str(), number(s.diff[1].max_abs).c_str(),
                 number(s.diff[2].max_abs).c_str(), number(s.diff[3].max_abs).c_str(),
                 s.diff[1].pixels_over_1_level + s.diff[2].pixels_over_1_level, s.error.empty() ? "" : "  (error)");
@@ -251,7 +253,8 @@ int run_report(const std::vector<std::string_view>& args) {
   }
   std::printf("(over 1/255: pixels of the two per-vertex paths more than one 8-bit level from OSMesa)\n");
   std::printf("report: %s\n", (out / "report.html").string().c_str());
-  return all_ok ? kExitOk : kExitUsage;
+  if (!all_ok) return kExitUsage;
+  return within ? kExitOk : kExitOutside;
 }
 
 }  // namespace ffl

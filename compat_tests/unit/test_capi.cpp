@@ -1,0 +1,230 @@
+// [capi]: the C drop-in API (ffl/gl.h) against the C++ Context it forwards to: the same
+// results, GL's argument conversions, null pointers and missing contexts handled as errors or
+// no-ops, and the header's enum values equal to ffl's.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "ffl/context.h"
+#include "ffl/cpu.h"
+#include "ffl/gl.h"
+#include "ffl/script.h"
+#include "ffl/capture.h"
+
+// Every enum the C header defines has ffl's value.
+static_assert(GL_NO_ERROR == ffl::gl::NO_ERROR);
+static_assert(GL_INVALID_ENUM == ffl::gl::INVALID_ENUM);
+static_assert(GL_INVALID_VALUE == ffl::gl::INVALID_VALUE);
+static_assert(GL_INVALID_OPERATION == ffl::gl::INVALID_OPERATION);
+static_assert(GL_STACK_OVERFLOW == ffl::gl::STACK_OVERFLOW);
+static_assert(GL_STACK_UNDERFLOW == ffl::gl::STACK_UNDERFLOW);
+static_assert(GL_OUT_OF_MEMORY == ffl::gl::OUT_OF_MEMORY);
+static_assert(GL_LIGHTING == ffl::gl::LIGHTING);
+static_assert(GL_LIGHT0 == ffl::gl::LIGHT0);
+static_assert(GL_LIGHT1 == ffl::gl::LIGHT1);
+static_assert(GL_LIGHT2 == ffl::gl::LIGHT2);
+static_assert(GL_LIGHT3 == ffl::gl::LIGHT3);
+static_assert(GL_LIGHT4 == ffl::gl::LIGHT4);
+static_assert(GL_LIGHT5 == ffl::gl::LIGHT5);
+static_assert(GL_LIGHT6 == ffl::gl::LIGHT6);
+static_assert(GL_LIGHT7 == ffl::gl::LIGHT7);
+static_assert(GL_NORMALIZE == ffl::gl::NORMALIZE);
+static_assert(GL_RESCALE_NORMAL == ffl::gl::RESCALE_NORMAL);
+static_assert(GL_COLOR_MATERIAL == ffl::gl::COLOR_MATERIAL);
+static_assert(GL_CULL_FACE == ffl::gl::CULL_FACE);
+static_assert(GL_DEPTH_TEST == ffl::gl::DEPTH_TEST);
+static_assert(GL_AMBIENT == ffl::gl::AMBIENT);
+static_assert(GL_DIFFUSE == ffl::gl::DIFFUSE);
+static_assert(GL_SPECULAR == ffl::gl::SPECULAR);
+static_assert(GL_POSITION == ffl::gl::POSITION);
+static_assert(GL_SPOT_DIRECTION == ffl::gl::SPOT_DIRECTION);
+static_assert(GL_SPOT_EXPONENT == ffl::gl::SPOT_EXPONENT);
+static_assert(GL_SPOT_CUTOFF == ffl::gl::SPOT_CUTOFF);
+static_assert(GL_CONSTANT_ATTENUATION == ffl::gl::CONSTANT_ATTENUATION);
+static_assert(GL_LINEAR_ATTENUATION == ffl::gl::LINEAR_ATTENUATION);
+static_assert(GL_QUADRATIC_ATTENUATION == ffl::gl::QUADRATIC_ATTENUATION);
+static_assert(GL_EMISSION == ffl::gl::EMISSION);
+static_assert(GL_SHININESS == ffl::gl::SHININESS);
+static_assert(GL_AMBIENT_AND_DIFFUSE == ffl::gl::AMBIENT_AND_DIFFUSE);
+static_assert(GL_COLOR_INDEXES == ffl::gl::COLOR_INDEXES);
+static_assert(GL_FRONT == ffl::gl::FRONT);
+static_assert(GL_BACK == ffl::gl::BACK);
+static_assert(GL_FRONT_AND_BACK == ffl::gl::FRONT_AND_BACK);
+static_assert(GL_LIGHT_MODEL_LOCAL_VIEWER == ffl::gl::LIGHT_MODEL_LOCAL_VIEWER);
+static_assert(GL_LIGHT_MODEL_TWO_SIDE == ffl::gl::LIGHT_MODEL_TWO_SIDE);
+static_assert(GL_LIGHT_MODEL_AMBIENT == ffl::gl::LIGHT_MODEL_AMBIENT);
+static_assert(GL_LIGHT_MODEL_COLOR_CONTROL == ffl::gl::LIGHT_MODEL_COLOR_CONTROL);
+static_assert(GL_SINGLE_COLOR == ffl::gl::SINGLE_COLOR);
+static_assert(GL_SEPARATE_SPECULAR_COLOR == ffl::gl::SEPARATE_SPECULAR_COLOR);
+static_assert(GL_FLAT == ffl::gl::FLAT);
+static_assert(GL_SMOOTH == ffl::gl::SMOOTH);
+static_assert(GL_CW == ffl::gl::CW);
+static_assert(GL_CCW == ffl::gl::CCW);
+static_assert(GL_MODELVIEW == ffl::gl::MODELVIEW);
+static_assert(GL_PROJECTION == ffl::gl::PROJECTION);
+static_assert(GL_TEXTURE == ffl::gl::TEXTURE);
+static_assert(GL_POINTS == ffl::gl::POINTS);
+static_assert(GL_LINES == ffl::gl::LINES);
+static_assert(GL_LINE_LOOP == ffl::gl::LINE_LOOP);
+static_assert(GL_LINE_STRIP == ffl::gl::LINE_STRIP);
+static_assert(GL_TRIANGLES == ffl::gl::TRIANGLES);
+static_assert(GL_TRIANGLE_STRIP == ffl::gl::TRIANGLE_STRIP);
+static_assert(GL_TRIANGLE_FAN == ffl::gl::TRIANGLE_FAN);
+static_assert(GL_QUADS == ffl::gl::QUADS);
+static_assert(GL_QUAD_STRIP == ffl::gl::QUAD_STRIP);
+static_assert(GL_POLYGON == ffl::gl::POLYGON);
+static_assert(GL_CURRENT_COLOR == ffl::gl::CURRENT_COLOR);
+static_assert(GL_CURRENT_NORMAL == ffl::gl::CURRENT_NORMAL);
+static_assert(GL_SHADE_MODEL == ffl::gl::SHADE_MODEL);
+static_assert(GL_COLOR_MATERIAL_FACE == ffl::gl::COLOR_MATERIAL_FACE);
+static_assert(GL_COLOR_MATERIAL_PARAMETER == ffl::gl::COLOR_MATERIAL_PARAMETER);
+static_assert(GL_FRONT_FACE == ffl::gl::FRONT_FACE);
+static_assert(GL_MATRIX_MODE == ffl::gl::MATRIX_MODE);
+static_assert(GL_MODELVIEW_STACK_DEPTH == ffl::gl::MODELVIEW_STACK_DEPTH);
+static_assert(GL_PROJECTION_STACK_DEPTH == ffl::gl::PROJECTION_STACK_DEPTH);
+static_assert(GL_TEXTURE_STACK_DEPTH == ffl::gl::TEXTURE_STACK_DEPTH);
+static_assert(GL_MODELVIEW_MATRIX == ffl::gl::MODELVIEW_MATRIX);
+static_assert(GL_PROJECTION_MATRIX == ffl::gl::PROJECTION_MATRIX);
+static_assert(GL_TEXTURE_MATRIX == ffl::gl::TEXTURE_MATRIX);
+static_assert(GL_MAX_LIGHTS == ffl::gl::MAX_LIGHTS);
+static_assert(GL_MAX_MODELVIEW_STACK_DEPTH == ffl::gl::MAX_MODELVIEW_STACK_DEPTH);
+static_assert(GL_MAX_PROJECTION_STACK_DEPTH == ffl::gl::MAX_PROJECTION_STACK_DEPTH);
+static_assert(GL_MAX_TEXTURE_STACK_DEPTH == ffl::gl::MAX_TEXTURE_STACK_DEPTH);
+static_assert(GL_VIEWPORT == ffl::gl::VIEWPORT);
+static_assert(GL_DEPTH_BUFFER_BIT == ffl::gl::DEPTH_BUFFER_BIT);
+static_assert(GL_STENCIL_BUFFER_BIT == ffl::gl::STENCIL_BUFFER_BIT);
+static_assert(GL_COLOR_BUFFER_BIT == ffl::gl::COLOR_BUFFER_BIT);
+
+namespace {
+
+// A context made current for one test, released after.
+struct Current {
+  FflContext* context = fflCreateContext(8);
+  Current() { fflMakeCurrent(context); }
+  ~Current() { fflDestroyContext(context); }
+};
+
+}  // namespace
+
+TEST_CASE("the C API lights what it captured exactly as the C++ Context and reference do", "[capi]") {
+  const char* script = R"(
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(45, 1, 0.5, 20);
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glTranslatef(0, 0, -4); glRotatef(30, 1, 1, 0);
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0); glEnable(GL_LIGHT1);
+    glLightfv(GL_LIGHT0, GL_POSITION, {1, 2, 3, 1}); glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.3);
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, {0.2, 0.4, 0.9, 1}); glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, {0, 0, -1});
+    glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 40);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, {0.7, 0.7, 0.7, 1}); glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20);
+    glutSolidSphere(1, 12, 6);
+  )";
+  // The C++ side: the script replayed into a Context with a capture.
+  ffl::Context cpp;
+  ffl::Capture capture;
+  ffl::CaptureListener listener(capture);
+  cpp.set_vertex_listener(&listener);
+  REQUIRE_FALSE(ffl::replay(ffl::parse_script(script, "capi.glc").script, cpp).error);
+
+  // The C side: the same calls through ffl/gl.h.
+  Current current;
+  fflMatrixMode(GL_PROJECTION); fflLoadIdentity(); fflgluPerspective(45, 1, 0.5, 20);
+  fflMatrixMode(GL_MODELVIEW); fflLoadIdentity(); fflTranslatef(0, 0, -4); fflRotatef(30, 1, 1, 0);
+  fflEnable(GL_LIGHTING); fflEnable(GL_LIGHT0); fflEnable(GL_LIGHT1);
+  const GLfloat p0[] = {1, 2, 3, 1}, d1[] = {0.2f, 0.4f, 0.9f, 1}, s1[] = {0, 0, -1}, spec[] = {0.7f, 0.7f, 0.7f, 1};
+  fflLightfv(GL_LIGHT0, GL_POSITION, p0); fflLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.3f);
+  fflLightfv(GL_LIGHT1, GL_DIFFUSE, d1); fflLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, s1); fflLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 40);
+  fflLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+  fflMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec); fflMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20);
+  fflglutSolidSphere(1, 12, 6);
+  REQUIRE(fflGetError() == GL_NO_ERROR);
+
+  const size_t n = fflCapturedVertexCount();
+  REQUIRE(n == capture.vertices.size());
+  REQUIRE(n > 100);
+  std::vector<GLfloat> front(4 * n), back(4 * n);
+  REQUIRE(fflLightCaptured(front.data(), back.data(), nullptr, nullptr, n) == n);
+  for (size_t i = 0; i < n; ++i) {
+    const ffl::CapturedVertex& v = capture.vertices[i];
+    const ffl::LitColors<float> c =
+        ffl::light_vertex(capture.states[v.state], ffl::VertexInput<float>{v.position, v.normal, v.color, v.modelview});
+    for (int k = 0; k < 4; ++k) {
+      CHECK(front[4 * i + k] == c.front_primary[k]);  // bit for bit: the same path
+      CHECK(back[4 * i + k] == c.back_primary[k]);
+    }
+  }
+}
+
+TEST_CASE("the C API converts arguments as GL does", "[capi]") {
+  Current current;
+  GLfloat v[16];
+  fflNormal3b(127, 0, -128);
+  fflGetFloatv(GL_CURRENT_NORMAL, v);
+  CHECK(v[0] == 1.0f);  // (2c + 1) / (2^8 - 1)
+  CHECK(v[1] == Approx(1.0 / 255));
+  CHECK(v[2] == -1.0f);
+  fflColor4ub(255, 0, 51, 255);
+  fflGetFloatv(GL_CURRENT_COLOR, v);
+  CHECK(v[0] == 1.0f);
+  CHECK(v[2] == Approx(0.2));
+  const GLfloat m[16] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  GLfloat t[16];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) t[r * 4 + c] = m[c * 4 + r];
+  fflLoadTransposeMatrixf(t);
+  fflGetFloatv(GL_MODELVIEW_MATRIX, v);
+  for (int k = 0; k < 16; ++k) CHECK(v[k] == m[k]);
+  CHECK(fflGetError() == GL_NO_ERROR);
+}
+
+TEST_CASE("C API: null pointers and out-of-range GLUT counts are errors that change nothing", "[capi]") {
+  Current current;
+  GLfloat before[4], after[4];
+  fflGetLightfv(GL_LIGHT0, GL_DIFFUSE, before);
+  fflLightfv(GL_LIGHT0, GL_DIFFUSE, nullptr);
+  CHECK(fflGetError() == GL_INVALID_VALUE);
+  fflGetLightfv(GL_LIGHT0, GL_DIFFUSE, after);
+  for (int k = 0; k < 4; ++k) CHECK(before[k] == after[k]);
+
+  fflBegin(GL_TRIANGLES);
+  fflVertex3fv(nullptr);
+  fflNormal3sv(nullptr);
+  fflColor4ubv(nullptr);
+  fflEnd();
+  CHECK(fflGetError() == GL_INVALID_VALUE);
+  CHECK(fflCapturedVertexCount() == 0);
+
+  fflglutSolidSphere(1, 5000, 10);
+  CHECK(fflGetError() == GL_INVALID_VALUE);
+  fflglutSolidTorus(0.2, 1, -1, 10);
+  CHECK(fflGetError() == GL_INVALID_VALUE);
+  CHECK(fflCapturedVertexCount() == 0);
+  fflglutSolidCube(1);
+  CHECK(fflCapturedVertexCount() > 0);
+  fflBegin(GL_POINTS);
+  fflClearCapture();  // refused inside glBegin/glEnd
+  CHECK(fflCapturedVertexCount() > 0);
+  fflEnd();
+  CHECK(fflGetError() == GL_INVALID_OPERATION);
+  fflClearCapture();
+  CHECK(fflCapturedVertexCount() == 0);
+}
+
+TEST_CASE("C API without a current context: calls do nothing and queries give 0", "[capi]") {
+  fflMakeCurrent(nullptr);
+  fflEnable(GL_LIGHTING);
+  fflVertex3f(1, 2, 3);
+  CHECK(fflIsEnabled(GL_LIGHTING) == 0);
+  CHECK(fflGetError() == GL_NO_ERROR);
+  CHECK(fflCapturedVertexCount() == 0);
+  GLfloat out[4] = {-1, -1, -1, -1};
+  CHECK(fflLightCaptured(out, nullptr, nullptr, nullptr, 1) == 0);
+  CHECK(out[0] == -1);
+  FflContext* a = fflCreateContext(3);
+  fflMakeCurrent(a);
+  GLint lights = 0;
+  fflGetIntegerv(GL_MAX_LIGHTS, &lights);
+  CHECK(lights == 3);
+  fflDestroyContext(a);  // releases it too
+  CHECK(fflGetCurrentContext() == nullptr);
+}
