@@ -11,17 +11,13 @@
 #include "ffl/glsl.h"
 #include "ffl/key.h"
 #include "ffl/script.h"
+#include "cli.h"
 
 namespace ffl {
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitUsage = 2;
+using namespace cli;
 
-int usage_error(const std::string& message) {
-  std::cerr << "ffl: " << message << "\n(run 'ffl help' for usage)\n";
-  return kExitUsage;
-}
 
 class FirstDraw final : public VertexListener {
  public:
@@ -33,16 +29,12 @@ class FirstDraw final : public VertexListener {
 
 // The state at the first draw, or at the end; nullopt (with the error printed) on bad input.
 std::optional<LightingState> scene_state(const std::string& path) {
-  const ParseResult parsed = load_script(path);
-  for (const Diagnostic& n : parsed.notes) std::cerr << n.format() << "\n";
-  if (parsed.error) {
-    std::cerr << parsed.error->format() << "\n";
-    return std::nullopt;
-  }
+  const std::optional<Script> script = load_or_report(path);
+  if (!script) return std::nullopt;
   Context ctx;
   FirstDraw first;
   ctx.set_vertex_listener(&first);
-  const ReplayResult replayed = replay(parsed.script, ctx);
+  const ReplayResult replayed = replay(*script, ctx);
   for (const Diagnostic& w : replayed.warnings) std::cerr << w.format() << "\n";
   if (replayed.error) {
     std::cerr << replayed.error->format() << "\n";

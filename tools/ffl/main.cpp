@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench.h"
+#include "cli.h"
 #include "glsl_commands.h"
 #include "render_commands.h"
 #include "report.h"
@@ -17,9 +18,8 @@
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitUsage = 2;
-constexpr int kExitGlError = 3;
+using namespace ffl::cli;
+
 
 constexpr const char* kUsage = R"(usage: ffl <command> [options]
 
@@ -65,11 +65,6 @@ commands:
 
 Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).
 )";
-
-int usage_error(const std::string& message) {
-  std::cerr << "ffl: " << message << "\n(run 'ffl help' for usage)\n";
-  return kExitUsage;
-}
 
 void print_number(std::string& out, double v) {
   char buf[32];
@@ -117,17 +112,13 @@ int run_shade(const std::vector<std::string_view>& args) {
   if (options.match_mesa && precision == ffl::Precision::Fast)
     return usage_error("--match-mesa applies to --precision exact and double only");
 
-  const ffl::ParseResult parsed = ffl::load_script(script_path);
-  for (const ffl::Diagnostic& n : parsed.notes) std::cerr << n.format() << "\n";
-  if (parsed.error) {
-    std::cerr << parsed.error->format() << "\n";
-    return kExitUsage;
-  }
+  const std::optional<ffl::Script> script = load_or_report(script_path);
+  if (!script) return kExitUsage;
   // A dry replay into a bare Context finds argument errors before any row is printed; the real
   // pass then streams rows out as vertices are lit, so memory stays flat.
   {
     ffl::Context dry;
-    const ffl::ReplayResult checked = ffl::replay(parsed.script, dry);
+    const ffl::ReplayResult checked = ffl::replay(*script, dry);
     if (checked.error) {
       std::cerr << checked.error->format() << "\n";
       return kExitUsage;
@@ -149,7 +140,7 @@ int run_shade(const std::vector<std::string_view>& args) {
     if (out.size() > (1u << 20)) flush();
   };
   const ffl::ShadeRun run =
-      osmesa ? ffl::shade_osmesa(parsed.script, print_row) : ffl::shade_ffl(parsed.script, precision, options, print_row);
+      osmesa ? ffl::shade_osmesa(*script, print_row) : ffl::shade_ffl(*script, precision, options, print_row);
   flush();
   for (const ffl::Diagnostic& w : run.warnings) std::cerr << w.format() << "\n";
   if (run.error) {

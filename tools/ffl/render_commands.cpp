@@ -7,19 +7,14 @@
 #include <iostream>
 #include <string>
 
+#include "cli.h"
 #include "render.h"
 
 namespace ffl {
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitOutside = 1;
-constexpr int kExitUsage = 2;
+using namespace cli;
 
-int usage_error(const std::string& message) {
-  std::cerr << "ffl: " << message << "\n(run 'ffl help' for usage)\n";
-  return kExitUsage;
-}
 
 struct Args {
   std::string script, out, backend = "glsl";
@@ -83,21 +78,11 @@ Args parse(const std::vector<std::string_view>& args, bool compare) {
   return a;
 }
 
-// Loads and replays; prints diagnostics. False on an error (already printed).
+// Prints a render's diagnostics. False on an error.
 bool report(const RenderResult& r) {
   for (const Diagnostic& w : r.warnings) std::cerr << w.format() << "\n";
   if (r.error) std::cerr << r.error->format() << "\n";
   return !r.error;
-}
-
-std::optional<Script> load(const std::string& path) {
-  const ParseResult parsed = load_script(path);
-  for (const Diagnostic& n : parsed.notes) std::cerr << n.format() << "\n";
-  if (parsed.error) {
-    std::cerr << parsed.error->format() << "\n";
-    return std::nullopt;
-  }
-  return parsed.script;
 }
 
 }  // namespace
@@ -106,7 +91,7 @@ int run_render(const std::vector<std::string_view>& args) {
   const Args a = parse(args, false);
   if (!a.error.empty()) return usage_error(a.error);
   if (a.out.empty()) return usage_error("render needs --out FILE.png");
-  const std::optional<Script> script = load(a.script);
+  const std::optional<Script> script = load_or_report(a.script);
   if (!script) return kExitUsage;
   const RenderResult r = a.backend == "osmesa" ? render_fixed_function(*script, a.glsl.width, a.glsl.height)
                          : a.backend == "cpu"  ? render_cpu(*script, a.glsl.width, a.glsl.height)
@@ -124,7 +109,7 @@ int run_render(const std::vector<std::string_view>& args) {
 int run_compare(const std::vector<std::string_view>& args) {
   const Args a = parse(args, true);
   if (!a.error.empty()) return usage_error(a.error);
-  const std::optional<Script> script = load(a.script);
+  const std::optional<Script> script = load_or_report(a.script);
   if (!script) return kExitUsage;
   const RenderResult reference = render_fixed_function(*script, a.glsl.width, a.glsl.height);
   if (!report(reference)) return kExitUsage;

@@ -13,16 +13,15 @@
 #include <string>
 #include <vector>
 
+#include "cli.h"
 #include "render.h"
 
 namespace ffl {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace cli;
 
-constexpr int kExitOk = 0;
-constexpr int kExitOutside = 1;  // a per-vertex path more than one 8-bit level from OSMesa somewhere
-constexpr int kExitUsage = 2;
 
 // The four paths, in page order; the first is the reference.
 struct PathInfo {
