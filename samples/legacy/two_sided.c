@@ -8,7 +8,7 @@
 const char* sample_name = "two_sided";
 
 void sample_display(void) {
-  static const GLfloat light_position[] = {1.0f, 2.0f, 4.0f, 1.0f};
+  static const GLfloat light_position[] = {2.0f, -4.0f, 2.0f, 1.0f};
   static const GLfloat white[] = {1.0f, 1.0f, 1.0f, 1.0f};
   static const GLfloat outside[] = {0.8f, 0.5f, 0.1f, 1.0f};
   static const GLfloat inside[] = {0.1f, 0.5f, 0.8f, 1.0f};
@@ -34,13 +34,14 @@ void sample_display(void) {
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40.0f);
 
-  /* Outward normals; seen from inside, the faces are back faces and lit with -n. */
+  /* Outward normals, wound counter-clockwise seen from outside; seen from inside, the faces
+   * are back faces and lit with the back material and -n. */
   glBegin(GL_QUAD_STRIP);
   for (i = 0; i <= 48; ++i) {
     const double a = 2.0 * pi * i / 48.0;
     glNormal3d(cos(a), sin(a), 0.0);
-    glVertex3d(1.1 * cos(a), 1.1 * sin(a), -1.0);
     glVertex3d(1.1 * cos(a), 1.1 * sin(a), 1.0);
+    glVertex3d(1.1 * cos(a), 1.1 * sin(a), -1.0);
   }
   glEnd();
 }
