@@ -93,7 +93,8 @@ endif()
 
 if(FFL_BUILD_TOOLS)
   add_executable(ffl_cli tools/ffl/main.cpp tools/ffl/bench.cpp tools/ffl/glm_baseline.cpp tools/ffl/glsl_commands.cpp
-    tools/ffl/render_commands.cpp tools/ffl/report.cpp)
+    tools/ffl/render_commands.cpp tools/ffl/report.cpp
+    tools/ffl/stability.cpp)
   set_target_properties(ffl_cli PROPERTIES OUTPUT_NAME ffl)
   target_link_libraries(ffl_cli PRIVATE ffl_backends)
   target_compile_options(ffl_cli PRIVATE -Wall -Wextra)
@@ -133,6 +134,12 @@ if(FFL_BUILD_COMPAT_TESTS)
       add_test(NAME "cli.shade_osmesa.${name}" COMMAND ffl_cli shade ${scene} --reference osmesa --strict)
     endforeach()
     add_test(NAME cli.help COMMAND ffl_cli help)
+    # docs/STABILITY.md is generated; it must match the program (Release builds: sanitizer builds
+    # may round differently in the last bits).
+    if(CMAKE_BUILD_TYPE STREQUAL "Release")
+      add_test(NAME stability.table_matches_docs COMMAND bash -c
+               "diff <('$<TARGET_FILE:ffl_cli>' stability --markdown) '${CMAKE_CURRENT_SOURCE_DIR}/docs/STABILITY.md'")
+    endif()
     if(FFL_BUILD_SAMPLES)
       # The report page in headless Chromium: it loads and every image on it decodes.
       add_test(NAME report.chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/report/check_report.sh

@@ -24,10 +24,10 @@ ShadeRow light_one(const LightingState& state, const glm::vec4& position, const 
           glm::dvec3(c.back_secondary), true};
 }
 
-ShadeRow light_one_fast(const LightingState& state, const glm::vec4& position, const glm::vec3& normal,
-                        const glm::vec4& color, const glm::mat4& modelview) {
+ShadeRow light_one_batch(Tier tier, const LightingState& state, const glm::vec4& position, const glm::vec3& normal,
+                         const glm::vec4& color, const glm::mat4& modelview) {
   BatchLighter lighter;  // planned per vertex: scripts are small, and the state may change anywhere
-  lighter.prepare(state, modelview, Tier::Fast);
+  lighter.prepare(state, modelview, tier);
   float fp[4], bp[4], fs[4], bs[4];
   BatchInput in = BatchInput::aos(1, &position.x, 4, &normal.x, &color.x);
   lighter.run(in, BatchOutput{fp, bp, fs, bs});
@@ -45,7 +45,9 @@ class StreamingShader final : public VertexListener {
     const glm::vec4& c = ctx.current_color();
     switch (precision_) {
       case Precision::Exact: return sink_(light_one<float>(ctx.state(), p, n, c, ctx.modelview(), options_));
-      case Precision::Fast: return sink_(light_one_fast(ctx.state(), p, n, c, ctx.modelview()));
+      case Precision::Fast: return sink_(light_one_batch(Tier::Fast, ctx.state(), p, n, c, ctx.modelview()));
+      case Precision::BatchExact: return sink_(light_one_batch(Tier::Exact, ctx.state(), p, n, c, ctx.modelview()));
+      case Precision::BatchDouble: return sink_(light_one_batch(Tier::Double, ctx.state(), p, n, c, ctx.modelview()));
       case Precision::Double: return sink_(light_one<double>(ctx.state(), p, n, c, ctx.modelview(), options_));
       case Precision::LongDouble:
         return sink_(light_one<long double>(ctx.state(), p, n, c, ctx.modelview(), options_));

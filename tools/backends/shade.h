@@ -16,8 +16,9 @@
 namespace ffl {
 
 // Exact, Double, LongDouble: the scalar reference evaluator in float, double, long double.
-// Fast: the batch lighter's fast tier (ffl/batch.h), one vertex at a time.
-enum class Precision { Exact, Fast, Double, LongDouble };
+// Fast: the batch lighter's fast tier (ffl/batch.h), one vertex at a time; BatchExact and
+// BatchDouble: its other two tiers (`ffl shade` offers exact, fast and double).
+enum class Precision { Exact, Fast, Double, LongDouble, BatchExact, BatchDouble };
 
 struct ShadeRow {
   glm::dvec4 front{0}, back{0};

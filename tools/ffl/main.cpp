@@ -13,6 +13,7 @@
 #include "glsl_commands.h"
 #include "render_commands.h"
 #include "report.h"
+#include "stability.h"
 #include "ffl/context.h"
 #include "shade.h"
 
@@ -61,6 +62,10 @@ commands:
         per-vertex, ffl GLSL per-vertex and per-fragment, into DIR/report.html (default out)
         with heat maps and numbers, and ffl bench's table and plot from --bench (default DIR).
         Exit 1 if a per-vertex path is more than one 8-bit level from OSMesa anywhere.
+  stability [--markdown]
+        The numerical edge-case catalogue: each case lit by every path (long double,
+        float and double reference, batch tiers, GLSL per-vertex, OSMesa), with each one's
+        distance from long double in 8-bit levels. --markdown prints docs/STABILITY.md.
   help  Show this text.
 
 Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).
@@ -171,5 +176,6 @@ int main(int argc, char** argv) {
   if (command == "render") return ffl::run_render(args);
   if (command == "compare") return ffl::run_compare(args);
   if (command == "report") return ffl::run_report(args);
+  if (command == "stability") return ffl::run_stability(args);
   return usage_error("unknown command '" + std::string(command) + "'");
 }
