@@ -32,7 +32,9 @@ const std::string kBase =
     "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);\n"
     "glLightModelfv(GL_LIGHT_MODEL_AMBIENT, {0, 0, 0, 1});\n"
     "glMaterialfv(GL_FRONT, GL_AMBIENT, {0, 0, 0, 1}); glMaterialfv(GL_FRONT, GL_DIFFUSE, {0.5, 0.5, 0.5, 1});\n"
-    "glMaterialfv(GL_FRONT, GL_SPECULAR, {0.5, 0.5, 0.5, 1});\n";
+    "glMaterialfv(GL_FRONT, GL_SPECULAR, {0.5, 0.5, 0.5, 1}); glMaterialf(GL_FRONT, GL_SHININESS, 10);\n";
+// Shininess 10 keeps the other cases clear of Mesa's shininess-0 shortcut (MESA_DIFFERENCES.md 1).
+const std::string kShininess0 = "glMaterialf(GL_FRONT, GL_SHININESS, 0);\n";
 const std::string kPositional = "glLightfv(GL_LIGHT0, GL_POSITION, {0, 0, 2, 1});\n";
 const std::string kSpot = kPositional + "glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, {0, 0, -1});\n";
 
@@ -45,10 +47,10 @@ std::vector<Case> catalogue() {
   };
   // Specular exponent
   // n = (0, 0.6, -0.8) faces away from the viewer; VP = +y: n.VP = 0.6 but n.h = -0.14.
-  add("specular", "shininess 0, n.VP > 0 but n.h < 0", "glLightfv(GL_LIGHT0, GL_POSITION, {0, 1, 0, 0});\n",
+  add("specular", "shininess 0, n.VP > 0 but n.h < 0", kShininess0 + "glLightfv(GL_LIGHT0, GL_POSITION, {0, 1, 0, 0});\n",
       "glNormal3f(0, 0.6, -0.8); glVertex3f(0, 0, 0);");
-  add("specular", "shininess 0, n.VP = 0 (light grazing)", "glLightfv(GL_LIGHT0, GL_POSITION, {1, 0, 0, 0});\n");
-  add("specular", "shininess 0, attenuated light", kPositional + "glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5);\n",
+  add("specular", "shininess 0, n.VP = 0 (light grazing)", kShininess0 + "glLightfv(GL_LIGHT0, GL_POSITION, {1, 0, 0, 0});\n");
+  add("specular", "shininess 0, attenuated light", kShininess0 + kPositional + "glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5);\n",
       "glNormal3f(0, 0, 1); glVertex3f(1, 0, 0);");
   add("specular", "shininess 128, n.h = cos(0.01)", "glMaterialf(GL_FRONT, GL_SHININESS, 128);\n",
       "glNormal3f(0, 0.0099998333, 0.99995); glVertex3f(0, 0, 0);");
