@@ -101,7 +101,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   glm::mat4 mv(1.0f);
   for (int k = 0; k < 16; ++k) mv[k / 4][k % 4] = in.bit() ? in.number() : mv[k / 4][k % 4];
-  const ffl::GlslUniforms u = ffl::make_uniforms(s, mv, glm::mat4(1.0f), o);
+  const ffl::GlslUniforms u = ffl::make_uniforms(s, key, mv, glm::mat4(1.0f), o);
   g_slots = &p.uniforms;
   ffl::GlUniformFunctions gl;
   gl.GetUniformLocation = location_of;

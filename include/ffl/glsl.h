@@ -116,8 +116,10 @@ struct GlslUniforms {
   int lighting = 0, two_side = 0, local_viewer = 0, separate_specular = 0, normalize = 0, rescale = 0;
 };
 
-GlslUniforms make_uniforms(const LightingState& state, const glm::mat4& modelview, const glm::mat4& projection,
-                           const GlslOptions& options = {});
+// `key` is make_key(state), the key the program was generated from: the uniforms follow its
+// light order and switches.
+GlslUniforms make_uniforms(const LightingState& state, const ShadingKey& key, const glm::mat4& modelview,
+                           const glm::mat4& projection, const GlslOptions& options = {});
 
 // The few GL entry points upload_uniforms needs, with GL's signatures (GLuint/GLint as unsigned
 // and int). Fill it from the caller's loader (eglGetProcAddress, SDL, a static GL).

@@ -52,6 +52,14 @@ class Writer {
   int indent_ = 0;
 };
 
+// True when either is: known where both are known (or one is known true), else tested in GLSL.
+Cond any(const Cond& a, const Cond& b) {
+  if (a.kind == Cond::True || b.kind == Cond::True) return Cond::known(true);
+  if (a.kind == Cond::False) return b;
+  if (b.kind == Cond::False) return a;
+  return {Cond::Dynamic, "(" + a.expr + " || " + b.expr + ")"};
+}
+
 // A value that is one expression or another by a Cond (the ternary only when dynamic). The
 // branches are functions so that a branch not taken declares no uniforms.
 template <class A, class B>
@@ -157,10 +165,7 @@ class Generator {
     w.open(std::string("vec4 ffl_shade") + kFaceSuffix[face] + "(vec3 V, vec3 n, vec4 color, out vec3 secondary)");
     const Cond e_cm = tracks(face, 0), a_cm = tracks(face, 1), d_cm = tracks(face, 2), s_cm = tracks(face, 3);
     // e_cm + a_cm * a_cs: precomputed unless colour material replaces either.
-    const Cond either{(e_cm.kind == Cond::True || a_cm.kind == Cond::True) ? Cond::True
-                      : (e_cm.kind == Cond::False && a_cm.kind == Cond::False) ? Cond::False
-                                                                                : Cond::Dynamic,
-                      "(" + e_cm.expr + (e_cm.expr.empty() || a_cm.expr.empty() ? "" : " || ") + a_cm.expr + ")"};
+    const Cond either = any(e_cm, a_cm);
     w.line("vec3 c_pri;");
     w.choose(
         either,
@@ -181,13 +186,13 @@ class Generator {
       w.when(Cond{Cond::Dynamic, "(" + light_uniform("enabled", UniformField::LightEnabled, UniformType::Int, "i") + " == 0)"},
              [&] { w.line("continue;"); });
       LightKey all{0, true, true, true, true, true, true};
-      emit_light(w, face, "i", all, e_cm, a_cm, d_cm, s_cm, local_viewer);
+      emit_light(w, face, "i", all, a_cm, d_cm, s_cm, local_viewer);
       w.close();
     } else {
       for (size_t k = 0; k < key_.lights.size(); ++k) {
         w.line("// GL_LIGHT" + std::to_string(key_.lights[k].index));
         w.open("");
-        emit_light(w, face, std::to_string(k), key_.lights[k], e_cm, a_cm, d_cm, s_cm, local_viewer);
+        emit_light(w, face, std::to_string(k), key_.lights[k], a_cm, d_cm, s_cm, local_viewer);
         w.close();
       }
     }
@@ -199,9 +204,8 @@ class Generator {
     return w.str();
   }
 
-  void emit_light(Writer& w, int face, const std::string& i, const LightKey& lk, const Cond& e_cm, const Cond& a_cm,
+  void emit_light(Writer& w, int face, const std::string& i, const LightKey& lk, const Cond& a_cm,
                   const Cond& d_cm, const Cond& s_cm, const Cond& local_viewer) {
-    (void)e_cm;
     auto flag = [&](const char* name, UniformField field, bool bit) {
       return opt_.uber ? Cond::flag(light_uniform(name, field, UniformType::Int, i)) : Cond::known(bit);
     };
@@ -274,11 +278,11 @@ class Generator {
   }
 
   // ---- shader assembly
-  std::string version_header(bool fragment) const {
+  std::string version_header() const {
     switch (opt_.dialect) {
       case GlslDialect::Glsl120: return "#version 120\n";
       case GlslDialect::Glsl330: return "#version 330 core\n";
-      case GlslDialect::Es300: return std::string("#version 300 es\nprecision highp float;\nprecision highp int;\n") + (fragment ? "" : "");
+      case GlslDialect::Es300: return "#version 300 es\nprecision highp float;\nprecision highp int;\n";
     }
     return {};
   }
@@ -390,7 +394,7 @@ class Generator {
     if (lit()) inputs += attribute(GlslAttributes::kNormal, "vec3", "ffl_normal");
     if (needs_color()) inputs += attribute(GlslAttributes::kColor, "vec4", "ffl_color");
     const bool lights_here = !per_fragment() && lit();
-    return version_header(false) + "// ffl " + std::string(mode_name(opt_.mode)) + (opt_.uber ? ", uber" : "") + " vertex shader\n" +
+    return version_header() + "// ffl " + std::string(mode_name(opt_.mode)) + (opt_.uber ? ", uber" : "") + " vertex shader\n" +
            inputs + outputs + declarations(kVertex) + helpers_if(lit(), helpers) + (lights_here ? lighting_code : "") + body.str();
   }
 
@@ -443,7 +447,7 @@ class Generator {
     }
     if (!legacy()) inputs += "layout(location = 0) out vec4 ffl_frag_color;\n";
     const bool lights_here = per_fragment();
-    return version_header(true) + "// ffl " + std::string(mode_name(opt_.mode)) + (opt_.uber ? ", uber" : "") + " fragment shader\n" +
+    return version_header() + "// ffl " + std::string(mode_name(opt_.mode)) + (opt_.uber ? ", uber" : "") + " fragment shader\n" +
            inputs + declarations(kFragment) + helpers_if(lights_here, helpers) +
            (lights_here && lit() ? lighting_code : "") + body.str();
   }

@@ -42,9 +42,8 @@ GlslLightUniforms light_uniforms(const LightingState& s, const Light& light) {
 
 }  // namespace
 
-GlslUniforms make_uniforms(const LightingState& s, const glm::mat4& modelview, const glm::mat4& projection,
-                           const GlslOptions& options) {
-  const ShadingKey key = make_key(s);
+GlslUniforms make_uniforms(const LightingState& s, const ShadingKey& key, const glm::mat4& modelview,
+                           const glm::mat4& projection, const GlslOptions& options) {
   GlslUniforms u;
   u.modelview = modelview;
   u.modelview_projection = projection * modelview;

@@ -1,9 +1,12 @@
 // Reference back end: OSMesa context and per-vertex feedback (DESIGN.md section 3).
 #include "osmesa_reference.h"
 
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/glext.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -16,7 +19,8 @@ namespace {
 constexpr int kBufferSize = 32;  // pixels per side; feedback needs a drawable, not a large one
 }
 
-OsmesaContext::OsmesaContext(int width, int height) : buffer_(static_cast<size_t>(width) * height * 4) {
+OsmesaContext::OsmesaContext(int width, int height)
+    : width_(width), height_(height), buffer_(static_cast<size_t>(width) * height * 4) {
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   context_ = ctx;
   ok_ = ctx && OSMesaMakeCurrent(ctx, buffer_.data(), GL_FLOAT, width, height);
@@ -24,6 +28,26 @@ OsmesaContext::OsmesaContext(int width, int height) : buffer_(static_cast<size_t
 
 OsmesaContext::~OsmesaContext() {
   if (context_) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+}
+
+void OsmesaContext::begin_frame() {
+  glViewport(0, 0, width_, height_);
+  // A float colour buffer leaves fragment colours unclamped by default (GL_FIXED_ONLY); clamp
+  // them as the fixed-point framebuffers that fixed-function programs were written for do.
+  glClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+}
+
+std::vector<float> OsmesaContext::clamped_pixels() const {
+  glFinish();
+  std::vector<float> out = buffer_;
+  // Mesa leaves the colour sum (primary + secondary) unclamped in a float buffer even with
+  // GL_CLAMP_FRAGMENT_COLOR; GL 2.1 section 3.9 clamps it (docs/MESA_DIFFERENCES.md).
+  for (float& c : out) c = std::clamp(c, 0.0f, 1.0f);
+  return out;
 }
 
 std::string OsmesaContext::renderer() const {

@@ -33,7 +33,14 @@ class OsmesaContext {
   // The colour buffer, bottom row first, as GL wrote it (call glFinish first).
   const std::vector<float>& pixels() const { return buffer_; }
 
+  // For drawing a picture with GL's fixed-function stages: the whole buffer as viewport,
+  // colour cleared to (0,0,0,0) and depth to 1, depth test GL_LESS, fragment colours clamped.
+  void begin_frame();
+  // After glFinish, the buffer clamped to [0, 1] as a fixed-point framebuffer stores it.
+  std::vector<float> clamped_pixels() const;
+
  private:
+  int width_, height_;
   void* context_ = nullptr;
   std::vector<float> buffer_;
   bool ok_ = false;

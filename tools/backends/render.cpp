@@ -25,8 +25,8 @@
 namespace ffl {
 namespace {
 
-Diagnostic error_at(const Script& script, const std::string& message) {
-  return Diagnostic{Diagnostic::Severity::Error, script.file, {0, 0}, false, message};
+Diagnostic error_at(const std::string& file, const std::string& message) {
+  return Diagnostic{Diagnostic::Severity::Error, file, {0, 0}, false, message};
 }
 
 // The GL entry points the GLSL path calls, loaded from the context's own loader so that the
@@ -268,7 +268,7 @@ class GlslDrawer {
       const GLuint program = program_for(generated, error);
       if (!error.empty()) break;
       gl_.UseProgram(program);
-      upload_uniforms(gl_.uniform_table(), program, generated, make_uniforms(state, first.modelview, prim.projection, go));
+      upload_uniforms(gl_.uniform_table(), program, generated, make_uniforms(state, key, first.modelview, prim.projection, go));
       gl_.FrontFace(state.front_face);
       const std::vector<GLuint> tris = o_.context == GlslContext::EglCore ? triangles_for(prim.mode, prim.first, prim.count)
                                                                           : std::vector<GLuint>{};
@@ -392,27 +392,16 @@ RenderResult render_fixed_function(const Script& script, int width, int height) 
   RenderResult out;
   OsmesaContext context(width, height);
   if (!context.ok()) {
-    out.error = error_at(script, "could not create an OSMesa context");
+    out.error = error_at(script.file, "could not create an OSMesa context");
     return out;
   }
   out.renderer = context.renderer();
-  // A float colour buffer leaves fragment colours unclamped by default (GL_FIXED_ONLY); clamp
-  // them as the fixed-point framebuffers that fixed-function programs were written for do.
-  glClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE);
-  glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  context.begin_frame();
   FixedFunctionDrawer drawer(width, height);
   ReplayResult replayed = replay(script, drawer);
   out.warnings = std::move(replayed.warnings);
   out.error = std::move(replayed.error);
-  glFinish();
-  out.image = {width, height, context.pixels()};
-  // Mesa leaves the colour sum (primary + secondary) unclamped in a float buffer even so; GL 2.1
-  // section 3.9 clamps it. Clamp here, as a fixed-point framebuffer would store it
-  // (docs/MESA_DIFFERENCES.md).
-  for (float& c : out.image.rgba) c = std::clamp(c, 0.0f, 1.0f);
+  out.image = {width, height, context.clamped_pixels()};
   return out;
 }
 
@@ -469,7 +458,7 @@ RenderResult render_capture_glsl(const Capture& capture, const GlslRenderOptions
     return e;
   });
   add_notes(file, notes, out);
-  if (!error.empty()) out.error = Diagnostic{Diagnostic::Severity::Error, file, {0, 0}, false, error};
+  if (!error.empty()) out.error = error_at(file, error);
   return out;
 }
 
@@ -486,7 +475,7 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
   RenderResult out;
   OsmesaContext context(width, height);
   if (!context.ok()) {
-    out.error = Diagnostic{Diagnostic::Severity::Error, file, {0, 0}, false, "could not create an OSMesa context"};
+    out.error = error_at(file, "could not create an OSMesa context");
     return out;
   }
   out.renderer = "ffl CPU reference (float), drawn by " + context.renderer();
@@ -494,11 +483,7 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
   lit.reserve(capture.vertices.size());
   for (const CapturedVertex& v : capture.vertices)
     lit.push_back(light_vertex(capture.states[v.state], VertexInput<float>{v.position, v.normal, v.color, v.modelview}));
-  glViewport(0, 0, width, height);
-  glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  context.begin_frame();
   glEnable(GL_COLOR_SUM);  // lit colours are given; GL only sums primary and secondary
   glEnable(GL_CULL_FACE);
   for (const CapturedPrimitive& prim : capture.primitives) {
@@ -529,9 +514,7 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
       glEnable(GL_CULL_FACE);
     }
   }
-  glFinish();
-  out.image = {width, height, context.pixels()};
-  for (float& c : out.image.rgba) c = std::clamp(c, 0.0f, 1.0f);  // as render_fixed_function
+  out.image = {width, height, context.clamped_pixels()};
   return out;
 }
 
@@ -558,7 +541,7 @@ ShadeRun shade_glsl(const Script& script, const GlslRenderOptions& o) {
       return drawer.draw(capture, notes);
     });
     add_notes(script.file, notes, out);
-    if (!error.empty()) out.error = error_at(script, error);
+    if (!error.empty()) out.error = error_at(script.file, error);
   }
   run.warnings = std::move(out.warnings);
   run.error = std::move(out.error);
