@@ -234,3 +234,90 @@ TEST_CASE("the exact tier's error grows with the exponent no faster than its con
                              "contract " + std::to_string(contract(Tier::Exact, s)));
   }
 }
+
+TEST_CASE("the single-light pass agrees with the general kernels and meets the contracts", "[batch]") {
+  // One light (the scene's first, its spot cone removed), one face, no colour material, read as
+  // 3-component positions, written to the front primary colour only: the single-light pass.
+  // The same inputs with a secondary output requested take the general kernels.
+  double worst_vs_general = 0, worst_ratio = 0;
+  int scenes = 0;
+  for (Isa isa : compiled_isas()) {
+    for (Tier tier : {Tier::Double, Tier::Exact, Tier::Fast}) {
+      for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+        Scene s = scene_for(seed);
+        bool kept = false;
+        for (Light& l : s.state.lights) {
+          if (!l.enabled) continue;
+          l.enabled = !kept;
+          kept = true;
+          l.spot_cutoff = 180;
+          if (l.position.w != 0 && l.constant_attenuation == 0) l.constant_attenuation = 0.5f;
+        }
+        if (!kept) continue;
+        s.state.model.two_side = false;
+        s.state.model.local_viewer = false;
+        s.state.color_material.enabled = false;
+        s.state.normalize = seed % 4 != 0;  // off: compared with the general kernels only
+        const size_t n = s.normals.size() / 3;
+        std::vector<float> pos3(3 * n), sx(n), sy(n), sz(n), nx(n), ny(n), nz(n);
+        for (size_t i = 0; i < n; ++i) {
+          for (int c = 0; c < 3; ++c) pos3[3 * i + c] = s.positions[4 * i + c];
+          sx[i] = pos3[3 * i], sy[i] = pos3[3 * i + 1], sz[i] = pos3[3 * i + 2];
+          nx[i] = s.normals[3 * i], ny[i] = s.normals[3 * i + 1], nz[i] = s.normals[3 * i + 2];
+        }
+        // Vertices the kernels must hand to the reference: a NaN normal, a denormal one, a
+        // position far out of range.
+        nx[5] = s.normals[15] = std::nanf("");
+        for (int c = 0; c < 3; ++c) nx[9] = s.normals[27 + c] = 1e-41f;
+        ny[9] = nz[9] = 1e-41f;
+        pos3[3 * 12] = sx[12] = 1e30f;
+        BatchLighter lighter;
+        lighter.prepare(s.state, s.modelview, tier, isa);
+        CAPTURE(isa_name(isa), tier_name(tier), seed, lighter.describe());
+        REQUIRE(lighter.describe().find("single-light pass") != std::string::npos);
+        const BatchInput aos = BatchInput::aos(n, pos3.data(), 3, s.normals.data());
+        Outputs single(n), both(n), soa(n), general(n);
+        lighter.run(aos, {single.fp.data()});
+        lighter.run(aos, {both.fp.data(), both.bp.data()});
+        lighter.run(BatchInput::soa(n, sx.data(), sy.data(), sz.data(), nx.data(), ny.data(), nz.data()), {soa.fp.data()});
+        lighter.run(aos, general.view());
+        auto same = [](float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+        for (size_t i = 0; i < 4 * n; ++i) {
+          CHECK(same(both.fp[i], single.fp[i]));
+          CHECK(same(both.bp[i], single.fp[i]));
+          CHECK(same(soa.fp[i], single.fp[i]));
+          if (std::isnan(general.fp[i]) || std::isnan(single.fp[i])) CHECK(same(general.fp[i], single.fp[i]));
+          else {
+            // Both paths are the same arithmetic; only the compiler's fusing of multiply-adds
+            // differs, which pow multiplies by the exponent as it does float's rounding: the
+            // exact tier's contract is that budget.
+            const double d = std::abs(general.fp[i] - single.fp[i]);
+            CHECK(d <= contract(Tier::Exact, s.state.front.shininess));
+            worst_vs_general = std::max(worst_vs_general, d);
+          }
+        }
+        CHECK(std::isnan(single.fp[4 * 5]));
+        if (s.state.normalize) {
+          for (size_t i = 0; i < n; ++i) {
+            if (i == 5) continue;
+            VertexInput<long double> in;
+            in.position = Vec4<long double>(pos3[3 * i], pos3[3 * i + 1], pos3[3 * i + 2], 1);
+            in.normal = Vec3<long double>(s.normals[3 * i], s.normals[3 * i + 1], s.normals[3 * i + 2]);
+            in.modelview = Mat4<long double>(s.modelview);
+            const LitColors<long double> ref = light_vertex(s.state, in);
+            for (int c = 0; c < 4; ++c) {
+              const double e = std::abs(double(single.fp[4 * i + c]) - double(ref.front_primary[c]));
+              CHECK(e <= contract(tier, s.state.front.shininess));
+              worst_ratio = std::max(worst_ratio, e / contract(tier, s.state.front.shininess));
+            }
+          }
+        }
+        ++scenes;
+      }
+    }
+  }
+  CHECK(scenes > 100);
+  test::report_measurement("batch single-light pass vs general kernels, max abs (" + std::to_string(scenes) +
+                               " scene runs, every tier and ISA)",
+                           worst_vs_general, "largest fraction of contract " + std::to_string(worst_ratio));
+}

@@ -204,6 +204,11 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
     l.kernel = light_kernel_index(lk.positional, lk.spot, lk.specular, p.local_viewer, p.faces == 2);
     p.lights.push_back(l);
   }
+  if (p.lights.size() == 1) {
+    const PlannedLight& l = p.lights.front();
+    const bool spot = (l.kernel & 2) != 0;
+    p.one_light = p.faces == 1 && !spot && !p.local_viewer && !l.zero_k0 && !p.color_material[0].any();
+  }
   p.block = block_for(p.isa, tier, p.lighting);
   p.state = s;
   p.modelview_f = modelview;
@@ -268,11 +273,12 @@ void BatchLighter::run(const BatchInput& input, const BatchOutput& output, int t
 std::string BatchLighter::describe() const {
   const BatchPlanData& p = *plan_;
   std::string s = std::string(tier_name(p.tier)) + "/" + isa_name(p.isa) + ": " + to_string(p.key);
+  if (p.reference_only && p.lighting) return s + " [scalar reference: outside the kernels' range]";
   for (const PlannedLight& l : p.lights) {
-    const bool positional = l.kernel & 1, spot = l.kernel & 2, local = l.kernel & 8;
+    const bool positional = l.kernel & 1, local = l.kernel & 8;
     if (!positional && !local && (l.kernel & 4)) s += " [directional, half vector precomputed]";
-    (void)spot;
   }
+  if (p.one_light) s += " [single-light pass for 3-component positions and float primary outputs]";
   return s;
 }
 

@@ -275,10 +275,198 @@ void store_rgba8(std::uint8_t* __restrict dst, const T* __restrict c0, const T* 
   }
 }
 
+// Whether the kernels cannot light a vertex with this eye-space vector in T: the sum of its
+// absolute components above kSafeMax or below kSafeMin (zero is fine), or not finite (a NaN or
+// inf carries through the sum).
+template <class T>
+inline bool out_of_safe_range(T a, T b, T c) {
+  const T s = std::abs(a) + std::abs(b) + std::abs(c);
+  const bool huge_or_nan = !(s <= T(kSafeMax));
+  return huge_or_nan | ((s < T(kSafeMin)) & (s != T(0)));  // no short circuit: it would stop vectorisation
+}
+
+// Whether vertex data can be read by the single-light pass: every component of `src` either
+// interleaved at one base with `count` floats per vertex (AoS), or its own array (SoA).
+enum class Layout { Other, Soa, Aos };
+
+inline Layout layout_of(const Strided* src, int count) {
+  bool soa = true, aos = true;
+  for (int c = 0; c < count; ++c) {
+    soa = soa && src[c].data != nullptr && src[c].stride == 1;
+    aos = aos && src[c].data == src[0].data + c && src[c].stride == count;
+  }
+  return aos ? Layout::Aos : (soa ? Layout::Soa : Layout::Other);
+}
+
+// Three float components per vertex, read in place: base[3i + c] (interleaved, which GCC loads
+// as one group) or c's own array.
+template <bool kAos>
+struct Stream3 {
+  const float* __restrict x;
+  const float* __restrict y;
+  const float* __restrict z;
+  Stream3(const Strided* src, std::size_t first)
+      : x(at(src[0], first)), y(kAos ? x : at(src[1], first)), z(kAos ? x : at(src[2], first)) {}
+  static const float* at(const Strided& s, std::size_t first) {
+    return s.data ? s.data + static_cast<std::ptrdiff_t>(first) * s.stride : nullptr;
+  }
+  float operator()(int c, std::size_t i) const {
+    if constexpr (kAos) return x[3 * i + static_cast<std::size_t>(c)];
+    else return c == 0 ? x[i] : (c == 1 ? y[i] : z[i]);
+  }
+};
+
+// The single-light pass: for a plan with one light that is directional (half vector
+// precomputed) or positional without a spot, one face and no colour material, read where
+// the data lies (3-component positions, AoS or SoA) and written to the float primary outputs
+// only. One loop from the attributes to the clamped colours and one interleaving store, where
+// run_block stages every attribute in the block first: the passes cost dir1 and pos1 more than
+// their lighting. A directional light never reads the positions. The arithmetic is
+// light_block's, in the same order.
+template <class T, Tier kTier, bool kPositional, bool kSpecular, bool kNormalize, bool kAos>
+void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, std::size_t n,
+                     const BatchOutput& out) {
+  using M = Math<T, kTier>;
+  const PlannedLight& l = p.lights.front();
+  T mv[16], nm[9];
+  for (int i = 0; i < 16; ++i) mv[i] = T(p.modelview[i]);
+  for (int i = 0; i < 9; ++i) nm[i] = T(p.normal_matrix[i]);
+  const T normal_scale = T(p.normal_scale);
+  const T Px = T(l.position[0]), Py = T(l.position[1]), Pz = T(l.position[2]);
+  const T Hx = T(l.half[0]), Hy = T(l.half[1]), Hz = T(l.half[2]);
+  const T k0 = T(l.k[0]), k1 = T(l.k[1]), k2 = T(l.k[2]);
+  const T shininess = T(p.shininess[0]);
+  const T merge = p.separate_specular ? T(0) : T(1);
+  T E[3], A[3], D[3], S[3];
+  for (int c = 0; c < 3; ++c) {
+    E[c] = T(p.emission[0][c]) + T(p.ambient_material[0][c]) * T(p.scene_ambient[c]);
+    A[c] = T(l.ambient[0][c]);
+    D[c] = T(l.diffuse[0][c]);
+    S[c] = T(l.specular[0][c]);
+  }
+  const T alpha_raw = T(p.alpha[0]);
+  const T alpha = alpha_raw < T(0) ? T(0) : (alpha_raw > T(1) ? T(1) : alpha_raw);
+  const Stream3<kAos> normal(in.normal, first);
+  const Stream3<kAos> position(in.position, first);  // read only for a positional light
+  float* __restrict dst = (out.front_primary ? out.front_primary : out.back_primary) + first * 4;
+  // Colours go out through SoA arrays: written interleaved from this loop, GCC 12 stores them
+  // element by element.
+  alignas(64) T r[kBlockSize], g[kBlockSize], bl[kBlockSize], a[kBlockSize];
+
+  auto eye_normal = [&](std::size_t i, T& x, T& y, T& z) {
+    const T a = T(normal(0, i)), b = T(normal(1, i)), c = T(normal(2, i));
+    x = (nm[0] * a + nm[3] * b + nm[6] * c) * normal_scale;
+    y = (nm[1] * a + nm[4] * b + nm[7] * c) * normal_scale;
+    z = (nm[2] * a + nm[5] * b + nm[8] * c) * normal_scale;
+  };
+  auto eye_position = [&](std::size_t i, T& x, T& y, T& z) {
+    const T a = T(position(0, i)), b = T(position(1, i)), c = T(position(2, i));
+    x = mv[0] * a + mv[4] * b + mv[8] * c + mv[12];
+    y = mv[1] * a + mv[5] * b + mv[9] * c + mv[13];
+    z = mv[2] * a + mv[6] * b + mv[10] * c + mv[14];
+  };
+  // run_block's range test, on the eye-space normal before normalisation and the position.
+  auto needs_reference = [&](std::size_t i) {
+    T x, y, z;
+    eye_normal(i, x, y, z);
+    bool bad = out_of_safe_range(x, y, z);
+    if constexpr (kPositional) {
+      eye_position(i, x, y, z);
+      bad = bad | out_of_safe_range(x, y, z);
+    }
+    return bad;
+  };
+
+  int relight_count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    T nx, ny, nz;
+    eye_normal(i, nx, ny, nz);
+    bool bad = out_of_safe_range(nx, ny, nz);
+    if constexpr (kNormalize) {
+      const T len2 = nx * nx + ny * ny + nz * nz;
+      const T inv = len2 > T(0) ? M::rsqrt(len2) : T(0);
+      nx *= inv;
+      ny *= inv;
+      nz *= inv;
+    }
+    T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
+    T hx = Hx, hy = Hy, hz = Hz;
+    if constexpr (kPositional) {
+      T vx, vy, vz;
+      eye_position(i, vx, vy, vz);
+      bad = bad | out_of_safe_range(vx, vy, vz);
+      VPx = Px - vx;
+      VPy = Py - vy;
+      VPz = Pz - vz;
+      const T d2 = VPx * VPx + VPy * VPy + VPz * VPz;
+      const T inv_d = d2 > T(0) ? M::rsqrt(d2) : T(0);
+      VPx *= inv_d;
+      VPy *= inv_d;
+      VPz *= inv_d;
+      att = T(1) / (k0 + k1 * (d2 * inv_d) + k2 * d2);
+      att = att < T(kOverflowLimit) ? att : T(kOverflowLimit);
+      if constexpr (kSpecular) {
+        hx = VPx;
+        hy = VPy;
+        hz = VPz + T(1);
+        const T h2 = hx * hx + hy * hy + hz * hz;
+        const T inv_h = h2 > T(0) ? M::rsqrt(h2) : T(0);
+        hx *= inv_h;
+        hy *= inv_h;
+        hz *= inv_h;
+      }
+    }
+    relight_count += bad ? 1 : 0;
+    const T n_dot_VP = nx * VPx + ny * VPy + nz * VPz;
+    const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
+    T k = T(0);
+    if constexpr (kSpecular) {
+      const T spec = n_dot_VP > T(0) ? M::specular_power(nx * hx + ny * hy + nz * hz, shininess) : T(0);
+      const T k_raw = att * spec;
+      k = k_raw < T(kOverflowLimit) ? k_raw : T(kOverflowLimit);
+    }
+    auto channel = [&](int c) {
+      const T v = (E[c] + att * (A[c] + diff * D[c])) + merge * (k * S[c]);
+      return v < T(0) ? T(0) : (v > T(1) ? T(1) : v);
+    };
+    r[i] = channel(0);
+    g[i] = channel(1);
+    bl[i] = channel(2);
+  }
+  std::fill_n(a, n, alpha);
+  store_rgba(dst, r, g, bl, a, n);
+  if (out.front_primary && out.back_primary)  // one face: back = front
+    std::copy_n(dst, 4 * n, out.back_primary + first * 4);
+  if (relight_count > 0)
+    for (std::size_t i = 0; i < n; ++i)
+      if (needs_reference(i)) light_with_reference(p, in, first + i, out);
+}
+
+// The single-light pass for this plan and these buffers, or null where run_block must do it.
+template <class T, Tier kTier>
+BlockFunction one_light_function(const BatchPlanData& p, const BatchInput& in, const BatchOutput& out) {
+  if (!p.one_light || in.position[3].data != nullptr) return nullptr;
+  if (out.front_secondary || out.back_secondary || out.front_primary_rgba8 || out.back_primary_rgba8 ||
+      out.front_secondary_rgba8 || out.back_secondary_rgba8 || !(out.front_primary || out.back_primary))
+    return nullptr;
+  const PlannedLight& l = p.lights.front();
+  const bool positional = (l.kernel & 1) != 0, specular = (l.kernel & 4) != 0;
+  const Layout normals = layout_of(in.normal, 3);
+  const Layout positions = positional ? layout_of(in.position, 3) : normals;
+  if (normals == Layout::Other || positions != normals) return nullptr;
+  const int index = int(positional) | int(specular) << 1 | int(p.normalize) << 2 | int(normals == Layout::Aos) << 3;
+  static constexpr auto kTable = []<int... kI>(std::integer_sequence<int, kI...>) {
+    return std::array<BlockFunction, sizeof...(kI)>{
+        &one_light_block<T, kTier, (kI & 1) != 0, (kI & 2) != 0, (kI & 4) != 0, (kI & 8) != 0>...};
+  }(std::make_integer_sequence<int, 16>());
+  return kTable[static_cast<std::size_t>(index)];
+}
+
 template <class T, Tier kTier>
 void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, std::size_t n, const BatchOutput& out) {
   using M = Math<T, kTier>;
   static constexpr auto kKernels = make_kernel_table<T, kTier>(std::make_integer_sequence<int, 32>());
+  if (const BlockFunction one_light = one_light_function<T, kTier>(p, in, out)) return one_light(p, in, first, n, out);
   Block<T>& b = thread_block<T>();
 
   // 1. Copy the block's attributes into SoA arrays (strided reads, whatever the layout), then
@@ -332,12 +520,6 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
   alignas(64) std::uint8_t relight[kBlockSize];
   int relight_count = 0;
   {
-    const T lo = T(kSafeMin), hi = T(kSafeMax);
-    auto out_of_range = [lo, hi](T a, T b, T c) {
-      const T s = std::abs(a) + std::abs(b) + std::abs(c);
-      const bool huge_or_nan = !(s <= hi);
-      return huge_or_nan | ((s < lo) & (s != T(0)));  // no short circuit: it would stop vectorisation
-    };
     // Two loops rather than a select on `normalize` inside one, which would not vectorise.
     for (std::size_t i = 0; i < n; ++i) {
       const T a = bnx[i], c1 = bny[i], c2 = bnz[i];
@@ -347,7 +529,7 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
     }
     // A loop of its own: folded into the one above, GCC 12 vectorises neither (-fopt-info-vec).
     for (std::size_t i = 0; i < n; ++i) {
-      const bool bad = out_of_range(bvx[i], bvy[i], bvz[i]) | out_of_range(bnx[i], bny[i], bnz[i]);
+      const bool bad = out_of_safe_range(bvx[i], bvy[i], bvz[i]) | out_of_safe_range(bnx[i], bny[i], bnz[i]);
       relight[i] = bad ? 1 : 0;
       relight_count += bad ? 1 : 0;
     }
