@@ -48,6 +48,7 @@ template <class T>
 struct Block {
   alignas(64) T vx[kBlockSize], vy[kBlockSize], vz[kBlockSize];
   alignas(64) T nx[kBlockSize], ny[kBlockSize], nz[kBlockSize];
+  alignas(64) T ex[kBlockSize], ey[kBlockSize], ez[kBlockSize];  // local viewer: unit vector to the eye
   alignas(64) T cr[kBlockSize], cg[kBlockSize], cb[kBlockSize], ca[kBlockSize];
   // [face][channel]: primary and specular sums
   alignas(64) T pri[2][3][kBlockSize];
@@ -121,6 +122,9 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   const T* __restrict nx = b.nx;
   const T* __restrict ny = b.ny;
   const T* __restrict nz = b.nz;
+  const T* __restrict ex = b.ex;
+  const T* __restrict ey = b.ey;
+  const T* __restrict ez = b.ez;
   T* __restrict fr = b.pri[0][0];
   T* __restrict fg = b.pri[0][1];
   T* __restrict fb = b.pri[0][2];
@@ -162,17 +166,9 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
     if constexpr (kSpecular) {
       T hx = Hx, hy = Hy, hz = Hz;
       if constexpr (kPositional || kLocalViewer) {
-        T ex = T(0), ey = T(0), ez = T(1);
-        if constexpr (kLocalViewer) {
-          const T e2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
-          const T inv_e = e2 > T(0) ? M::rsqrt(e2) : T(0);
-          ex = -vx[i] * inv_e;
-          ey = -vy[i] * inv_e;
-          ez = -vz[i] * inv_e;
-        }
-        hx = VPx + ex;
-        hy = VPy + ey;
-        hz = VPz + ez;
+        hx = VPx + (kLocalViewer ? ex[i] : T(0));
+        hy = VPy + (kLocalViewer ? ey[i] : T(0));
+        hz = VPz + (kLocalViewer ? ez[i] : T(1));
         const T h2 = hx * hx + hy * hy + hz * hz;
         const T inv_h = h2 > T(0) ? M::rsqrt(h2) : T(0);
         hx *= inv_h;
@@ -181,16 +177,25 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
       }
       n_dot_h = nx[i] * hx + ny[i] * hy + nz[i] * hz;
     }
+    // A vertex is lit from the front (n.VP > 0), from the back (n.VP < 0, two-sided) or not at
+    // all, so one specular power serves both faces: the lit face's, with its shininess.
+    T power = T(0);
+    if constexpr (kSpecular) {
+      if constexpr (kTwoSide) {
+        const bool back_lit = n_dot_VP < T(0);
+        power = M::specular_power(back_lit ? -n_dot_h : n_dot_h, back_lit ? s_back : s_front);
+      } else {
+        power = M::specular_power(n_dot_h, s_front);
+      }
+    }
     {
       const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
-      T spec = T(0);
-      if constexpr (kSpecular) spec = n_dot_VP > T(0) ? M::specular_power(n_dot_h, s_front) : T(0);
+      const T spec = kSpecular && n_dot_VP > T(0) ? power : T(0);
       accumulate<T, kSpecular>(fr, fg, fb, fsr, fsg, fsb, i, front, cr[i], cg[i], cb[i], att, diff, spec);
     }
     if constexpr (kTwoSide) {
       const T diff = n_dot_VP < T(0) ? -n_dot_VP : T(0);
-      T spec = T(0);
-      if constexpr (kSpecular) spec = n_dot_VP < T(0) ? M::specular_power(-n_dot_h, s_back) : T(0);
+      const T spec = kSpecular && n_dot_VP < T(0) ? power : T(0);
       accumulate<T, kSpecular>(kr, kg, kb, ksr, ksg, ksb, i, back, cr[i], cg[i], cb[i], att, diff, spec);
     }
   }
@@ -542,6 +547,18 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
         relight_count += at_light && !relight[i] ? 1 : 0;
         relight[i] = at_light ? 1 : relight[i];
       }
+    }
+  }
+  if (p.local_viewer) {  // once per vertex here rather than once per light in light_block
+    T* __restrict bex = b.ex;
+    T* __restrict bey = b.ey;
+    T* __restrict bez = b.ez;
+    for (std::size_t i = 0; i < n; ++i) {
+      const T e2 = bvx[i] * bvx[i] + bvy[i] * bvy[i] + bvz[i] * bvz[i];
+      const T inv_e = e2 > T(0) ? M::rsqrt(e2) : T(0);
+      bex[i] = -bvx[i] * inv_e;
+      bey[i] = -bvy[i] * inv_e;
+      bez[i] = -bvz[i] * inv_e;
     }
   }
   if (normalize) {

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -111,6 +112,10 @@ double best_seconds(int repetitions, const std::function<void()>& f) {
   return best;
 }
 
+// What dir1 moves per vertex: its normal in and its RGBA out (BatchLighter's single-light pass
+// does not read positions for a directional light with an infinite viewer).
+constexpr double kDir1BytesPerVertex = (3 + 4) * sizeof(float);
+
 // Single-core copy bandwidth: bytes read plus bytes written per second by memcpy, best of 5.
 double copy_bandwidth_bytes_per_s() {
   const std::size_t bytes = std::size_t(256) << 20;
@@ -209,7 +214,7 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
 
 int run_bench(const std::vector<std::string_view>& args) {
   std::size_t vertices = 1'000'000;
-  int threads = 2, repetitions = 5;
+  int threads = 2, repetitions = 5, rounds = 3;
   bool json = false, with_osmesa = true;
   std::string out_dir = "out";
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -219,21 +224,26 @@ int run_bench(const std::vector<std::string_view>& args) {
     else if (args[i] == "--vertices") vertices = std::strtoull(next().c_str(), nullptr, 10);
     else if (args[i] == "--threads") threads = std::atoi(next().c_str());
     else if (args[i] == "--repetitions") repetitions = std::atoi(next().c_str());
+    else if (args[i] == "--rounds") rounds = std::atoi(next().c_str());
     else if (args[i] == "--out") out_dir = next();
     else if (args[i] == "-h" || args[i] == "--help") {
-      std::cout << "usage: ffl bench [--json] [--vertices N] [--threads N] [--repetitions N] [--out DIR] [--no-osmesa]\n"
+      std::cout << "usage: ffl bench [--json] [--vertices N] [--threads N] [--repetitions N] [--rounds N] [--out DIR]\n"
+                   "                 [--no-osmesa]\n"
                    "  Times every tier (double, exact, fast), a plain GLM loop and OSMesa's fixed-function\n"
                    "  vertex stage on the same vertices for dir1, pos1, spot8 and full8; prints each one's\n"
                    "  largest error against long double; writes DIR/bench.csv and DIR/bench.svg.\n"
-                   "  Defaults: 1,000,000 vertices, threads 1 and 2, best of 5, DIR = out.\n";
+                   "  Each configuration's measurements run in alternating rounds, each best of the\n"
+                   "  repetitions, and keep their best, so that a busy spell on a shared machine slows\n"
+                   "  OSMesa and ffl alike rather than one of them.\n"
+                   "  Defaults: 1,000,000 vertices, threads 1 and 2, 3 rounds of best of 5, DIR = out.\n";
       return 0;
     } else {
       std::cerr << "ffl bench: unknown option " << args[i] << "\n";
       return 2;
     }
   }
-  if (vertices < 1024 || threads < 1 || repetitions < 1) {
-    std::cerr << "ffl bench: need --vertices >= 1024, --threads >= 1, --repetitions >= 1\n";
+  if (vertices < 1024 || threads < 1 || repetitions < 1 || rounds < 1) {
+    std::cerr << "ffl bench: need --vertices >= 1024, --threads >= 1, --repetitions >= 1, --rounds >= 1\n";
     return 2;
   }
   constexpr std::size_t kErrorSample = 20000, kOsmesaSample = 400;
@@ -252,42 +262,63 @@ int run_bench(const std::vector<std::string_view>& args) {
     const float* colors = cfg.colors ? v.colors.data() : nullptr;
     const std::size_t sample = std::min(kErrorSample, vertices);
 
-    double osmesa_mvps = 0;
-    if (with_osmesa) {
-      const ThroughputResult t = osmesa_vertex_throughput(parsed.script, vertices, v.positions.data(), v.normals.data(),
-                                                          colors, repetitions);
-      if (t.error.empty()) osmesa_mvps = vertices / t.best_seconds / 1e6;
-      else std::cerr << "bench: OSMesa: " << t.error << "\n";
-    }
-    Row mesa_row{cfg.name, "osmesa", "llvmpipe", 1, 0, osmesa_mvps,
-                 with_osmesa ? osmesa_error(cfg, state, mv, v, kOsmesaSample) : -1};
-    mesa_row.mvps = osmesa_mvps;
-    rows.push_back(mesa_row);
-
+    // Every measurement of this configuration, timed in `rounds` alternating rounds and kept at
+    // its best, so that OSMesa and ffl share the machine's quiet and busy spells alike.
+    struct Timed {
+      Row row;
+      std::function<double()> seconds;  // best of `repetitions`, this round
+      std::function<double()> error;    // runs once more and measures against long double
+      double best = 1e30;
+    };
+    std::vector<Timed> timed;
     std::vector<float> fp(4 * vertices), bp(4 * vertices), fs(4 * vertices), bs(4 * vertices);
-    {
-      const double t = best_seconds(repetitions, [&] {
-        glm_light_vertices(state, mv, vertices, v.positions.data(), v.normals.data(), colors, fp.data(), bp.data());
-      });
-      rows.push_back({cfg.name, "glm", "scalar", 1, vertices / t / 1e6, osmesa_mvps,
-                      error_vs_long_double(state, mv, v, sample, fp.data(), state.model.two_side ? bp.data() : nullptr)});
-    }
+    const float* back = state.model.two_side ? bp.data() : nullptr;
+    std::string osmesa_failure;
+    if (with_osmesa)
+      timed.push_back({{cfg.name, "osmesa", "llvmpipe", 1}, [&] {
+                         const ThroughputResult t = osmesa_vertex_throughput(parsed.script, vertices, v.positions.data(),
+                                                                             v.normals.data(), colors, repetitions);
+                         if (!t.error.empty()) osmesa_failure = t.error;
+                         return t.error.empty() ? t.best_seconds : 1e30;
+                       },
+                       [&] { return osmesa_error(cfg, state, mv, v, kOsmesaSample); }});
+    auto glm_loop = [&] {
+      glm_light_vertices(state, mv, vertices, v.positions.data(), v.normals.data(), colors, fp.data(), bp.data());
+    };
+    timed.push_back({{cfg.name, "glm", "scalar", 1}, [&] { return best_seconds(repetitions, glm_loop); },
+                     [&] {
+                       glm_loop();
+                       return error_vs_long_double(state, mv, v, sample, fp.data(), back);
+                     }});
+    const BatchInput in = BatchInput::aos(vertices, v.positions.data(), 3, v.normals.data(), colors);
+    BatchOutput out{fp.data()};
+    if (cfg.outputs == 4) out = {fp.data(), bp.data(), fs.data(), bs.data()};
+    std::vector<std::unique_ptr<BatchLighter>> lighters;
     for (Tier tier : {Tier::Double, Tier::Exact, Tier::Fast}) {
-      BatchLighter lighter;
+      lighters.push_back(std::make_unique<BatchLighter>());
+      BatchLighter& lighter = *lighters.back();
       lighter.prepare(state, mv, tier);
-      const BatchInput in = BatchInput::aos(vertices, v.positions.data(), 3, v.normals.data(), colors);
-      BatchOutput out{fp.data()};
-      if (cfg.outputs == 4) out = {fp.data(), bp.data(), fs.data(), bs.data()};
-      double err = -1;
-      for (int th : {1, threads}) {
-        if (th != 1 && th == threads && threads == 1) break;
-        const double t = best_seconds(repetitions, [&] { lighter.run(in, out, th); });
-        if (err < 0) err = error_vs_long_double(state, mv, v, sample, fp.data(), state.model.two_side ? bp.data() : nullptr);
-        rows.push_back({cfg.name, tier_name(tier), isa_name(lighter.isa()), th, vertices / t / 1e6, osmesa_mvps, err});
-        if (std::string(cfg.name) == "dir1" && tier == Tier::Exact && th == 1)
-          dir1_bytes_per_s = vertices / t * (3 + 3 + 4) * sizeof(float);
-        if (threads == 1) break;
-      }
+      for (int th : threads == 1 ? std::vector<int>{1} : std::vector<int>{1, threads})
+        timed.push_back({{cfg.name, tier_name(tier), isa_name(lighter.isa()), th},
+                         [&, th] { return best_seconds(repetitions, [&] { lighter.run(in, out, th); }); },
+                         [&] {
+                           lighter.run(in, out, 1);
+                           return error_vs_long_double(state, mv, v, sample, fp.data(), back);
+                         }});
+    }
+    for (int round = 0; round < rounds; ++round)
+      for (Timed& t : timed) t.best = std::min(t.best, t.seconds());
+    if (!osmesa_failure.empty()) std::cerr << "bench: OSMesa: " << osmesa_failure << "\n";
+    const double osmesa_mvps = with_osmesa && osmesa_failure.empty() ? vertices / timed.front().best / 1e6 : 0;
+    for (Timed& t : timed) {
+      t.row.mvps = vertices / t.best / 1e6;
+      t.row.osmesa_mvps = osmesa_mvps;
+      // One error per tier: the thread count does not change the results (a [batch] test).
+      const bool same_tier = !rows.empty() && rows.back().config == t.row.config && rows.back().tier == t.row.tier;
+      t.row.max_abs_error = same_tier ? rows.back().max_abs_error : t.error();
+      rows.push_back(t.row);
+      if (t.row.config == "dir1" && t.row.tier == "exact" && t.row.threads == 1)
+        dir1_bytes_per_s = t.row.mvps * 1e6 * kDir1BytesPerVertex;
     }
   }
 
@@ -326,11 +357,12 @@ int run_bench(const std::vector<std::string_view>& args) {
     std::printf("%-6s %-7s %-9s %7d %12.1f %10.2f %12.3g\n", r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads,
                 r.tier == "osmesa" ? r.osmesa_mvps : r.mvps, r.osmesa_mvps > 0 ? r.mvps / r.osmesa_mvps : 0.0,
                 r.max_abs_error);
-  std::printf("\n%zu vertices per configuration, best of %d; errors against long double on %zu vertices "
-              "(OSMesa: %zu, read back by feedback).\n", vertices, repetitions, std::min(kErrorSample, vertices),
-              kOsmesaSample);
-  std::printf("copy bandwidth, one core: %.1f GB/s; dir1 exact moves 40 B/vertex: %.1f GB/s = %.0f%% of it\n",
-              bandwidth / 1e9, dir1_bytes_per_s / 1e9, 100 * dir1_bytes_per_s / bandwidth);
+  std::printf("\n%zu vertices per configuration, best of %d alternating rounds of best of %d; errors against long "
+              "double on %zu vertices (OSMesa: %zu, read back by feedback).\n", vertices, rounds, repetitions,
+              std::min(kErrorSample, vertices), kOsmesaSample);
+  std::printf("copy bandwidth, one core: %.1f GB/s; dir1 exact moves %.0f B/vertex (reads a 12-byte normal, writes a "
+              "16-byte colour; a directional light's single-light pass reads no position): %.1f GB/s = %.0f%% of it\n",
+              bandwidth / 1e9, kDir1BytesPerVertex, dir1_bytes_per_s / 1e9, 100 * dir1_bytes_per_s / bandwidth);
 
   std::printf("\ntargets (issue #4):\n");
   auto verdict = [](bool ok) { return ok ? "met" : "MISSED"; };
