@@ -242,7 +242,7 @@ TEST_CASE("the single-light pass agrees with the general kernels and meets the c
   double worst_vs_general = 0, worst_ratio = 0;
   int scenes = 0;
   for (Isa isa : compiled_isas()) {
-    for (Tier tier : {Tier::Double, Tier::Exact, Tier::Fast}) {
+    for (Tier tier : {Tier::Exact, Tier::Fast}) {  // the double tier always takes the block kernels
       for (std::uint64_t seed = 1; seed <= 60; ++seed) {
         Scene s = scene_for(seed);
         bool kept = false;
@@ -318,6 +318,6 @@ TEST_CASE("the single-light pass agrees with the general kernels and meets the c
   }
   CHECK(scenes > 100);
   test::report_measurement("batch single-light pass vs general kernels, max abs (" + std::to_string(scenes) +
-                               " scene runs, every tier and ISA)",
+                               " scene runs, float tiers, every ISA)",
                            worst_vs_general, "largest fraction of contract " + std::to_string(worst_ratio));
 }

@@ -207,7 +207,8 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
   if (p.lights.size() == 1) {
     const PlannedLight& l = p.lights.front();
     const bool spot = (l.kernel & 2) != 0;
-    p.one_light = p.faces == 1 && !spot && !p.local_viewer && !l.zero_k0 && !p.color_material[0].any();
+    // Float tiers only: GCC 12 does not vectorise the pass's interleaved float-to-double loads.
+    p.one_light = tier != Tier::Double && p.faces == 1 && !spot && !p.local_viewer && !l.zero_k0 && !p.color_material[0].any();
   }
   p.block = block_for(p.isa, tier, p.lighting);
   p.state = s;

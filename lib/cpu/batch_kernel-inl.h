@@ -43,6 +43,37 @@ struct Math {
   }
 };
 
+// Scales (x, y, z) to unit length; a zero vector stays zero.
+template <class M, class T>
+[[gnu::always_inline]] inline void normalize3(T& x, T& y, T& z) {
+  const T len2 = x * x + y * y + z * z;
+  const T inv = len2 > T(0) ? M::rsqrt(len2) : T(0);
+  x *= inv;
+  y *= inv;
+  z *= inv;
+}
+
+// A positional light seen from eye-space vertex v: the unit VP and the attenuation.
+// Always computed: for an unattenuated light k = (1,0,0) gives exactly 1, and a branch on the
+// attenuated bit would keep the loops from vectorising. 1/0 (all-zero coefficients, or k0 = 0
+// at the light) never reaches here: prepare() and the relight mask send those vertices to the
+// reference. Held at kOverflowLimit all the same, for a k2 * d2 that underflows to 0, so that no
+// zero colour term meets inf.
+template <class M, class T>
+[[gnu::always_inline]] inline void light_vector(T Px, T Py, T Pz, T vx, T vy, T vz, T k0, T k1, T k2, T& VPx,
+                                                T& VPy, T& VPz, T& att) {
+  VPx = Px - vx;
+  VPy = Py - vy;
+  VPz = Pz - vz;
+  const T d2 = VPx * VPx + VPy * VPy + VPz * VPz;
+  const T inv_d = d2 > T(0) ? M::rsqrt(d2) : T(0);
+  VPx *= inv_d;
+  VPy *= inv_d;
+  VPz *= inv_d;
+  att = T(1) / (k0 + k1 * (d2 * inv_d) + k2 * d2);
+  att = att < T(kOverflowLimit) ? att : T(kOverflowLimit);
+}
+
 // The block's working set: eye-space positions and normals, colours, and the running sums.
 template <class T>
 struct Block {
@@ -140,23 +171,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
 
   for (std::size_t i = 0; i < n; ++i) {
     T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
-    if constexpr (kPositional) {
-      VPx = Px - vx[i];
-      VPy = Py - vy[i];
-      VPz = Pz - vz[i];
-      const T d2 = VPx * VPx + VPy * VPy + VPz * VPz;
-      const T inv_d = d2 > T(0) ? M::rsqrt(d2) : T(0);
-      VPx *= inv_d;
-      VPy *= inv_d;
-      VPz *= inv_d;
-      // Always computed: for an unattenuated light k = (1,0,0) gives exactly 1, and a branch on
-      // the attenuated bit here would keep the loop from vectorising.
-      // 1/0 (all-zero coefficients, or k0 = 0 at the light) never reaches here: prepare() and the
-      // relight mask send those vertices to the reference. Held at kOverflowLimit all the same,
-      // for a k2 * d2 that underflows to 0, so that no zero colour term meets inf.
-      att = T(1) / (k0 + k1 * (d2 * inv_d) + k2 * d2);
-      att = att < T(kOverflowLimit) ? att : T(kOverflowLimit);
-    }
+    if constexpr (kPositional) light_vector<M>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, VPx, VPy, VPz, att);
     if constexpr (kSpot) {
       const T c = -(VPx * Sx + VPy * Sy + VPz * Sz);
       att *= c >= cos_cutoff ? M::pow(c > T(0) ? c : T(0), spot_exponent) : T(0);
@@ -169,11 +184,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
         hx = VPx + (kLocalViewer ? ex[i] : T(0));
         hy = VPy + (kLocalViewer ? ey[i] : T(0));
         hz = VPz + (kLocalViewer ? ez[i] : T(1));
-        const T h2 = hx * hx + hy * hy + hz * hz;
-        const T inv_h = h2 > T(0) ? M::rsqrt(h2) : T(0);
-        hx *= inv_h;
-        hy *= inv_h;
-        hz *= inv_h;
+        normalize3<M>(hx, hy, hz);
       }
       n_dot_h = nx[i] * hx + ny[i] * hy + nz[i] * hz;
     }
@@ -387,38 +398,19 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
     T nx, ny, nz;
     eye_normal(i, nx, ny, nz);
     bool bad = out_of_safe_range(nx, ny, nz);
-    if constexpr (kNormalize) {
-      const T len2 = nx * nx + ny * ny + nz * nz;
-      const T inv = len2 > T(0) ? M::rsqrt(len2) : T(0);
-      nx *= inv;
-      ny *= inv;
-      nz *= inv;
-    }
+    if constexpr (kNormalize) normalize3<M>(nx, ny, nz);
     T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
     T hx = Hx, hy = Hy, hz = Hz;
     if constexpr (kPositional) {
       T vx, vy, vz;
       eye_position(i, vx, vy, vz);
       bad = bad | out_of_safe_range(vx, vy, vz);
-      VPx = Px - vx;
-      VPy = Py - vy;
-      VPz = Pz - vz;
-      const T d2 = VPx * VPx + VPy * VPy + VPz * VPz;
-      const T inv_d = d2 > T(0) ? M::rsqrt(d2) : T(0);
-      VPx *= inv_d;
-      VPy *= inv_d;
-      VPz *= inv_d;
-      att = T(1) / (k0 + k1 * (d2 * inv_d) + k2 * d2);
-      att = att < T(kOverflowLimit) ? att : T(kOverflowLimit);
+      light_vector<M>(Px, Py, Pz, vx, vy, vz, k0, k1, k2, VPx, VPy, VPz, att);
       if constexpr (kSpecular) {
         hx = VPx;
         hy = VPy;
         hz = VPz + T(1);
-        const T h2 = hx * hx + hy * hy + hz * hz;
-        const T inv_h = h2 > T(0) ? M::rsqrt(h2) : T(0);
-        hx *= inv_h;
-        hy *= inv_h;
-        hz *= inv_h;
+        normalize3<M>(hx, hy, hz);
       }
     }
     relight_count += bad ? 1 : 0;
@@ -450,21 +442,25 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
 // The single-light pass for this plan and these buffers, or null where run_block must do it.
 template <class T, Tier kTier>
 BlockFunction one_light_function(const BatchPlanData& p, const BatchInput& in, const BatchOutput& out) {
-  if (!p.one_light || in.position[3].data != nullptr) return nullptr;
-  if (out.front_secondary || out.back_secondary || out.front_primary_rgba8 || out.back_primary_rgba8 ||
-      out.front_secondary_rgba8 || out.back_secondary_rgba8 || !(out.front_primary || out.back_primary))
+  if constexpr (kTier == Tier::Double) {  // see BatchPlanData::one_light
     return nullptr;
-  const PlannedLight& l = p.lights.front();
-  const bool positional = (l.kernel & 1) != 0, specular = (l.kernel & 4) != 0;
-  const Layout normals = layout_of(in.normal, 3);
-  const Layout positions = positional ? layout_of(in.position, 3) : normals;
-  if (normals == Layout::Other || positions != normals) return nullptr;
-  const int index = int(positional) | int(specular) << 1 | int(p.normalize) << 2 | int(normals == Layout::Aos) << 3;
-  static constexpr auto kTable = []<int... kI>(std::integer_sequence<int, kI...>) {
-    return std::array<BlockFunction, sizeof...(kI)>{
-        &one_light_block<T, kTier, (kI & 1) != 0, (kI & 2) != 0, (kI & 4) != 0, (kI & 8) != 0>...};
-  }(std::make_integer_sequence<int, 16>());
-  return kTable[static_cast<std::size_t>(index)];
+  } else {
+    if (!p.one_light || in.position[3].data != nullptr) return nullptr;
+    if (out.front_secondary || out.back_secondary || out.front_primary_rgba8 || out.back_primary_rgba8 ||
+        out.front_secondary_rgba8 || out.back_secondary_rgba8 || !(out.front_primary || out.back_primary))
+      return nullptr;
+    const PlannedLight& l = p.lights.front();
+    const bool positional = (l.kernel & 1) != 0, specular = (l.kernel & 4) != 0;
+    const Layout normals = layout_of(in.normal, 3);
+    const Layout positions = positional ? layout_of(in.position, 3) : normals;
+    if (normals == Layout::Other || positions != normals) return nullptr;
+    const int index = int(positional) | int(specular) << 1 | int(p.normalize) << 2 | int(normals == Layout::Aos) << 3;
+    static constexpr auto kTable = []<int... kI>(std::integer_sequence<int, kI...>) {
+      return std::array<BlockFunction, sizeof...(kI)>{
+          &one_light_block<T, kTier, (kI & 1) != 0, (kI & 2) != 0, (kI & 4) != 0, (kI & 8) != 0>...};
+    }(std::make_integer_sequence<int, 16>());
+    return kTable[static_cast<std::size_t>(index)];
+  }
 }
 
 template <class T, Tier kTier>
@@ -563,11 +559,11 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
   }
   if (normalize) {
     for (std::size_t i = 0; i < n; ++i) {
-      const T len2 = bnx[i] * bnx[i] + bny[i] * bny[i] + bnz[i] * bnz[i];
-      const T inv = len2 > T(0) ? M::rsqrt(len2) : T(0);
-      bnx[i] *= inv;
-      bny[i] *= inv;
-      bnz[i] *= inv;
+      T x = bnx[i], y = bny[i], z = bnz[i];
+      normalize3<M>(x, y, z);
+      bnx[i] = x;
+      bny[i] = y;
+      bnz[i] = z;
     }
   }
   const bool has_color = in.color[0].data != nullptr;

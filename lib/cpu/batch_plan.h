@@ -51,7 +51,7 @@ struct BatchPlanData {
   std::vector<PlannedLight> lights;
   BlockFunction block = nullptr;
   // One light, directional or positional without a spot, one face, no colour material, no
-  // k0 = 0: the kernels' single-light pass can light it (one_light_block).
+  // k0 = 0, a float tier: the kernels' single-light pass can light it (one_light_block).
   bool one_light = false;
   // Vertices whose eye-space position or normal leaves [kSafeMin, kSafeMax] (the sum of its
   // absolute components; or is not finite, or has w = 0) are relit by the scalar reference in
