@@ -9,19 +9,19 @@
 
 namespace ffl::fast_math {
 
-// log2(x) for finite x > 0: x = m * 2^e with m in [sqrt(1/2), sqrt(2)), then
+// log2(x) for normal x > 0: x = m * 2^e with m in [sqrt(1/2), sqrt(2)), then
 // log2(m) = u * P(u), u = m - 1, with P a Chebyshev fit of log2(1 + u) / u on that range
 // (tools: a plain Chebyshev interpolation, coefficients rounded to float). No division, so it
 // vectorises into multiply-adds. Exact (degree 8): |error| <= 2e-8 + |u| * 4e-8. Fast (degree 5):
 // |error| <= 3.8e-6, relative to u: 7.6e-6.
 template <bool Exact>
 inline float log2_positive(float x) {
-  const std::int32_t bits = std::bit_cast<std::int32_t>(x);
-  std::int32_t e = ((bits >> 23) & 0xff) - 127;
-  float m = std::bit_cast<float>((bits & 0x007fffff) | 0x3f800000);  // [1, 2)
-  const bool high = m > 1.41421356f;
-  m = high ? m * 0.5f : m;
-  e += high ? 1 : 0;
+  // Integer steps only: offset by sqrt(1/2)'s bits, the exponent field is e and the rest is m's
+  // mantissa. (A select on m > sqrt(2) instead made GCC 12 evaluate the polynomial twice.)
+  constexpr std::int32_t kSqrtHalfBits = 0x3f3504f3;
+  const std::int32_t t = std::bit_cast<std::int32_t>(x) - kSqrtHalfBits;
+  const std::int32_t e = t >> 23;  // arithmetic shift: floor(log2(x / sqrt(1/2)))
+  const float m = std::bit_cast<float>((t & 0x007fffff) + kSqrtHalfBits);
   const float u = m - 1.0f;
   float p;
   if constexpr (Exact)
