@@ -38,7 +38,9 @@ inline float log2_positive(float x) {
 template <bool Exact>
 inline float exp2_clamped(float z) {
   z = z < -126.0f ? -126.0f : (z > 127.0f ? 127.0f : z);
-  const float r = (z + 12582912.0f) - 12582912.0f;  // round to nearest (|z| < 2^22)
+  // 1.5 * 2^23 + z rounds z to the nearest integer, which lands in the low mantissa bits.
+  const float shifted = z + 12582912.0f;
+  const float r = shifted - 12582912.0f;
   const float f = z - r;
   float p;
   if constexpr (Exact)
@@ -46,7 +48,9 @@ inline float exp2_clamped(float z) {
         f * (0.00133335581f + f * (0.000154035304f + f * 0.0000152527338f))))));
   else
     p = 1.0f + f * (0.693147181f + f * (0.240226507f + f * (0.0555041087f + f * 0.00961812911f)));
-  const std::int32_t scale_bits = (static_cast<std::int32_t>(r) + 127) << 23;
+  // 2^r from those bits, shifted into the exponent field (the constant's own bits shift out),
+  // rather than a float-to-int conversion.
+  const std::uint32_t scale_bits = (std::bit_cast<std::uint32_t>(shifted) << 23) + (127u << 23);
   return p * std::bit_cast<float>(scale_bits);
 }
 
