@@ -8,6 +8,7 @@
 // loops with a runtime branch or a bool select in the body (checked with -fopt-info-vec).
 
 #include <algorithm>
+#include <bit>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -24,6 +25,7 @@ namespace {
 
 template <class T, Tier kTier>
 struct Math {
+  // max(x, 0)^y, with 0^0 = 1.
   static T pow(T x, T y) {
     if constexpr (kTier == Tier::Double) return x > T(0) ? std::pow(x, y) : (y == T(0) ? T(1) : T(0));
     else return fast_math::pow_nonnegative<kTier == Tier::Exact>(x, y);
@@ -32,7 +34,7 @@ struct Math {
   // so that a light with att * spot = 0 adds exactly 0 (0 * inf would be NaN). It only bites
   // where a non-unit normal makes n.h > 1.
   static T specular_power(T n_dot_h, T s) {
-    const T p = pow(n_dot_h > T(0) ? n_dot_h : T(0), s);
+    const T p = pow(n_dot_h, s);
     return p < T(kOverflowLimit) ? p : T(kOverflowLimit);
   }
   // Exact: the correctly rounded square root and division (two roundings, about 1 ulp, where
@@ -174,7 +176,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
     if constexpr (kPositional) light_vector<M>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, VPx, VPy, VPz, att);
     if constexpr (kSpot) {
       const T c = -(VPx * Sx + VPy * Sy + VPz * Sz);
-      att *= c >= cos_cutoff ? M::pow(c > T(0) ? c : T(0), spot_exponent) : T(0);
+      att *= c >= cos_cutoff ? M::pow(c, spot_exponent) : T(0);  // pow(max(c, 0)): cutoff 90 admits c < 0
     }
     const T n_dot_VP = nx[i] * VPx + ny[i] * VPy + nz[i] * VPz;
     T n_dot_h = T(0);
@@ -301,6 +303,17 @@ inline bool out_of_safe_range(T a, T b, T c) {
   return huge_or_nan | ((s < T(kSafeMin)) & (s != T(0)));  // no short circuit: it would stop vectorisation
 }
 
+// v clamped to [0, 1] in integer steps, three operations where GCC 12 makes seven of the float
+// selects: a negative float's sign bit clears it, and non-negative floats order as their bits.
+// A NaN becomes 0 or 1, so only for values that cannot be NaN unless a relit input was.
+template <class T>
+inline T clamp01_finite(T v) {
+  using Bits = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+  const Bits bits = std::bit_cast<Bits>(v);
+  const Bits non_negative = bits & ~(bits >> (8 * sizeof(T) - 1));
+  return std::bit_cast<T>(std::min(non_negative, std::bit_cast<Bits>(T(1))));
+}
+
 // Whether vertex data can be read by the single-light pass: every component of `src` either
 // interleaved at one base with `count` floats per vertex (AoS), or its own array (SoA).
 enum class Layout { Other, Soa, Aos };
@@ -422,10 +435,7 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
       const T k_raw = att * spec;
       k = k_raw < T(kOverflowLimit) ? k_raw : T(kOverflowLimit);
     }
-    auto channel = [&](int c) {
-      const T v = (E[c] + att * (A[c] + diff * D[c])) + merge * (k * S[c]);
-      return v < T(0) ? T(0) : (v > T(1) ? T(1) : v);
-    };
+    auto channel = [&](int c) { return clamp01_finite((E[c] + att * (A[c] + diff * D[c])) + merge * (k * S[c])); };
     r[i] = channel(0);
     g[i] = channel(1);
     bl[i] = channel(2);

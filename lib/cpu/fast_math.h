@@ -54,11 +54,11 @@ inline float exp2_clamped(float z) {
   return p * std::bit_cast<float>(scale_bits);
 }
 
-// x^y for x >= 0 as the lighting equation uses it: 0^0 = 1, 0^y = 0 for y > 0.
+// max(x, 0)^y as the lighting equation uses it: 0^0 = 1, 0^y = 0 for y > 0. For x <= 0
+// log2_positive's integer steps still give a finite number, and the select replaces the result.
 template <bool Exact>
 inline float pow_nonnegative(float x, float y) {
-  const float safe = x > 0.0f ? x : 1.0f;
-  const float r = exp2_clamped<Exact>(y * log2_positive<Exact>(safe));
+  const float r = exp2_clamped<Exact>(y * log2_positive<Exact>(x));
   return x > 0.0f ? r : (y == 0.0f ? 1.0f : 0.0f);
 }
 
