@@ -54,8 +54,10 @@ Isa best_isa() {
   return Isa::Baseline;
 }
 
-int light_kernel_index(bool positional, bool spot, bool specular, bool local_viewer, bool two_side) {
-  return int(positional) | int(spot) << 1 | int(specular) << 2 | int(local_viewer) << 3 | int(two_side) << 4;
+int light_kernel_index(bool positional, bool spot, bool specular, bool local_viewer, bool two_side,
+                       bool color_material) {
+  return int(positional) | int(spot) << 1 | int(specular) << 2 | int(local_viewer) << 3 | int(two_side) << 4 |
+         int(color_material) << 5;
 }
 
 BatchInput BatchInput::aos(std::size_t count, const float* positions, int position_components, const float* normals,
@@ -201,7 +203,8 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
     }
     const double extent = std::max({std::abs(l.position[0]), std::abs(l.position[1]), std::abs(l.position[2])});
     if (!(extent <= kSafeMax)) p.reference_only = true;  // also NaN: compares false
-    l.kernel = light_kernel_index(lk.positional, lk.spot, lk.specular, p.local_viewer, p.faces == 2);
+    l.kernel = light_kernel_index(lk.positional, lk.spot, lk.specular, p.local_viewer, p.faces == 2,
+                                  p.color_material[0].any() || p.color_material[1].any());
     p.lights.push_back(l);
   }
   if (p.lights.size() == 1) {

@@ -3,7 +3,8 @@
 // includes this file inside its own namespace (FFL_KERNEL_NAMESPACE) and compiles it with that
 // ISA's flags; the loops vectorise there. No include guard: that is the point.
 //
-// Per light, the kernel is specialised on (positional, spot, specular, local viewer, two-sided).
+// Per light, the kernel is specialised on (positional, spot, specular, local viewer, two-sided,
+// colour material).
 // Attenuation and colour material are arithmetic, not branches: GCC 12 vectorises none of these
 // loops with a runtime branch or a bool select in the body (checked with -fopt-info-vec).
 
@@ -116,26 +117,32 @@ Terms<T> terms_for(const BatchPlanData& p, const PlannedLight& l, int face) {
 // One light's contribution to one face of vertex i. Channels are written out: a loop over them
 // here would become the inner loop. The sums come as restrict pointers so the compiler can
 // prove they do not alias.
-template <class T, bool kSpecular>
+// Without colour material every factor is exactly 1, so kColorMaterial = false leaves them out:
+// the same bits with fewer operations.
+template <class T, bool kSpecular, bool kColorMaterial>
 [[gnu::always_inline]] inline void accumulate(T* __restrict out_r, T* __restrict out_g, T* __restrict out_b,
                                               T* __restrict out_sr, T* __restrict out_sg, T* __restrict out_sb,
                                               std::size_t i, const Terms<T>& t, T cr, T cg, T cb, T att,
                                               T diff, T spec) {
   // Colour products first: a zero product stays 0 even where att or spec is held at
   // kOverflowLimit, and k is held there too, so no step multiplies inf by 0.
-  const T ia = T(1) - t.ka, id = T(1) - t.kd;
-  out_r[i] += att * (t.a[0] * (t.ka * cr + ia) + diff * (t.d[0] * (t.kd * cr + id)));
-  out_g[i] += att * (t.a[1] * (t.ka * cg + ia) + diff * (t.d[1] * (t.kd * cg + id)));
-  out_b[i] += att * (t.a[2] * (t.ka * cb + ia) + diff * (t.d[2] * (t.kd * cb + id)));
+  const T ia = T(1) - t.ka, id = T(1) - t.kd, is = T(1) - t.ks;
+  auto ambient = [&](int c, T color) { return kColorMaterial ? t.a[c] * (t.ka * color + ia) : t.a[c]; };
+  auto diffuse = [&](int c, T color) { return kColorMaterial ? t.d[c] * (t.kd * color + id) : t.d[c]; };
+  auto specular = [&](int c, T color) { return kColorMaterial ? t.s[c] * (t.ks * color + is) : t.s[c]; };
+  out_r[i] += att * (ambient(0, cr) + diff * diffuse(0, cr));
+  out_g[i] += att * (ambient(1, cg) + diff * diffuse(1, cg));
+  out_b[i] += att * (ambient(2, cb) + diff * diffuse(2, cb));
   if constexpr (kSpecular) {
-    const T k0 = att * spec, k = k0 < T(kOverflowLimit) ? k0 : T(kOverflowLimit), is = T(1) - t.ks;
-    out_sr[i] += k * (t.s[0] * (t.ks * cr + is));
-    out_sg[i] += k * (t.s[1] * (t.ks * cg + is));
-    out_sb[i] += k * (t.s[2] * (t.ks * cb + is));
+    const T k0 = att * spec, k = k0 < T(kOverflowLimit) ? k0 : T(kOverflowLimit);
+    out_sr[i] += k * specular(0, cr);
+    out_sg[i] += k * specular(1, cg);
+    out_sb[i] += k * specular(2, cb);
   }
 }
 
-template <class T, Tier kTier, bool kPositional, bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide>
+template <class T, Tier kTier, bool kPositional, bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide,
+          bool kColorMaterial>
 void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std::size_t n) {
   using M = Math<T, kTier>;
   const T Px = T(l.position[0]), Py = T(l.position[1]), Pz = T(l.position[2]);
@@ -204,12 +211,12 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
     {
       const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
       const T spec = kSpecular && n_dot_VP > T(0) ? power : T(0);
-      accumulate<T, kSpecular>(fr, fg, fb, fsr, fsg, fsb, i, front, cr[i], cg[i], cb[i], att, diff, spec);
+      accumulate<T, kSpecular, kColorMaterial>(fr, fg, fb, fsr, fsg, fsb, i, front, cr[i], cg[i], cb[i], att, diff, spec);
     }
     if constexpr (kTwoSide) {
       const T diff = n_dot_VP < T(0) ? -n_dot_VP : T(0);
       const T spec = kSpecular && n_dot_VP < T(0) ? power : T(0);
-      accumulate<T, kSpecular>(kr, kg, kb, ksr, ksg, ksb, i, back, cr[i], cg[i], cb[i], att, diff, spec);
+      accumulate<T, kSpecular, kColorMaterial>(kr, kg, kb, ksr, ksg, ksb, i, back, cr[i], cg[i], cb[i], att, diff, spec);
     }
   }
 }
@@ -217,11 +224,11 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
 template <class T, Tier kTier>
 using LightKernel = void (*)(const BatchPlanData&, const PlannedLight&, Block<T>&, std::size_t);
 
-// Table of all 32 specialisations, indexed by light_kernel_index().
+// Table of all 64 specialisations, indexed by light_kernel_index().
 template <class T, Tier kTier, int kIndex>
 constexpr LightKernel<T, kTier> kernel_at() {
   return &light_block<T, kTier, (kIndex & 1) != 0, (kIndex & 2) != 0, (kIndex & 4) != 0, (kIndex & 8) != 0,
-                      (kIndex & 16) != 0>;
+                      (kIndex & 16) != 0, (kIndex & 32) != 0>;
 }
 
 template <class T, Tier kTier, int... kIndices>
@@ -476,7 +483,7 @@ BlockFunction one_light_function(const BatchPlanData& p, const BatchInput& in, c
 template <class T, Tier kTier>
 void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, std::size_t n, const BatchOutput& out) {
   using M = Math<T, kTier>;
-  static constexpr auto kKernels = make_kernel_table<T, kTier>(std::make_integer_sequence<int, 32>());
+  static constexpr auto kKernels = make_kernel_table<T, kTier>(std::make_integer_sequence<int, 64>());
   if (const BlockFunction one_light = one_light_function<T, kTier>(p, in, out)) return one_light(p, in, first, n, out);
   Block<T>& b = thread_block<T>();
 

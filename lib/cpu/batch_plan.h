@@ -82,6 +82,7 @@ BlockFunction block_function_avx2(Tier tier, bool lighting);
 BlockFunction block_function_avx512(Tier tier, bool lighting);
 
 // The light-kernel index for a light's key bits (what the kernel specialises on).
-int light_kernel_index(bool positional, bool spot, bool specular, bool local_viewer, bool two_side);
+int light_kernel_index(bool positional, bool spot, bool specular, bool local_viewer, bool two_side,
+                       bool color_material);
 
 }  // namespace ffl
