@@ -135,14 +135,16 @@ if(FFL_BUILD_COMPAT_TESTS)
       add_test(NAME "cli.shade_osmesa.${name}" COMMAND ffl_cli shade ${scene} --reference osmesa --strict)
     endforeach()
     add_test(NAME cli.help COMMAND ffl_cli help)
-    # `ffl bench --json` keeps DESIGN.md section 5's fields: 4 configurations x (OSMesa, GLM,
-    # 3 tiers x 1 and 2 threads) rows, every error measured, and the CSV beside it.
+    # `ffl bench --json` keeps DESIGN.md section 5's fields: 4 configurations x (OSMesa, GLSL per
+    # vertex and per fragment, GLM, 3 tiers x 1 and 2 threads) rows, every error measured, and
+    # the CSV beside it.
     add_test(NAME cli.bench_json COMMAND bash -c
              "set -e; out=$('$<TARGET_FILE:ffl_cli>' bench --json --vertices 4096 --repetitions 1 --rounds 2 --out '${CMAKE_BINARY_DIR}/bench_smoke');
-              for f in config tier threads mvertices_per_s osmesa_mvertices_per_s max_abs_error; do
-                test $(grep -c \"\\\"$f\\\": \" <<<\"$out\") -eq 32 || { echo \"field $f: not in 32 rows\"; exit 1; }; done;
+              for f in config tier threads mvertices_per_s osmesa_mvertices_per_s max_abs_error unit; do
+                test $(grep -c \"\\\"$f\\\": \" <<<\"$out\") -eq 40 || { echo \"field $f: not in 40 rows\"; exit 1; }; done;
+              test $(grep -c '\"unit\": \"fragments\"' <<<\"$out\") -eq 4;
               ! grep -Eq 'nan|inf|\"max_abs_error\": -' <<<\"$out\";
-              test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 33")
+              test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 41")
     # docs/STABILITY.md is generated; it must match the program (Release builds: sanitizer builds
     # may round differently in the last bits).
     if(CMAKE_BUILD_TYPE STREQUAL "Release")

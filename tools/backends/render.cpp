@@ -10,8 +10,10 @@
 #include <png.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -209,6 +211,47 @@ std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count) {
   return idx;
 }
 
+bool has_secondary(const GlslProgram& p) { return p.vertex.find("ffl_v_front_secondary") != std::string::npos; }
+
+// Compiles and links `generated` with the attribute locations GlslAttributes names, and with
+// `feedback`, its per-vertex outputs captured by transform feedback (front, back [, secondaries]).
+// Sets `error` (when it is empty) on a compile or link failure.
+GLuint build_program(GlFunctions& gl, const GlslProgram& generated, bool feedback, std::string& error) {
+  const GLuint program = gl.CreateProgram();
+  for (auto [type, source] : {std::pair{GLenum(GL_VERTEX_SHADER), &generated.vertex},
+                              std::pair{GLenum(GL_FRAGMENT_SHADER), &generated.fragment}}) {
+    const GLuint shader = gl.CreateShader(type);
+    const char* text = source->c_str();
+    gl.ShaderSource(shader, 1, &text, nullptr);
+    gl.CompileShader(shader);
+    GLint ok = 0;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok && error.empty()) {
+      char log[2048] = {0};
+      gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+      error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader did not compile: " + log;
+    }
+    gl.AttachShader(program, shader);
+    gl.DeleteShader(shader);
+  }
+  gl.BindAttribLocation(program, GlslAttributes::kPosition, "ffl_position");
+  gl.BindAttribLocation(program, GlslAttributes::kNormal, "ffl_normal");
+  gl.BindAttribLocation(program, GlslAttributes::kColor, "ffl_color");
+  if (feedback) {
+    const char* names[] = {"ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary"};
+    gl.TransformFeedbackVaryings(program, has_secondary(generated) ? 4 : 2, names, GL_INTERLEAVED_ATTRIBS);
+  }
+  gl.LinkProgram(program);
+  GLint linked = 0;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &linked);
+  if (!linked && error.empty()) {
+    char log[2048] = {0};
+    gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+    error = std::string("program did not link: ") + log;
+  }
+  return program;
+}
+
 class GlslDrawer {
  public:
   // With `outputs`, nothing is rasterised: every vertex's front and back colours are captured
@@ -298,8 +341,6 @@ class GlslDrawer {
   int programs() const { return static_cast<int>(programs_.size()); }
 
  private:
-  static bool has_secondary(const GlslProgram& p) { return p.vertex.find("ffl_v_front_secondary") != std::string::npos; }
-
   void capture_outputs(const GlslProgram& generated, const CapturedPrimitive& prim) {
     const bool secondary = has_secondary(generated);
     const size_t floats = secondary ? 14 : 8;  // vec4 front, vec4 back [, vec3, vec3]
@@ -331,40 +372,7 @@ class GlslDrawer {
   GLuint program_for(const GlslProgram& generated, std::string& error) {
     auto it = programs_.find(&generated);
     if (it != programs_.end()) return it->second;
-    const GLuint program = gl_.CreateProgram();
-    for (auto [type, source] : {std::pair{GLenum(GL_VERTEX_SHADER), &generated.vertex},
-                                std::pair{GLenum(GL_FRAGMENT_SHADER), &generated.fragment}}) {
-      const GLuint shader = gl_.CreateShader(type);
-      const char* text = source->c_str();
-      gl_.ShaderSource(shader, 1, &text, nullptr);
-      gl_.CompileShader(shader);
-      GLint ok = 0;
-      gl_.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-      if (!ok) {
-        char log[2048] = {0};
-        gl_.GetShaderInfoLog(shader, sizeof log, nullptr, log);
-        error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader did not compile: " + log;
-      }
-      gl_.AttachShader(program, shader);
-      gl_.DeleteShader(shader);
-    }
-    gl_.BindAttribLocation(program, GlslAttributes::kPosition, "ffl_position");
-    gl_.BindAttribLocation(program, GlslAttributes::kNormal, "ffl_normal");
-    gl_.BindAttribLocation(program, GlslAttributes::kColor, "ffl_color");
-    if (outputs_) {
-      const char* names[] = {"ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary"};
-      gl_.TransformFeedbackVaryings(program, has_secondary(generated) ? 4 : 2, names, GL_INTERLEAVED_ATTRIBS);
-    }
-    gl_.LinkProgram(program);
-    GLint linked = 0;
-    gl_.GetProgramiv(program, GL_LINK_STATUS, &linked);
-    if (!linked && error.empty()) {
-      char log[2048] = {0};
-      gl_.GetProgramInfoLog(program, sizeof log, nullptr, log);
-      error = std::string("program did not link: ") + log;
-    }
-    programs_[&generated] = program;
-    return program;
+    return programs_[&generated] = build_program(gl_, generated, outputs_ != nullptr, error);
   }
 
   GlFunctions& gl_;
@@ -589,6 +597,98 @@ ShadeRun shade_glsl_per_fragment(const Script& script, const GlslRenderOptions& 
         }
         return std::string();
       });
+}
+
+GlslThroughput glsl_throughput(LightingMode mode, const LightingState& state, const glm::mat4& modelview,
+                               std::size_t count, const float* positions, const float* normals, const float* colors,
+                               int repetitions, int size) {
+  GlslThroughput result;
+  setenv("LP_NUM_THREADS", "1", 0);  // as for OSMesa's fixed function: one core
+  GlslRenderOptions o;
+  o.mode = mode;
+  o.width = o.height = mode == LightingMode::PerFragment ? size : 1;
+  std::string renderer;
+  result.error = in_glsl_context(o, renderer, [&](GlFunctions& gl, auto) -> std::string {
+    GlFunctions::current = &gl;
+    GlslOptions go;
+    go.dialect = o.dialect;
+    go.mode = mode;
+    go.max_lights = static_cast<int>(state.lights.size());
+    const ShadingKey key = make_key(state);
+    GlslCache cache;
+    const GlslProgram& generated = cache.get(key, go);
+    std::string error;
+    const GLuint program = build_program(gl, generated, false, error);
+    if (!error.empty()) return error;
+    gl.UseProgram(program);
+    GlslUniforms uniforms = make_uniforms(state, key, modelview, glm::mat4(1), go);
+
+    // Attributes as separate arrays in one buffer: positions (w = 1), normals, colours.
+    std::vector<float> quad;
+    std::size_t n = count;
+    const float* p = positions;
+    const float* nrm = normals;
+    const float* col = colors;
+    std::vector<float> quad_normals, quad_colors;
+    if (mode == LightingMode::PerFragment) {
+      // Two triangles over the viewport: xy is clip space (the projection is replaced, z = 0),
+      // the lighting sees the state's modelview as usual.
+      const int corner[6] = {0, 1, 2, 0, 2, 3};
+      const float xy[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+      for (int k : corner) {
+        quad.insert(quad.end(), {xy[k][0], xy[k][1], 0.0f});
+        quad_normals.insert(quad_normals.end(), normals + 3 * k, normals + 3 * k + 3);
+        if (colors) quad_colors.insert(quad_colors.end(), colors + 4 * k, colors + 4 * k + 4);
+      }
+      n = 6;
+      p = quad.data();
+      nrm = quad_normals.data();
+      col = colors ? quad_colors.data() : nullptr;
+      uniforms.modelview_projection = glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0), glm::vec4(0, 0, 0, 1));
+    }
+    upload_uniforms(gl.uniform_table(), program, generated, uniforms);
+    GLuint vao = 0, vbo = 0;
+    gl.GenVertexArrays(1, &vao);
+    gl.BindVertexArray(vao);
+    gl.GenBuffers(1, &vbo);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    const std::size_t n_off = n * 3 * sizeof(float), c_off = n * 6 * sizeof(float);
+    std::vector<float> data(p, p + 3 * n);
+    data.insert(data.end(), nrm, nrm + 3 * n);
+    if (col) data.insert(data.end(), col, col + 4 * n);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    gl.VertexAttribPointer(GlslAttributes::kPosition, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl.VertexAttribPointer(GlslAttributes::kNormal, 3, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<void*>(n_off));
+    gl.EnableVertexAttribArray(GlslAttributes::kPosition);
+    gl.EnableVertexAttribArray(GlslAttributes::kNormal);
+    if (col) {
+      gl.VertexAttribPointer(GlslAttributes::kColor, 4, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<void*>(c_off));
+      gl.EnableVertexAttribArray(GlslAttributes::kColor);
+    }
+    auto draw = [&] {
+      if (mode == LightingMode::PerVertex) gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
+      else gl.DrawArrays(GL_TRIANGLES, 0, 6);
+      gl.Finish();
+    };
+    if (mode == LightingMode::PerVertex) gl.Enable(GL_RASTERIZER_DISCARD);
+    else gl.Viewport(0, 0, size, size);
+    draw();  // compiles the shaders' machine code outside the timing
+    double best = 1e30;
+    for (int r = 0; r < repetitions; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      draw();
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    if (gl.GetError() != GL_NO_ERROR) error = "GL error while drawing";
+    gl.Disable(GL_RASTERIZER_DISCARD);
+    gl.DeleteBuffers(1, &vbo);
+    gl.DeleteVertexArrays(1, &vao);
+    gl.DeleteProgram(program);
+    result.best_seconds = best;
+    result.items = mode == LightingMode::PerVertex ? count : static_cast<std::size_t>(size) * static_cast<std::size_t>(size);
+    return error;
+  });
+  return result;
 }
 
 ImageDiff diff_images(const Image& a, const Image& b) {

@@ -66,6 +66,20 @@ ShadeRun shade_glsl(const Script& script, const GlslRenderOptions& options);
 // clipped (w = 0) gives a row of NaN.
 ShadeRun shade_glsl_per_fragment(const Script& script, const GlslRenderOptions& options);
 
+// Throughput of the generated GLSL in OSMesa's context (llvmpipe, one thread), for `ffl bench`.
+// PerVertex: the per-vertex program over `count` vertices from a VBO with GL_RASTERIZER_DISCARD,
+// as OSMesa's fixed function is timed. PerFragment: the per-fragment program over a `size` x
+// `size` quad, one fragment per pixel (its corners take the first four vertices' normals and
+// colours). Each the best of `repetitions` draws, each to glFinish.
+struct GlslThroughput {
+  double best_seconds = 0;
+  std::size_t items = 0;  // vertices or fragments drawn per repetition
+  std::string error;
+};
+GlslThroughput glsl_throughput(LightingMode mode, const LightingState& state, const glm::mat4& modelview,
+                               std::size_t count, const float* positions, const float* normals, const float* colors,
+                               int repetitions, int size = 1024);
+
 // Differences over the pixels that both images cover (alpha > 0 in both); pixels that only one
 // covers are counted apart, since they come from rasterisation, not lighting.
 struct ImageDiff {

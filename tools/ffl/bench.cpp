@@ -21,6 +21,7 @@
 #include "ffl/script.h"
 #include "glm_baseline.h"
 #include "osmesa_throughput.h"
+#include "render.h"
 #include "shade.h"
 
 namespace ffl {
@@ -128,6 +129,7 @@ struct Row {
   std::string config, tier, isa;
   int threads = 1;
   double mvps = 0, osmesa_mvps = 0, max_abs_error = -1;
+  std::string unit = "vertices";  // what mvps counts: glsl-fragment rows count fragments
 };
 
 // Largest error of front (and, two-sided, back) primary colours against long double.
@@ -150,8 +152,9 @@ double error_vs_long_double(const LightingState& s, const glm::mat4& mv, const V
   return worst;
 }
 
-// OSMesa's own error against long double, on a sample read back through feedback.
-double osmesa_error(const Config& cfg, const LightingState& s, const glm::mat4& mv, const Vertices& v, std::size_t n) {
+// The configuration's state followed by the first n vertices as points, for the back ends
+// that read colours back per vertex (OSMesa's feedback, the GLSL paths).
+Script sample_script(const Config& cfg, const Vertices& v, std::size_t n) {
   std::string text = cfg.script + "\nglBegin(GL_POINTS);\n";
   char buf[256];
   for (std::size_t i = 0; i < n; ++i) {
@@ -166,43 +169,82 @@ double osmesa_error(const Config& cfg, const LightingState& s, const glm::mat4& 
     text += buf;
   }
   text += "glEnd();\n";
-  const ShadeRun mesa = shade_osmesa(parse_script(text, cfg.name).script);
-  if (mesa.error || mesa.rows.size() != n) return -1;
-  std::vector<float> front(4 * n), back(4 * n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int c = 0; c < 4; ++c) {
-      front[4 * i + c] = static_cast<float>(mesa.rows[i].front[c]);
-      back[4 * i + c] = static_cast<float>(mesa.rows[i].back[c]);
-    }
-  return error_vs_long_double(s, mv, v, n, front.data(), s.model.two_side ? back.data() : nullptr);
+  return parse_script(text, cfg.name).script;
 }
 
+// A back end's largest error against long double on the sample: front and (two-sided) back
+// primary colours, or with `color_sum` the front colour sum that a fragment gets, primary plus
+// secondary, clamped (what a per-fragment program writes). -1 when the run failed.
+double run_error(const ShadeRun& run, const LightingState& s, const glm::mat4& mv, const Vertices& v, std::size_t n,
+                 bool color_sum = false) {
+  if (run.error || run.rows.size() != n) return -1;
+  double worst = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    VertexInput<long double> in;
+    in.position = Vec4<long double>(v.positions[3 * i], v.positions[3 * i + 1], v.positions[3 * i + 2], 1);
+    in.normal = Vec3<long double>(v.normals[3 * i], v.normals[3 * i + 1], v.normals[3 * i + 2]);
+    if (!v.colors.empty())
+      in.color = Vec4<long double>(v.colors[4 * i], v.colors[4 * i + 1], v.colors[4 * i + 2], v.colors[4 * i + 3]);
+    in.modelview = Mat4<long double>(mv);
+    const LitColors<long double> ref = light_vertex(s, in);
+    Vec4<long double> front = ref.front_primary;
+    if (color_sum) front = glm::min(front + Vec4<long double>(ref.front_secondary, 0), Vec4<long double>(1));
+    for (int c = 0; c < 4; ++c) {
+      worst = std::max(worst, std::abs(double(float(run.rows[i].front[c])) - double(front[c])));
+      if (s.model.two_side && !color_sum)
+        worst = std::max(worst, std::abs(double(float(run.rows[i].back[c])) - double(ref.back_primary[c])));
+    }
+  }
+  return worst;
+}
+
+// Speed (log) against largest error (log), one panel per configuration, one marker per
+// one-thread row: circles for ffl's CPU tiers, squares for OSMesa's fixed function, triangles
+// for the generated GLSL in llvmpipe (per fragment: fragments per second), diamonds for GLM.
 void write_svg(const std::string& path, const std::vector<Row>& rows) {
-  // Speed (Mvertices/s, log) against largest error (log), one marker per (config, tier).
-  const double W = 760, H = 480, L = 70, R = 170, T = 30, B = 50;
-  auto x_of = [&](double e) { return L + (std::log10(std::max(e, 1e-9)) + 9) / 8 * (W - L - R); };
-  auto y_of = [&](double m) { return H - B - (std::log10(std::max(m, 1.0)) - 0) / 4 * (H - T - B); };
-  const char* colors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a"};
+  const double PW = 400, PH = 300, L = 60, T = 40, B = 40, Rm = 20;  // one panel, with margins
+  const double W = 2 * PW, H = 2 * PH + 30;
   std::ofstream out(path + ".tmp");
-  out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' font-family='sans-serif' font-size='12'>\n"
-      << "<rect width='100%' height='100%' fill='white'/>\n"
-      << "<text x='" << L << "' y='18' font-size='14'>ffl bench: speed against largest error vs long double (1 thread)</text>\n";
-  for (int d = -9; d <= -1; ++d)
-    out << "<line x1='" << x_of(std::pow(10, d)) << "' y1='" << T << "' x2='" << x_of(std::pow(10, d)) << "' y2='" << H - B
-        << "' stroke='#eee'/><text x='" << x_of(std::pow(10, d)) - 12 << "' y='" << H - B + 16 << "'>1e" << d << "</text>\n";
-  for (int p = 0; p <= 4; ++p)
-    out << "<line x1='" << L << "' y1='" << y_of(std::pow(10, p)) << "' x2='" << W - R << "' y2='" << y_of(std::pow(10, p))
-        << "' stroke='#eee'/><text x='" << L - 40 << "' y='" << y_of(std::pow(10, p)) + 4 << "'>" << std::pow(10, p) << "</text>\n";
-  out << "<text x='" << (L + W - R) / 2 - 80 << "' y='" << H - 12 << "'>largest |error| (float colours)</text>\n"
-      << "<text x='14' y='" << (T + H - B) / 2 << "' transform='rotate(-90 14 " << (T + H - B) / 2 << ")'>Mvertices/s</text>\n";
+  out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
+      << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n"
+      << "<text x='" << L << "' y='20' font-size='14'>ffl bench: speed against largest error vs long double (1 thread; "
+         "glsl-fragment in Mfragments/s)</text>\n";
   const char* cfg_names[] = {"dir1", "pos1", "spot8", "full8"};
   for (int ci = 0; ci < 4; ++ci) {
-    out << "<text x='" << W - R + 20 << "' y='" << T + 20 + 18 * ci << "' fill='" << colors[ci] << "'>" << cfg_names[ci] << "</text>\n";
+    const double ox = (ci % 2) * PW, oy = 30 + (ci / 2) * PH;
+    auto x_of = [&](double e) { return ox + L + (std::log10(std::clamp(e, 1e-9, 1e-2)) + 9) / 7 * (PW - L - Rm); };
+    auto y_of = [&](double m) { return oy + PH - B - std::log10(std::clamp(m, 1.0, 1e4)) / 4 * (PH - T - B); };
+    out << "<text x='" << ox + L << "' y='" << oy + T - 10 << "' font-size='13' font-weight='bold'>" << cfg_names[ci]
+        << "</text>\n";
+    for (int d = -9; d <= -2; ++d)
+      out << "<line x1='" << x_of(std::pow(10, d)) << "' y1='" << oy + T << "' x2='" << x_of(std::pow(10, d)) << "' y2='"
+          << oy + PH - B << "' stroke='#eee'/><text x='" << x_of(std::pow(10, d)) - 12 << "' y='" << oy + PH - B + 14
+          << "'>1e" << d << "</text>\n";
+    for (int e = 0; e <= 4; ++e)
+      out << "<line x1='" << ox + L << "' y1='" << y_of(std::pow(10, e)) << "' x2='" << ox + PW - Rm << "' y2='"
+          << y_of(std::pow(10, e)) << "' stroke='#eee'/><text x='" << ox + L - 38 << "' y='" << y_of(std::pow(10, e)) + 4
+          << "'>" << std::pow(10, e) << "</text>\n";
+    out << "<text x='" << ox + L + 60 << "' y='" << oy + PH - 8 << "'>largest |error| (float colours)</text>\n"
+        << "<text x='" << ox + 14 << "' y='" << oy + PH / 2 << "' transform='rotate(-90 " << ox + 14 << " " << oy + PH / 2
+        << ")'>Mvertices/s</text>\n";
     for (const Row& r : rows) {
       if (r.config != cfg_names[ci] || r.threads != 1 || r.max_abs_error < 0) continue;
-      const double x = x_of(r.max_abs_error), y = y_of(r.tier == "osmesa" ? r.osmesa_mvps : r.mvps);
-      out << "<circle cx='" << x << "' cy='" << y << "' r='5' fill='" << colors[ci] << "'/>"
-          << "<text x='" << x + 7 << "' y='" << y - 5 << "' font-size='10'>" << r.tier << "</text>\n";
+      const double x = x_of(r.max_abs_error), y = y_of(r.mvps);
+      if (r.tier == "osmesa")
+        out << "<rect x='" << x - 5 << "' y='" << y - 5 << "' width='10' height='10' fill='#d95f02'/>";
+      else if (r.tier.rfind("glsl", 0) == 0)
+        out << "<polygon points='" << x << "," << y - 6 << " " << x - 6 << "," << y + 5 << " " << x + 6 << "," << y + 5
+            << "' fill='#7570b3'/>";
+      else if (r.tier == "glm")
+        out << "<polygon points='" << x << "," << y - 6 << " " << x + 6 << "," << y << " " << x << "," << y + 6 << " "
+            << x - 6 << "," << y << "' fill='#666'/>";
+      else
+        out << "<circle cx='" << x << "' cy='" << y << "' r='5' fill='#1b9e77'/>";
+      // OSMesa and the GLSL rows tend to sit together: their labels go above, left and below.
+      const bool left = r.tier == "glsl-vertex";
+      const double dy = r.tier == "osmesa" ? -6 : (r.tier == "glsl-fragment" ? 14 : 4);
+      out << "<text x='" << (left ? x - 8 : x + 8) << "' y='" << y + dy << "'" << (left ? " text-anchor='end'" : "")
+          << ">" << r.tier << "</text>\n";
     }
   }
   out << "</svg>\n";
@@ -246,7 +288,7 @@ int run_bench(const std::vector<std::string_view>& args) {
     std::cerr << "ffl bench: need --vertices >= 1024, --threads >= 1, --repetitions >= 1, --rounds >= 1\n";
     return 2;
   }
-  constexpr std::size_t kErrorSample = 20000, kOsmesaSample = 400;
+  constexpr std::size_t kErrorSample = 20000, kSample = 400;
   std::vector<Row> rows;
   const double bandwidth = copy_bandwidth_bytes_per_s();
   double dir1_bytes_per_s = 0;
@@ -273,7 +315,8 @@ int run_bench(const std::vector<std::string_view>& args) {
     std::vector<Timed> timed;
     std::vector<float> fp(4 * vertices), bp(4 * vertices), fs(4 * vertices), bs(4 * vertices);
     const float* back = state.model.two_side ? bp.data() : nullptr;
-    std::string osmesa_failure;
+    std::string osmesa_failure, glsl_failure;
+    const Script sample_points = sample_script(cfg, v, kSample);
     if (with_osmesa)
       timed.push_back({{cfg.name, "osmesa", "llvmpipe", 1}, [&] {
                          const ThroughputResult t = osmesa_vertex_throughput(parsed.script, vertices, v.positions.data(),
@@ -281,7 +324,26 @@ int run_bench(const std::vector<std::string_view>& args) {
                          if (!t.error.empty()) osmesa_failure = t.error;
                          return t.error.empty() ? t.best_seconds : 1e30;
                        },
-                       [&] { return osmesa_error(cfg, state, mv, v, kOsmesaSample); }});
+                       [&] { return run_error(shade_osmesa(sample_points), state, mv, v, kSample); }});
+    // The generated GLSL in the same llvmpipe: per vertex over the same vertices, per fragment
+    // over a quad of as many fragments (its rows count fragments).
+    for (LightingMode mode : {LightingMode::PerVertex, LightingMode::PerFragment}) {
+      if (!with_osmesa) break;
+      const bool per_vertex = mode == LightingMode::PerVertex;
+      const int side = static_cast<int>(std::lround(std::sqrt(double(vertices))));
+      timed.push_back({{cfg.name, per_vertex ? "glsl-vertex" : "glsl-fragment", "llvmpipe", 1, 0, 0, -1,
+                        per_vertex ? "vertices" : "fragments"},
+                       [&, mode, side] {
+                         const GlslThroughput t = glsl_throughput(mode, state, mv, vertices, v.positions.data(),
+                                                                  v.normals.data(), colors, repetitions, side);
+                         if (!t.error.empty()) glsl_failure = t.error;
+                         return t.error.empty() ? t.best_seconds * double(vertices) / double(t.items) : 1e30;
+                       },
+                       [&, per_vertex] {
+                         return per_vertex ? run_error(shade_glsl(sample_points, {}), state, mv, v, kSample)
+                                           : run_error(shade_glsl_per_fragment(sample_points, {}), state, mv, v, kSample, true);
+                       }});
+    }
     auto glm_loop = [&] {
       glm_light_vertices(state, mv, vertices, v.positions.data(), v.normals.data(), colors, fp.data(), bp.data());
     };
@@ -309,6 +371,7 @@ int run_bench(const std::vector<std::string_view>& args) {
     for (int round = 0; round < rounds; ++round)
       for (Timed& t : timed) t.best = std::min(t.best, t.seconds());
     if (!osmesa_failure.empty()) std::cerr << "bench: OSMesa: " << osmesa_failure << "\n";
+    if (!glsl_failure.empty()) std::cerr << "bench: GLSL: " << glsl_failure << "\n";
     const double osmesa_mvps = with_osmesa && osmesa_failure.empty() ? vertices / timed.front().best / 1e6 : 0;
     for (Timed& t : timed) {
       t.row.mvps = vertices / t.best / 1e6;
@@ -325,10 +388,10 @@ int run_bench(const std::vector<std::string_view>& args) {
   std::filesystem::create_directories(out_dir);
   {
     std::ofstream csv(out_dir + "/bench.csv.tmp");
-    csv << "config,tier,isa,threads,mvertices_per_s,osmesa_mvertices_per_s,max_abs_error\n";
+    csv << "config,tier,isa,threads,mvertices_per_s,osmesa_mvertices_per_s,max_abs_error,unit\n";
     for (const Row& r : rows)
       csv << r.config << ',' << r.tier << ',' << r.isa << ',' << r.threads << ',' << r.mvps << ',' << r.osmesa_mvps << ','
-          << r.max_abs_error << '\n';
+          << r.max_abs_error << ',' << r.unit << '\n';
     csv.close();
     std::filesystem::rename(out_dir + "/bench.csv.tmp", out_dir + "/bench.csv");
   }
@@ -344,22 +407,25 @@ int run_bench(const std::vector<std::string_view>& args) {
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const Row& r = rows[i];
       std::printf("  {\"config\": \"%s\", \"tier\": \"%s\", \"isa\": \"%s\", \"threads\": %d, \"mvertices_per_s\": %.4g, "
-                  "\"osmesa_mvertices_per_s\": %.4g, \"max_abs_error\": %.3g}%s\n",
+                  "\"osmesa_mvertices_per_s\": %.4g, \"max_abs_error\": %.3g, \"unit\": \"%s\"}%s\n",
                   r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads, r.mvps, r.osmesa_mvps, r.max_abs_error,
-                  i + 1 < rows.size() ? "," : "");
+                  r.unit.c_str(), i + 1 < rows.size() ? "," : "");
     }
     std::cout << "]\n";
     return 0;
   }
-  std::printf("\n%-6s %-7s %-9s %7s %12s %10s %12s\n", "config", "tier", "isa", "threads", "Mvertices/s", "x OSMesa",
+  std::printf("\n%-6s %-13s %-9s %7s %12s %10s %12s\n", "config", "tier", "isa", "threads", "Mvertices/s", "x OSMesa",
               "max |error|");
-  for (const Row& r : rows)
-    std::printf("%-6s %-7s %-9s %7d %12.1f %10.2f %12.3g\n", r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads,
-                r.tier == "osmesa" ? r.osmesa_mvps : r.mvps, r.osmesa_mvps > 0 ? r.mvps / r.osmesa_mvps : 0.0,
-                r.max_abs_error);
+  for (const Row& r : rows) {
+    char ratio[16] = "";  // a fragment rate is not a vertex rate: no ratio
+    if (r.osmesa_mvps > 0 && r.unit == "vertices") std::snprintf(ratio, sizeof ratio, "%.2f", r.mvps / r.osmesa_mvps);
+    std::printf("%-6s %-13s %-9s %7d %12.1f %10s %12.3g%s\n", r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads,
+                r.mvps, ratio, r.max_abs_error, r.unit == "vertices" ? "" : "  (Mfragments/s)");
+  }
   std::printf("\n%zu vertices per configuration, best of %d alternating rounds of best of %d; errors against long "
-              "double on %zu vertices (OSMesa: %zu, read back by feedback).\n", vertices, rounds, repetitions,
-              std::min(kErrorSample, vertices), kOsmesaSample);
+              "double on %zu vertices (OSMesa and GLSL: %zu, read back by feedback, transform feedback and one-pixel "
+              "draws; glsl-fragment: the colour sum).\n", vertices, rounds, repetitions, std::min(kErrorSample, vertices),
+              kSample);
   std::printf("copy bandwidth, one core: %.1f GB/s; dir1 exact moves %.0f B/vertex (reads a 12-byte normal, writes a "
               "16-byte colour; a directional light's single-light pass reads no position): %.1f GB/s = %.0f%% of it\n",
               bandwidth / 1e9, kDir1BytesPerVertex, dir1_bytes_per_s / 1e9, 100 * dir1_bytes_per_s / bandwidth);
