@@ -115,13 +115,13 @@ double cone_tolerance(Tier tier) {
   return 0;
 }
 
-BlockFunction block_for(Isa isa, Tier tier, bool lighting) {
+IsaKernels kernels_for(Isa isa, Tier tier, bool lighting) {
   switch (isa) {
 #if defined(FFL_HAVE_X86_KERNELS)
-    case Isa::Avx2: return block_function_avx2(tier, lighting);
-    case Isa::Avx512: return block_function_avx512(tier, lighting);
+    case Isa::Avx2: return kernels_avx2(tier, lighting);
+    case Isa::Avx512: return kernels_avx512(tier, lighting);
 #endif
-    default: return block_function_baseline(tier, lighting);
+    default: return kernels_baseline(tier, lighting);
   }
 }
 
@@ -213,7 +213,9 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
     // Float tiers only: GCC 12 does not vectorise the pass's interleaved float-to-double loads.
     p.one_light = tier != Tier::Double && p.faces == 1 && !spot && !p.local_viewer && !l.zero_k0 && !p.color_material[0].any();
   }
-  p.block = block_for(p.isa, tier, p.lighting);
+  const IsaKernels kernels = kernels_for(p.isa, tier, p.lighting);
+  p.block = kernels.block;
+  p.one_light_for = kernels.one_light;
   p.state = s;
   p.modelview_f = modelview;
   *plan_ = std::move(p);
@@ -255,6 +257,9 @@ void light_with_reference(const BatchPlanData& p, const BatchInput& in, std::siz
 void BatchLighter::run(const BatchInput& input, const BatchOutput& output, int threads) const {
   const BatchPlanData& p = *plan_;
   const std::size_t blocks = (input.count + kBlockSize - 1) / kBlockSize;
+  BlockFunction block = p.block;  // chosen once per call, from the plan and the buffers' layout
+  if (p.one_light && p.one_light_for)
+    if (const BlockFunction one_light = p.one_light_for(p, input, output)) block = one_light;
   auto work = [&](std::size_t first_block, std::size_t end_block) {
     for (std::size_t blk = first_block; blk < end_block; ++blk) {
       const std::size_t first = blk * kBlockSize;
@@ -262,7 +267,7 @@ void BatchLighter::run(const BatchInput& input, const BatchOutput& output, int t
       if (p.reference_only && p.lighting) {
         for (std::size_t v = first; v < first + n; ++v) light_with_reference(p, input, v, output);
       } else {
-        p.block(p, input, first, n, output);
+        block(p, input, first, n, output);
       }
     }
   };

@@ -456,35 +456,31 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
       if (needs_reference(i)) light_with_reference(p, in, first + i, out);
 }
 
-// The single-light pass for this plan and these buffers, or null where run_block must do it.
+// The single-light pass for this plan and these buffers, or null where run_block must do it
+// (an OneLightChooser; the double tier has none, see BatchPlanData::one_light).
 template <class T, Tier kTier>
 BlockFunction one_light_function(const BatchPlanData& p, const BatchInput& in, const BatchOutput& out) {
-  if constexpr (kTier == Tier::Double) {  // see BatchPlanData::one_light
+  if (!p.one_light || in.position[3].data != nullptr) return nullptr;
+  if (out.front_secondary || out.back_secondary || out.front_primary_rgba8 || out.back_primary_rgba8 ||
+      out.front_secondary_rgba8 || out.back_secondary_rgba8 || !(out.front_primary || out.back_primary))
     return nullptr;
-  } else {
-    if (!p.one_light || in.position[3].data != nullptr) return nullptr;
-    if (out.front_secondary || out.back_secondary || out.front_primary_rgba8 || out.back_primary_rgba8 ||
-        out.front_secondary_rgba8 || out.back_secondary_rgba8 || !(out.front_primary || out.back_primary))
-      return nullptr;
-    const PlannedLight& l = p.lights.front();
-    const bool positional = (l.kernel & 1) != 0, specular = (l.kernel & 4) != 0;
-    const Layout normals = layout_of(in.normal, 3);
-    const Layout positions = positional ? layout_of(in.position, 3) : normals;
-    if (normals == Layout::Other || positions != normals) return nullptr;
-    const int index = int(positional) | int(specular) << 1 | int(p.normalize) << 2 | int(normals == Layout::Aos) << 3;
-    static constexpr auto kTable = []<int... kI>(std::integer_sequence<int, kI...>) {
-      return std::array<BlockFunction, sizeof...(kI)>{
-          &one_light_block<T, kTier, (kI & 1) != 0, (kI & 2) != 0, (kI & 4) != 0, (kI & 8) != 0>...};
-    }(std::make_integer_sequence<int, 16>());
-    return kTable[static_cast<std::size_t>(index)];
-  }
+  const PlannedLight& l = p.lights.front();
+  const bool positional = (l.kernel & 1) != 0, specular = (l.kernel & 4) != 0;
+  const Layout normals = layout_of(in.normal, 3);
+  const Layout positions = positional ? layout_of(in.position, 3) : normals;
+  if (normals == Layout::Other || positions != normals) return nullptr;
+  const int index = int(positional) | int(specular) << 1 | int(p.normalize) << 2 | int(normals == Layout::Aos) << 3;
+  static constexpr auto kTable = []<int... kI>(std::integer_sequence<int, kI...>) {
+    return std::array<BlockFunction, sizeof...(kI)>{
+        &one_light_block<T, kTier, (kI & 1) != 0, (kI & 2) != 0, (kI & 4) != 0, (kI & 8) != 0>...};
+  }(std::make_integer_sequence<int, 16>());
+  return kTable[static_cast<std::size_t>(index)];
 }
 
 template <class T, Tier kTier>
 void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, std::size_t n, const BatchOutput& out) {
   using M = Math<T, kTier>;
   static constexpr auto kKernels = make_kernel_table<T, kTier>(std::make_integer_sequence<int, 64>());
-  if (const BlockFunction one_light = one_light_function<T, kTier>(p, in, out)) return one_light(p, in, first, n, out);
   Block<T>& b = thread_block<T>();
 
   // 1. Copy the block's attributes into SoA arrays (strided reads, whatever the layout), then
@@ -681,14 +677,14 @@ void pass_through_block(const BatchPlanData&, const BatchInput& in, std::size_t 
 
 }  // namespace
 
-BlockFunction block_function(Tier tier, bool lighting) {
-  if (!lighting) return &pass_through_block;
+IsaKernels kernels(Tier tier, bool lighting) {
+  if (!lighting) return {&pass_through_block, nullptr};
   switch (tier) {
-    case Tier::Double: return &run_block<double, Tier::Double>;
-    case Tier::Exact: return &run_block<float, Tier::Exact>;
-    case Tier::Fast: return &run_block<float, Tier::Fast>;
+    case Tier::Double: return {&run_block<double, Tier::Double>, nullptr};
+    case Tier::Exact: return {&run_block<float, Tier::Exact>, &one_light_function<float, Tier::Exact>};
+    case Tier::Fast: return {&run_block<float, Tier::Fast>, &one_light_function<float, Tier::Fast>};
   }
-  return nullptr;
+  return {};
 }
 
 }  // namespace ffl::FFL_KERNEL_NAMESPACE

@@ -3,5 +3,5 @@
 #include "batch_kernel-inl.h"
 
 namespace ffl {
-BlockFunction block_function_avx2(Tier tier, bool lighting) { return isa_avx2::block_function(tier, lighting); }
+IsaKernels kernels_avx2(Tier tier, bool lighting) { return isa_avx2::kernels(tier, lighting); }
 }  // namespace ffl

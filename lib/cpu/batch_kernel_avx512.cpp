@@ -3,5 +3,5 @@
 #include "batch_kernel-inl.h"
 
 namespace ffl {
-BlockFunction block_function_avx512(Tier tier, bool lighting) { return isa_avx512::block_function(tier, lighting); }
+IsaKernels kernels_avx512(Tier tier, bool lighting) { return isa_avx512::kernels(tier, lighting); }
 }  // namespace ffl

@@ -3,5 +3,5 @@
 #include "batch_kernel-inl.h"
 
 namespace ffl {
-BlockFunction block_function_baseline(Tier tier, bool lighting) { return isa_baseline::block_function(tier, lighting); }
+IsaKernels kernels_baseline(Tier tier, bool lighting) { return isa_baseline::kernels(tier, lighting); }
 }  // namespace ffl

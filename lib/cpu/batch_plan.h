@@ -28,6 +28,8 @@ struct PlannedLight {
 struct BatchPlanData;
 using BlockFunction = void (*)(const BatchPlanData&, const BatchInput&, std::size_t first, std::size_t count,
                                const BatchOutput&);
+// The single-light pass for these buffers, or null where their layout needs the block kernels.
+using OneLightChooser = BlockFunction (*)(const BatchPlanData&, const BatchInput&, const BatchOutput&);
 
 struct BatchPlanData {
   Tier tier = Tier::Exact;
@@ -51,8 +53,10 @@ struct BatchPlanData {
   std::vector<PlannedLight> lights;
   BlockFunction block = nullptr;
   // One light, directional or positional without a spot, one face, no colour material, no
-  // k0 = 0, a float tier: the kernels' single-light pass can light it (one_light_block).
+  // k0 = 0, a float tier: the kernels' single-light pass can light it (one_light_block), and
+  // run() asks one_light_for once per call whether the buffers' layout allows it.
   bool one_light = false;
+  OneLightChooser one_light_for = nullptr;
   // Vertices whose eye-space position or normal leaves [kSafeMin, kSafeMax] (the sum of its
   // absolute components; or is not finite, or has w = 0) are relit by the scalar reference in
   // the tier's precision: there the kernels' squared lengths would overflow or underflow.
@@ -75,11 +79,15 @@ void light_with_reference(const BatchPlanData& p, const BatchInput& in, std::siz
 // Number of vertices a block function handles at most in one call.
 inline constexpr std::size_t kBlockSize = 256;
 
-// The per-ISA entry points; each returns the block function for a tier (or the pass-through
-// when lighting is off).
-BlockFunction block_function_baseline(Tier tier, bool lighting);
-BlockFunction block_function_avx2(Tier tier, bool lighting);
-BlockFunction block_function_avx512(Tier tier, bool lighting);
+// The per-ISA entry points: for a tier, the block function (the pass-through when lighting is
+// off) and the single-light pass's chooser (null for the double tier).
+struct IsaKernels {
+  BlockFunction block = nullptr;
+  OneLightChooser one_light = nullptr;
+};
+IsaKernels kernels_baseline(Tier tier, bool lighting);
+IsaKernels kernels_avx2(Tier tier, bool lighting);
+IsaKernels kernels_avx512(Tier tier, bool lighting);
 
 // The light-kernel index for a light's key bits (what the kernel specialises on).
 int light_kernel_index(bool positional, bool spot, bool specular, bool local_viewer, bool two_side,
