@@ -13,7 +13,11 @@ namespace ffl::fast_math {
 // log2(m) = u * P(u), u = m - 1, with P a Chebyshev fit of log2(1 + u) / u on that range
 // (tools: a plain Chebyshev interpolation, coefficients rounded to float). No division, so it
 // vectorises into multiply-adds. Exact (degree 8): |error| <= 2e-8 + |u| * 4e-8. Fast (degree 5):
-// |error| <= 3.8e-6, relative to u: 7.6e-6.
+// |error| <= 3.8e-6, relative to u: 7.6e-6. The exact polynomials here and in exp2 are
+// evaluated in Estrin's scheme (pairs, then powers of u) but for their last step: about half
+// Horner's chain of dependent multiply-adds, which made the single-light pass (one such chain
+// per vertex) 12% faster, while pow's own error (x in [0.9, 1], exponents 8 to 128) went from
+// 6.5e-8 to 8.1e-8 only; the fast tier's short polynomials gain nothing from it.
 template <bool Exact>
 inline float log2_positive(float x) {
   // Integer steps only: offset by sqrt(1/2)'s bits, the exponent field is e and the rest is m's
@@ -24,12 +28,16 @@ inline float log2_positive(float x) {
   const float m = std::bit_cast<float>((t & 0x007fffff) + kSqrtHalfBits);
   const float u = m - 1.0f;
   float p;
-  if constexpr (Exact)
-    p = 1.44269502f + u * (-0.721347332f + u * (0.480910599f + u * (-0.360704839f + u * (0.287918329f +
-        u * (-0.238920346f + u * (0.215669855f + u * (-0.207421035f + u * 0.126148462f)))))));
-  else
+  if constexpr (Exact) {
+    // Estrin's scheme for all but the leading term, which Horner's keeps to one rounding.
+    const float u2 = u * u, u4 = u2 * u2;
+    const float p12 = -0.721347332f + u * 0.480910599f, p34 = -0.360704839f + u * 0.287918329f;
+    const float p56 = -0.238920346f + u * 0.215669855f, p78 = -0.207421035f + u * 0.126148462f;
+    p = 1.44269502f + u * ((p12 + u2 * p34) + u4 * (p56 + u2 * p78));
+  } else {
     p = 1.44270182f + u * (-0.721208453f + u * (0.479793876f + u * (-0.366413265f + u * (0.318407118f +
         u * -0.206858128f))));
+  }
   return static_cast<float>(e) + u * p;
 }
 
@@ -43,11 +51,15 @@ inline float exp2_clamped(float z) {
   const float r = shifted - 12582912.0f;
   const float f = z - r;
   float p;
-  if constexpr (Exact)
-    p = 1.0f + f * (0.693147181f + f * (0.240226507f + f * (0.0555041087f + f * (0.00961812911f +
-        f * (0.00133335581f + f * (0.000154035304f + f * 0.0000152527338f))))));
-  else
+  if constexpr (Exact) {
+    // Estrin's scheme for all but the last step, which Horner's keeps to one rounding near 1.
+    const float f2 = f * f, f4 = f2 * f2;
+    const float q12 = 0.693147181f + f * 0.240226507f, q34 = 0.0555041087f + f * 0.00961812911f;
+    const float q56 = 0.00133335581f + f * 0.000154035304f;
+    p = 1.0f + f * ((q12 + f2 * q34) + f4 * (q56 + f2 * 0.0000152527338f));
+  } else {
     p = 1.0f + f * (0.693147181f + f * (0.240226507f + f * (0.0555041087f + f * 0.00961812911f)));
+  }
   // 2^r from those bits, shifted into the exponent field (the constant's own bits shift out),
   // rather than a float-to-int conversion.
   const std::uint32_t scale_bits = (std::bit_cast<std::uint32_t>(shifted) << 23) + (127u << 23);
