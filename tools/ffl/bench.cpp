@@ -271,12 +271,15 @@ int run_bench(const std::vector<std::string_view>& args) {
     else if (args[i] == "-h" || args[i] == "--help") {
       std::cout << "usage: ffl bench [--json] [--vertices N] [--threads N] [--repetitions N] [--rounds N] [--out DIR]\n"
                    "                 [--no-osmesa]\n"
-                   "  Times every tier (double, exact, fast), a plain GLM loop and OSMesa's fixed-function\n"
-                   "  vertex stage on the same vertices for dir1, pos1, spot8 and full8; prints each one's\n"
-                   "  largest error against long double; writes DIR/bench.csv and DIR/bench.svg.\n"
+                   "  Times every tier (double, exact, fast), a plain GLM loop, OSMesa's fixed-function\n"
+                   "  vertex stage and ffl's generated GLSL in the same llvmpipe (per vertex, and per\n"
+                   "  fragment over a quad of as many fragments) on the same vertices for dir1, pos1,\n"
+                   "  spot8 and full8; prints each one's largest error against long double; writes\n"
+                   "  DIR/bench.csv and DIR/bench.svg (one panel per configuration).\n"
                    "  Each configuration's measurements run in alternating rounds, each best of the\n"
                    "  repetitions, and keep their best, so that a busy spell on a shared machine slows\n"
                    "  OSMesa and ffl alike rather than one of them.\n"
+                   "  --no-osmesa leaves out OSMesa and the GLSL rows (no GL context at all).\n"
                    "  Defaults: 1,000,000 vertices, threads 1 and 2, 3 rounds of best of 5, DIR = out.\n";
       return 0;
     } else {

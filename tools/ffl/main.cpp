@@ -39,7 +39,8 @@ commands:
         --strict            exit 3 if any call raised a GL error
   bench [--json] [--vertices N] [--threads N] [--repetitions N] [--rounds N] [--out DIR]
         [--no-osmesa]
-        Time the double, exact and fast tiers, a plain GLM loop and OSMesa on the same
+        Time the double, exact and fast tiers, a plain GLM loop, OSMesa's fixed function and
+        the generated GLSL in llvmpipe (per vertex; per fragment, in fragments) on the same
         vertices (dir1, pos1, spot8, full8) in alternating rounds, with each one's largest
         error against long double; check issue #4's targets; write DIR/bench.csv and
         DIR/bench.svg.
