@@ -132,18 +132,24 @@ struct Row {
   std::string unit = "vertices";  // what mvps counts: glsl-fragment rows count fragments
 };
 
+// Vertex i lit by light_vertex<long double>.
+LitColors<long double> long_double_reference(const LightingState& s, const glm::mat4& mv, const Vertices& v,
+                                             std::size_t i) {
+  VertexInput<long double> in;
+  in.position = Vec4<long double>(v.positions[3 * i], v.positions[3 * i + 1], v.positions[3 * i + 2], 1);
+  in.normal = Vec3<long double>(v.normals[3 * i], v.normals[3 * i + 1], v.normals[3 * i + 2]);
+  if (!v.colors.empty())
+    in.color = Vec4<long double>(v.colors[4 * i], v.colors[4 * i + 1], v.colors[4 * i + 2], v.colors[4 * i + 3]);
+  in.modelview = Mat4<long double>(mv);
+  return light_vertex(s, in);
+}
+
 // Largest error of front (and, two-sided, back) primary colours against long double.
 double error_vs_long_double(const LightingState& s, const glm::mat4& mv, const Vertices& v, std::size_t n,
                             const float* front, const float* back) {
   double worst = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    VertexInput<long double> in;
-    in.position = Vec4<long double>(v.positions[3 * i], v.positions[3 * i + 1], v.positions[3 * i + 2], 1);
-    in.normal = Vec3<long double>(v.normals[3 * i], v.normals[3 * i + 1], v.normals[3 * i + 2]);
-    if (!v.colors.empty())
-      in.color = Vec4<long double>(v.colors[4 * i], v.colors[4 * i + 1], v.colors[4 * i + 2], v.colors[4 * i + 3]);
-    in.modelview = Mat4<long double>(mv);
-    const LitColors<long double> ref = light_vertex(s, in);
+    const LitColors<long double> ref = long_double_reference(s, mv, v, i);
     for (int c = 0; c < 4; ++c) {
       worst = std::max(worst, std::abs(double(front[4 * i + c]) - double(ref.front_primary[c])));
       if (back) worst = std::max(worst, std::abs(double(back[4 * i + c]) - double(ref.back_primary[c])));
@@ -180,13 +186,7 @@ double run_error(const ShadeRun& run, const LightingState& s, const glm::mat4& m
   if (run.error || run.rows.size() != n) return -1;
   double worst = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    VertexInput<long double> in;
-    in.position = Vec4<long double>(v.positions[3 * i], v.positions[3 * i + 1], v.positions[3 * i + 2], 1);
-    in.normal = Vec3<long double>(v.normals[3 * i], v.normals[3 * i + 1], v.normals[3 * i + 2]);
-    if (!v.colors.empty())
-      in.color = Vec4<long double>(v.colors[4 * i], v.colors[4 * i + 1], v.colors[4 * i + 2], v.colors[4 * i + 3]);
-    in.modelview = Mat4<long double>(mv);
-    const LitColors<long double> ref = light_vertex(s, in);
+    const LitColors<long double> ref = long_double_reference(s, mv, v, i);
     Vec4<long double> front = ref.front_primary;
     if (color_sum) front = glm::min(front + Vec4<long double>(ref.front_secondary, 0), Vec4<long double>(1));
     for (int c = 0; c < 4; ++c) {
