@@ -156,6 +156,13 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   const T* __restrict cg = b.cg;
   const T* __restrict cb = b.cb;
   const T s_front = T(p.shininess[0]), s_back = T(p.shininess[kTwoSide ? 1 : 0]);
+  auto spot_factor = [&](T x, T y, T z) {
+    const T c = -(x * Sx + y * Sy + z * Sz);
+    return c >= cos_cutoff ? M::pow(c, spot_exponent) : T(0);  // pow(max(c, 0)): cutoff 90 admits c < 0
+  };
+  // A directional light's VP, so its spot factor, is the same at every vertex: computed here,
+  // where inside the loop GCC 12 would not vectorise it.
+  const T directional_spot = kSpot && !kPositional ? spot_factor(Px, Py, Pz) : T(1);
   const T* __restrict vx = b.vx;
   const T* __restrict vy = b.vy;
   const T* __restrict vz = b.vz;
@@ -181,10 +188,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   for (std::size_t i = 0; i < n; ++i) {
     T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
     if constexpr (kPositional) light_vector<M>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, VPx, VPy, VPz, att);
-    if constexpr (kSpot) {
-      const T c = -(VPx * Sx + VPy * Sy + VPz * Sz);
-      att *= c >= cos_cutoff ? M::pow(c, spot_exponent) : T(0);  // pow(max(c, 0)): cutoff 90 admits c < 0
-    }
+    if constexpr (kSpot) att *= kPositional ? spot_factor(VPx, VPy, VPz) : directional_spot;
     const T n_dot_VP = nx[i] * VPx + ny[i] * VPy + nz[i] * VPz;
     T n_dot_h = T(0);
     if constexpr (kSpecular) {
