@@ -22,10 +22,11 @@ template <bool Exact>
 inline float log2_positive(float x) {
   // Integer steps only: offset by sqrt(1/2)'s bits, the exponent field is e and the rest is m's
   // mantissa. (A select on m > sqrt(2) instead made GCC 12 evaluate the polynomial twice.)
-  constexpr std::int32_t kSqrtHalfBits = 0x3f3504f3;
-  const std::int32_t t = std::bit_cast<std::int32_t>(x) - kSqrtHalfBits;
-  const std::int32_t e = t >> 23;  // arithmetic shift: floor(log2(x / sqrt(1/2)))
-  const float m = std::bit_cast<float>((t & 0x007fffff) + kSqrtHalfBits);
+  // Unsigned, so that x <= 0 (sign bit set) wraps instead of overflowing.
+  constexpr std::uint32_t kSqrtHalfBits = 0x3f3504f3;
+  const std::uint32_t t = std::bit_cast<std::uint32_t>(x) - kSqrtHalfBits;
+  const std::int32_t e = static_cast<std::int32_t>(t) >> 23;  // arithmetic: floor(log2(x / sqrt(1/2)))
+  const float m = std::bit_cast<float>((t & 0x007fffffu) + kSqrtHalfBits);
   const float u = m - 1.0f;
   float p;
   if constexpr (Exact) {
