@@ -207,15 +207,14 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
                                   p.color_material[0].any() || p.color_material[1].any());
     p.lights.push_back(l);
   }
-  if (p.lights.size() == 1) {
-    const PlannedLight& l = p.lights.front();
-    const bool spot = (l.kernel & 2) != 0;
-    // Float tiers only: GCC 12 does not vectorise the pass's interleaved float-to-double loads.
-    p.one_light = tier != Tier::Double && p.faces == 1 && !spot && !p.local_viewer && !l.zero_k0 && !p.color_material[0].any();
-  }
   const IsaKernels kernels = kernels_for(p.isa, tier, p.lighting);
   p.block = kernels.block;
   p.one_light_for = kernels.one_light;
+  if (p.one_light_for && p.lights.size() == 1) {
+    const PlannedLight& l = p.lights.front();
+    const bool spot = (l.kernel & 2) != 0;
+    p.one_light = p.faces == 1 && !spot && !p.local_viewer && !l.zero_k0 && !p.color_material[0].any();
+  }
   p.state = s;
   p.modelview_f = modelview;
   *plan_ = std::move(p);
@@ -258,7 +257,7 @@ void BatchLighter::run(const BatchInput& input, const BatchOutput& output, int t
   const BatchPlanData& p = *plan_;
   const std::size_t blocks = (input.count + kBlockSize - 1) / kBlockSize;
   BlockFunction block = p.block;  // chosen once per call, from the plan and the buffers' layout
-  if (p.one_light && p.one_light_for)
+  if (p.one_light)
     if (const BlockFunction one_light = p.one_light_for(p, input, output)) block = one_light;
   auto work = [&](std::size_t first_block, std::size_t end_block) {
     for (std::size_t blk = first_block; blk < end_block; ++blk) {

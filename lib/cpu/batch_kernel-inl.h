@@ -9,8 +9,8 @@
 // loops with a runtime branch or a bool select in the body (checked with -fopt-info-vec).
 
 #include <algorithm>
-#include <bit>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -314,8 +314,14 @@ inline bool out_of_safe_range(T a, T b, T c) {
   return huge_or_nan | ((s < T(kSafeMin)) & (s != T(0)));  // no short circuit: it would stop vectorisation
 }
 
+// v clamped to [0, 1]; a NaN stays NaN (a NaN colour input comes out NaN, docs/STABILITY.md).
+template <class T>
+inline T clamp01(T v) {
+  return v < T(0) ? T(0) : (v > T(1) ? T(1) : v);
+}
+
 // v clamped to [0, 1] in integer steps, three operations where GCC 12 makes seven of the float
-// selects: a negative float's sign bit clears it, and non-negative floats order as their bits.
+// selects of clamp01: a negative float's sign bit clears it, and non-negative floats order as their bits.
 // A NaN becomes 0 or 1, so only for values that cannot be NaN unless a relit input was.
 template <class T>
 inline T clamp01_finite(T v) {
@@ -384,8 +390,7 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
     D[c] = T(l.diffuse[0][c]);
     S[c] = T(l.specular[0][c]);
   }
-  const T alpha_raw = T(p.alpha[0]);
-  const T alpha = alpha_raw < T(0) ? T(0) : (alpha_raw > T(1) ? T(1) : alpha_raw);
+  const T alpha = clamp01(T(p.alpha[0]));
   const Stream3<kAos> normal(in.normal, first);
   const Stream3<kAos> position(in.position, first);  // read only for a positional light
   float* __restrict dst = (out.front_primary ? out.front_primary : out.back_primary) + first * 4;
@@ -460,11 +465,11 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
       if (needs_reference(i)) light_with_reference(p, in, first + i, out);
 }
 
-// The single-light pass for this plan and these buffers, or null where run_block must do it
-// (an OneLightChooser; the double tier has none, see BatchPlanData::one_light).
+// The single-light pass for a plan with one_light and these buffers, or null where their layout
+// needs run_block (a OneLightChooser).
 template <class T, Tier kTier>
 BlockFunction one_light_function(const BatchPlanData& p, const BatchInput& in, const BatchOutput& out) {
-  if (!p.one_light || in.position[3].data != nullptr) return nullptr;
+  if (in.position[3].data != nullptr) return nullptr;
   if (out.front_secondary || out.back_secondary || out.front_primary_rgba8 || out.back_primary_rgba8 ||
       out.front_secondary_rgba8 || out.back_secondary_rgba8 || !(out.front_primary || out.back_primary))
     return nullptr;
@@ -567,11 +572,11 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
     T* __restrict bey = b.ey;
     T* __restrict bez = b.ez;
     for (std::size_t i = 0; i < n; ++i) {
-      const T e2 = bvx[i] * bvx[i] + bvy[i] * bvy[i] + bvz[i] * bvz[i];
-      const T inv_e = e2 > T(0) ? M::rsqrt(e2) : T(0);
-      bex[i] = -bvx[i] * inv_e;
-      bey[i] = -bvy[i] * inv_e;
-      bez[i] = -bvz[i] * inv_e;
+      T x = -bvx[i], y = -bvy[i], z = -bvz[i];
+      normalize3<M>(x, y, z);
+      bex[i] = x;
+      bey[i] = y;
+      bez[i] = z;
     }
   }
   if (normalize) {
@@ -621,7 +626,6 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
     T* __restrict sr = b.spec[f][0];
     T* __restrict sg = b.spec[f][1];
     T* __restrict sb = b.spec[f][2];
-    auto clamp01 = [](T v) { return v < T(0) ? T(0) : (v > T(1) ? T(1) : v); };
     for (std::size_t i = 0; i < n; ++i) {
       r[i] = clamp01(r[i] + merge * sr[i]);
       g[i] = clamp01(g[i] + merge * sg[i]);
@@ -645,9 +649,9 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
     const T a_const = T(p.alpha[src]);
     const T* __restrict ca = b.ca;
     if (p.color_material[src].diffuse)
-      for (std::size_t i = 0; i < n; ++i) alpha[i] = ca[i] < T(0) ? T(0) : (ca[i] > T(1) ? T(1) : ca[i]);
+      for (std::size_t i = 0; i < n; ++i) alpha[i] = clamp01(ca[i]);
     else
-      std::fill_n(alpha, n, a_const < T(0) ? T(0) : (a_const > T(1) ? T(1) : a_const));
+      std::fill_n(alpha, n, clamp01(a_const));
     if (pri_out) store_rgba(pri_out + first * 4, b.pri[src][0], b.pri[src][1], b.pri[src][2], alpha, n);
     if (sec_out) store_rgba(sec_out + first * 4, b.spec[src][0], b.spec[src][1], b.spec[src][2], zero, n);
     if (pri8) store_rgba8(pri8 + first * 4, b.pri[src][0], b.pri[src][1], b.pri[src][2], alpha, n);
@@ -684,6 +688,8 @@ void pass_through_block(const BatchPlanData&, const BatchInput& in, std::size_t 
 IsaKernels kernels(Tier tier, bool lighting) {
   if (!lighting) return {&pass_through_block, nullptr};
   switch (tier) {
+    // No single-light pass for double: GCC 12 does not vectorise its float-to-double
+    // interleaved loads, and the block kernels do better.
     case Tier::Double: return {&run_block<double, Tier::Double>, nullptr};
     case Tier::Exact: return {&run_block<float, Tier::Exact>, &one_light_function<float, Tier::Exact>};
     case Tier::Fast: return {&run_block<float, Tier::Fast>, &one_light_function<float, Tier::Fast>};
