@@ -6,12 +6,11 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <vector>
 
 #include "osmesa_reference.h"
+#include "timing.h"
 
 namespace ffl {
 
@@ -53,16 +52,12 @@ ThroughputResult osmesa_vertex_throughput(const Script& state_script, std::size_
   glEnable(GL_RASTERIZER_DISCARD);
   glDrawArrays(GL_POINTS, 0, 1024);  // compile the fixed-function program outside the timing
   glFinish();
-  double best = 1e30;
-  for (int r = 0; r < repetitions; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
+  result.best_seconds = best_seconds_of(repetitions, [&] {
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
     glFinish();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
+  });
   if (glGetError() != GL_NO_ERROR) result.error = "GL error while drawing";
   glDeleteBuffers(1, &vbo);
-  result.best_seconds = best;
   return result;
 }
 

@@ -10,7 +10,6 @@
 #include <png.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +22,7 @@
 #include "ffl/capture.h"
 #include "ffl/cpu.h"
 #include "osmesa_reference.h"
+#include "timing.h"
 
 namespace ffl {
 namespace {
@@ -615,8 +615,7 @@ GlslThroughput glsl_throughput(LightingMode mode, const LightingState& state, co
     go.mode = mode;
     go.max_lights = static_cast<int>(state.lights.size());
     const ShadingKey key = make_key(state);
-    GlslCache cache;
-    const GlslProgram& generated = cache.get(key, go);
+    const GlslProgram generated = generate_glsl(key, go);
     std::string error;
     const GLuint program = build_program(gl, generated, false, error);
     if (!error.empty()) return error;
@@ -666,19 +665,13 @@ GlslThroughput glsl_throughput(LightingMode mode, const LightingState& state, co
       gl.EnableVertexAttribArray(GlslAttributes::kColor);
     }
     auto draw = [&] {
-      if (mode == LightingMode::PerVertex) gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
-      else gl.DrawArrays(GL_TRIANGLES, 0, 6);
+      gl.DrawArrays(mode == LightingMode::PerVertex ? GL_POINTS : GL_TRIANGLES, 0, static_cast<GLsizei>(n));
       gl.Finish();
     };
     if (mode == LightingMode::PerVertex) gl.Enable(GL_RASTERIZER_DISCARD);
     else gl.Viewport(0, 0, size, size);
     draw();  // compiles the shaders' machine code outside the timing
-    double best = 1e30;
-    for (int r = 0; r < repetitions; ++r) {
-      const auto t0 = std::chrono::steady_clock::now();
-      draw();
-      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
+    const double best = best_seconds_of(repetitions, draw);
     if (gl.GetError() != GL_NO_ERROR) error = "GL error while drawing";
     gl.Disable(GL_RASTERIZER_DISCARD);
     gl.DeleteBuffers(1, &vbo);

@@ -3,7 +3,6 @@
 #include "bench.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -23,6 +22,7 @@
 #include "osmesa_throughput.h"
 #include "render.h"
 #include "shade.h"
+#include "timing.h"
 
 namespace ffl {
 namespace {
@@ -104,13 +104,7 @@ Vertices make_vertices(std::size_t n, bool colors) {
 
 double best_seconds(int repetitions, const std::function<void()>& f) {
   f();  // warm caches and page in outputs
-  double best = 1e30;
-  for (int r = 0; r < repetitions; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  return best;
+  return best_seconds_of(repetitions, f);
 }
 
 // What dir1 moves per vertex: its normal in and its RGBA out (BatchLighter's single-light pass
@@ -144,14 +138,18 @@ LitColors<long double> long_double_reference(const LightingState& s, const glm::
   return light_vertex(s, in);
 }
 
-// Largest error of front (and, two-sided, back) primary colours against long double.
+// Largest error of front (and, given, back) primary colours against long double, or with
+// `color_sum` of the front colour sum that a fragment gets, primary plus secondary, clamped
+// (what a per-fragment program writes).
 double error_vs_long_double(const LightingState& s, const glm::mat4& mv, const Vertices& v, std::size_t n,
-                            const float* front, const float* back) {
+                            const float* front, const float* back, bool color_sum = false) {
   double worst = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const LitColors<long double> ref = long_double_reference(s, mv, v, i);
+    Vec4<long double> expected = ref.front_primary;
+    if (color_sum) expected = glm::min(expected + Vec4<long double>(ref.front_secondary, 0), Vec4<long double>(1));
     for (int c = 0; c < 4; ++c) {
-      worst = std::max(worst, std::abs(double(front[4 * i + c]) - double(ref.front_primary[c])));
+      worst = std::max(worst, std::abs(double(front[4 * i + c]) - double(expected[c])));
       if (back) worst = std::max(worst, std::abs(double(back[4 * i + c]) - double(ref.back_primary[c])));
     }
   }
@@ -178,24 +176,19 @@ Script sample_script(const Config& cfg, const Vertices& v, std::size_t n) {
   return parse_script(text, cfg.name).script;
 }
 
-// A back end's largest error against long double on the sample: front and (two-sided) back
-// primary colours, or with `color_sum` the front colour sum that a fragment gets, primary plus
-// secondary, clamped (what a per-fragment program writes). -1 when the run failed.
+// A back end's largest error against long double on the sample (see error_vs_long_double;
+// back colours where two-sided and not `color_sum`). -1 when the run failed.
 double run_error(const ShadeRun& run, const LightingState& s, const glm::mat4& mv, const Vertices& v, std::size_t n,
                  bool color_sum = false) {
   if (run.error || run.rows.size() != n) return -1;
-  double worst = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const LitColors<long double> ref = long_double_reference(s, mv, v, i);
-    Vec4<long double> front = ref.front_primary;
-    if (color_sum) front = glm::min(front + Vec4<long double>(ref.front_secondary, 0), Vec4<long double>(1));
+  std::vector<float> front(4 * n), back(4 * n);
+  for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 4; ++c) {
-      worst = std::max(worst, std::abs(double(float(run.rows[i].front[c])) - double(front[c])));
-      if (s.model.two_side && !color_sum)
-        worst = std::max(worst, std::abs(double(float(run.rows[i].back[c])) - double(ref.back_primary[c])));
+      front[4 * i + c] = static_cast<float>(run.rows[i].front[c]);
+      back[4 * i + c] = static_cast<float>(run.rows[i].back[c]);
     }
-  }
-  return worst;
+  return error_vs_long_double(s, mv, v, n, front.data(), s.model.two_side && !color_sum ? back.data() : nullptr,
+                              color_sum);
 }
 
 // Speed (log) against largest error (log), one panel per configuration, one marker per
