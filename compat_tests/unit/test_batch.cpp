@@ -98,21 +98,33 @@ std::vector<Isa> compiled_isas() {
 
 }  // namespace
 
+// The scene with every shininess and spot exponent rounded to a whole number: the kernels raise
+// to those by repeated squaring, to the others by the polynomial pow.
+Scene with_whole_exponents(Scene s) {
+  for (Material* m : {&s.state.front, &s.state.back}) m->shininess = std::round(m->shininess);
+  for (Light& l : s.state.lights) l.spot_exponent = std::round(l.spot_exponent);
+  s.max_exponent = std::round(s.max_exponent);
+  return s;
+}
+
 TEST_CASE("every tier meets its accuracy contract on every supported ISA", "[batch]") {
   for (Isa isa : compiled_isas()) {
     for (Tier tier : {Tier::Double, Tier::Exact, Tier::Fast}) {
-      double worst = 0, worst_ratio = 0;
-      for (std::uint64_t seed = 1; seed <= 300; ++seed) {
-        const Scene s = scene_for(seed);
-        const double e = batch_error(s, tier, isa);
-        CAPTURE(isa_name(isa), tier_name(tier), seed, s.max_exponent, to_string(make_key(s.state)));
-        CHECK(e <= contract(tier, s.max_exponent));
-        worst = std::max(worst, e);
-        worst_ratio = std::max(worst_ratio, e / contract(tier, s.max_exponent));
+      for (bool whole : {false, true}) {
+        double worst = 0, worst_ratio = 0;
+        for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+          const Scene s = whole ? with_whole_exponents(scene_for(seed)) : scene_for(seed);
+          const double e = batch_error(s, tier, isa);
+          CAPTURE(isa_name(isa), tier_name(tier), seed, whole, s.max_exponent, to_string(make_key(s.state)));
+          CHECK(e <= contract(tier, s.max_exponent));
+          worst = std::max(worst, e);
+          worst_ratio = std::max(worst_ratio, e / contract(tier, s.max_exponent));
+        }
+        test::report_measurement(std::string("batch ") + tier_name(tier) + "/" + isa_name(isa) +
+                                     " vs long double, max abs (300 random scenes, unit normals" +
+                                     (whole ? ", whole exponents)" : ")"),
+                                 worst, "largest fraction of contract " + std::to_string(worst_ratio));
       }
-      test::report_measurement(std::string("batch ") + tier_name(tier) + "/" + isa_name(isa) +
-                                   " vs long double, max abs (300 random scenes, unit normals)",
-                               worst, "largest fraction of contract " + std::to_string(worst_ratio));
     }
   }
 }

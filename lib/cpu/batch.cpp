@@ -166,6 +166,7 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
     store3(p.ambient_material[f], glm::dvec3(glm::dvec4(m.ambient)));
     p.alpha[f] = m.diffuse.a;
     p.shininess[f] = m.shininess;
+    p.shininess_whole[f] = whole_exponent(m.shininess);
   }
 
   for (const LightKey& lk : p.key.lights) {
@@ -191,6 +192,7 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
       store3(l.spot_direction, unit(glm::dvec3(light.spot_direction)));
       l.cos_cutoff = std::cos(double(light.spot_cutoff) * std::numbers::pi / 180.0) - cone_tolerance(tier);
       l.spot_exponent = light.spot_exponent;
+      l.spot_whole = whole_exponent(light.spot_exponent);
     }
     for (int f = 0; f < p.faces; ++f) {
       const Material& m = s.material(f == 1);

@@ -13,6 +13,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -31,13 +32,6 @@ struct Math {
     if constexpr (kTier == Tier::Double) return x > T(0) ? std::pow(x, y) : (y == T(0) ? T(1) : T(0));
     else return fast_math::pow_nonnegative<kTier == Tier::Exact>(x, y);
   }
-  // max(n.h, 0)^s, held at kOverflowLimit (the reference saturates the same products by sign),
-  // so that a light with att * spot = 0 adds exactly 0 (0 * inf would be NaN). It only bites
-  // where a non-unit normal makes n.h > 1.
-  static T specular_power(T n_dot_h, T s) {
-    const T p = pow(n_dot_h, s);
-    return p < T(kOverflowLimit) ? p : T(kOverflowLimit);
-  }
   // Exact: the correctly rounded square root and division (two roundings, about 1 ulp, where
   // three Newton steps gave 2), measured no slower on AVX-512; Fast: two Newton steps.
   static T rsqrt(T x) {
@@ -45,6 +39,47 @@ struct Math {
     else return T(1) / std::sqrt(x);
   }
 };
+
+// out[i] = x[i]^y for bases x[i] >= 0 (0^0 = 1), over a block. A whole exponent
+// (whole_exponent(y) >= 0) goes by repeated squaring: one multiply per step (at most 14, for 127)
+// where pow costs about 25 operations. The steps' roundings add up to (y - 1) roundings relative
+// to the result at most. The squaring chains run in GCC vector types, four registers' worth at a
+// time, and the tail in the same order of operations, so every vertex gets the same bits.
+// x is only read; not const because GCC 12 then warns that a stack array the loop before filled
+// may be uninitialised.
+template <class M, class T>
+void raise(T* __restrict x, T* __restrict out, std::size_t n, T y, int whole) {
+  if (whole < 0) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = M::pow(x[i], y);
+    return;
+  }
+  const unsigned e0 = static_cast<unsigned>(whole);
+  typedef T Vec __attribute__((vector_size(64)));
+  constexpr std::size_t kLanes = sizeof(Vec) / sizeof(T), kChains = 4;
+  std::size_t i = 0;
+  for (; i + kChains * kLanes <= n; i += kChains * kLanes) {
+    Vec p[kChains], r[kChains];
+    for (std::size_t k = 0; k < kChains; ++k) {
+      std::memcpy(&p[k], x + i + k * kLanes, sizeof(Vec));
+      r[k] = Vec{} + T(1);
+    }
+    for (unsigned e = e0; e != 0; e >>= 1) {
+      if (e & 1u)
+        for (std::size_t k = 0; k < kChains; ++k) r[k] *= p[k];
+      if (e > 1u)
+        for (std::size_t k = 0; k < kChains; ++k) p[k] *= p[k];
+    }
+    for (std::size_t k = 0; k < kChains; ++k) std::memcpy(out + i + k * kLanes, &r[k], sizeof(Vec));
+  }
+  for (; i < n; ++i) {
+    T p = x[i], r = T(1);
+    for (unsigned e = e0; e != 0; e >>= 1) {
+      if (e & 1u) r *= p;
+      if (e > 1u) p *= p;
+    }
+    out[i] = r;
+  }
+}
 
 // Scales (x, y, z) to unit length; a zero vector stays zero.
 template <class M, class T>
@@ -87,6 +122,10 @@ struct Block {
   // [face][channel]: primary and specular sums
   alignas(64) T pri[2][3][kBlockSize];
   alignas(64) T spec[2][3][kBlockSize];
+  // One light's factors between light_block's two loops and the powers (raise) between them.
+  alignas(64) T att[kBlockSize], n_dot_VP[kBlockSize];
+  alignas(64) T spot_base[kBlockSize], spot_power[kBlockSize];
+  alignas(64) T specular_base[kBlockSize], specular_power[kBlockSize];
 };
 
 // The three colour terms of one light for one face, each a constant times a per-vertex factor
@@ -141,6 +180,9 @@ template <class T, bool kSpecular, bool kColorMaterial>
   }
 }
 
+// Two loops with the powers between them (raise): the first computes each vertex's attenuation
+// (the spot cone applied, its power not yet), n.VP and the bases of the spot and specular powers;
+// the second combines them. In one loop a whole exponent could not take repeated squaring.
 template <class T, Tier kTier, bool kPositional, bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide,
           bool kColorMaterial>
 void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std::size_t n) {
@@ -156,13 +198,16 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   const T* __restrict cg = b.cg;
   const T* __restrict cb = b.cb;
   const T s_front = T(p.shininess[0]), s_back = T(p.shininess[kTwoSide ? 1 : 0]);
-  auto spot_factor = [&](T x, T y, T z) {
-    const T c = -(x * Sx + y * Sy + z * Sz);
-    return c >= cos_cutoff ? M::pow(c, spot_exponent) : T(0);  // pow(max(c, 0)): cutoff 90 admits c < 0
-  };
+  // The spot cosine, and whether the vertex is inside the cone (cutoff 90 admits c < 0: the
+  // power's base is max(c, 0)).
+  auto spot_cosine = [&](T x, T y, T z) { return -(x * Sx + y * Sy + z * Sz); };
   // A directional light's VP, so its spot factor, is the same at every vertex: computed here,
   // where inside the loop GCC 12 would not vectorise it.
-  const T directional_spot = kSpot && !kPositional ? spot_factor(Px, Py, Pz) : T(1);
+  T directional_spot = T(1);
+  if constexpr (kSpot && !kPositional) {
+    const T c = spot_cosine(Px, Py, Pz);
+    directional_spot = c >= cos_cutoff ? M::pow(c, spot_exponent) : T(0);
+  }
   const T* __restrict vx = b.vx;
   const T* __restrict vy = b.vy;
   const T* __restrict vz = b.vz;
@@ -172,6 +217,51 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   const T* __restrict ex = b.ex;
   const T* __restrict ey = b.ey;
   const T* __restrict ez = b.ez;
+  T* __restrict att_of = b.att;
+  T* __restrict n_dot_VP_of = b.n_dot_VP;
+  T* __restrict spot_base = b.spot_base;
+  T* __restrict specular_base = b.specular_base;
+
+  for (std::size_t i = 0; i < n; ++i) {
+    T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
+    if constexpr (kPositional) light_vector<M>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, VPx, VPy, VPz, att);
+    if constexpr (kSpot && kPositional) {
+      const T c = spot_cosine(VPx, VPy, VPz);
+      att = c >= cos_cutoff ? att : T(0);
+      spot_base[i] = c > T(0) ? c : T(0);
+    }
+    if constexpr (kSpot && !kPositional) att *= directional_spot;
+    const T n_dot_VP = nx[i] * VPx + ny[i] * VPy + nz[i] * VPz;
+    if constexpr (kSpecular) {
+      T hx = Hx, hy = Hy, hz = Hz;
+      if constexpr (kPositional || kLocalViewer) {
+        hx = VPx + (kLocalViewer ? ex[i] : T(0));
+        hy = VPy + (kLocalViewer ? ey[i] : T(0));
+        hz = VPz + (kLocalViewer ? ez[i] : T(1));
+        normalize3<M>(hx, hy, hz);
+      }
+      // A vertex is lit from the front (n.VP > 0), from the back (n.VP < 0, two-sided) or not
+      // at all, so one specular power serves both faces: the lit face's.
+      const T n_dot_h = nx[i] * hx + ny[i] * hy + nz[i] * hz;
+      const T base = kTwoSide && n_dot_VP < T(0) ? -n_dot_h : n_dot_h;
+      specular_base[i] = base > T(0) ? base : T(0);
+    }
+    att_of[i] = att;
+    n_dot_VP_of[i] = n_dot_VP;
+  }
+
+  if constexpr (kSpot && kPositional) raise<M>(spot_base, b.spot_power, n, spot_exponent, l.spot_whole);
+  if constexpr (kSpecular) {
+    if (kTwoSide && s_back != s_front) {  // each vertex the shininess of its lit face
+      for (std::size_t i = 0; i < n; ++i)
+        b.specular_power[i] = M::pow(specular_base[i], n_dot_VP_of[i] < T(0) ? s_back : s_front);
+    } else {
+      raise<M>(specular_base, b.specular_power, n, s_front, p.shininess_whole[0]);
+    }
+  }
+
+  const T* __restrict spot_power = b.spot_power;
+  const T* __restrict specular_power = b.specular_power;
   T* __restrict fr = b.pri[0][0];
   T* __restrict fg = b.pri[0][1];
   T* __restrict fb = b.pri[0][2];
@@ -184,34 +274,14 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   T* __restrict ksr = b.spec[1][0];
   T* __restrict ksg = b.spec[1][1];
   T* __restrict ksb = b.spec[1][2];
-
   for (std::size_t i = 0; i < n; ++i) {
-    T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
-    if constexpr (kPositional) light_vector<M>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, VPx, VPy, VPz, att);
-    if constexpr (kSpot) att *= kPositional ? spot_factor(VPx, VPy, VPz) : directional_spot;
-    const T n_dot_VP = nx[i] * VPx + ny[i] * VPy + nz[i] * VPz;
-    T n_dot_h = T(0);
-    if constexpr (kSpecular) {
-      T hx = Hx, hy = Hy, hz = Hz;
-      if constexpr (kPositional || kLocalViewer) {
-        hx = VPx + (kLocalViewer ? ex[i] : T(0));
-        hy = VPy + (kLocalViewer ? ey[i] : T(0));
-        hz = VPz + (kLocalViewer ? ez[i] : T(1));
-        normalize3<M>(hx, hy, hz);
-      }
-      n_dot_h = nx[i] * hx + ny[i] * hy + nz[i] * hz;
-    }
-    // A vertex is lit from the front (n.VP > 0), from the back (n.VP < 0, two-sided) or not at
-    // all, so one specular power serves both faces: the lit face's, with its shininess.
+    const T att = kSpot && kPositional ? att_of[i] * spot_power[i] : att_of[i];
+    const T n_dot_VP = n_dot_VP_of[i];
+    // Held at kOverflowLimit (the reference saturates the same products by sign), so that a
+    // light with att * spot = 0 adds exactly 0 (0 * inf would be NaN). It only bites where a
+    // non-unit normal makes n.h > 1.
     T power = T(0);
-    if constexpr (kSpecular) {
-      if constexpr (kTwoSide) {
-        const bool back_lit = n_dot_VP < T(0);
-        power = M::specular_power(back_lit ? -n_dot_h : n_dot_h, back_lit ? s_back : s_front);
-      } else {
-        power = M::specular_power(n_dot_h, s_front);
-      }
-    }
+    if constexpr (kSpecular) power = specular_power[i] < T(kOverflowLimit) ? specular_power[i] : T(kOverflowLimit);
     {
       const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
       const T spec = kSpecular && n_dot_VP > T(0) ? power : T(0);
@@ -396,7 +466,10 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
   float* __restrict dst = (out.front_primary ? out.front_primary : out.back_primary) + first * 4;
   // Colours go out through SoA arrays: written interleaved from this loop, GCC 12 stores them
   // element by element.
+  // With specular, a holds the specular term's factor until the alpha goes in, and the powers
+  // (raise) come between two loops.
   alignas(64) T r[kBlockSize], g[kBlockSize], bl[kBlockSize], a[kBlockSize];
+  alignas(64) T specular_base[kSpecular ? kBlockSize : 1], specular_power[kSpecular ? kBlockSize : 1];
 
   auto eye_normal = [&](std::size_t i, T& x, T& y, T& z) {
     const T a = T(normal(0, i)), b = T(normal(1, i)), c = T(normal(2, i));
@@ -445,16 +518,31 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
     relight_count += bad ? 1 : 0;
     const T n_dot_VP = nx * VPx + ny * VPy + nz * VPz;
     const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
-    T k = T(0);
-    if constexpr (kSpecular) {
-      const T spec = n_dot_VP > T(0) ? M::specular_power(nx * hx + ny * hy + nz * hz, shininess) : T(0);
-      const T k_raw = att * spec;
-      k = k_raw < T(kOverflowLimit) ? k_raw : T(kOverflowLimit);
+    auto unlit_channel = [&](int c) { return E[c] + att * (A[c] + diff * D[c]); };
+    if constexpr (kSpecular) {  // clamped in the second loop, once the specular term is in
+      r[i] = unlit_channel(0);
+      g[i] = unlit_channel(1);
+      bl[i] = unlit_channel(2);
+      a[i] = n_dot_VP > T(0) ? att : T(0);  // the specular term's factor
+      const T n_dot_h = nx * hx + ny * hy + nz * hz;
+      specular_base[i] = n_dot_h > T(0) ? n_dot_h : T(0);
+    } else {
+      r[i] = clamp01_finite(unlit_channel(0));
+      g[i] = clamp01_finite(unlit_channel(1));
+      bl[i] = clamp01_finite(unlit_channel(2));
     }
-    auto channel = [&](int c) { return clamp01_finite((E[c] + att * (A[c] + diff * D[c])) + merge * (k * S[c])); };
-    r[i] = channel(0);
-    g[i] = channel(1);
-    bl[i] = channel(2);
+  }
+  if constexpr (kSpecular) {
+    raise<M>(specular_base, specular_power, n, shininess, p.shininess_whole[0]);
+    for (std::size_t i = 0; i < n; ++i) {
+      // held at kOverflowLimit as in light_block
+      const T power = specular_power[i] < T(kOverflowLimit) ? specular_power[i] : T(kOverflowLimit);
+      const T k_raw = a[i] * power;
+      const T k = k_raw < T(kOverflowLimit) ? k_raw : T(kOverflowLimit);
+      r[i] = clamp01_finite(r[i] + merge * (k * S[0]));
+      g[i] = clamp01_finite(g[i] + merge * (k * S[1]));
+      bl[i] = clamp01_finite(bl[i] + merge * (k * S[2]));
+    }
   }
   std::fill_n(a, n, alpha);
   store_rgba(dst, r, g, bl, a, n);

@@ -18,6 +18,7 @@ struct PlannedLight {
   double half[3] = {};       // directional with an infinite viewer: unit(VP + (0,0,1))
   double spot_direction[3] = {};  // unit
   double cos_cutoff = -2, spot_exponent = 0;
+  int spot_whole = 0;        // spot_exponent if it is a whole number in [0, 128], else -1 (whole_exponent)
   double k[3] = {1, 0, 0};
   bool zero_k0 = false;      // positional with k0 = 0: att = 1/0 where the vertex is at the light
   // Per face: light x material products, or the light's colour alone where colour material
@@ -50,6 +51,7 @@ struct BatchPlanData {
   double scene_ambient[3] = {};    // a_cs
   double alpha[2] = {1, 1};        // d_cm's alpha
   double shininess[2] = {};
+  int shininess_whole[2] = {0, 0};  // as spot_whole
   std::vector<PlannedLight> lights;
   BlockFunction block = nullptr;
   // One light, directional or positional without a spot, one face, no colour material, no
@@ -72,6 +74,10 @@ struct BatchPlanData {
 inline std::uint8_t unorm8(float x) { return static_cast<std::uint8_t>(x > 0.0f ? x * 255.0f + 0.5f : 0.0f); }
 
 inline constexpr double kSafeMin = 0x1p-40, kSafeMax = 0x1p40;
+
+// A whole exponent in [0, 128] (GL's range; scenes mostly use whole ones), which the kernels
+// raise to by repeated squaring, or -1: the polynomial pow.
+inline int whole_exponent(double e) { return e >= 0 && e <= 128 && e == static_cast<int>(e) ? static_cast<int>(e) : -1; }
 
 // Relights vertex `v` with light_vertex<float> (double for Tier::Double) and overwrites its
 // outputs: the batch tiers' answer outside the kernels' safe range.
