@@ -38,6 +38,11 @@ struct Math {
     if constexpr (kTier == Tier::Fast) return fast_math::rsqrt<false>(x);
     else return T(1) / std::sqrt(x);
   }
+  // sqrt(x) given inv = rsqrt(x): the square root rsqrt took already, or (fast) a multiply.
+  static T sqrt_from(T x, T inv) {
+    if constexpr (kTier == Tier::Fast) return x * inv;
+    else return std::sqrt(x);
+  }
 };
 
 // out[i] = x[i]^y for bases x[i] >= 0 (0^0 = 1), over a block. A whole exponent
@@ -91,6 +96,15 @@ template <class M, class T>
   z *= inv;
 }
 
+// n . unit(h) as (n . h) / |h|: the dot product does not wait on the square root and division.
+// A zero h gives 0.
+template <class M, class T>
+[[gnu::always_inline]] inline T dot_unit(T nx, T ny, T nz, T hx, T hy, T hz) {
+  const T len2 = hx * hx + hy * hy + hz * hz;
+  const T inv = len2 > T(0) ? M::rsqrt(len2) : T(0);
+  return (nx * hx + ny * hy + nz * hz) * inv;
+}
+
 // A positional light seen from eye-space vertex v: the unit VP and the attenuation.
 // Always computed: for an unattenuated light k = (1,0,0) gives exactly 1, and a branch on the
 // attenuated bit would keep the loops from vectorising. 1/0 (all-zero coefficients, or k0 = 0
@@ -108,7 +122,8 @@ template <class M, class T>
   VPx *= inv_d;
   VPy *= inv_d;
   VPz *= inv_d;
-  att = T(1) / (k0 + k1 * (d2 * inv_d) + k2 * d2);
+  // d from d2, not from inv_d: the division does not wait on the other one.
+  att = T(1) / (k0 + k1 * M::sqrt_from(d2, inv_d) + k2 * d2);
   att = att < T(kOverflowLimit) ? att : T(kOverflowLimit);
 }
 
@@ -123,7 +138,7 @@ struct Block {
   alignas(64) T pri[2][3][kBlockSize];
   alignas(64) T spec[2][3][kBlockSize];
   // One light's factors between light_block's two loops and the powers (raise) between them.
-  alignas(64) T att[kBlockSize], n_dot_VP[kBlockSize];
+  alignas(64) T VPx[kBlockSize], VPy[kBlockSize], VPz[kBlockSize], att[kBlockSize], n_dot_VP[kBlockSize];
   alignas(64) T spot_base[kBlockSize], spot_power[kBlockSize];
   alignas(64) T specular_base[kBlockSize], specular_power[kBlockSize];
 };
@@ -221,32 +236,44 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   T* __restrict n_dot_VP_of = b.n_dot_VP;
   T* __restrict spot_base = b.spot_base;
   T* __restrict specular_base = b.specular_base;
+  T* __restrict VPx_of = b.VPx;
+  T* __restrict VPy_of = b.VPy;
+  T* __restrict VPz_of = b.VPz;
 
-  for (std::size_t i = 0; i < n; ++i) {
-    T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
-    if constexpr (kPositional) light_vector<M>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, VPx, VPy, VPz, att);
-    if constexpr (kSpot && kPositional) {
-      const T c = spot_cosine(VPx, VPy, VPz);
-      att = c >= cos_cutoff ? att : T(0);
-      spot_base[i] = c > T(0) ? c : T(0);
+  // A positional light's VP and attenuation in a loop of their own: each loop's chain of
+  // dependent square roots and divisions is then short enough for the CPU to overlap several
+  // iterations (in one loop, spot8 and full8 were 12-20% slower, in alternated runs).
+  if constexpr (kPositional) {
+    for (std::size_t i = 0; i < n; ++i) {
+      T VPx, VPy, VPz, att;
+      light_vector<M>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, VPx, VPy, VPz, att);
+      if constexpr (kSpot) {
+        const T c = spot_cosine(VPx, VPy, VPz);
+        att = c >= cos_cutoff ? att : T(0);
+        spot_base[i] = c > T(0) ? c : T(0);
+      }
+      VPx_of[i] = VPx;
+      VPy_of[i] = VPy;
+      VPz_of[i] = VPz;
+      att_of[i] = att;
     }
-    if constexpr (kSpot && !kPositional) att *= directional_spot;
+  } else {
+    std::fill_n(att_of, n, directional_spot);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const T VPx = kPositional ? VPx_of[i] : Px, VPy = kPositional ? VPy_of[i] : Py, VPz = kPositional ? VPz_of[i] : Pz;
     const T n_dot_VP = nx[i] * VPx + ny[i] * VPy + nz[i] * VPz;
     if constexpr (kSpecular) {
-      T hx = Hx, hy = Hy, hz = Hz;
+      T n_dot_h = nx[i] * Hx + ny[i] * Hy + nz[i] * Hz;
       if constexpr (kPositional || kLocalViewer) {
-        hx = VPx + (kLocalViewer ? ex[i] : T(0));
-        hy = VPy + (kLocalViewer ? ey[i] : T(0));
-        hz = VPz + (kLocalViewer ? ez[i] : T(1));
-        normalize3<M>(hx, hy, hz);
+        n_dot_h = dot_unit<M>(nx[i], ny[i], nz[i], VPx + (kLocalViewer ? ex[i] : T(0)),
+                              VPy + (kLocalViewer ? ey[i] : T(0)), VPz + (kLocalViewer ? ez[i] : T(1)));
       }
       // A vertex is lit from the front (n.VP > 0), from the back (n.VP < 0, two-sided) or not
       // at all, so one specular power serves both faces: the lit face's.
-      const T n_dot_h = nx[i] * hx + ny[i] * hy + nz[i] * hz;
       const T base = kTwoSide && n_dot_VP < T(0) ? -n_dot_h : n_dot_h;
       specular_base[i] = base > T(0) ? base : T(0);
     }
-    att_of[i] = att;
     n_dot_VP_of[i] = n_dot_VP;
   }
 
@@ -502,18 +529,13 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
     bool bad = out_of_safe_range(nx, ny, nz);
     if constexpr (kNormalize) normalize3<M>(nx, ny, nz);
     T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
-    T hx = Hx, hy = Hy, hz = Hz;
+    T n_dot_h = nx * Hx + ny * Hy + nz * Hz;
     if constexpr (kPositional) {
       T vx, vy, vz;
       eye_position(i, vx, vy, vz);
       bad = bad | out_of_safe_range(vx, vy, vz);
       light_vector<M>(Px, Py, Pz, vx, vy, vz, k0, k1, k2, VPx, VPy, VPz, att);
-      if constexpr (kSpecular) {
-        hx = VPx;
-        hy = VPy;
-        hz = VPz + T(1);
-        normalize3<M>(hx, hy, hz);
-      }
+      if constexpr (kSpecular) n_dot_h = dot_unit<M>(nx, ny, nz, VPx, VPy, VPz + T(1));
     }
     relight_count += bad ? 1 : 0;
     const T n_dot_VP = nx * VPx + ny * VPy + nz * VPz;
@@ -524,7 +546,6 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
       g[i] = unlit_channel(1);
       bl[i] = unlit_channel(2);
       a[i] = n_dot_VP > T(0) ? att : T(0);  // the specular term's factor
-      const T n_dot_h = nx * hx + ny * hy + nz * hz;
       specular_base[i] = n_dot_h > T(0) ? n_dot_h : T(0);
     } else {
       r[i] = clamp01_finite(unlit_channel(0));
