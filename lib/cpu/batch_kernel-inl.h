@@ -48,7 +48,7 @@ struct Math {
 // out[i] = x[i]^y for bases x[i] >= 0 (0^0 = 1), over a block. A whole exponent
 // (whole_exponent(y) >= 0) goes by repeated squaring: one multiply per step (at most 14, for 127)
 // where pow costs about 25 operations. The steps' roundings add up to (y - 1) roundings relative
-// to the result at most. The squaring chains run in GCC vector types, four registers' worth at a
+// to the result at most. The squaring chains run in GCC vector types, four registers at a
 // time, and the tail in the same order of operations, so every vertex gets the same bits.
 // x is only read; not const because GCC 12 then warns that a stack array the loop before filled
 // may be uninitialised.
@@ -59,7 +59,15 @@ void raise(T* __restrict x, T* __restrict out, std::size_t n, T y, int whole) {
     return;
   }
   const unsigned e0 = static_cast<unsigned>(whole);
+  // The ISA's own register width: wider GCC vector types go through the stack (AVX2 spot8 ran
+  // at a quarter of its speed with 64 bytes).
+#if defined(__AVX512F__)
   typedef T Vec __attribute__((vector_size(64)));
+#elif defined(__AVX__)
+  typedef T Vec __attribute__((vector_size(32)));
+#else
+  typedef T Vec __attribute__((vector_size(16)));
+#endif
   constexpr std::size_t kLanes = sizeof(Vec) / sizeof(T), kChains = 4;
   std::size_t i = 0;
   for (; i + kChains * kLanes <= n; i += kChains * kLanes) {
