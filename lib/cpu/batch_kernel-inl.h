@@ -32,17 +32,10 @@ struct Math {
     if constexpr (kTier == Tier::Double) return x > T(0) ? std::pow(x, y) : (y == T(0) ? T(1) : T(0));
     else return fast_math::pow_nonnegative<kTier == Tier::Exact>(x, y);
   }
-  // Exact: the correctly rounded square root and division (two roundings, about 1 ulp, where
-  // three Newton steps gave 2), measured no slower on AVX-512; Fast: two Newton steps.
-  static T rsqrt(T x) {
-    if constexpr (kTier == Tier::Fast) return fast_math::rsqrt<false>(x);
-    else return T(1) / std::sqrt(x);
-  }
-  // sqrt(x) given inv = rsqrt(x): the square root rsqrt took already, or (fast) a multiply.
-  static T sqrt_from(T x, T inv) {
-    if constexpr (kTier == Tier::Fast) return x * inv;
-    else return std::sqrt(x);
-  }
+  // Every tier: the correctly rounded square root and division (two roundings, about 1 ulp,
+  // where three Newton steps gave 2). The fast tier's two Newton steps from a bit-level
+  // estimate were slower than these on every ISA here (pos1, spot8, full8; removed).
+  static T rsqrt(T x) { return T(1) / std::sqrt(x); }
 };
 
 // out[i] = x[i]^y for bases x[i] >= 0 (0^0 = 1), over a block. A whole exponent
@@ -131,7 +124,7 @@ template <class M, class T>
   VPy *= inv_d;
   VPz *= inv_d;
   // d from d2, not from inv_d: the division does not wait on the other one.
-  att = T(1) / (k0 + k1 * M::sqrt_from(d2, inv_d) + k2 * d2);
+  att = T(1) / (k0 + k1 * std::sqrt(d2) + k2 * d2);
   att = att < T(kOverflowLimit) ? att : T(kOverflowLimit);
 }
 

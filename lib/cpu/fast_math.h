@@ -1,6 +1,6 @@
-// CPU stage (internal): branch-free log2, exp2, pow and rsqrt that compilers vectorise, in two
+// CPU stage (internal): branch-free log2, exp2 and pow that compilers vectorise, in two
 // accuracies. Exact: each step at or below float's own rounding. Fast: log2 to 3.8e-6, exp2 to
-// 4e-5 relative, rsqrt to 5e-6 relative.
+// 4e-5 relative.
 #pragma once
 
 #include <bit>
@@ -73,19 +73,6 @@ template <bool Exact>
 inline float pow_nonnegative(float x, float y) {
   const float r = exp2_clamped<Exact>(y * log2_positive<Exact>(x));
   return x > 0.0f ? r : (y == 0.0f ? 1.0f : 0.0f);
-}
-
-// 1/sqrt(x) for normal x > 0: the classic bit-level estimate (relative error 3.4e-2) refined
-// by Newton steps, which are multiply-adds where sqrt and division are slow. Exact: three
-// steps, within 2 ulp of the correctly rounded value. Fast: two steps, relative error 5e-6.
-template <bool Exact>
-inline float rsqrt(float x) {
-  float y = std::bit_cast<float>(0x5f3759df - (std::bit_cast<std::int32_t>(x) >> 1));
-  const float half_x = 0.5f * x;
-  y = y * (1.5f - half_x * y * y);
-  y = y * (1.5f - half_x * y * y);
-  if constexpr (Exact) y = y * (1.5f - half_x * y * y);
-  return y;
 }
 
 }  // namespace ffl::fast_math
