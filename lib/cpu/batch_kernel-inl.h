@@ -169,6 +169,13 @@ Terms<T> terms_for(const BatchPlanData& p, const PlannedLight& l, int face) {
   return t;
 }
 
+template <class T>
+bool same_terms(const Terms<T>& x, const Terms<T>& y) {
+  for (int c = 0; c < 3; ++c)
+    if (x.a[c] != y.a[c] || x.d[c] != y.d[c] || x.s[c] != y.s[c]) return false;
+  return x.ka == y.ka && x.kd == y.kd && x.ks == y.ks;
+}
+
 // One light's contribution to one face of vertex i. Channels are written out: a loop over them
 // here would become the inner loop. The sums come as restrict pointers so the compiler can
 // prove they do not alias.
@@ -302,25 +309,32 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   T* __restrict ksr = b.spec[1][0];
   T* __restrict ksg = b.spec[1][1];
   T* __restrict ksb = b.spec[1][2];
-  for (std::size_t i = 0; i < n; ++i) {
-    const T att = kSpot && kPositional ? att_of[i] * spot_power[i] : att_of[i];
-    const T n_dot_VP = n_dot_VP_of[i];
-    // Held at kOverflowLimit (the reference saturates the same products by sign), so that a
-    // light with att * spot = 0 adds exactly 0 (0 * inf would be NaN). It only bites where a
-    // non-unit normal makes n.h > 1.
-    T power = T(0);
-    if constexpr (kSpecular) power = specular_power[i] < T(kOverflowLimit) ? specular_power[i] : T(kOverflowLimit);
-    {
-      const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
-      const T spec = kSpecular && n_dot_VP > T(0) ? power : T(0);
-      accumulate<T, kSpecular, kColorMaterial>(fr, fg, fb, fsr, fsg, fsb, i, front, cr[i], cg[i], cb[i], att, diff, spec);
+  auto combine = [&](const Terms<T>& back_terms) __attribute__((always_inline)) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const T att = kSpot && kPositional ? att_of[i] * spot_power[i] : att_of[i];
+      const T n_dot_VP = n_dot_VP_of[i];
+      // Held at kOverflowLimit (the reference saturates the same products by sign), so that a
+      // light with att * spot = 0 adds exactly 0 (0 * inf would be NaN). It only bites where a
+      // non-unit normal makes n.h > 1.
+      T power = T(0);
+      if constexpr (kSpecular) power = specular_power[i] < T(kOverflowLimit) ? specular_power[i] : T(kOverflowLimit);
+      {
+        const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
+        const T spec = kSpecular && n_dot_VP > T(0) ? power : T(0);
+        accumulate<T, kSpecular, kColorMaterial>(fr, fg, fb, fsr, fsg, fsb, i, front, cr[i], cg[i], cb[i], att, diff, spec);
+      }
+      if constexpr (kTwoSide) {
+        const T diff = n_dot_VP < T(0) ? -n_dot_VP : T(0);
+        const T spec = kSpecular && n_dot_VP < T(0) ? power : T(0);
+        accumulate<T, kSpecular, kColorMaterial>(kr, kg, kb, ksr, ksg, ksb, i, back_terms, cr[i], cg[i], cb[i], att,
+                                                 diff, spec);
+      }
     }
-    if constexpr (kTwoSide) {
-      const T diff = n_dot_VP < T(0) ? -n_dot_VP : T(0);
-      const T spec = kSpecular && n_dot_VP < T(0) ? power : T(0);
-      accumulate<T, kSpecular, kColorMaterial>(kr, kg, kb, ksr, ksg, ksb, i, back, cr[i], cg[i], cb[i], att, diff, spec);
-    }
-  }
+  };
+  // Two-sided with the same terms on both faces (GL_FRONT_AND_BACK materials): passed the front's
+  // own terms, the compiler computes the faces' shared colour factors once (full8 8% faster).
+  if (kTwoSide && same_terms(front, back)) combine(front);
+  else combine(back);
 }
 
 template <class T, Tier kTier>
