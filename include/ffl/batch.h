@@ -25,14 +25,17 @@ enum class Tier {
   // Reference-grade: double arithmetic throughout, std::pow/std::sqrt. Max error 1e-7, which is
   // the rounding of the float outputs (half an ulp, <= 3e-8 below 1).
   Double,
-  // float arithmetic with a polynomial pow accurate to ~2 ulp in log2 and exp2, and correctly
-  // rounded sqrt and division. The error is dominated by float rounding of n.h (or of the spot
-  // cosine), which pow multiplies by the exponent: up to 4 ulps of 1 (2.4e-7) after the
+  // float arithmetic, correctly rounded sqrt and division; whole exponents (in [0, 128]) by
+  // repeated squaring (at most e - 1 roundings relative), others by a polynomial pow accurate
+  // to ~2 ulp in log2 and exp2. The error is dominated by float rounding of n.h (or of the
+  // spot cosine), which pow multiplies by the exponent: up to 4 ulps of 1 (2.4e-7) after the
   // normal's transform, the normalisations and the dot product (the AVX builds fuse multiply-
   // adds, the baseline x86-64 build cannot, and carries more: 3.2 ulps measured):
   //   max error <= 2e-6 + 2.4e-7 * max(shininess, spot exponent).  (3.3e-5 at 128)
   Exact,
-  // Low-degree pow and a Newton-refined reciprocal square root. Max error 0.5/255 (1.96e-3).
+  // The exact tier with a low-degree polynomial pow for exponents that are not whole numbers
+  // (whole ones are squared as in exact) and a cone test widened by 2^-16. Max error 0.5/255
+  // (1.96e-3).
   Fast,
 };
 
