@@ -166,8 +166,9 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
     store3(p.ambient_material[f], glm::dvec3(glm::dvec4(m.ambient)));
     p.alpha[f] = m.diffuse.a;
     p.shininess[f] = m.shininess;
-    p.shininess_whole[f] = whole_exponent(m.shininess);
   }
+
+  p.front_shininess_whole = whole_exponent(p.shininess[0]);
 
   for (const LightKey& lk : p.key.lights) {
     const Light& light = s.lights[lk.index];

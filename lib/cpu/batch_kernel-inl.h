@@ -39,7 +39,7 @@ struct Math {
 };
 
 // out[i] = x[i]^y for bases x[i] >= 0 (0^0 = 1), over a block. A whole exponent
-// (whole_exponent(y) >= 0) goes by repeated squaring: one multiply per step (at most 14, for 127)
+// (whole_exponent(y) >= 0) goes by repeated squaring: one multiply per step (at most 13, for 127)
 // where pow costs about 25 operations. The steps' roundings add up to (y - 1) roundings relative
 // to the result at most. The squaring chains run in GCC vector types, four registers at a
 // time, and the tail in the same order of operations, so every vertex gets the same bits.
@@ -138,7 +138,7 @@ struct Block {
   // [face][channel]: primary and specular sums
   alignas(64) T pri[2][3][kBlockSize];
   alignas(64) T spec[2][3][kBlockSize];
-  // One light's factors between light_block's two loops and the powers (raise) between them.
+  // One light's factors, passed between light_block's loops, and its powers (raise).
   alignas(64) T VPx[kBlockSize], VPy[kBlockSize], VPz[kBlockSize], att[kBlockSize], n_dot_VP[kBlockSize];
   alignas(64) T spot_base[kBlockSize], spot_power[kBlockSize];
   alignas(64) T specular_base[kBlockSize], specular_power[kBlockSize];
@@ -203,9 +203,9 @@ template <class T, bool kSpecular, bool kColorMaterial>
   }
 }
 
-// Two loops with the powers between them (raise): the first computes each vertex's attenuation
-// (the spot cone applied, its power not yet), n.VP and the bases of the spot and specular powers;
-// the second combines them. In one loop a whole exponent could not take repeated squaring.
+// Loops of their own, each vectorised: a positional light's VP and attenuation (the spot cone
+// applied, its power not yet); n.VP and the bases of the spot and specular powers; the powers
+// (raise); the sums. In one loop a whole exponent could not take repeated squaring.
 template <class T, Tier kTier, bool kPositional, bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide,
           bool kColorMaterial>
 void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std::size_t n) {
@@ -291,7 +291,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
       for (std::size_t i = 0; i < n; ++i)
         b.specular_power[i] = M::pow(specular_base[i], n_dot_VP_of[i] < T(0) ? s_back : s_front);
     } else {
-      raise<M>(specular_base, b.specular_power, n, s_front, p.shininess_whole[0]);
+      raise<M>(specular_base, b.specular_power, n, s_front, p.front_shininess_whole);
     }
   }
 
@@ -569,7 +569,7 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
     }
   }
   if constexpr (kSpecular) {
-    raise<M>(specular_base, specular_power, n, shininess, p.shininess_whole[0]);
+    raise<M>(specular_base, specular_power, n, shininess, p.front_shininess_whole);
     for (std::size_t i = 0; i < n; ++i) {
       // held at kOverflowLimit as in light_block
       const T power = specular_power[i] < T(kOverflowLimit) ? specular_power[i] : T(kOverflowLimit);

@@ -51,7 +51,7 @@ struct BatchPlanData {
   double scene_ambient[3] = {};    // a_cs
   double alpha[2] = {1, 1};        // d_cm's alpha
   double shininess[2] = {};
-  int shininess_whole[2] = {0, 0};  // as spot_whole
+  int front_shininess_whole = 0;  // as spot_whole (a two-sided state with another back shininess: pow)
   std::vector<PlannedLight> lights;
   BlockFunction block = nullptr;
   // One light, directional or positional without a spot, one face, no colour material, no
