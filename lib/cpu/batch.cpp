@@ -1,9 +1,10 @@
 // CPU stage: BatchLighter. prepare() turns a LightingState into a plan (constants in double,
 // one kernel per light chosen from its key bits, one ISA); run() splits the vertices into
-// fixed blocks and hands them to threads. The only place that picks an ISA.
+// fixed blocks, which threads claim in runs as they go. The only place that picks an ISA.
 #include "ffl/batch.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <thread>
@@ -275,9 +276,21 @@ void BatchLighter::run(const BatchInput& input, const BatchOutput& output, int t
   };
   const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(blocks, 1));
   if (workers == 1) return work(0, blocks);
+  // Threads claim runs of blocks as they go, rather than a fixed share each: on a shared
+  // machine a core that is busy elsewhere then does less instead of holding up the rest. Each
+  // block is lit the same whoever lights it, so the results stay independent of the threads.
+  constexpr std::size_t kBlocksPerClaim = 16;
+  std::atomic<std::size_t> next_block{0};
+  auto claim_and_work = [&] {
+    for (;;) {
+      const std::size_t first_block = next_block.fetch_add(kBlocksPerClaim, std::memory_order_relaxed);
+      if (first_block >= blocks) return;
+      work(first_block, std::min(first_block + kBlocksPerClaim, blocks));
+    }
+  };
   std::vector<std::thread> pool;
-  for (std::size_t t = 0; t < workers; ++t)
-    pool.emplace_back(work, blocks * t / workers, blocks * (t + 1) / workers);
+  for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(claim_and_work);
+  claim_and_work();  // this thread is one of the workers
   for (std::thread& th : pool) th.join();
 }
 
