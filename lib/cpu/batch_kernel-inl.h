@@ -97,6 +97,13 @@ template <class M, class T>
   z *= inv;
 }
 
+// v held at kOverflowLimit (the reference saturates the same products by sign), so that a zero
+// colour term it multiplies stays 0 rather than meeting inf (0 * inf would be NaN).
+template <class T>
+[[gnu::always_inline]] inline T held(T v) {
+  return v < T(kOverflowLimit) ? v : T(kOverflowLimit);
+}
+
 // n . unit(h) as (n . h) / |h|: the dot product does not wait on the square root and division.
 // A zero h gives 0.
 template <class M, class T>
@@ -125,7 +132,7 @@ template <class M, class T>
   VPz *= inv_d;
   // d from d2, not from inv_d: the division does not wait on the other one.
   att = T(1) / (k0 + k1 * std::sqrt(d2) + k2 * d2);
-  att = att < T(kOverflowLimit) ? att : T(kOverflowLimit);
+  att = held(att);
 }
 
 // The block's working set: eye-space positions and normals, colours, and the running sums.
@@ -196,7 +203,7 @@ template <class T, bool kSpecular, bool kColorMaterial>
   out_g[i] += att * (ambient(1, cg) + diff * diffuse(1, cg));
   out_b[i] += att * (ambient(2, cb) + diff * diffuse(2, cb));
   if constexpr (kSpecular) {
-    const T k0 = att * spec, k = k0 < T(kOverflowLimit) ? k0 : T(kOverflowLimit);
+    const T k = held(att * spec);
     out_sr[i] += k * specular(0, cr);
     out_sg[i] += k * specular(1, cg);
     out_sb[i] += k * specular(2, cb);
@@ -265,8 +272,6 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
       VPz_of[i] = VPz;
       att_of[i] = att;
     }
-  } else {
-    std::fill_n(att_of, n, directional_spot);
   }
   for (std::size_t i = 0; i < n; ++i) {
     const T VPx = kPositional ? VPx_of[i] : Px, VPy = kPositional ? VPy_of[i] : Py, VPz = kPositional ? VPz_of[i] : Pz;
@@ -311,13 +316,13 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   T* __restrict ksb = b.spec[1][2];
   auto combine = [&](const Terms<T>& back_terms) __attribute__((always_inline)) {
     for (std::size_t i = 0; i < n; ++i) {
-      const T att = kSpot && kPositional ? att_of[i] * spot_power[i] : att_of[i];
+      // A directional light's attenuation is its (constant) spot factor.
+      const T att = kPositional ? (kSpot ? att_of[i] * spot_power[i] : att_of[i]) : directional_spot;
       const T n_dot_VP = n_dot_VP_of[i];
-      // Held at kOverflowLimit (the reference saturates the same products by sign), so that a
-      // light with att * spot = 0 adds exactly 0 (0 * inf would be NaN). It only bites where a
-      // non-unit normal makes n.h > 1.
+      // held: a light with att * spot = 0 then adds exactly 0. It only bites where a non-unit
+      // normal makes n.h > 1.
       T power = T(0);
-      if constexpr (kSpecular) power = specular_power[i] < T(kOverflowLimit) ? specular_power[i] : T(kOverflowLimit);
+      if constexpr (kSpecular) power = held(specular_power[i]);
       {
         const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
         const T spec = kSpecular && n_dot_VP > T(0) ? power : T(0);
@@ -571,10 +576,7 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
   if constexpr (kSpecular) {
     raise<M>(specular_base, specular_power, n, shininess, p.front_shininess_whole);
     for (std::size_t i = 0; i < n; ++i) {
-      // held at kOverflowLimit as in light_block
-      const T power = specular_power[i] < T(kOverflowLimit) ? specular_power[i] : T(kOverflowLimit);
-      const T k_raw = a[i] * power;
-      const T k = k_raw < T(kOverflowLimit) ? k_raw : T(kOverflowLimit);
+      const T k = held(a[i] * held(specular_power[i]));
       r[i] = clamp01_finite(r[i] + merge * (k * S[0]));
       g[i] = clamp01_finite(g[i] + merge * (k * S[1]));
       bl[i] = clamp01_finite(bl[i] + merge * (k * S[2]));
