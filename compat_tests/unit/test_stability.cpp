@@ -621,6 +621,18 @@ TEST_CASE("policy 2: no range loss: normals and coordinates from 1e-40 to 1e30",
       CHECK(distance(c, unit_normal) <= 1e-6);
     }
   }
+  {
+    // The normal matrix (1e-10 here) takes the normal below float's normal range in eye space:
+    // the batch kernels, which flush subnormal results to zero, must still hand it on.
+    Sample s = base_case();
+    s.state.normalize = true;
+    s.normal = glm::vec3(0, 0, 1e-30f);
+    s.modelview = glm::scale(glm::mat4(1.0f), glm::vec3(1e10f));
+    for (const auto& [name, c] : light_everywhere(s).paths) {
+      CAPTURE(name);
+      CHECK(distance(c, unit_normal) <= 1e-6);
+    }
+  }
   for (float scale : {1e30f, 1e-30f}) {
     Sample s = base_case();
     s.state.lights[0].position = glm::vec4(0, 0, 2 * scale, 1);

@@ -98,7 +98,10 @@ class BatchLighter {
   void prepare(const LightingState& state, const glm::mat4& modelview, Tier tier, Isa isa = best_isa());
 
   // Lights input.count vertices. Blocks are split between `threads` workers at fixed block
-  // boundaries, so the results do not depend on the thread count.
+  // boundaries, so the results do not depend on the thread count. On x86 the kernels run with
+  // subnormal results flushed to zero (MXCSR.FTZ, the caller's mode restored on return): Intel
+  // cores slow down for every subnormal result, and the effect is below 2^-126 per operation.
+  // The vertices relit by the scalar reference keep gradual underflow.
   void run(const BatchInput& input, const BatchOutput& output, int threads = 1) const;
 
   Tier tier() const;

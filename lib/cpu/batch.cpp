@@ -10,6 +10,10 @@
 #include <thread>
 #include <vector>
 
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
+
 #include "batch_plan.h"
 #include "ffl/cpu.h"
 
@@ -252,7 +256,39 @@ void relight(const BatchPlanData& p, const BatchInput& in, std::size_t v, const 
 
 }  // namespace
 
+namespace {
+
+// This thread's handling of subnormal results for the object's lifetime (x86's MXCSR.FTZ),
+// and the previous mode restored after. The kernels light with them flushed to zero: Intel cores
+// take a microcode assist for every subnormal result, and the powers' small bases make many
+// (0.1 to the 32nd is one); on a Xeon with AVX-512, spot8 ran 2.4x and dir1 3x faster flushed,
+// where AMD's Zen cores had not slowed down. A flushed value is below 2^-126 (2^-1022 in
+// double), far under every tier's contract. Subnormal inputs are read as they are (no DAZ),
+// and the scalar reference keeps gradual underflow: it is what lights the vertices at the
+// numerical extremes (docs/STABILITY.md).
+class SubnormalResults {
+ public:
+  enum Mode { kFlushed, kGradual };
+#if defined(__SSE__) || defined(__x86_64__)
+  explicit SubnormalResults(Mode mode) : saved_(_mm_getcsr()) {
+    _mm_setcsr(mode == kFlushed ? saved_ | kFlushToZero : saved_ & ~kFlushToZero);
+  }
+  ~SubnormalResults() { _mm_setcsr(saved_); }
+
+ private:
+  static constexpr unsigned kFlushToZero = 0x8000;
+  unsigned saved_;
+#else
+  explicit SubnormalResults(Mode) {}  // elsewhere: the platform's default mode throughout
+#endif
+  SubnormalResults(const SubnormalResults&) = delete;
+  SubnormalResults& operator=(const SubnormalResults&) = delete;
+};
+
+}  // namespace
+
 void light_with_reference(const BatchPlanData& p, const BatchInput& in, std::size_t v, const BatchOutput& out) {
+  const SubnormalResults gradual(SubnormalResults::kGradual);
   if (p.tier == Tier::Double) relight<double>(p, in, v, out);
   else relight<float>(p, in, v, out);
 }
@@ -264,6 +300,7 @@ void BatchLighter::run(const BatchInput& input, const BatchOutput& output, int t
   if (p.one_light)
     if (const BlockFunction one_light = p.one_light_for(p, input, output)) block = one_light;
   auto work = [&](std::size_t first_block, std::size_t end_block) {
+    const SubnormalResults flushed(SubnormalResults::kFlushed);  // per thread: each has its own mode
     for (std::size_t blk = first_block; blk < end_block; ++blk) {
       const std::size_t first = blk * kBlockSize;
       const std::size_t n = std::min(kBlockSize, input.count - first);

@@ -422,13 +422,21 @@ void store_rgba8(std::uint8_t* __restrict dst, const T* __restrict c0, const T* 
 }
 
 // Whether the kernels cannot light a vertex with this eye-space vector in T: the sum of its
-// absolute components above kSafeMax or below kSafeMin (zero is fine), or not finite (a NaN or
-// inf carries through the sum).
+// absolute components above kSafeMax or below kSafeMin, or not finite (a NaN or inf carries
+// through the sum). Zero is fine where the vector it came from (`source_nonzero`) was zero too;
+// otherwise the transform's subnormal results were flushed to zero (run() lights that way), and
+// the reference, which keeps them, lights the vertex.
 template <class T>
-inline bool out_of_safe_range(T a, T b, T c) {
+inline bool out_of_safe_range(T a, T b, T c, bool source_nonzero) {
   const T s = std::abs(a) + std::abs(b) + std::abs(c);
   const bool huge_or_nan = !(s <= T(kSafeMax));
-  return huge_or_nan | ((s < T(kSafeMin)) & (s != T(0)));  // no short circuit: it would stop vectorisation
+  // no short circuit: it would stop vectorisation
+  return huge_or_nan | ((s < T(kSafeMin)) & ((s != T(0)) | source_nonzero));
+}
+
+template <class T>
+inline bool nonzero(T a, T b, T c) {
+  return (a != T(0)) | (b != T(0)) | (c != T(0));
 }
 
 // v clamped to [0, 1]; a NaN stays NaN (a NaN colour input comes out NaN, docs/STABILITY.md).
@@ -534,10 +542,10 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
   auto needs_reference = [&](std::size_t i) {
     T x, y, z;
     eye_normal(i, x, y, z);
-    bool bad = out_of_safe_range(x, y, z);
+    bool bad = out_of_safe_range(x, y, z, nonzero(normal(0, i), normal(1, i), normal(2, i)));
     if constexpr (kPositional) {
       eye_position(i, x, y, z);
-      bad = bad | out_of_safe_range(x, y, z);
+      bad = bad | out_of_safe_range(x, y, z, nonzero(position(0, i), position(1, i), position(2, i)));
     }
     return bad;
   };
@@ -546,14 +554,14 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
   for (std::size_t i = 0; i < n; ++i) {
     T nx, ny, nz;
     eye_normal(i, nx, ny, nz);
-    bool bad = out_of_safe_range(nx, ny, nz);
+    bool bad = out_of_safe_range(nx, ny, nz, nonzero(normal(0, i), normal(1, i), normal(2, i)));
     if constexpr (kNormalize) normalize3<M>(nx, ny, nz);
     T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
     T n_dot_h = nx * Hx + ny * Hy + nz * Hz;
     if constexpr (kPositional) {
       T vx, vy, vz;
       eye_position(i, vx, vy, vz);
-      bad = bad | out_of_safe_range(vx, vy, vz);
+      bad = bad | out_of_safe_range(vx, vy, vz, nonzero(position(0, i), position(1, i), position(2, i)));
       light_vector<M>(Px, Py, Pz, vx, vy, vz, k0, k1, k2, VPx, VPy, VPz, att);
       if constexpr (kSpecular) n_dot_h = dot_unit<M>(nx, ny, nz, VPx, VPy, VPz + T(1));
     }
@@ -638,9 +646,14 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
   const T* __restrict bw = b.ca;
   // One loop per case, with no select on `divide` and no conditional load of w inside: GCC 12
   // vectorises neither (-fopt-info-vec), and this loop runs for every vertex.
+  // The range test below needs to know which object-space vectors were zero: 1 or 0 in ex
+  // (positions) and ey (normals), free until the local viewer's vectors.
+  T* __restrict position_nonzero = b.ex;
+  T* __restrict normal_nonzero = b.ey;
   auto transform = [&](auto divide_by_w) {
     for (std::size_t i = 0; i < n; ++i) {
       const T x = bvx[i], y = bvy[i], z = bvz[i], w = bw[i];
+      position_nonzero[i] = nonzero(x, y, z) ? T(1) : T(0);
       const T ex = mv[0] * x + mv[4] * y + mv[8] * z + mv[12] * w;
       const T ey = mv[1] * x + mv[5] * y + mv[9] * z + mv[13] * w;
       const T ez = mv[2] * x + mv[6] * y + mv[10] * z + mv[14] * w;
@@ -662,23 +675,25 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
   T* __restrict bny = b.ny;
   T* __restrict bnz = b.nz;
   // Vertices the kernels cannot light in T: an eye-space position or normal whose absolute
-  // components sum to more than kSafeMax or to less than kSafeMin (zero is fine), or that is not
-  // finite (a NaN or inf carries through the sum), or a vertex at w = 0 (its xyz/w is not). The
-  // scalar reference relights them after the block is stored; ordinary data pays one vectorised
-  // pass and no calls.
+  // components sum to more than kSafeMax or to less than kSafeMin (to zero only where the
+  // object-space vector was zero), or that is not finite (a NaN or inf carries through the sum),
+  // or a vertex at w = 0 (its xyz/w is not). The scalar reference relights them after the block
+  // is stored; ordinary data pays one vectorised pass and no calls.
   alignas(64) std::uint8_t relight[kBlockSize];
   int relight_count = 0;
   {
     // Two loops rather than a select on `normalize` inside one, which would not vectorise.
     for (std::size_t i = 0; i < n; ++i) {
       const T a = bnx[i], c1 = bny[i], c2 = bnz[i];
+      normal_nonzero[i] = nonzero(a, c1, c2) ? T(1) : T(0);
       bnx[i] = (nm[0] * a + nm[3] * c1 + nm[6] * c2) * normal_scale;
       bny[i] = (nm[1] * a + nm[4] * c1 + nm[7] * c2) * normal_scale;
       bnz[i] = (nm[2] * a + nm[5] * c1 + nm[8] * c2) * normal_scale;
     }
     // A loop of its own: folded into the one above, GCC 12 vectorises neither (-fopt-info-vec).
     for (std::size_t i = 0; i < n; ++i) {
-      const bool bad = out_of_safe_range(bvx[i], bvy[i], bvz[i]) | out_of_safe_range(bnx[i], bny[i], bnz[i]);
+      const bool bad = out_of_safe_range(bvx[i], bvy[i], bvz[i], position_nonzero[i] != T(0)) |
+                       out_of_safe_range(bnx[i], bny[i], bnz[i], normal_nonzero[i] != T(0));
       relight[i] = bad ? 1 : 0;
       relight_count += bad ? 1 : 0;
     }
