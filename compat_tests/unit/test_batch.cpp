@@ -171,6 +171,74 @@ TEST_CASE("batch results do not depend on the thread count or the input layout",
   }
 }
 
+TEST_CASE("a batch large enough to stream its colours out gives the same colours as small ones", "[batch]") {
+  // 2^18 vertices and more go out by streaming stores (streams_outputs), the partial lines at each
+  // block's ends by plain ones. Compared with the same vertices lit 1024 at a time (same block
+  // boundaries, plain stores), into outputs one float off 64-byte alignment and aligned, with
+  // two vertices the reference relights after the block's streamed stores.
+  const Scene multi = scene_for(7, 6);
+  Scene single = multi;  // one directional light, one face: the single-light pass
+  for (Light& l : single.state.lights) l.enabled = false;
+  single.state.lights[0].enabled = true;
+  single.state.lights[0].position = glm::vec4(0.3f, 0.5f, 1.0f, 0.0f);
+  single.state.lights[0].spot_cutoff = 180;
+  single.state.model.two_side = false;
+  single.state.model.local_viewer = false;
+  single.state.color_material.enabled = false;
+  const size_t n = (size_t(1) << 18) + 300, base = multi.normals.size() / 3;
+  std::vector<float> pos(3 * n), nrm(3 * n), col(4 * n);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t k = i % base;
+    std::copy_n(&multi.positions[4 * k], 3, &pos[3 * i]);
+    std::copy_n(&multi.normals[3 * k], 3, &nrm[3 * i]);
+    std::copy_n(&multi.colors[4 * k], 4, &col[4 * i]);
+    pos[3 * i] += 1e-4f * static_cast<float>(i % 97);
+  }
+  nrm[3 * 70001] = std::nanf("");
+  std::fill_n(&nrm[3 * 140003], 3, 1e-41f);
+  auto same = [](const std::vector<float>& a, const float* b, size_t count) {
+    for (size_t i = 0; i < count; ++i)
+      if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+    return true;
+  };
+  for (const Scene* s : {&multi, static_cast<const Scene*>(&single)}) {
+    for (Isa isa : compiled_isas()) {
+      for (Tier tier : {Tier::Exact, Tier::Double}) {
+        BatchLighter lighter;
+        lighter.prepare(s->state, s->modelview, tier, isa);
+        CAPTURE(isa_name(isa), tier_name(tier), lighter.describe());
+        if (s == &single && tier == Tier::Exact) REQUIRE(lighter.describe().find("single-light pass") != std::string::npos);
+        Outputs small(n);
+        for (size_t first = 0; first < n; first += 1024) {
+          const size_t count = std::min<size_t>(1024, n - first);
+          const BatchInput in = BatchInput::aos(count, &pos[3 * first], 3, &nrm[3 * first], &col[4 * first]);
+          lighter.run(in, s == &single ? BatchOutput{&small.fp[4 * first]}
+                                       : BatchOutput{&small.fp[4 * first], &small.bp[4 * first], &small.fs[4 * first],
+                                                     &small.bs[4 * first]});
+        }
+        for (size_t offset : {0, 1}) {
+          CAPTURE(offset);
+          std::vector<float> big[4];
+          float* out[4];
+          for (int k = 0; k < 4; ++k) {
+            big[k].assign(4 * n + 16 + 1, -1.0f);
+            out[k] = big[k].data() + (16 - reinterpret_cast<std::uintptr_t>(big[k].data()) / sizeof(float) % 16) % 16 + offset;
+          }
+          const BatchInput in = BatchInput::aos(n, pos.data(), 3, nrm.data(), col.data());
+          lighter.run(in, s == &single ? BatchOutput{out[0]} : BatchOutput{out[0], out[1], out[2], out[3]}, 2);
+          CHECK(same(small.fp, out[0], 4 * n));
+          if (s == &multi) {
+            CHECK(same(small.bp, out[1], 4 * n));
+            CHECK(same(small.fs, out[2], 4 * n));
+            CHECK(same(small.bs, out[3], 4 * n));
+          }
+          CHECK(std::isnan(out[0][4 * 70001]));
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("RGBA8 outputs are the float outputs rounded to nearest", "[batch]") {
   const Scene s = scene_for(11);
   const size_t n = s.normals.size() / 3;

@@ -310,6 +310,9 @@ void BatchLighter::run(const BatchInput& input, const BatchOutput& output, int t
         block(p, input, first, n, output);
       }
     }
+#if defined(__x86_64__) || defined(__i386__)
+    _mm_sfence();  // the kernels' streaming stores (streams_outputs) visible before the join
+#endif
   };
   const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(blocks, 1));
   if (workers == 1) return work(0, blocks);

@@ -18,6 +18,11 @@
 #include <type_traits>
 #include <utility>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define FFL_STREAMING_STORES 1
+#endif
+
 #include "batch_plan.h"
 #include "fast_math.h"
 #include "ffl/cpu.h"
@@ -398,6 +403,13 @@ template <class T>
   return b;
 }
 
+// Whether a batch's float colours go out by streaming stores (stream_copy): where they are far
+// larger than a core's L2, which they would only flush, and where each store would otherwise
+// wait on reading its line. 2^18 vertices write 4 MB per output. (dir1 at 1M vertices on a Xeon:
+// 150-220 Mvertices/s with plain stores, 190-540 streamed, in alternated runs.) A streamed
+// store becomes visible to other threads after the sfence at the end of each worker's run.
+inline bool streams_outputs(const BatchInput& in) { return in.count >= (std::size_t(1) << 18); }
+
 // Interleaves four SoA channels into RGBA (or RGBA8).
 template <class T>
 void store_rgba(float* __restrict dst, const T* __restrict c0, const T* __restrict c1, const T* __restrict c2,
@@ -408,6 +420,57 @@ void store_rgba(float* __restrict dst, const T* __restrict c0, const T* __restri
     dst[4 * i + 2] = float(c2[i]);
     dst[4 * i + 3] = float(c3[i]);
   }
+}
+
+// Copies `count` floats from src to dst, the lines that dst covers whole by non-temporal
+// (streaming) stores, so that they are neither read for ownership first nor kept in the caches;
+// the partial lines at either end by plain stores.
+inline void stream_copy(float* __restrict dst, const float* __restrict src, std::size_t count) {
+  std::size_t i = 0;
+#if defined(FFL_STREAMING_STORES)
+#if defined(__AVX512F__)
+  constexpr std::size_t kFloats = 16;
+#elif defined(__AVX__)
+  constexpr std::size_t kFloats = 8;
+#else
+  constexpr std::size_t kFloats = 4;
+#endif
+  constexpr std::size_t kLineFloats = 64 / sizeof(float);
+  const std::size_t misaligned = (reinterpret_cast<std::uintptr_t>(dst) / sizeof(float)) % kLineFloats;
+  i = std::min(count, misaligned ? kLineFloats - misaligned : 0);
+  if (reinterpret_cast<std::uintptr_t>(dst) % sizeof(float) == 0) {
+    std::memcpy(dst, src, i * sizeof(float));
+    for (; i + kFloats <= count; i += kFloats) {
+#if defined(__AVX512F__)
+      _mm512_stream_ps(dst + i, _mm512_loadu_ps(src + i));
+#elif defined(__AVX__)
+      _mm256_stream_ps(dst + i, _mm256_loadu_ps(src + i));
+#else
+      _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+#endif
+    }
+  } else {
+    i = 0;  // not even float-aligned: plain stores throughout
+  }
+#endif
+  std::memcpy(dst + i, src + i, (count - i) * sizeof(float));
+}
+
+// Orders streaming stores before the stores that follow.
+inline void store_fence() {
+#if defined(FFL_STREAMING_STORES)
+  _mm_sfence();
+#endif
+}
+
+// store_rgba, streamed (stream_copy) where `stream` is set.
+template <class T>
+void store_rgba(float* __restrict dst, const T* __restrict c0, const T* __restrict c1, const T* __restrict c2,
+                const T* __restrict c3, std::size_t n, bool stream) {
+  if (!stream) return store_rgba(dst, c0, c1, c2, c3, n);
+  alignas(64) float staged[4 * kBlockSize];
+  store_rgba(staged, c0, c1, c2, c3, n);
+  stream_copy(dst, staged, 4 * n);
 }
 
 template <class T>
@@ -591,9 +654,11 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
     }
   }
   std::fill_n(a, n, alpha);
-  store_rgba(dst, r, g, bl, a, n);
+  const bool stream = streams_outputs(in);
+  store_rgba(dst, r, g, bl, a, n, stream);
   if (out.front_primary && out.back_primary)  // one face: back = front
-    std::copy_n(dst, 4 * n, out.back_primary + first * 4);
+    store_rgba(out.back_primary + first * 4, r, g, bl, a, n, stream);
+  if (stream && relight_count > 0) store_fence();  // the streamed lines out before the reference's stores
   if (relight_count > 0)
     for (std::size_t i = 0; i < n; ++i)
       if (needs_reference(i)) light_with_reference(p, in, first + i, out);
@@ -776,6 +841,7 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
       sb[i] = clamp01(keep * sb[i]);
     }
   }
+  const bool stream = streams_outputs(in);
   T* __restrict alpha = b.vx;  // free now: the per-face alpha, d_cm's or the vertex colour's
   T* __restrict zero = b.vy;   // the secondary colours' alpha
   if (out.front_secondary || out.back_secondary || out.front_secondary_rgba8 || out.back_secondary_rgba8)
@@ -793,14 +859,16 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
       for (std::size_t i = 0; i < n; ++i) alpha[i] = clamp01(ca[i]);
     else
       std::fill_n(alpha, n, clamp01(a_const));
-    if (pri_out) store_rgba(pri_out + first * 4, b.pri[src][0], b.pri[src][1], b.pri[src][2], alpha, n);
-    if (sec_out) store_rgba(sec_out + first * 4, b.spec[src][0], b.spec[src][1], b.spec[src][2], zero, n);
+    if (pri_out) store_rgba(pri_out + first * 4, b.pri[src][0], b.pri[src][1], b.pri[src][2], alpha, n, stream);
+    if (sec_out) store_rgba(sec_out + first * 4, b.spec[src][0], b.spec[src][1], b.spec[src][2], zero, n, stream);
     if (pri8) store_rgba8(pri8 + first * 4, b.pri[src][0], b.pri[src][1], b.pri[src][2], alpha, n);
     if (sec8) store_rgba8(sec8 + first * 4, b.spec[src][0], b.spec[src][1], b.spec[src][2], zero, n);
   }
-  if (relight_count > 0)
+  if (relight_count > 0) {
+    if (stream) store_fence();
     for (std::size_t i = 0; i < n; ++i)
       if (relight[i]) light_with_reference(p, in, first + i, out);
+  }
 }
 
 // Lighting off: the current colour passes through, clamped (section 2.14).
