@@ -463,10 +463,12 @@ inline void store_fence() {
 #endif
 }
 
-// store_rgba, streamed (stream_copy) where `stream` is set.
+// store_rgba, streamed (stream_copy) where `stream` is set. The channels are only read; not
+// const because GCC 12 then warns that the single-light pass's stack arrays, which the loops
+// before filled, may be uninitialised.
 template <class T>
-void store_rgba(float* __restrict dst, const T* __restrict c0, const T* __restrict c1, const T* __restrict c2,
-                const T* __restrict c3, std::size_t n, bool stream) {
+void store_rgba(float* __restrict dst, T* __restrict c0, T* __restrict c1, T* __restrict c2, T* __restrict c3,
+                std::size_t n, bool stream) {
   if (!stream) return store_rgba(dst, c0, c1, c2, c3, n);
   alignas(64) float staged[4 * kBlockSize];
   store_rgba(staged, c0, c1, c2, c3, n);
