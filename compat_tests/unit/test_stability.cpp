@@ -579,6 +579,20 @@ TEST_CASE("policy 1 and 3: overflow saturates; zero colour terms stay 0, never 0
       CHECK(c[9] == 0.0);   // the zero green channel stays 0
     }
   }
+  SECTION("an attenuation whose k2 d^2 overflows float: 1/inf = 0") {
+    Sample s = base_case();
+    Light& l = s.state.lights[0];
+    l.position = glm::vec4(0, 0, 20, 1);  // d^2 = 400: k2 d^2 = 4e38, beyond float
+    l.quadratic_attenuation = 1e36f;
+    l.ambient = glm::vec4(0.2f, 0.2f, 0.2f, 1);
+    const AllPaths r = light_everywhere(s);
+    CHECK(r.ld[0] < 1e-30);
+    for (const auto& [name, c] : r.paths) {
+      CAPTURE(name);
+      CHECK(finite_in_unit_range(c));
+      CHECK(distance(c, r.ld) <= 1e-6);
+    }
+  }
   SECTION("a light at the vertex with k0 = 0") {
     Sample s = base_case();
     Light& l = s.state.lights[0];

@@ -34,8 +34,10 @@ enum class Tier {
   //   max error <= 2e-6 + 2.4e-7 * max(shininess, spot exponent).  (3.3e-5 at 128)
   Exact,
   // The exact tier with a low-degree polynomial pow for exponents that are not whole numbers
-  // (whole ones are squared as in exact) and a cone test widened by 2^-16. Max error 0.5/255
-  // (1.96e-3).
+  // (whole ones are squared as in exact), a cone test widened by 2^-16, and on AVX-512 the
+  // hardware's 14-bit reciprocal and reciprocal-square-root estimates, each refined by one
+  // Newton step, for a positional light's VP and attenuation and for n.unit(h). Max error
+  // 0.5/255 (1.96e-3).
   Fast,
 };
 
