@@ -53,6 +53,24 @@ struct Outputs {
   BatchOutput view() { return {fp.data(), bp.data(), fs.data(), bs.data()}; }
 };
 
+// The scene's vertices repeated to n, each repetition's x moved a little (so that no two blocks
+// are the same), with `position_components` (3 or 4) per position.
+struct Vertices {
+  std::vector<float> positions, normals, colors;
+};
+Vertices repeated_vertices(const Scene& s, size_t n, int position_components) {
+  const size_t base = s.normals.size() / 3, pc = static_cast<size_t>(position_components);
+  Vertices v{std::vector<float>(pc * n), std::vector<float>(3 * n), std::vector<float>(4 * n)};
+  for (size_t i = 0; i < n; ++i) {
+    const size_t k = i % base;
+    std::copy_n(&s.positions[4 * k], pc, &v.positions[pc * i]);
+    std::copy_n(&s.normals[3 * k], 3, &v.normals[3 * i]);
+    std::copy_n(&s.colors[4 * k], 4, &v.colors[4 * i]);
+    v.positions[pc * i] += 1e-4f * static_cast<float>(i % 97);
+  }
+  return v;
+}
+
 // Largest error of a batch run against light_vertex<long double> on the same inputs.
 double batch_error(const Scene& s, Tier tier, Isa isa) {
   const size_t n = s.normals.size() / 3;
@@ -132,15 +150,8 @@ TEST_CASE("every tier meets its accuracy contract on every supported ISA", "[bat
 TEST_CASE("batch results do not depend on the thread count or the input layout", "[batch]") {
   const Scene s = scene_for(7, 6);
   // Repeat the scene's vertices to 20,000 so that several threads get several blocks each.
-  const size_t n = 20000, base = s.normals.size() / 3;
-  std::vector<float> pos(4 * n), nrm(3 * n), col(4 * n);
-  for (size_t i = 0; i < n; ++i) {
-    const size_t k = i % base;
-    std::copy_n(&s.positions[4 * k], 4, &pos[4 * i]);
-    std::copy_n(&s.normals[3 * k], 3, &nrm[3 * i]);
-    std::copy_n(&s.colors[4 * k], 4, &col[4 * i]);
-    pos[4 * i] += 1e-4f * static_cast<float>(i % 97);
-  }
+  const size_t n = 20000;
+  auto [pos, nrm, col] = repeated_vertices(s, n, 4);
   for (Isa isa : compiled_isas()) {
     for (Tier tier : {Tier::Exact, Tier::Fast}) {
       CAPTURE(isa_name(isa), tier_name(tier));
@@ -185,15 +196,8 @@ TEST_CASE("a batch large enough to stream its colours out gives the same colours
   single.state.model.two_side = false;
   single.state.model.local_viewer = false;
   single.state.color_material.enabled = false;
-  const size_t n = (size_t(1) << 18) + 300, base = multi.normals.size() / 3;
-  std::vector<float> pos(3 * n), nrm(3 * n), col(4 * n);
-  for (size_t i = 0; i < n; ++i) {
-    const size_t k = i % base;
-    std::copy_n(&multi.positions[4 * k], 3, &pos[3 * i]);
-    std::copy_n(&multi.normals[3 * k], 3, &nrm[3 * i]);
-    std::copy_n(&multi.colors[4 * k], 4, &col[4 * i]);
-    pos[3 * i] += 1e-4f * static_cast<float>(i % 97);
-  }
+  const size_t n = (size_t(1) << 18) + 300;
+  auto [pos, nrm, col] = repeated_vertices(multi, n, 3);
   nrm[3 * 70001] = std::nanf("");
   std::fill_n(&nrm[3 * 140003], 3, 1e-41f);
   auto same = [](const std::vector<float>& a, const float* b, size_t count) {
