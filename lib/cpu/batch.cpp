@@ -12,6 +12,7 @@
 
 #if defined(__SSE__) || defined(__x86_64__)
 #include <xmmintrin.h>
+#define FFL_X86_FLOAT_CONTROL 1  // MXCSR and sfence
 #endif
 
 #include "batch_plan.h"
@@ -254,10 +255,6 @@ void relight(const BatchPlanData& p, const BatchInput& in, std::size_t v, const 
     }
 }
 
-}  // namespace
-
-namespace {
-
 // This thread's handling of subnormal results for the object's lifetime (x86's MXCSR.FTZ),
 // and the previous mode restored after. The kernels light with them flushed to zero: Intel cores
 // take a microcode assist for every subnormal result, and the powers' small bases make many
@@ -269,7 +266,7 @@ namespace {
 class SubnormalResults {
  public:
   enum Mode { kFlushed, kGradual };
-#if defined(__SSE__) || defined(__x86_64__)
+#if defined(FFL_X86_FLOAT_CONTROL)
   explicit SubnormalResults(Mode mode) : saved_(_mm_getcsr()) {
     _mm_setcsr(mode == kFlushed ? saved_ | kFlushToZero : saved_ & ~kFlushToZero);
   }
@@ -310,7 +307,7 @@ void BatchLighter::run(const BatchInput& input, const BatchOutput& output, int t
         block(p, input, first, n, output);
       }
     }
-#if defined(__x86_64__) || defined(__i386__)
+#if defined(FFL_X86_FLOAT_CONTROL)
     _mm_sfence();  // the kernels' streaming stores (streams_outputs) visible before the join
 #endif
   };
