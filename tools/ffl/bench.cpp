@@ -271,7 +271,8 @@ int run_bench(const std::vector<std::string_view>& args) {
                    "  DIR/bench.csv and DIR/bench.svg (one panel per configuration).\n"
                    "  Each configuration's measurements run in alternating rounds, each best of the\n"
                    "  repetitions, and keep their best, so that a busy spell on a shared machine slows\n"
-                   "  OSMesa and ffl alike rather than one of them.\n"
+                   "  OSMesa and ffl alike rather than one of them; every other round runs in\n"
+                   "  reverse order, so that no row keeps the place it has after another.\n"
                    "  --no-osmesa leaves out OSMesa and the GLSL rows (no GL context at all).\n"
                    "  Defaults: 1,000,000 vertices, threads 1 and 2, 3 rounds of best of 5, DIR = out.\n";
       return 0;
@@ -364,8 +365,13 @@ int run_bench(const std::vector<std::string_view>& args) {
                            return error_vs_long_double(state, mv, v, sample, fp.data(), back);
                          }});
     }
+    // Every other round in reverse order, so that no row always runs right after the same one
+    // (a 2-thread row, say) and keeps the advantage or the handicap of its place.
     for (int round = 0; round < rounds; ++round)
-      for (Timed& t : timed) t.best = std::min(t.best, t.seconds());
+      for (std::size_t k = 0; k < timed.size(); ++k) {
+        Timed& t = timed[round % 2 == 0 ? k : timed.size() - 1 - k];
+        t.best = std::min(t.best, t.seconds());
+      }
     if (!osmesa_failure.empty()) std::cerr << "bench: OSMesa: " << osmesa_failure << "\n";
     if (!glsl_failure.empty()) std::cerr << "bench: GLSL: " << glsl_failure << "\n";
     const double osmesa_mvps = with_osmesa && osmesa_failure.empty() ? vertices / timed.front().best / 1e6 : 0;
