@@ -140,91 +140,6 @@ template <class M, class T>
   att = held(att);
 }
 
-#if defined(__AVX512F__)
-// The fast tier's positional-light loop in AVX-512 vectors, with the hardware's estimates of
-// 1/sqrt and 1/x (VRSQRT14PS and VRCP14PS, 2^-14 relative), each refined by one Newton step
-// (then within about 3e-7 relative), where light_vector takes a square root and two divisions:
-// on a core whose divider is the bottleneck (this project's Xeon) these are a few multiply-adds.
-// GCC's vectoriser emits them only under -ffast-math's finite-math rules, hence the explicit
-// vectors. With AVX2's and SSE's 12-bit estimates the same loops were no faster than the
-// divisions (spot8 1.04x and 0.95x), so those builds keep light_vector. The loop runs over
-// whole vectors: the block's arrays hold kBlockSize elements, a multiple of 16, and the lanes
-// past n are scratch.
-#define FFL_ESTIMATED_RECIPROCALS 1
-using FloatVec = __m512;
-inline FloatVec rsqrt_estimate(FloatVec x) { return _mm512_maskz_rsqrt14_ps(__mmask16(0xffff), x); }
-inline FloatVec rcp_estimate(FloatVec x) { return _mm512_maskz_rcp14_ps(__mmask16(0xffff), x); }
-
-template <bool kSpot>
-void positional_factors_estimated(const float* __restrict vx, const float* __restrict vy, const float* __restrict vz,
-                                  float Px, float Py, float Pz, float k0, float k1, float k2, float Sx, float Sy,
-                                  float Sz, float cos_cutoff, float* __restrict VPx_of, float* __restrict VPy_of,
-                                  float* __restrict VPz_of, float* __restrict att_of, float* __restrict spot_base,
-                                  std::size_t n) {
-  constexpr std::size_t kLanes = sizeof(FloatVec) / sizeof(float);
-  static_assert(kBlockSize % kLanes == 0);
-  const FloatVec zero{}, half = zero + 0.5f, three_halves = zero + 1.5f, two = zero + 2.0f;
-  auto load = [](const float* a) { FloatVec v; std::memcpy(&v, a, sizeof v); return v; };
-  auto store = [](float* a, FloatVec v) { std::memcpy(a, &v, sizeof v); };
-  for (std::size_t i = 0; i < n; i += kLanes) {
-    FloatVec x = Px - load(vx + i), y = Py - load(vy + i), z = Pz - load(vz + i);
-    const FloatVec d2 = x * x + y * y + z * z;
-    FloatVec inv_d = rsqrt_estimate(d2);
-    inv_d = inv_d * (three_halves - (half * d2) * (inv_d * inv_d));
-    inv_d = d2 > zero ? inv_d : zero;
-    x *= inv_d;
-    y *= inv_d;
-    z *= inv_d;
-    const FloatVec den = k0 + k1 * (d2 * inv_d) + k2 * d2;
-    FloatVec att = rcp_estimate(den);
-    att = att * (two - den * att);
-    // As light_vector's held(1/den): 1/0 (the estimate's inf times NaN) is held at
-    // kOverflowLimit, and an infinite den, where the Newton step would make NaN of 0, gives 0.
-    att = att < float(kOverflowLimit) ? att : zero + float(kOverflowLimit);
-    att = den <= std::numeric_limits<float>::max() ? att : zero;
-    if constexpr (kSpot) {
-      const FloatVec c = -(x * Sx + y * Sy + z * Sz);
-      att = c >= cos_cutoff ? att : zero;
-      store(spot_base + i, c > zero ? c : zero);
-    }
-    store(VPx_of + i, x);
-    store(VPy_of + i, y);
-    store(VPz_of + i, z);
-    store(att_of + i, att);
-  }
-}
-
-// light_block's n.VP and specular-base loop for the fast tier where n.h needs |h| (a positional
-// light or a local viewer), with 1/|h| from the estimate as above.
-template <bool kPositional, bool kLocalViewer, bool kTwoSide>
-void specular_factors_estimated(const float* __restrict nx, const float* __restrict ny, const float* __restrict nz,
-                                const float* __restrict ex, const float* __restrict ey, const float* __restrict ez,
-                                const float* __restrict VPx_of, const float* __restrict VPy_of,
-                                const float* __restrict VPz_of, float Px, float Py, float Pz,
-                                float* __restrict n_dot_VP_of, float* __restrict specular_base, std::size_t n) {
-  constexpr std::size_t kLanes = sizeof(FloatVec) / sizeof(float);
-  const FloatVec zero{}, half = zero + 0.5f, three_halves = zero + 1.5f;
-  auto load = [](const float* a) { FloatVec v; std::memcpy(&v, a, sizeof v); return v; };
-  auto store = [](float* a, FloatVec v) { std::memcpy(a, &v, sizeof v); };
-  for (std::size_t i = 0; i < n; i += kLanes) {
-    const FloatVec x = load(nx + i), y = load(ny + i), z = load(nz + i);
-    FloatVec VPx = zero + Px, VPy = zero + Py, VPz = zero + Pz;
-    if constexpr (kPositional) VPx = load(VPx_of + i), VPy = load(VPy_of + i), VPz = load(VPz_of + i);
-    const FloatVec n_dot_VP = x * VPx + y * VPy + z * VPz;
-    FloatVec hx = VPx, hy = VPy, hz = VPz + 1.0f;
-    if constexpr (kLocalViewer) hx = VPx + load(ex + i), hy = VPy + load(ey + i), hz = VPz + load(ez + i);
-    const FloatVec len2 = hx * hx + hy * hy + hz * hz;
-    FloatVec inv = rsqrt_estimate(len2);
-    inv = inv * (three_halves - (half * len2) * (inv * inv));
-    inv = len2 > zero ? inv : zero;
-    const FloatVec n_dot_h = (x * hx + y * hy + z * hz) * inv;
-    FloatVec base = n_dot_h;
-    if constexpr (kTwoSide) base = n_dot_VP < zero ? -n_dot_h : n_dot_h;
-    store(specular_base + i, base > zero ? base : zero);
-    store(n_dot_VP_of + i, n_dot_VP);
-  }
-}
-#endif
 
 // The block's working set: eye-space positions and normals, colours, and the running sums.
 template <class T>
@@ -241,6 +156,100 @@ struct Block {
   alignas(64) T spot_base[kBlockSize], spot_power[kBlockSize];
   alignas(64) T specular_base[kBlockSize], specular_power[kBlockSize];
 };
+
+#if defined(__AVX512F__)
+// The fast tier's loop for a positional light (light_block's first two loops in one: VP and the
+// attenuation, n.VP and the powers' bases) in AVX-512 vectors, with the hardware's estimates of
+// 1/sqrt and 1/x (VRSQRT14PS and VRCP14PS, 2^-14 relative), each refined by one Newton step
+// (then within about 3e-7 relative), where light_vector and dot_unit take two square roots and
+// three divisions: on a core whose divider is the bottleneck (this project's Xeon) these are a
+// few multiply-adds, and one loop no longer waits on their chains (in-cache spot8 4% faster than
+// two loops, the same bits).
+// GCC's vectoriser emits them only under -ffast-math's finite-math rules, hence the explicit
+// vectors. With AVX2's and SSE's 12-bit estimates the same loops were no faster than the
+// divisions (spot8 1.04x and 0.95x), so those builds keep light_vector. The loop runs over
+// whole vectors: the block's arrays hold kBlockSize elements, a multiple of 16, and the lanes
+// past n are scratch.
+#define FFL_ESTIMATED_RECIPROCALS 1
+using FloatVec = __m512;
+inline FloatVec rsqrt_estimate(FloatVec x) { return _mm512_maskz_rsqrt14_ps(__mmask16(0xffff), x); }
+inline FloatVec rcp_estimate(FloatVec x) { return _mm512_maskz_rcp14_ps(__mmask16(0xffff), x); }
+
+template <bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide>
+void positional_factors_estimated(const Block<float>& b, float Px, float Py, float Pz, float k0, float k1, float k2,
+                                  float Sx, float Sy, float Sz, float cos_cutoff, float* __restrict att_of,
+                                  float* __restrict spot_base, float* __restrict n_dot_VP_of,
+                                  float* __restrict specular_base, std::size_t n) {
+  constexpr std::size_t kLanes = sizeof(FloatVec) / sizeof(float);
+  static_assert(kBlockSize % kLanes == 0);
+  const FloatVec zero{}, half = zero + 0.5f, three_halves = zero + 1.5f, two = zero + 2.0f;
+  auto load = [](const float* a) { FloatVec v; std::memcpy(&v, a, sizeof v); return v; };
+  auto store = [](float* a, FloatVec v) { std::memcpy(a, &v, sizeof v); };
+  auto rsqrt = [&](FloatVec x) {
+    FloatVec y = rsqrt_estimate(x);
+    y = y * (three_halves - (half * x) * (y * y));
+    return x > zero ? y : zero;
+  };
+  for (std::size_t i = 0; i < n; i += kLanes) {
+    FloatVec x = Px - load(b.vx + i), y = Py - load(b.vy + i), z = Pz - load(b.vz + i);
+    const FloatVec d2 = x * x + y * y + z * z;
+    const FloatVec inv_d = rsqrt(d2);
+    x *= inv_d;
+    y *= inv_d;
+    z *= inv_d;
+    const FloatVec den = k0 + k1 * (d2 * inv_d) + k2 * d2;
+    FloatVec att = rcp_estimate(den);
+    att = att * (two - den * att);
+    // As light_vector's held(1/den): 1/0 (the estimate's inf times NaN) is held at
+    // kOverflowLimit, and an infinite den, where the Newton step would make NaN of 0, gives 0.
+    att = att < float(kOverflowLimit) ? att : zero + float(kOverflowLimit);
+    att = den <= std::numeric_limits<float>::max() ? att : zero;
+    if constexpr (kSpot) {
+      const FloatVec c = -(x * Sx + y * Sy + z * Sz);
+      att = c >= cos_cutoff ? att : zero;
+      store(spot_base + i, c > zero ? c : zero);
+    }
+    store(att_of + i, att);
+    const FloatVec nx = load(b.nx + i), ny = load(b.ny + i), nz = load(b.nz + i);
+    const FloatVec n_dot_VP = nx * x + ny * y + nz * z;
+    store(n_dot_VP_of + i, n_dot_VP);
+    if constexpr (kSpecular) {
+      FloatVec hx = x, hy = y, hz = z + 1.0f;
+      if constexpr (kLocalViewer) hx = x + load(b.ex + i), hy = y + load(b.ey + i), hz = z + load(b.ez + i);
+      const FloatVec n_dot_h = (nx * hx + ny * hy + nz * hz) * rsqrt(hx * hx + hy * hy + hz * hz);
+      FloatVec base = n_dot_h;
+      if constexpr (kTwoSide) base = n_dot_VP < zero ? -n_dot_h : n_dot_h;
+      store(specular_base + i, base > zero ? base : zero);
+    }
+  }
+}
+
+// light_block's n.VP and specular-base loop for the fast tier's directional lights with a local
+// viewer (n.h needs |h|), with 1/|h| from the estimate as above.
+template <bool kTwoSide>
+void directional_specular_factors_estimated(const Block<float>& b, float Px, float Py, float Pz,
+                                            float* __restrict n_dot_VP_of, float* __restrict specular_base,
+                                            std::size_t n) {
+  constexpr std::size_t kLanes = sizeof(FloatVec) / sizeof(float);
+  const FloatVec zero{}, half = zero + 0.5f, three_halves = zero + 1.5f;
+  auto load = [](const float* a) { FloatVec v; std::memcpy(&v, a, sizeof v); return v; };
+  auto store = [](float* a, FloatVec v) { std::memcpy(a, &v, sizeof v); };
+  for (std::size_t i = 0; i < n; i += kLanes) {
+    const FloatVec x = load(b.nx + i), y = load(b.ny + i), z = load(b.nz + i);
+    const FloatVec n_dot_VP = x * Px + y * Py + z * Pz;
+    const FloatVec hx = Px + load(b.ex + i), hy = Py + load(b.ey + i), hz = Pz + load(b.ez + i);
+    const FloatVec len2 = hx * hx + hy * hy + hz * hz;
+    FloatVec inv = rsqrt_estimate(len2);
+    inv = inv * (three_halves - (half * len2) * (inv * inv));
+    inv = len2 > zero ? inv : zero;
+    const FloatVec n_dot_h = (x * hx + y * hy + z * hz) * inv;
+    FloatVec base = n_dot_h;
+    if constexpr (kTwoSide) base = n_dot_VP < zero ? -n_dot_h : n_dot_h;
+    store(specular_base + i, base > zero ? base : zero);
+    store(n_dot_VP_of + i, n_dot_VP);
+  }
+}
+#endif
 
 // The three colour terms of one light for one face, each a constant times a per-vertex factor
 // k * colour + (1 - k): k = 1 where colour material tracks that parameter (the factor is exactly
@@ -351,8 +360,8 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   // iterations (in one loop, spot8 and full8 were 12-20% slower, in alternated runs).
 #if defined(FFL_ESTIMATED_RECIPROCALS)
   if constexpr (kPositional && kTier == Tier::Fast) {
-    positional_factors_estimated<kSpot>(vx, vy, vz, Px, Py, Pz, k0, k1, k2, Sx, Sy, Sz, cos_cutoff, VPx_of, VPy_of,
-                                        VPz_of, att_of, spot_base, n);
+    positional_factors_estimated<kSpot, kSpecular, kLocalViewer, kTwoSide>(
+        b, Px, Py, Pz, k0, k1, k2, Sx, Sy, Sz, cos_cutoff, att_of, spot_base, n_dot_VP_of, specular_base, n);
   } else
 #endif
   if constexpr (kPositional) {
@@ -371,9 +380,10 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
     }
   }
 #if defined(FFL_ESTIMATED_RECIPROCALS)
-  if constexpr (kTier == Tier::Fast && kSpecular && (kPositional || kLocalViewer)) {
-    specular_factors_estimated<kPositional, kLocalViewer, kTwoSide>(nx, ny, nz, ex, ey, ez, VPx_of, VPy_of, VPz_of, Px,
-                                                                    Py, Pz, n_dot_VP_of, specular_base, n);
+  if constexpr (kTier == Tier::Fast && kPositional) {
+    // positional_factors_estimated has done n.VP and the specular base
+  } else if constexpr (kTier == Tier::Fast && kSpecular && kLocalViewer) {
+    directional_specular_factors_estimated<kTwoSide>(b, Px, Py, Pz, n_dot_VP_of, specular_base, n);
   } else
 #endif
   for (std::size_t i = 0; i < n; ++i) {
