@@ -174,6 +174,19 @@ struct Block {
 using FloatVec = __m512;
 inline FloatVec rsqrt_estimate(FloatVec x) { return _mm512_maskz_rsqrt14_ps(__mmask16(0xffff), x); }
 inline FloatVec rcp_estimate(FloatVec x) { return _mm512_maskz_rcp14_ps(__mmask16(0xffff), x); }
+inline FloatVec load_vec(const float* a) {
+  FloatVec v;
+  std::memcpy(&v, a, sizeof v);
+  return v;
+}
+inline void store_vec(float* a, FloatVec v) { std::memcpy(a, &v, sizeof v); }
+// 1/sqrt(x) from the estimate and one Newton step; 0 where x is 0 (the estimate's inf).
+inline FloatVec refined_rsqrt(FloatVec x) {
+  const FloatVec zero{};
+  FloatVec y = rsqrt_estimate(x);
+  y = y * ((zero + 1.5f) - ((zero + 0.5f) * x) * (y * y));
+  return x > zero ? y : zero;
+}
 
 template <bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide>
 void positional_factors_estimated(const Block<float>& b, float Px, float Py, float Pz, float k0, float k1, float k2,
@@ -182,18 +195,11 @@ void positional_factors_estimated(const Block<float>& b, float Px, float Py, flo
                                   float* __restrict specular_base, std::size_t n) {
   constexpr std::size_t kLanes = sizeof(FloatVec) / sizeof(float);
   static_assert(kBlockSize % kLanes == 0);
-  const FloatVec zero{}, half = zero + 0.5f, three_halves = zero + 1.5f, two = zero + 2.0f;
-  auto load = [](const float* a) { FloatVec v; std::memcpy(&v, a, sizeof v); return v; };
-  auto store = [](float* a, FloatVec v) { std::memcpy(a, &v, sizeof v); };
-  auto rsqrt = [&](FloatVec x) {
-    FloatVec y = rsqrt_estimate(x);
-    y = y * (three_halves - (half * x) * (y * y));
-    return x > zero ? y : zero;
-  };
+  const FloatVec zero{}, two = zero + 2.0f;
   for (std::size_t i = 0; i < n; i += kLanes) {
-    FloatVec x = Px - load(b.vx + i), y = Py - load(b.vy + i), z = Pz - load(b.vz + i);
+    FloatVec x = Px - load_vec(b.vx + i), y = Py - load_vec(b.vy + i), z = Pz - load_vec(b.vz + i);
     const FloatVec d2 = x * x + y * y + z * z;
-    const FloatVec inv_d = rsqrt(d2);
+    const FloatVec inv_d = refined_rsqrt(d2);
     x *= inv_d;
     y *= inv_d;
     z *= inv_d;
@@ -207,19 +213,19 @@ void positional_factors_estimated(const Block<float>& b, float Px, float Py, flo
     if constexpr (kSpot) {
       const FloatVec c = -(x * Sx + y * Sy + z * Sz);
       att = c >= cos_cutoff ? att : zero;
-      store(spot_base + i, c > zero ? c : zero);
+      store_vec(spot_base + i, c > zero ? c : zero);
     }
-    store(att_of + i, att);
-    const FloatVec nx = load(b.nx + i), ny = load(b.ny + i), nz = load(b.nz + i);
+    store_vec(att_of + i, att);
+    const FloatVec nx = load_vec(b.nx + i), ny = load_vec(b.ny + i), nz = load_vec(b.nz + i);
     const FloatVec n_dot_VP = nx * x + ny * y + nz * z;
-    store(n_dot_VP_of + i, n_dot_VP);
+    store_vec(n_dot_VP_of + i, n_dot_VP);
     if constexpr (kSpecular) {
       FloatVec hx = x, hy = y, hz = z + 1.0f;
-      if constexpr (kLocalViewer) hx = x + load(b.ex + i), hy = y + load(b.ey + i), hz = z + load(b.ez + i);
-      const FloatVec n_dot_h = (nx * hx + ny * hy + nz * hz) * rsqrt(hx * hx + hy * hy + hz * hz);
+      if constexpr (kLocalViewer) hx = x + load_vec(b.ex + i), hy = y + load_vec(b.ey + i), hz = z + load_vec(b.ez + i);
+      const FloatVec n_dot_h = (nx * hx + ny * hy + nz * hz) * refined_rsqrt(hx * hx + hy * hy + hz * hz);
       FloatVec base = n_dot_h;
       if constexpr (kTwoSide) base = n_dot_VP < zero ? -n_dot_h : n_dot_h;
-      store(specular_base + i, base > zero ? base : zero);
+      store_vec(specular_base + i, base > zero ? base : zero);
     }
   }
 }
@@ -231,22 +237,16 @@ void directional_specular_factors_estimated(const Block<float>& b, float Px, flo
                                             float* __restrict n_dot_VP_of, float* __restrict specular_base,
                                             std::size_t n) {
   constexpr std::size_t kLanes = sizeof(FloatVec) / sizeof(float);
-  const FloatVec zero{}, half = zero + 0.5f, three_halves = zero + 1.5f;
-  auto load = [](const float* a) { FloatVec v; std::memcpy(&v, a, sizeof v); return v; };
-  auto store = [](float* a, FloatVec v) { std::memcpy(a, &v, sizeof v); };
+  const FloatVec zero{};
   for (std::size_t i = 0; i < n; i += kLanes) {
-    const FloatVec x = load(b.nx + i), y = load(b.ny + i), z = load(b.nz + i);
+    const FloatVec x = load_vec(b.nx + i), y = load_vec(b.ny + i), z = load_vec(b.nz + i);
     const FloatVec n_dot_VP = x * Px + y * Py + z * Pz;
-    const FloatVec hx = Px + load(b.ex + i), hy = Py + load(b.ey + i), hz = Pz + load(b.ez + i);
-    const FloatVec len2 = hx * hx + hy * hy + hz * hz;
-    FloatVec inv = rsqrt_estimate(len2);
-    inv = inv * (three_halves - (half * len2) * (inv * inv));
-    inv = len2 > zero ? inv : zero;
-    const FloatVec n_dot_h = (x * hx + y * hy + z * hz) * inv;
+    const FloatVec hx = Px + load_vec(b.ex + i), hy = Py + load_vec(b.ey + i), hz = Pz + load_vec(b.ez + i);
+    const FloatVec n_dot_h = (x * hx + y * hy + z * hz) * refined_rsqrt(hx * hx + hy * hy + hz * hz);
     FloatVec base = n_dot_h;
     if constexpr (kTwoSide) base = n_dot_VP < zero ? -n_dot_h : n_dot_h;
-    store(specular_base + i, base > zero ? base : zero);
-    store(n_dot_VP_of + i, n_dot_VP);
+    store_vec(specular_base + i, base > zero ? base : zero);
+    store_vec(n_dot_VP_of + i, n_dot_VP);
   }
 }
 #endif
