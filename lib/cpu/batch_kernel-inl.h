@@ -502,6 +502,78 @@ void gather_components(const Strided* src, int count, std::size_t first, std::si
   }
 }
 
+// The next block's input lines, prefetched a slice at a time between this block's lights. A
+// block reads its inputs in one burst at its start, which the hardware prefetcher does not run
+// far enough ahead of: at 1M vertices spot8's gathers took 3.8x their in-cache time (perf
+// samples). Prefetched, spot8 at 1M went from 59 to 68 Mvertices/s exact and 74 to 87 fast,
+// full8 from 37 to 41, in alternated runs on a Xeon. The single-light pass (one_light_block),
+// which streams its inputs in one loop, has none: there the same prefetches made dir1 and pos1
+// slower (best of six runs 461 against 646, 237 against 341), the hardware's prefetch serving it.
+struct InputLines {
+  static constexpr std::uintptr_t kLine = 64;
+  // Whole-line byte ranges; the components of one interleaved attribute share one.
+  std::uintptr_t begin[11] = {}, end[11] = {};
+  int ranges = 0;
+  std::size_t lines = 0;
+};
+
+inline InputLines input_lines(const BatchInput& in, std::size_t first, std::size_t n) {
+  InputLines r;
+  if (n == 0) return r;
+  auto add = [&](const Strided& s) {
+    if (!s.data) return;
+    // Integer addresses: rounded out to whole lines they may reach past an array's ends,
+    // which a prefetch may touch and a pointer may not point to.
+    const auto at = [&](std::size_t i) {
+      return reinterpret_cast<std::uintptr_t>(s.data) +
+             static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(i) * s.stride * std::ptrdiff_t(sizeof(float)));
+    };
+    const std::uintptr_t lo = std::min(at(first), at(first + n - 1)) & ~(InputLines::kLine - 1);
+    const std::uintptr_t hi = (std::max(at(first), at(first + n - 1)) | (InputLines::kLine - 1)) + 1;
+    // Sparse data (more than a line per vertex): most of the span is never read.
+    if (hi - lo > n * InputLines::kLine) return;
+    for (int k = 0; k < r.ranges; ++k) {
+      if (lo <= r.end[k] && hi >= r.begin[k]) {  // overlapping: one range
+        r.lines -= (r.end[k] - r.begin[k]) / InputLines::kLine;
+        r.begin[k] = std::min(r.begin[k], lo);
+        r.end[k] = std::max(r.end[k], hi);
+        r.lines += (r.end[k] - r.begin[k]) / InputLines::kLine;
+        return;
+      }
+    }
+    r.begin[r.ranges] = lo;
+    r.end[r.ranges] = hi;
+    ++r.ranges;
+    r.lines += (hi - lo) / InputLines::kLine;
+  };
+  for (const Strided& s : in.position) add(s);
+  for (const Strided& s : in.normal) add(s);
+  for (const Strided& s : in.color) add(s);
+  return r;
+}
+
+// An asm statement, not __builtin_prefetch: GCC 12 at -O2 deletes a loop of those builtins in a
+// function of an anonymous namespace, as it would a loop with no effect (this file's assembly
+// had no prefetch instruction left, and neither did a ten-line test of the same shape).
+inline void prefetch_line(std::uintptr_t address) {
+#if defined(__x86_64__) || defined(__i386__)
+  asm volatile("prefetcht0 %0" : : "m"(*reinterpret_cast<const char*>(address)));
+#else
+  __builtin_prefetch(reinterpret_cast<const void*>(address));
+#endif
+}
+
+inline void prefetch_slice(const InputLines& r, std::size_t slice, std::size_t slices) {
+  const std::size_t from = r.lines * slice / slices, to = r.lines * (slice + 1) / slices;
+  std::size_t skipped = 0;
+  for (int a = 0; a < r.ranges; ++a) {
+    const std::size_t lines = (r.end[a] - r.begin[a]) / InputLines::kLine;
+    for (std::size_t k = std::max(from, skipped); k < std::min(to, skipped + lines); ++k)
+      prefetch_line(r.begin[a] + (k - skipped) * InputLines::kLine);
+    skipped += lines;
+  }
+}
+
 // This thread's block, behind a call the optimiser cannot see through: addressed directly, a
 // thread_local in this -fPIC library is a __tls_get_addr call, which GCC 12 repeated inside the
 // output loops, spilling every vector around it.
@@ -929,7 +1001,13 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
     }
   }
 
-  for (const PlannedLight& l : p.lights) kKernels[static_cast<std::size_t>(l.kernel)](p, l, b, n);
+  const std::size_t next = first + n;
+  const InputLines next_lines = input_lines(in, next, next < in.count ? std::min(n, in.count - next) : 0);
+  for (std::size_t j = 0; j < p.lights.size(); ++j) {
+    prefetch_slice(next_lines, j, p.lights.size());
+    const PlannedLight& l = p.lights[j];
+    kKernels[static_cast<std::size_t>(l.kernel)](p, l, b, n);
+  }
 
   // Clamp in place (SoA, vectorised), then interleave into each requested output with one plain
   // loop apiece. Without separate specular the specular sum joins the primary colour.
