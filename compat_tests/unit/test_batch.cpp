@@ -287,9 +287,16 @@ TEST_CASE("the plan picks a kernel per light from the key", "[batch][key]") {
 }
 
 TEST_CASE("the exact tier's error grows with the exponent no faster than its contract says", "[batch]") {
-  // One directional light, specular only, unit normals spread around the half vector, so the
-  // specular power carries the whole error: pow multiplies n.h's relative rounding by s.
-  for (float s : {1.0f, 8.0f, 32.0f, 64.0f, 128.0f}) {
+  // One light, specular only, unit normals spread around the half vector, so the specular power
+  // carries the whole error: pow multiplies n.h's relative rounding by s. Three ways to the same
+  // light vector (0.3, 0.2, 1) from every vertex: directional with the half vector precomputed;
+  // directional with a local viewer and positional, whose h is per vertex and whose even
+  // exponents go by the squared base (squares_specular_base).
+  const char* setups[] = {"directional", "directional, local viewer", "positional"};
+  const float exponents[] = {1.0f, 8.0f, 32.0f, 64.0f, 128.0f};
+  for (int run = 0; run < 15; ++run) {
+    const int setup = run / 5;
+    const float s = exponents[run % 5];
     LightingState st;
     st.lighting = true;
     st.model.ambient = glm::vec4(0, 0, 0, 1);
@@ -298,6 +305,8 @@ TEST_CASE("the exact tier's error grows with the exponent no faster than its con
     st.front.shininess = s;
     st.lights[0].enabled = true;
     st.lights[0].position = glm::vec4(0.3f, 0.2f, 1, 0);
+    st.model.local_viewer = setup == 1;
+    if (setup == 2) st.lights[0].position = glm::vec4(0.3f, 0.2f, 0, 1);  // the vertices are at z = -1
     const size_t n = 4096;
     std::vector<float> pos(3 * n, 0.0f), nrm(3 * n);
     for (size_t i = 0; i < n; ++i) {
@@ -312,10 +321,11 @@ TEST_CASE("the exact tier's error grows with the exponent no faster than its con
     scene.colors.assign(4 * n, 1.0f);
     double worst = 0;
     for (Isa isa : compiled_isas()) worst = std::max(worst, batch_error(scene, Tier::Exact, isa));
-    CAPTURE(s);
+    CAPTURE(setups[setup], s);
     CHECK(worst <= contract(Tier::Exact, s));
-    test::report_measurement("batch exact vs long double at shininess " + std::to_string(int(s)), worst,
-                             "contract " + std::to_string(contract(Tier::Exact, s)));
+    test::report_measurement("batch exact vs long double, " + std::string(setups[setup]) + " light, at shininess " +
+                                 std::to_string(int(s)),
+                             worst, "contract " + std::to_string(contract(Tier::Exact, s)));
   }
 }
 

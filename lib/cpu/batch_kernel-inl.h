@@ -118,6 +118,26 @@ template <class M, class T>
   return (nx * hx + ny * hy + nz * hz) * inv;
 }
 
+// An even whole shininess 2m makes the specular power (max(n.h, 0)^2 / h.h)^m: one division
+// where n.unit(h) takes a square root and a division, on cores where the divider is what the
+// positional lights wait on, and with fewer roundings (the square counts n.h's error twice, but
+// the power then has m - 1 steps rather than 2m - 1). A zero h gives 0, as dot_unit does.
+// Not for a two-sided state with another back shininess, whose powers go by pow.
+template <bool kHalfVectorPerVertex, bool kTwoSide>
+bool squares_specular_base(const BatchPlanData& p) {
+  if constexpr (!kHalfVectorPerVertex) {
+    return false;
+  } else {
+    const int whole = p.front_shininess_whole;
+    return whole >= 2 && whole % 2 == 0 && !(kTwoSide && p.shininess[1] != p.shininess[0]);
+  }
+}
+
+template <class T>
+[[gnu::always_inline]] inline T squared_cosine(T n_dot_h, T h2) {
+  return n_dot_h > T(0) && h2 > T(0) ? n_dot_h * n_dot_h / h2 : T(0);
+}
+
 // A positional light seen from eye-space vertex v: the unit VP and the attenuation.
 // Always computed: for an unattenuated light k = (1,0,0) gives exactly 1, and a branch on the
 // attenuated bit would keep the loops from vectorising. 1/0 (all-zero coefficients, or k0 = 0
@@ -180,6 +200,11 @@ inline FloatVec load_vec(const float* a) {
   return v;
 }
 inline void store_vec(float* a, FloatVec v) { std::memcpy(a, &v, sizeof v); }
+// 1/x from the estimate and one Newton step.
+inline FloatVec refined_rcp(FloatVec x) {
+  const FloatVec y = rcp_estimate(x);
+  return y * (FloatVec{} + 2.0f - x * y);
+}
 // 1/sqrt(x) from the estimate and one Newton step; 0 where x is 0 (the estimate's inf).
 inline FloatVec refined_rsqrt(FloatVec x) {
   const FloatVec zero{};
@@ -188,14 +213,28 @@ inline FloatVec refined_rsqrt(FloatVec x) {
   return x > zero ? y : zero;
 }
 
-template <bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide>
+// The lit face's specular base, max(n.unit(h), 0) or its square (squares_specular_base), from the estimates.
+template <bool kSquared, bool kTwoSide>
+[[gnu::always_inline]] inline FloatVec specular_base_estimated(FloatVec n_dot_VP, FloatVec n_dot_h, FloatVec h2) {
+  const FloatVec zero{};
+  if constexpr (kTwoSide) n_dot_h = n_dot_VP < zero ? -n_dot_h : n_dot_h;
+  if constexpr (kSquared) {
+    const FloatVec q = n_dot_h * n_dot_h * refined_rcp(h2);
+    return n_dot_h > zero && h2 > zero ? q : zero;
+  } else {
+    const FloatVec base = n_dot_h * refined_rsqrt(h2);
+    return base > zero ? base : zero;
+  }
+}
+
+template <bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide, bool kSquared>
 void positional_factors_estimated(const Block<float>& b, float Px, float Py, float Pz, float k0, float k1, float k2,
                                   float Sx, float Sy, float Sz, float cos_cutoff, float* __restrict att_of,
                                   float* __restrict spot_base, float* __restrict n_dot_VP_of,
                                   float* __restrict specular_base, std::size_t n) {
   constexpr std::size_t kLanes = sizeof(FloatVec) / sizeof(float);
   static_assert(kBlockSize % kLanes == 0);
-  const FloatVec zero{}, two = zero + 2.0f;
+  const FloatVec zero{};
   for (std::size_t i = 0; i < n; i += kLanes) {
     FloatVec x = Px - load_vec(b.vx + i), y = Py - load_vec(b.vy + i), z = Pz - load_vec(b.vz + i);
     const FloatVec d2 = x * x + y * y + z * z;
@@ -204,8 +243,7 @@ void positional_factors_estimated(const Block<float>& b, float Px, float Py, flo
     y *= inv_d;
     z *= inv_d;
     const FloatVec den = k0 + k1 * (d2 * inv_d) + k2 * d2;
-    FloatVec att = rcp_estimate(den);
-    att = att * (two - den * att);
+    FloatVec att = refined_rcp(den);
     // As light_vector's held(1/den): 1/0 (the estimate's inf times NaN) is held at
     // kOverflowLimit, and an infinite den, where the Newton step would make NaN of 0, gives 0.
     att = att < float(kOverflowLimit) ? att : zero + float(kOverflowLimit);
@@ -222,30 +260,25 @@ void positional_factors_estimated(const Block<float>& b, float Px, float Py, flo
     if constexpr (kSpecular) {
       FloatVec hx = x, hy = y, hz = z + 1.0f;
       if constexpr (kLocalViewer) hx = x + load_vec(b.ex + i), hy = y + load_vec(b.ey + i), hz = z + load_vec(b.ez + i);
-      const FloatVec n_dot_h = (nx * hx + ny * hy + nz * hz) * refined_rsqrt(hx * hx + hy * hy + hz * hz);
-      FloatVec base = n_dot_h;
-      if constexpr (kTwoSide) base = n_dot_VP < zero ? -n_dot_h : n_dot_h;
-      store_vec(specular_base + i, base > zero ? base : zero);
+      store_vec(specular_base + i, specular_base_estimated<kSquared, kTwoSide>(n_dot_VP, nx * hx + ny * hy + nz * hz,
+                                                                             hx * hx + hy * hy + hz * hz));
     }
   }
 }
 
 // light_block's n.VP and specular-base loop for the fast tier's directional lights with a local
-// viewer (n.h needs |h|), with 1/|h| from the estimate as above.
-template <bool kTwoSide>
+// viewer (n.h needs |h|), from the estimates as above.
+template <bool kTwoSide, bool kSquared>
 void directional_specular_factors_estimated(const Block<float>& b, float Px, float Py, float Pz,
                                             float* __restrict n_dot_VP_of, float* __restrict specular_base,
                                             std::size_t n) {
   constexpr std::size_t kLanes = sizeof(FloatVec) / sizeof(float);
-  const FloatVec zero{};
   for (std::size_t i = 0; i < n; i += kLanes) {
     const FloatVec x = load_vec(b.nx + i), y = load_vec(b.ny + i), z = load_vec(b.nz + i);
     const FloatVec n_dot_VP = x * Px + y * Py + z * Pz;
     const FloatVec hx = Px + load_vec(b.ex + i), hy = Py + load_vec(b.ey + i), hz = Pz + load_vec(b.ez + i);
-    const FloatVec n_dot_h = (x * hx + y * hy + z * hz) * refined_rsqrt(hx * hx + hy * hy + hz * hz);
-    FloatVec base = n_dot_h;
-    if constexpr (kTwoSide) base = n_dot_VP < zero ? -n_dot_h : n_dot_h;
-    store_vec(specular_base + i, base > zero ? base : zero);
+    store_vec(specular_base + i, specular_base_estimated<kSquared, kTwoSide>(n_dot_VP, x * hx + y * hy + z * hz,
+                                                                           hx * hx + hy * hy + hz * hz));
     store_vec(n_dot_VP_of + i, n_dot_VP);
   }
 }
@@ -354,14 +387,19 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   T* __restrict VPx_of = b.VPx;
   T* __restrict VPy_of = b.VPy;
   T* __restrict VPz_of = b.VPz;
+  const bool squared_base = squares_specular_base<kSpecular && (kPositional || kLocalViewer), kTwoSide>(p);
 
   // A positional light's VP and attenuation in a loop of their own: each loop's chain of
   // dependent square roots and divisions is then short enough for the CPU to overlap several
   // iterations (in one loop, spot8 and full8 were 12-20% slower, in alternated runs).
 #if defined(FFL_ESTIMATED_RECIPROCALS)
   if constexpr (kPositional && kTier == Tier::Fast) {
-    positional_factors_estimated<kSpot, kSpecular, kLocalViewer, kTwoSide>(
-        b, Px, Py, Pz, k0, k1, k2, Sx, Sy, Sz, cos_cutoff, att_of, spot_base, n_dot_VP_of, specular_base, n);
+    auto estimate = [&](auto squared) {
+      positional_factors_estimated<kSpot, kSpecular, kLocalViewer, kTwoSide, decltype(squared)::value>(
+          b, Px, Py, Pz, k0, k1, k2, Sx, Sy, Sz, cos_cutoff, att_of, spot_base, n_dot_VP_of, specular_base, n);
+    };
+    if (squared_base) estimate(std::true_type{});
+    else estimate(std::false_type{});
   } else
 #endif
   if constexpr (kPositional) {
@@ -383,24 +421,44 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   if constexpr (kTier == Tier::Fast && kPositional) {
     // positional_factors_estimated has done n.VP and the specular base
   } else if constexpr (kTier == Tier::Fast && kSpecular && kLocalViewer) {
-    directional_specular_factors_estimated<kTwoSide>(b, Px, Py, Pz, n_dot_VP_of, specular_base, n);
+    auto estimate = [&](auto squared) {
+      directional_specular_factors_estimated<kTwoSide, decltype(squared)::value>(b, Px, Py, Pz, n_dot_VP_of,
+                                                                                 specular_base, n);
+    };
+    if (squared_base) estimate(std::true_type{});
+    else estimate(std::false_type{});
   } else
 #endif
-  for (std::size_t i = 0; i < n; ++i) {
-    const T VPx = kPositional ? VPx_of[i] : Px, VPy = kPositional ? VPy_of[i] : Py, VPz = kPositional ? VPz_of[i] : Pz;
-    const T n_dot_VP = nx[i] * VPx + ny[i] * VPy + nz[i] * VPz;
-    if constexpr (kSpecular) {
-      T n_dot_h = nx[i] * Hx + ny[i] * Hy + nz[i] * Hz;
-      if constexpr (kPositional || kLocalViewer) {
-        n_dot_h = dot_unit<M>(nx[i], ny[i], nz[i], VPx + (kLocalViewer ? ex[i] : T(0)),
-                              VPy + (kLocalViewer ? ey[i] : T(0)), VPz + (kLocalViewer ? ez[i] : T(1)));
+  {
+    auto dots = [&](auto squared) __attribute__((always_inline)) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const T VPx = kPositional ? VPx_of[i] : Px, VPy = kPositional ? VPy_of[i] : Py,
+                VPz = kPositional ? VPz_of[i] : Pz;
+        const T n_dot_VP = nx[i] * VPx + ny[i] * VPy + nz[i] * VPz;
+        if constexpr (kSpecular) {
+          // A vertex is lit from the front (n.VP > 0), from the back (n.VP < 0, two-sided) or
+          // not at all, so one specular power serves both faces: the lit face's.
+          auto lit_face = [&](T v) { return kTwoSide && n_dot_VP < T(0) ? -v : v; };
+          if constexpr (kPositional || kLocalViewer) {
+            const T hx = VPx + (kLocalViewer ? ex[i] : T(0)), hy = VPy + (kLocalViewer ? ey[i] : T(0)),
+                    hz = VPz + (kLocalViewer ? ez[i] : T(1));
+            if constexpr (decltype(squared)::value) {
+              const T n_dot_h = lit_face(nx[i] * hx + ny[i] * hy + nz[i] * hz);
+              specular_base[i] = squared_cosine(n_dot_h, hx * hx + hy * hy + hz * hz);
+            } else {
+              const T base = lit_face(dot_unit<M>(nx[i], ny[i], nz[i], hx, hy, hz));
+              specular_base[i] = base > T(0) ? base : T(0);
+            }
+          } else {
+            const T base = lit_face(nx[i] * Hx + ny[i] * Hy + nz[i] * Hz);
+            specular_base[i] = base > T(0) ? base : T(0);
+          }
+        }
+        n_dot_VP_of[i] = n_dot_VP;
       }
-      // A vertex is lit from the front (n.VP > 0), from the back (n.VP < 0, two-sided) or not
-      // at all, so one specular power serves both faces: the lit face's.
-      const T base = kTwoSide && n_dot_VP < T(0) ? -n_dot_h : n_dot_h;
-      specular_base[i] = base > T(0) ? base : T(0);
-    }
-    n_dot_VP_of[i] = n_dot_VP;
+    };
+    if (squared_base) dots(std::true_type{});
+    else dots(std::false_type{});
   }
 
   if constexpr (kSpot && kPositional) raise<M>(spot_base, b.spot_power, n, spot_exponent, l.spot_whole);
@@ -408,6 +466,8 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
     if (kTwoSide && s_back != s_front) {  // each vertex the shininess of its lit face
       for (std::size_t i = 0; i < n; ++i)
         b.specular_power[i] = M::pow(specular_base[i], n_dot_VP_of[i] < T(0) ? s_back : s_front);
+    } else if (squared_base) {
+      raise<M>(specular_base, b.specular_power, n, s_front / T(2), p.front_shininess_whole / 2);
     } else {
       raise<M>(specular_base, b.specular_power, n, s_front, p.front_shininess_whole);
     }
@@ -796,38 +856,51 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
   };
 
   int relight_count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    T nx, ny, nz;
-    eye_normal(i, nx, ny, nz);
-    bool bad = out_of_safe_range(nx, ny, nz, nonzero(normal(0, i), normal(1, i), normal(2, i)));
-    if constexpr (kNormalize) normalize3<M>(nx, ny, nz);
-    T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
-    T n_dot_h = nx * Hx + ny * Hy + nz * Hz;
-    if constexpr (kPositional) {
-      T vx, vy, vz;
-      eye_position(i, vx, vy, vz);
-      bad = bad | out_of_safe_range(vx, vy, vz, nonzero(position(0, i), position(1, i), position(2, i)));
-      light_vector<M>(Px, Py, Pz, vx, vy, vz, k0, k1, k2, VPx, VPy, VPz, att);
-      if constexpr (kSpecular) n_dot_h = dot_unit<M>(nx, ny, nz, VPx, VPy, VPz + T(1));
+  const bool squared_base = squares_specular_base<kSpecular && kPositional, false>(p);
+  auto light = [&](auto squared) __attribute__((always_inline)) {
+    for (std::size_t i = 0; i < n; ++i) {
+      T nx, ny, nz;
+      eye_normal(i, nx, ny, nz);
+      bool bad = out_of_safe_range(nx, ny, nz, nonzero(normal(0, i), normal(1, i), normal(2, i)));
+      if constexpr (kNormalize) normalize3<M>(nx, ny, nz);
+      T VPx = Px, VPy = Py, VPz = Pz, att = T(1);
+      T n_dot_h = nx * Hx + ny * Hy + nz * Hz;
+      if constexpr (kPositional) {
+        T vx, vy, vz;
+        eye_position(i, vx, vy, vz);
+        bad = bad | out_of_safe_range(vx, vy, vz, nonzero(position(0, i), position(1, i), position(2, i)));
+        light_vector<M>(Px, Py, Pz, vx, vy, vz, k0, k1, k2, VPx, VPy, VPz, att);
+        if constexpr (kSpecular && decltype(squared)::value) {
+          n_dot_h = nx * VPx + ny * VPy + nz * (VPz + T(1));
+        } else if constexpr (kSpecular) {
+          n_dot_h = dot_unit<M>(nx, ny, nz, VPx, VPy, VPz + T(1));
+        }
+      }
+      relight_count += bad ? 1 : 0;
+      const T n_dot_VP = nx * VPx + ny * VPy + nz * VPz;
+      const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
+      auto unlit_channel = [&](int c) { return E[c] + att * (A[c] + diff * D[c]); };
+      if constexpr (kSpecular) {  // clamped in the second loop, once the specular term is in
+        r[i] = unlit_channel(0);
+        g[i] = unlit_channel(1);
+        bl[i] = unlit_channel(2);
+        a[i] = n_dot_VP > T(0) ? att : T(0);  // the specular term's factor
+        if constexpr (decltype(squared)::value)
+          specular_base[i] = squared_cosine(n_dot_h, VPx * VPx + VPy * VPy + (VPz + T(1)) * (VPz + T(1)));
+        else
+          specular_base[i] = n_dot_h > T(0) ? n_dot_h : T(0);
+      } else {
+        r[i] = clamp01_finite(unlit_channel(0));
+        g[i] = clamp01_finite(unlit_channel(1));
+        bl[i] = clamp01_finite(unlit_channel(2));
+      }
     }
-    relight_count += bad ? 1 : 0;
-    const T n_dot_VP = nx * VPx + ny * VPy + nz * VPz;
-    const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
-    auto unlit_channel = [&](int c) { return E[c] + att * (A[c] + diff * D[c]); };
-    if constexpr (kSpecular) {  // clamped in the second loop, once the specular term is in
-      r[i] = unlit_channel(0);
-      g[i] = unlit_channel(1);
-      bl[i] = unlit_channel(2);
-      a[i] = n_dot_VP > T(0) ? att : T(0);  // the specular term's factor
-      specular_base[i] = n_dot_h > T(0) ? n_dot_h : T(0);
-    } else {
-      r[i] = clamp01_finite(unlit_channel(0));
-      g[i] = clamp01_finite(unlit_channel(1));
-      bl[i] = clamp01_finite(unlit_channel(2));
-    }
-  }
+  };
+  if (squared_base) light(std::true_type{});
+  else light(std::false_type{});
   if constexpr (kSpecular) {
-    raise<M>(specular_base, specular_power, n, shininess, p.front_shininess_whole);
+    if (squared_base) raise<M>(specular_base, specular_power, n, shininess / T(2), p.front_shininess_whole / 2);
+    else raise<M>(specular_base, specular_power, n, shininess, p.front_shininess_whole);
     for (std::size_t i = 0; i < n; ++i) {
       const T k = held(a[i] * held(specular_power[i]));
       r[i] = clamp01_finite(r[i] + merge * (k * S[0]));
