@@ -138,13 +138,30 @@ template <class T>
   return n_dot_h > T(0) && h2 > T(0) ? n_dot_h * n_dot_h / h2 : T(0);
 }
 
+// Whether a positional light's attenuation depends on the distance. GL's default (1, 0, 0) does
+// not, and neither does any k0 alone: att = 1/k0 everywhere, one division per light rather than
+// one per vertex ("no work for zero terms").
+inline bool attenuated(const PlannedLight& l) { return l.k[1] != 0 || l.k[2] != 0; }
+
+// Calls f with two std::bool_constant arguments: a loop's variants chosen once, outside it.
+template <class F>
+[[gnu::always_inline]] inline void with_flags(bool a, bool b, F&& f) {
+  if (a) {
+    if (b) f(std::true_type{}, std::true_type{});
+    else f(std::true_type{}, std::false_type{});
+  } else {
+    if (b) f(std::false_type{}, std::true_type{});
+    else f(std::false_type{}, std::false_type{});
+  }
+}
+
 // A positional light seen from eye-space vertex v: the unit VP and the attenuation.
 // Always computed: for an unattenuated light k = (1,0,0) gives exactly 1, and a branch on the
 // attenuated bit would keep the loops from vectorising. 1/0 (all-zero coefficients, or k0 = 0
 // at the light) never reaches here: prepare() and the relight mask send those vertices to the
 // reference. Held at kOverflowLimit all the same, for a k2 * d2 that underflows to 0, so that no
 // zero colour term meets inf.
-template <class M, class T>
+template <class M, bool kAttenuated, class T>
 [[gnu::always_inline]] inline void light_vector(T Px, T Py, T Pz, T vx, T vy, T vz, T k0, T k1, T k2, T& VPx,
                                                 T& VPy, T& VPz, T& att) {
   VPx = Px - vx;
@@ -156,7 +173,8 @@ template <class M, class T>
   VPy *= inv_d;
   VPz *= inv_d;
   // d from d2, not from inv_d: the division does not wait on the other one.
-  att = T(1) / (k0 + k1 * std::sqrt(d2) + k2 * d2);
+  if constexpr (kAttenuated) att = T(1) / (k0 + k1 * std::sqrt(d2) + k2 * d2);
+  else att = T(1) / k0;  // the same value where k1 = k2 = 0, and no division per vertex
   att = held(att);
 }
 
@@ -227,7 +245,7 @@ template <bool kSquared, bool kTwoSide>
   }
 }
 
-template <bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide, bool kSquared>
+template <bool kSpot, bool kSpecular, bool kLocalViewer, bool kTwoSide, bool kSquared, bool kAttenuated>
 void positional_factors_estimated(const Block<float>& b, float Px, float Py, float Pz, float k0, float k1, float k2,
                                   float Sx, float Sy, float Sz, float cos_cutoff, float* __restrict att_of,
                                   float* __restrict spot_base, float* __restrict n_dot_VP_of,
@@ -242,12 +260,15 @@ void positional_factors_estimated(const Block<float>& b, float Px, float Py, flo
     x *= inv_d;
     y *= inv_d;
     z *= inv_d;
-    const FloatVec den = k0 + k1 * (d2 * inv_d) + k2 * d2;
-    FloatVec att = refined_rcp(den);
-    // As light_vector's held(1/den): 1/0 (the estimate's inf times NaN) is held at
-    // kOverflowLimit, and an infinite den, where the Newton step would make NaN of 0, gives 0.
-    att = att < float(kOverflowLimit) ? att : zero + float(kOverflowLimit);
-    att = den <= std::numeric_limits<float>::max() ? att : zero;
+    FloatVec att = zero + held(1.0f / k0);  // as light_vector's, where k1 = k2 = 0
+    if constexpr (kAttenuated) {
+      const FloatVec den = k0 + k1 * (d2 * inv_d) + k2 * d2;
+      att = refined_rcp(den);
+      // As light_vector's held(1/den): 1/0 (the estimate's inf times NaN) is held at
+      // kOverflowLimit, and an infinite den, where the Newton step would make NaN of 0, gives 0.
+      att = att < float(kOverflowLimit) ? att : zero + float(kOverflowLimit);
+      att = den <= std::numeric_limits<float>::max() ? att : zero;
+    }
     if constexpr (kSpot) {
       const FloatVec c = -(x * Sx + y * Sy + z * Sz);
       att = c >= cos_cutoff ? att : zero;
@@ -394,28 +415,31 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   // iterations (in one loop, spot8 and full8 were 12-20% slower, in alternated runs).
 #if defined(FFL_ESTIMATED_RECIPROCALS)
   if constexpr (kPositional && kTier == Tier::Fast) {
-    auto estimate = [&](auto squared) {
-      positional_factors_estimated<kSpot, kSpecular, kLocalViewer, kTwoSide, decltype(squared)::value>(
-          b, Px, Py, Pz, k0, k1, k2, Sx, Sy, Sz, cos_cutoff, att_of, spot_base, n_dot_VP_of, specular_base, n);
-    };
-    if (squared_base) estimate(std::true_type{});
-    else estimate(std::false_type{});
+    with_flags(squared_base, attenuated(l), [&](auto squared, auto distance) {
+      positional_factors_estimated<kSpot, kSpecular, kLocalViewer, kTwoSide, decltype(squared)::value,
+                                   decltype(distance)::value>(b, Px, Py, Pz, k0, k1, k2, Sx, Sy, Sz, cos_cutoff,
+                                                              att_of, spot_base, n_dot_VP_of, specular_base, n);
+    });
   } else
 #endif
   if constexpr (kPositional) {
-    for (std::size_t i = 0; i < n; ++i) {
-      T VPx, VPy, VPz, att;
-      light_vector<M>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, VPx, VPy, VPz, att);
-      if constexpr (kSpot) {
-        const T c = spot_cosine(VPx, VPy, VPz);
-        att = c >= cos_cutoff ? att : T(0);
-        spot_base[i] = c > T(0) ? c : T(0);
+    auto positional = [&](auto distance) __attribute__((always_inline)) {
+      for (std::size_t i = 0; i < n; ++i) {
+        T VPx, VPy, VPz, att;
+        light_vector<M, decltype(distance)::value>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, VPx, VPy, VPz, att);
+        if constexpr (kSpot) {
+          const T c = spot_cosine(VPx, VPy, VPz);
+          att = c >= cos_cutoff ? att : T(0);
+          spot_base[i] = c > T(0) ? c : T(0);
+        }
+        VPx_of[i] = VPx;
+        VPy_of[i] = VPy;
+        VPz_of[i] = VPz;
+        att_of[i] = att;
       }
-      VPx_of[i] = VPx;
-      VPy_of[i] = VPy;
-      VPz_of[i] = VPz;
-      att_of[i] = att;
-    }
+    };
+    if (attenuated(l)) positional(std::true_type{});
+    else positional(std::false_type{});
   }
 #if defined(FFL_ESTIMATED_RECIPROCALS)
   if constexpr (kTier == Tier::Fast && kPositional) {
@@ -857,7 +881,7 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
 
   int relight_count = 0;
   const bool squared_base = squares_specular_base<kSpecular && kPositional, false>(p);
-  auto light = [&](auto squared) __attribute__((always_inline)) {
+  auto light = [&](auto squared, auto distance) __attribute__((always_inline)) {
     for (std::size_t i = 0; i < n; ++i) {
       T nx, ny, nz;
       eye_normal(i, nx, ny, nz);
@@ -869,7 +893,7 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
         T vx, vy, vz;
         eye_position(i, vx, vy, vz);
         bad = bad | out_of_safe_range(vx, vy, vz, nonzero(position(0, i), position(1, i), position(2, i)));
-        light_vector<M>(Px, Py, Pz, vx, vy, vz, k0, k1, k2, VPx, VPy, VPz, att);
+        light_vector<M, decltype(distance)::value>(Px, Py, Pz, vx, vy, vz, k0, k1, k2, VPx, VPy, VPz, att);
         if constexpr (kSpecular && decltype(squared)::value) {
           n_dot_h = nx * VPx + ny * VPy + nz * (VPz + T(1));
         } else if constexpr (kSpecular) {
@@ -896,8 +920,7 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
       }
     }
   };
-  if (squared_base) light(std::true_type{});
-  else light(std::false_type{});
+  with_flags(squared_base, kPositional && attenuated(l), light);
   if constexpr (kSpecular) {
     if (squared_base) raise<M>(specular_base, specular_power, n, shininess / T(2), p.front_shininess_whole / 2);
     else raise<M>(specular_base, specular_power, n, shininess, p.front_shininess_whole);
