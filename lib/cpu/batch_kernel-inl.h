@@ -155,9 +155,9 @@ template <class F>
   }
 }
 
-// A positional light seen from eye-space vertex v: the unit VP and the attenuation.
-// Always computed: for an unattenuated light k = (1,0,0) gives exactly 1, and a branch on the
-// attenuated bit would keep the loops from vectorising. 1/0 (all-zero coefficients, or k0 = 0
+// A positional light seen from eye-space vertex v: the unit VP and the attenuation, per vertex
+// where kAttenuated (attenuated()), else 1/k0; the callers pick the variant outside their loops,
+// as a branch inside would keep them from vectorising. 1/0 (all-zero coefficients, or k0 = 0
 // at the light) never reaches here: prepare() and the relight mask send those vertices to the
 // reference. Held at kOverflowLimit all the same, for a k2 * d2 that underflows to 0, so that no
 // zero colour term meets inf.
