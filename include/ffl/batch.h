@@ -38,8 +38,8 @@ enum class Tier {
   // The exact tier with a low-degree polynomial pow for exponents that are not whole numbers
   // (whole ones are squared as in exact), a cone test widened by 2^-16, and on AVX-512 the
   // hardware's 14-bit reciprocal and reciprocal-square-root estimates, each refined by one
-  // Newton step, for a positional light's VP and attenuation and for n.unit(h). Max error
-  // 0.5/255 (1.96e-3).
+  // Newton step, for a positional light's VP and attenuation and for n.unit(h) (or, for the
+  // squared base, 1/h.h). Max error 0.5/255 (1.96e-3).
   Fast,
 };
 
