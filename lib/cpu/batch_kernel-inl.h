@@ -260,7 +260,7 @@ void positional_factors_estimated(const Block<float>& b, float Px, float Py, flo
     x *= inv_d;
     y *= inv_d;
     z *= inv_d;
-    FloatVec att = zero + held(1.0f / k0);  // as light_vector's, where k1 = k2 = 0
+    FloatVec att;
     if constexpr (kAttenuated) {
       const FloatVec den = k0 + k1 * (d2 * inv_d) + k2 * d2;
       att = refined_rcp(den);
@@ -268,6 +268,8 @@ void positional_factors_estimated(const Block<float>& b, float Px, float Py, flo
       // kOverflowLimit, and an infinite den, where the Newton step would make NaN of 0, gives 0.
       att = att < float(kOverflowLimit) ? att : zero + float(kOverflowLimit);
       att = den <= std::numeric_limits<float>::max() ? att : zero;
+    } else {
+      att = zero + held(1.0f / k0);  // as light_vector's, where k1 = k2 = 0
     }
     if constexpr (kSpot) {
       const FloatVec c = -(x * Sx + y * Sy + z * Sz);
