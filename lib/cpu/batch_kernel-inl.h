@@ -138,12 +138,27 @@ template <class T>
   return n_dot_h > T(0) && h2 > T(0) ? n_dot_h * n_dot_h / h2 : T(0);
 }
 
+// The front shininess's power of a block's specular bases; half of it where they are squared.
+template <class M, class T>
+void raise_specular(const BatchPlanData& p, T* __restrict base, T* __restrict power, std::size_t n, bool squared) {
+  const T shininess = T(p.shininess[0]);
+  const int whole = p.front_shininess_whole;
+  if (squared) raise<M>(base, power, n, shininess / T(2), whole / 2);
+  else raise<M>(base, power, n, shininess, whole);
+}
+
 // Whether a positional light's attenuation depends on the distance. GL's default (1, 0, 0) does
 // not, and neither does any k0 alone: att = 1/k0 everywhere, one division per light rather than
 // one per vertex ("no work for zero terms").
 inline bool attenuated(const PlannedLight& l) { return l.k[1] != 0 || l.k[2] != 0; }
 
-// Calls f with two std::bool_constant arguments: a loop's variants chosen once, outside it.
+// Calls f with std::bool_constant arguments for runtime flags: a loop's variants chosen once,
+// outside it, where a select inside would keep GCC 12 from vectorising it.
+template <class F>
+[[gnu::always_inline]] inline void with_flag(bool a, F&& f) {
+  if (a) f(std::true_type{});
+  else f(std::false_type{});
+}
 template <class F>
 [[gnu::always_inline]] inline void with_flags(bool a, bool b, F&& f) {
   if (a) {
@@ -440,8 +455,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
         att_of[i] = att;
       }
     };
-    if (attenuated(l)) positional(std::true_type{});
-    else positional(std::false_type{});
+    with_flag(attenuated(l), positional);
   }
 #if defined(FFL_ESTIMATED_RECIPROCALS)
   if constexpr (kTier == Tier::Fast && kPositional) {
@@ -451,8 +465,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
       directional_specular_factors_estimated<kTwoSide, decltype(squared)::value>(b, Px, Py, Pz, n_dot_VP_of,
                                                                                  specular_base, n);
     };
-    if (squared_base) estimate(std::true_type{});
-    else estimate(std::false_type{});
+    with_flag(squared_base, estimate);
   } else
 #endif
   {
@@ -483,8 +496,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
         n_dot_VP_of[i] = n_dot_VP;
       }
     };
-    if (squared_base) dots(std::true_type{});
-    else dots(std::false_type{});
+    with_flag(squared_base, dots);
   }
 
   if constexpr (kSpot && kPositional) raise<M>(spot_base, b.spot_power, n, spot_exponent, l.spot_whole);
@@ -492,10 +504,8 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
     if (kTwoSide && s_back != s_front) {  // each vertex the shininess of its lit face
       for (std::size_t i = 0; i < n; ++i)
         b.specular_power[i] = M::pow(specular_base[i], n_dot_VP_of[i] < T(0) ? s_back : s_front);
-    } else if (squared_base) {
-      raise<M>(specular_base, b.specular_power, n, s_front / T(2), p.front_shininess_whole / 2);
     } else {
-      raise<M>(specular_base, b.specular_power, n, s_front, p.front_shininess_whole);
+      raise_specular<M>(p, specular_base, b.specular_power, n, squared_base);
     }
   }
 
@@ -837,7 +847,6 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
   const T Px = T(l.position[0]), Py = T(l.position[1]), Pz = T(l.position[2]);
   const T Hx = T(l.half[0]), Hy = T(l.half[1]), Hz = T(l.half[2]);
   const T k0 = T(l.k[0]), k1 = T(l.k[1]), k2 = T(l.k[2]);
-  const T shininess = T(p.shininess[0]);
   const T merge = p.separate_specular ? T(0) : T(1);
   T E[3], A[3], D[3], S[3];
   for (int c = 0; c < 3; ++c) {
@@ -924,8 +933,7 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
   };
   with_flags(squared_base, kPositional && attenuated(l), light);
   if constexpr (kSpecular) {
-    if (squared_base) raise<M>(specular_base, specular_power, n, shininess / T(2), p.front_shininess_whole / 2);
-    else raise<M>(specular_base, specular_power, n, shininess, p.front_shininess_whole);
+    raise_specular<M>(p, specular_base, specular_power, n, squared_base);
     for (std::size_t i = 0; i < n; ++i) {
       const T k = held(a[i] * held(specular_power[i]));
       r[i] = clamp01_finite(r[i] + merge * (k * S[0]));
@@ -1014,8 +1022,7 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
       }
     }
   };
-  if (divide) transform(std::true_type{});
-  else transform(std::false_type{});
+  with_flag(divide, transform);
   T* __restrict bnx = b.nx;
   T* __restrict bny = b.ny;
   T* __restrict bnz = b.nz;
