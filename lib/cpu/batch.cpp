@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <thread>
 #include <vector>
@@ -121,6 +122,26 @@ double cone_tolerance(Tier tier) {
   return 0;
 }
 
+// light_vector's shared division: with den' = s * (k0 + k1 d + k2 d^2), one reciprocal
+// r = 1 / (d * den') gives 1/d = den' * r and the attenuation s * (d * r). That needs d * den'
+// and den' normal floats, with normal reciprocals, at every d the kernels meet: d <= 2^42 (a
+// light and a vertex each within kSafeMax) and d >= 2^-75 unless d^2 is zero (the smallest
+// subnormal's square root). s is the power of two that centres d * den's range in float's, and
+// 0 where the range does not fit (a quadratic coefficient above about 2^50 with k0 = 1, or
+// k0 = 0 with a small k1), or s or a scaled coefficient would leave float's normal range.
+double shared_division_scale(const double k[3]) {
+  if (k[1] == 0 && k[2] == 0) return 0;  // unattenuated: no division per vertex at all
+  constexpr double kMinDistance = 0x1p-75, kMaxDistance = 0x1p42;
+  auto product = [&](double d) { return d * (k[0] + k[1] * d + k[2] * d * d); };
+  const double lo = product(kMinDistance), hi = product(kMaxDistance);
+  if (!(lo > 0 && hi < std::numeric_limits<double>::infinity())) return 0;  // also NaN
+  const double s = std::ldexp(1.0, int(std::lround(-0.5 * (std::log2(lo) + std::log2(hi)))));
+  if (!(s >= 0x1p-126 && s <= 0x1p126 && s * lo >= 0x1p-125 && s * hi <= 0x1p125)) return 0;
+  for (int i = 0; i < 3; ++i)
+    if (k[i] != 0 && !(s * k[i] >= 0x1p-126)) return 0;
+  return s;
+}
+
 IsaKernels kernels_for(Isa isa, Tier tier, bool lighting) {
   switch (isa) {
 #if defined(FFL_HAVE_X86_KERNELS)
@@ -190,6 +211,7 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
     l.k[0] = light.constant_attenuation;
     l.k[1] = light.linear_attenuation;
     l.k[2] = light.quadratic_attenuation;
+    if (lk.positional) l.division_scale = shared_division_scale(l.k);
     if (lk.positional && l.k[0] == 0) {
       l.zero_k0 = true;
       // 1/0 at every vertex: the reference's limit (policy 3) for the whole state.

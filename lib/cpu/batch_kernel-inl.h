@@ -152,6 +152,23 @@ void raise_specular(const BatchPlanData& p, T* __restrict base, T* __restrict po
 // one per vertex ("no work for zero terms").
 inline bool attenuated(const PlannedLight& l) { return l.k[1] != 0 || l.k[2] != 0; }
 
+// How light_vector finds a positional light's attenuation: 1/k0 for the light (Constant), a
+// division per vertex of its own (Divided), or one per vertex shared with 1/d (Shared, in float
+// where the plan found a division_scale).
+enum class Attenuation { Constant, Divided, Shared };
+template <class T>
+Attenuation attenuation_of(const PlannedLight& l) {
+  if (!attenuated(l)) return Attenuation::Constant;
+  return std::is_same_v<T, float> && l.division_scale != 0 ? Attenuation::Shared : Attenuation::Divided;
+}
+template <class F>
+[[gnu::always_inline]] inline void with_attenuation(Attenuation a, F&& f) {
+  using A = Attenuation;
+  if (a == A::Shared) f(std::integral_constant<A, A::Shared>{});
+  else if (a == A::Divided) f(std::integral_constant<A, A::Divided>{});
+  else f(std::integral_constant<A, A::Constant>{});
+}
+
 // Calls f with std::bool_constant arguments for runtime flags: a loop's variants chosen once,
 // outside it, where a select inside would keep GCC 12 from vectorising it.
 template <class F>
@@ -170,26 +187,37 @@ template <class F>
   }
 }
 
-// A positional light seen from eye-space vertex v: the unit VP and the attenuation, per vertex
-// where kAttenuated (attenuated()), else 1/k0; the callers pick the variant outside their loops,
-// as a branch inside would keep them from vectorising. 1/0 (all-zero coefficients, or k0 = 0
-// at the light) never reaches here: prepare() and the relight mask send those vertices to the
-// reference. Held at kOverflowLimit all the same, for a k2 * d2 that underflows to 0, so that no
-// zero colour term meets inf.
-template <class M, bool kAttenuated, class T>
-[[gnu::always_inline]] inline void light_vector(T Px, T Py, T Pz, T vx, T vy, T vz, T k0, T k1, T k2, T& VPx,
-                                                T& VPy, T& VPz, T& att) {
+// A positional light seen from eye-space vertex v: the unit VP and the attenuation, as
+// kAttenuation says (the callers pick it outside their loops, as a branch inside would keep them
+// from vectorising). 1/0 (all-zero coefficients, or k0 = 0 at the light) never reaches here:
+// prepare() and the relight mask send those vertices to the reference. Held at kOverflowLimit
+// all the same, for a k2 * d2 that underflows to 0, so that no zero colour term meets inf.
+// `scale` is the light's division_scale (Shared only).
+template <class M, Attenuation kAttenuation, class T>
+[[gnu::always_inline]] inline void light_vector(T Px, T Py, T Pz, T vx, T vy, T vz, T k0, T k1, T k2, T scale,
+                                                T& VPx, T& VPy, T& VPz, T& att) {
   VPx = Px - vx;
   VPy = Py - vy;
   VPz = Pz - vz;
   const T d2 = VPx * VPx + VPy * VPy + VPz * VPz;
-  const T inv_d = d2 > T(0) ? M::rsqrt(d2) : T(0);
+  T inv_d;
+  if constexpr (kAttenuation == Attenuation::Shared) {
+    // One division for two, where the divider is what a positional light waits on (in-cache
+    // spot8 8% faster). den is scaled by a power of two, so it has the bits of the unscaled
+    // one; 1/d and att each take two roundings more than their own division would.
+    const T d = std::sqrt(d2), den = (scale * k0) + (scale * k1) * d + (scale * k2) * d2;
+    const T r = T(1) / (d * den);
+    inv_d = d2 > T(0) ? den * r : T(0);
+    att = d2 > T(0) ? scale * (d * r) : T(1) / k0;
+  } else {
+    inv_d = d2 > T(0) ? M::rsqrt(d2) : T(0);
+    // d from d2, not from inv_d: the division does not wait on the other one.
+    if constexpr (kAttenuation == Attenuation::Divided) att = T(1) / (k0 + k1 * std::sqrt(d2) + k2 * d2);
+    else att = T(1) / k0;  // the same value where k1 = k2 = 0, and no division per vertex
+  }
   VPx *= inv_d;
   VPy *= inv_d;
   VPz *= inv_d;
-  // d from d2, not from inv_d: the division does not wait on the other one.
-  if constexpr (kAttenuated) att = T(1) / (k0 + k1 * std::sqrt(d2) + k2 * d2);
-  else att = T(1) / k0;  // the same value where k1 = k2 = 0, and no division per vertex
   att = held(att);
 }
 
@@ -392,7 +420,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   const T Hx = T(l.half[0]), Hy = T(l.half[1]), Hz = T(l.half[2]);
   const T Sx = T(l.spot_direction[0]), Sy = T(l.spot_direction[1]), Sz = T(l.spot_direction[2]);
   const T cos_cutoff = T(l.cos_cutoff), spot_exponent = T(l.spot_exponent);
-  const T k0 = T(l.k[0]), k1 = T(l.k[1]), k2 = T(l.k[2]);
+  const T k0 = T(l.k[0]), k1 = T(l.k[1]), k2 = T(l.k[2]), division_scale = T(l.division_scale);
   const Terms<T> front = terms_for<T>(p, l, 0);
   const Terms<T> back = terms_for<T>(p, l, kTwoSide ? 1 : 0);
   const T* __restrict cr = b.cr;
@@ -440,10 +468,11 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   } else
 #endif
   if constexpr (kPositional) {
-    auto positional = [&](auto distance) __attribute__((always_inline)) {
+    auto positional = [&](auto attenuation) __attribute__((always_inline)) {
       for (std::size_t i = 0; i < n; ++i) {
         T VPx, VPy, VPz, att;
-        light_vector<M, decltype(distance)::value>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, VPx, VPy, VPz, att);
+        light_vector<M, attenuation()>(Px, Py, Pz, vx[i], vy[i], vz[i], k0, k1, k2, division_scale, VPx, VPy, VPz,
+                                       att);
         if constexpr (kSpot) {
           const T c = spot_cosine(VPx, VPy, VPz);
           att = c >= cos_cutoff ? att : T(0);
@@ -455,7 +484,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
         att_of[i] = att;
       }
     };
-    with_flag(attenuated(l), positional);
+    with_attenuation(attenuation_of<T>(l), positional);
   }
 #if defined(FFL_ESTIMATED_RECIPROCALS)
   if constexpr (kTier == Tier::Fast && kPositional) {
@@ -892,7 +921,10 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
 
   int relight_count = 0;
   const bool squared_base = squares_specular_base<kSpecular && kPositional, false>(p);
+  // Not the shared division (Attenuation::Shared): in this one loop its longer chain, the
+  // division waiting on d * den, made pos1 20% slower (in-cache, alternated runs).
   auto light = [&](auto squared, auto distance) __attribute__((always_inline)) {
+    constexpr Attenuation kAttenuation = distance ? Attenuation::Divided : Attenuation::Constant;
     for (std::size_t i = 0; i < n; ++i) {
       T nx, ny, nz;
       eye_normal(i, nx, ny, nz);
@@ -904,7 +936,7 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
         T vx, vy, vz;
         eye_position(i, vx, vy, vz);
         bad = bad | out_of_safe_range(vx, vy, vz, nonzero(position(0, i), position(1, i), position(2, i)));
-        light_vector<M, decltype(distance)::value>(Px, Py, Pz, vx, vy, vz, k0, k1, k2, VPx, VPy, VPz, att);
+        light_vector<M, kAttenuation>(Px, Py, Pz, vx, vy, vz, k0, k1, k2, T(0), VPx, VPy, VPz, att);
         if constexpr (kSpecular && decltype(squared)::value) {
           n_dot_h = nx * VPx + ny * VPy + nz * (VPz + T(1));
         } else if constexpr (kSpecular) {
