@@ -25,9 +25,10 @@ enum class Tier {
   // Reference-grade: double arithmetic throughout, std::pow/std::sqrt. Max error 1e-7, which is
   // the rounding of the float outputs (half an ulp, <= 3e-8 below 1).
   Double,
-  // float arithmetic, correctly rounded sqrt and division; whole exponents (in [0, 128]) by
-  // repeated squaring (at most e - 1 roundings relative), others by a polynomial pow accurate
-  // to ~2 ulp in log2 and exp2. Where h is per vertex (positional light or local viewer), an
+  // float arithmetic, correctly rounded sqrt and division (in the block kernels, a positional
+  // light's 1/d and attenuation share one, two roundings more each); whole exponents (in
+  // [0, 128]) by repeated squaring (at most e - 1 roundings relative), others by a polynomial
+  // pow accurate to ~2 ulp in log2 and exp2. Where h is per vertex (positional light or local viewer), an
   // even whole shininess 2m raises (n.h)^2 / h.h to m: one division instead of a square root
   // and a division, and fewer roundings (at 128: 1.2e-5 against 1.9e-5 measured). The error
   // is dominated by float rounding of n.h (or of the spot cosine), which pow multiplies by the
