@@ -286,6 +286,61 @@ TEST_CASE("the plan picks a kernel per light from the key", "[batch][key]") {
   CHECK_FALSE(make_key(t) == key);
 }
 
+TEST_CASE("a positional light's shared division meets the contracts at every distance", "[batch]") {
+  // The block kernels take 1/d and the attenuation from one division, scaled per light by a
+  // power of two; attenuations no such scale fits keep two divisions. Each case's light colour
+  // puts its contribution inside (0, 1) over part of the distances, 2^-60 to 2^38: the light sits
+  // at 2^-38 from the eye, so that the nearest vertices are distinct floats within the kernels'
+  // range. A spot cone of 90 degrees with exponent 0 (a factor of 1) keeps the state off the
+  // single-light pass.
+  struct Case {
+    float k0, k1, k2, colour;
+    bool shared;
+  };
+  const Case cases[] = {
+      {1, 0.5f, 0.25f, 1, true},
+      {0x1p-100f, 1, 0, 1, true},    // k0 far below k1 d: att up to 2^100 near the light
+      {1, 0, 0x1p40f, 1, true},      // att falls from 1 to 2^-40 between d = 2^-21 and 2^0
+      {1e30f, 0, 1, 1e3f, true},     // att near 1e-30 (colours stay within policy 1's 1e3)
+      {0, 1e-30f, 0, 1e-30f, false}, // the scale would be 2^133, beyond float
+      {1, 0, 0x1p60f, 1, false},     // d * den spans more binades than float has
+  };
+  const glm::vec3 P(0x1p-38f, 0, 0), u(1.0f / 3, 2.0f / 3, 2.0f / 3);
+  for (const Case& c : cases) {
+    Scene s;
+    s.state.lighting = true;
+    s.state.normalize = true;
+    s.state.front.specular = glm::vec4(0.5f, 0.5f, 0.5f, 1);
+    s.state.front.shininess = 8;
+    Light& l = s.state.lights[0];
+    l.enabled = true;
+    l.position = glm::vec4(P, 1);
+    l.diffuse = l.specular = glm::vec4(glm::vec3(c.colour), 1);
+    l.spot_cutoff = 90;
+    l.spot_direction = u;
+    l.constant_attenuation = c.k0;
+    l.linear_attenuation = c.k1;
+    l.quadratic_attenuation = c.k2;
+    s.modelview = glm::mat4(1.0f);
+    s.max_exponent = 8;
+    for (double e = -60; e <= 38; e += 0.25) {
+      const glm::vec3 v = P + float(std::exp2(e)) * u;
+      s.positions.insert(s.positions.end(), {v.x, v.y, v.z, 1});
+      s.normals.insert(s.normals.end(), {-u.x, -u.y, -u.z});  // facing the light
+      s.colors.insert(s.colors.end(), {1, 1, 1, 1});
+    }
+    for (Isa isa : compiled_isas()) {
+      for (Tier tier : {Tier::Exact, Tier::Fast}) {
+        BatchLighter lighter;
+        lighter.prepare(s.state, s.modelview, tier, isa);
+        CAPTURE(c.k0, c.k1, c.k2, isa_name(isa), tier_name(tier), lighter.describe());
+        CHECK((lighter.describe().find("from one division") != std::string::npos) == c.shared);
+        CHECK(batch_error(s, tier, isa) <= contract(tier, s.max_exponent));
+      }
+    }
+  }
+}
+
 TEST_CASE("the exact tier's error grows with the exponent no faster than its contract says", "[batch]") {
   // One light, specular only, unit normals spread around the half vector, so the specular power
   // carries the whole error: pow multiplies n.h's relative rounding by s. Three ways to the same

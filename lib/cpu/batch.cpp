@@ -357,9 +357,12 @@ std::string BatchLighter::describe() const {
   const BatchPlanData& p = *plan_;
   std::string s = std::string(tier_name(p.tier)) + "/" + isa_name(p.isa) + ": " + to_string(p.key);
   if (p.reference_only && p.lighting) return s + " [scalar reference: outside the kernels' range]";
-  for (const PlannedLight& l : p.lights) {
+  for (std::size_t i = 0; i < p.lights.size(); ++i) {
+    const PlannedLight& l = p.lights[i];
     const bool positional = l.kernel & 1, local = l.kernel & 8;
     if (!positional && !local && (l.kernel & 4)) s += " [directional, half vector precomputed]";
+    if (l.division_scale != 0 && p.tier != Tier::Double)
+      s += " [light" + std::to_string(p.key.lights[i].index) + ": 1/d and attenuation from one division]";
   }
   if (p.one_light) s += " [single-light pass for 3-component positions and float primary outputs]";
   return s;
