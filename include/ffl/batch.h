@@ -28,13 +28,13 @@ enum class Tier {
   // float arithmetic, correctly rounded sqrt and division (in the block kernels, a positional
   // light's 1/d and attenuation share one, two roundings more each); whole exponents (in
   // [0, 128]) by repeated squaring (at most e - 1 roundings relative), others by a polynomial
-  // pow accurate to ~2 ulp in log2 and exp2. Where h is per vertex (positional light or local viewer), an
-  // even whole shininess 2m raises (n.h)^2 / h.h to m: one division instead of a square root
-  // and a division, and fewer roundings (at 128: 1.2e-5 against 1.9e-5 measured). The error
-  // is dominated by float rounding of n.h (or of the spot cosine), which pow multiplies by the
-  // exponent: up to 4 ulps of 1 (2.4e-7) after the normal's transform, the normalisations and
-  // the dot product (the AVX builds fuse multiply-adds, the baseline x86-64 build cannot, and
-  // carries more: 3.2 ulps measured):
+  // pow accurate to ~2 ulp in log2 and exp2. Where h is per vertex (positional light or local
+  // viewer), an even whole shininess 2m raises (n.h)^2 / h.h to m: one division instead of a
+  // square root and a division, and fewer roundings (at 128: 1.2e-5 against 1.9e-5 measured).
+  // The error is dominated by float rounding of n.h (or of the spot cosine), which pow
+  // multiplies by the exponent: up to 4 ulps of 1 (2.4e-7) after the normal's transform, the
+  // normalisations and the dot product (the AVX builds fuse multiply-adds, the baseline x86-64
+  // build cannot, and carries more: 3.2 ulps measured):
   //   max error <= 2e-6 + 2.4e-7 * max(shininess, spot exponent).  (3.3e-5 at 128)
   Exact,
   // The exact tier with a low-degree polynomial pow for exponents that are not whole numbers
