@@ -130,7 +130,6 @@ double cone_tolerance(Tier tier) {
 // 0 where the range does not fit (a quadratic coefficient above about 2^50 with k0 = 1, or
 // k0 = 0 with a small k1), or s or a scaled coefficient would leave float's normal range.
 double shared_division_scale(const double k[3]) {
-  if (k[1] == 0 && k[2] == 0) return 0;  // unattenuated: no division per vertex at all
   constexpr double kMinDistance = 0x1p-75, kMaxDistance = 0x1p42;
   auto product = [&](double d) { return d * (k[0] + k[1] * d + k[2] * d * d); };
   const double lo = product(kMinDistance), hi = product(kMaxDistance);
@@ -211,7 +210,7 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
     l.k[0] = light.constant_attenuation;
     l.k[1] = light.linear_attenuation;
     l.k[2] = light.quadratic_attenuation;
-    if (lk.positional) l.division_scale = shared_division_scale(l.k);
+    if (lk.positional && attenuated(l) && tier != Tier::Double) l.division_scale = shared_division_scale(l.k);
     if (lk.positional && l.k[0] == 0) {
       l.zero_k0 = true;
       // 1/0 at every vertex: the reference's limit (policy 3) for the whole state.
@@ -361,7 +360,7 @@ std::string BatchLighter::describe() const {
     const PlannedLight& l = p.lights[i];
     const bool positional = l.kernel & 1, local = l.kernel & 8;
     if (!positional && !local && (l.kernel & 4)) s += " [directional, half vector precomputed]";
-    if (l.division_scale != 0 && p.tier != Tier::Double)
+    if (l.division_scale != 0)
       s += " [light" + std::to_string(p.key.lights[i].index) + ": 1/d and attenuation from one division]";
   }
   if (p.one_light) s += " [single-light pass for 3-component positions and float primary outputs]";

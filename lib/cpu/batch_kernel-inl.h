@@ -147,26 +147,22 @@ void raise_specular(const BatchPlanData& p, T* __restrict base, T* __restrict po
   else raise<M>(base, power, n, shininess, whole);
 }
 
-// Whether a positional light's attenuation depends on the distance. GL's default (1, 0, 0) does
-// not, and neither does any k0 alone: att = 1/k0 everywhere, one division per light rather than
-// one per vertex ("no work for zero terms").
-inline bool attenuated(const PlannedLight& l) { return l.k[1] != 0 || l.k[2] != 0; }
-
 // How light_vector finds a positional light's attenuation: 1/k0 for the light (Constant), a
-// division per vertex of its own (Divided), or one per vertex shared with 1/d (Shared, in float
-// where the plan found a division_scale).
+// division per vertex of its own (Divided), or one per vertex shared with 1/d (Shared, where the
+// plan found a division_scale, which it does in the float tiers only: the double kernels do not
+// compile that variant).
 enum class Attenuation { Constant, Divided, Shared };
-template <class T>
-Attenuation attenuation_of(const PlannedLight& l) {
-  if (!attenuated(l)) return Attenuation::Constant;
-  return std::is_same_v<T, float> && l.division_scale != 0 ? Attenuation::Shared : Attenuation::Divided;
-}
-template <class F>
-[[gnu::always_inline]] inline void with_attenuation(Attenuation a, F&& f) {
+template <class T, class F>
+[[gnu::always_inline]] inline void with_attenuation(const PlannedLight& l, F&& f) {
   using A = Attenuation;
-  if (a == A::Shared) f(std::integral_constant<A, A::Shared>{});
-  else if (a == A::Divided) f(std::integral_constant<A, A::Divided>{});
-  else f(std::integral_constant<A, A::Constant>{});
+  if (!attenuated(l)) {
+    f(std::integral_constant<A, A::Constant>{});
+  } else if constexpr (std::is_same_v<T, float>) {
+    if (l.division_scale != 0) f(std::integral_constant<A, A::Shared>{});
+    else f(std::integral_constant<A, A::Divided>{});
+  } else {
+    f(std::integral_constant<A, A::Divided>{});
+  }
 }
 
 // Calls f with std::bool_constant arguments for runtime flags: a loop's variants chosen once,
@@ -484,7 +480,7 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
         att_of[i] = att;
       }
     };
-    with_attenuation(attenuation_of<T>(l), positional);
+    with_attenuation<T>(l, positional);
   }
 #if defined(FFL_ESTIMATED_RECIPROCALS)
   if constexpr (kTier == Tier::Fast && kPositional) {

@@ -21,14 +21,19 @@ struct PlannedLight {
   int spot_whole = 0;        // spot_exponent if it is a whole number in [0, 128], else -1 (whole_exponent)
   double k[3] = {1, 0, 0};
   bool zero_k0 = false;      // positional with k0 = 0: att = 1/0 where the vertex is at the light
-  // Positional with k1 or k2 set: a power of two s for which s * d * (k0 + k1 d + k2 d^2) is a
-  // normal float at every distance d the kernels meet, so that one division gives both 1/d and
-  // the attenuation (shared_division_scale); 0 where no s does.
+  // Float tiers, positional and attenuated(): a power of two s for which s * d * (k0 + k1 d +
+  // k2 d^2) is a normal float at every distance d the kernels meet, so that one division gives
+  // both 1/d and the attenuation (shared_division_scale); 0 where no s does, and elsewhere.
   double division_scale = 0;
   // Per face: light x material products, or the light's colour alone where colour material
   // tracks that parameter (the kernel multiplies by the vertex colour).
   double ambient[2][3] = {}, diffuse[2][3] = {}, specular[2][3] = {};
 };
+
+// Whether a positional light's attenuation depends on the distance. GL's default (1, 0, 0) does
+// not, and neither does any k0 alone: att = 1/k0 everywhere, one division per light rather than
+// one per vertex ("no work for zero terms").
+inline bool attenuated(const PlannedLight& l) { return l.k[1] != 0 || l.k[2] != 0; }
 
 struct BatchPlanData;
 using BlockFunction = void (*)(const BatchPlanData&, const BatchInput&, std::size_t first, std::size_t count,
