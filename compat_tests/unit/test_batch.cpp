@@ -183,10 +183,12 @@ TEST_CASE("batch results do not depend on the thread count or the input layout",
 }
 
 TEST_CASE("a batch large enough to stream its colours out gives the same colours as small ones", "[batch]") {
-  // 2^18 vertices and more go out by streaming stores (streams_outputs), the partial lines at each
-  // block's ends by plain ones. Compared with the same vertices lit 1024 at a time (same block
-  // boundaries, plain stores), into outputs one float off 64-byte alignment and aligned, with
-  // two vertices the reference relights after the block's streamed stores.
+  // 2^18 vertices and more go out by streaming stores (streams_outputs), partial lines by plain
+  // ones, and where the outputs start 16, 32 or 48 bytes into a line the first block is cut short
+  // so that the others start on one (lead_vertices). Compared with the same vertices lit 1024 at
+  // a time (plain stores, blocks from each run's start), into outputs aligned, one float off and
+  // one to three vertices off 64-byte alignment, with two vertices the reference relights after
+  // the block's streamed stores.
   const Scene multi = scene_for(7, 6);
   Scene single = multi;  // one directional light, one face: the single-light pass
   for (Light& l : single.state.lights) l.enabled = false;
@@ -220,12 +222,12 @@ TEST_CASE("a batch large enough to stream its colours out gives the same colours
                                        : BatchOutput{&small.fp[4 * first], &small.bp[4 * first], &small.fs[4 * first],
                                                      &small.bs[4 * first]});
         }
-        for (size_t offset : {0, 1}) {
+        for (size_t offset : {0, 1, 4, 8, 12}) {
           CAPTURE(offset);
           std::vector<float> big[4];
           float* out[4];
           for (int k = 0; k < 4; ++k) {
-            big[k].assign(4 * n + 16 + 1, -1.0f);
+            big[k].assign(4 * n + 16 + offset, -1.0f);
             out[k] = big[k].data() + (16 - reinterpret_cast<std::uintptr_t>(big[k].data()) / sizeof(float) % 16) % 16 + offset;
           }
           const BatchInput in = BatchInput::aos(n, pos.data(), 3, nrm.data(), col.data());

@@ -311,17 +311,42 @@ void light_with_reference(const BatchPlanData& p, const BatchInput& in, std::siz
   else relight<float>(p, in, v, out);
 }
 
+namespace {
+
+// The vertices of a short first block, so that every later block starts the float outputs on a
+// cache line: a streamed block then writes each output's 4 KB as whole lines, where a partial
+// line at either end takes plain stores that each wait to read the line in first (full8 at 1M
+// vertices, outputs 16 bytes past a line: 52 against 58 Mvertices/s lined up, in alternated runs
+// on one Zen 4 core). RGBA is 16 bytes a vertex, so only outputs on 16-byte boundaries can line
+// up; the first float output decides where outputs start differently. 0 where the batch does
+// not stream or nothing needs moving. Where blocks start changes no result: each vertex is lit
+// the same wherever it sits in a block.
+std::size_t lead_vertices(const BatchInput& in, const BatchOutput& out) {
+  constexpr std::uintptr_t kLine = 64, kVertexBytes = 4 * sizeof(float);
+  const float* first = nullptr;
+  for (const float* o : {out.front_primary, out.back_primary, out.front_secondary, out.back_secondary})
+    if (!first) first = o;
+  if (!first || !streams_outputs(in)) return 0;
+  const std::uintptr_t address = reinterpret_cast<std::uintptr_t>(first);
+  if (address % kVertexBytes != 0) return 0;
+  return static_cast<std::size_t>((kLine - address % kLine) % kLine / kVertexBytes);
+}
+
+}  // namespace
+
 void BatchLighter::run(const BatchInput& input, const BatchOutput& output, int threads) const {
   const BatchPlanData& p = *plan_;
-  const std::size_t blocks = (input.count + kBlockSize - 1) / kBlockSize;
+  // Block b covers [b * kBlockSize - shift, (b + 1) * kBlockSize - shift), cut to the batch.
+  const std::size_t lead = lead_vertices(input, output), shift = lead ? kBlockSize - lead : 0;
+  const std::size_t blocks = (input.count + shift + kBlockSize - 1) / kBlockSize;
   BlockFunction block = p.block;  // chosen once per call, from the plan and the buffers' layout
   if (p.one_light)
     if (const BlockFunction one_light = p.one_light_for(p, input, output)) block = one_light;
   auto work = [&](std::size_t first_block, std::size_t end_block) {
     const SubnormalResults flushed(SubnormalResults::kFlushed);  // per thread: each has its own mode
     for (std::size_t blk = first_block; blk < end_block; ++blk) {
-      const std::size_t first = blk * kBlockSize;
-      const std::size_t n = std::min(kBlockSize, input.count - first);
+      const std::size_t first = blk == 0 ? 0 : blk * kBlockSize - shift;
+      const std::size_t n = std::min((blk + 1) * kBlockSize - shift, input.count) - first;
       if (p.reference_only && p.lighting) {
         for (std::size_t v = first; v < first + n; ++v) light_with_reference(p, input, v, output);
       } else {

@@ -704,13 +704,6 @@ template <class T>
   return b;
 }
 
-// Whether a batch's float colours go out by streaming stores (stream_copy): where they are far
-// larger than a core's L2, which they would only flush, and where each store would otherwise
-// wait on reading its line. 2^18 vertices write 4 MB per output. (dir1 at 1M vertices on a Xeon:
-// 150-220 Mvertices/s with plain stores, 240-510 streamed, in alternated runs.) A streamed
-// store becomes visible to other threads after the sfence at the end of each worker's run.
-inline bool streams_outputs(const BatchInput& in) { return in.count >= (std::size_t(1) << 18); }
-
 // Interleaves four SoA channels into RGBA (or RGBA8).
 template <class T>
 void store_rgba(float* __restrict dst, const T* __restrict c0, const T* __restrict c1, const T* __restrict c2,

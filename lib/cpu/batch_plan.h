@@ -94,6 +94,12 @@ void light_with_reference(const BatchPlanData& p, const BatchInput& in, std::siz
 
 // Number of vertices a block function handles at most in one call.
 inline constexpr std::size_t kBlockSize = 256;
+// Whether a batch's float colours go out by streaming stores (the kernels' stream_copy): where
+// they are far larger than a core's L2, which they would only flush, and where each store would
+// otherwise wait on reading its line. 2^18 vertices write 4 MB per output. (dir1 at 1M vertices
+// on a Xeon: 150-220 Mvertices/s with plain stores, 240-510 streamed, in alternated runs.) A
+// streamed store becomes visible to other threads after the sfence at the end of each worker's run.
+inline bool streams_outputs(const BatchInput& in) { return in.count >= (std::size_t(1) << 18); }
 
 // The per-ISA entry points: for a tier, the block function (the pass-through when lighting is
 // off) and the single-light pass's chooser (null for the double tier).
