@@ -804,6 +804,62 @@ inline T clamp01(T v) {
   return v < T(0) ? T(0) : (v > T(1) ? T(1) : v);
 }
 
+// A block's sums clamped in place: the primary colour r = clamp01(r + merge * s), the secondary
+// s = clamp01(keep * s). For float on x86 in whole vectors of the ISA's max and min: each gives
+// its second operand where one is NaN, so min(1, max(0, v)) has clamp01's bits, NaN and -0
+// included, in two instructions where GCC 12 makes seven of clamp01's selects (it does not turn
+// them into max and min without -ffinite-math-only), twelve times a vertex for two-sided
+// separate specular (full8 spent 5% of its in-cache time there). The sums hold kBlockSize
+// elements, a whole number of vectors; the lanes past n are scratch.
+template <class T>
+void clamp_sums(T* __restrict r, T* __restrict g, T* __restrict bl, T* __restrict sr, T* __restrict sg,
+                T* __restrict sb, T merge, T keep, std::size_t n) {
+#if defined(__x86_64__) || defined(__i386__)
+  if constexpr (std::is_same_v<T, float>) {
+#if defined(__AVX512F__)
+    using Vec = __m512;
+    // maskz forms: the plain ones start from _mm512_undefined_ps, which GCC 12 warns of.
+    auto clamp = [](Vec v) {
+      const __mmask16 all(0xffff);
+      return _mm512_maskz_min_ps(all, Vec{} + 1.0f, _mm512_maskz_max_ps(all, Vec{}, v));
+    };
+#elif defined(__AVX__)
+    using Vec = __m256;
+    auto clamp = [](Vec v) { return _mm256_min_ps(Vec{} + 1.0f, _mm256_max_ps(Vec{}, v)); };
+#else
+    using Vec = __m128;
+    auto clamp = [](Vec v) { return _mm_min_ps(Vec{} + 1.0f, _mm_max_ps(Vec{}, v)); };
+#endif
+    constexpr std::size_t kLanes = sizeof(Vec) / sizeof(float);
+    static_assert(kBlockSize % kLanes == 0);
+    auto load = [](const float* a) {
+      Vec v;
+      std::memcpy(&v, a, sizeof v);
+      return v;
+    };
+    auto store = [](float* a, Vec v) { std::memcpy(a, &v, sizeof v); };
+    for (std::size_t i = 0; i < n; i += kLanes) {
+      const Vec s0 = load(sr + i), s1 = load(sg + i), s2 = load(sb + i);
+      store(r + i, clamp(load(r + i) + merge * s0));
+      store(g + i, clamp(load(g + i) + merge * s1));
+      store(bl + i, clamp(load(bl + i) + merge * s2));
+      store(sr + i, clamp(keep * s0));
+      store(sg + i, clamp(keep * s1));
+      store(sb + i, clamp(keep * s2));
+    }
+    return;
+  }
+#endif
+  for (std::size_t i = 0; i < n; ++i) {
+    r[i] = clamp01(r[i] + merge * sr[i]);
+    g[i] = clamp01(g[i] + merge * sg[i]);
+    bl[i] = clamp01(bl[i] + merge * sb[i]);
+    sr[i] = clamp01(keep * sr[i]);
+    sg[i] = clamp01(keep * sg[i]);
+    sb[i] = clamp01(keep * sb[i]);
+  }
+}
+
 // v clamped to [0, 1] in integer steps, three operations where GCC 12 makes seven of the float
 // selects of clamp01: a negative float's sign bit clears it, and non-negative floats order as their bits.
 // A NaN becomes 0 or 1, so only for values that cannot be NaN unless a relit input was.
@@ -1146,14 +1202,7 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
     T* __restrict sr = b.spec[f][0];
     T* __restrict sg = b.spec[f][1];
     T* __restrict sb = b.spec[f][2];
-    for (std::size_t i = 0; i < n; ++i) {
-      r[i] = clamp01(r[i] + merge * sr[i]);
-      g[i] = clamp01(g[i] + merge * sg[i]);
-      bl[i] = clamp01(bl[i] + merge * sb[i]);
-      sr[i] = clamp01(keep * sr[i]);
-      sg[i] = clamp01(keep * sg[i]);
-      sb[i] = clamp01(keep * sb[i]);
-    }
+    clamp_sums(r, g, bl, sr, sg, sb, merge, keep, n);
   }
   const bool stream = streams_outputs(in);
   T* __restrict alpha = b.vx;  // free now: the per-face alpha, d_cm's or the vertex colour's
