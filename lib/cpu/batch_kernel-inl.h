@@ -354,6 +354,10 @@ template <class T>
 struct Terms {
   T a[3], d[3], s[3];
   T ka, kd, ks;
+  // Colour material's terms as one multiply-add per vertex, term = by_colour * colour + alone:
+  // by_colour = term * k and alone = term * (1 - k) are exact (k is 0 or 1), so the sum has the
+  // bits of term * (k * colour + (1 - k)) but for the sign of a zero, in one operation for two.
+  T a_by_colour[3], a_alone[3], d_by_colour[3], d_alone[3], s_by_colour[3], s_alone[3];
 };
 
 template <class T>
@@ -368,6 +372,14 @@ Terms<T> terms_for(const BatchPlanData& p, const PlannedLight& l, int face) {
   t.ka = cm.ambient ? T(1) : T(0);
   t.kd = cm.diffuse ? T(1) : T(0);
   t.ks = cm.specular ? T(1) : T(0);
+  for (int c = 0; c < 3; ++c) {
+    t.a_by_colour[c] = t.a[c] * t.ka;
+    t.a_alone[c] = t.a[c] * (T(1) - t.ka);
+    t.d_by_colour[c] = t.d[c] * t.kd;
+    t.d_alone[c] = t.d[c] * (T(1) - t.kd);
+    t.s_by_colour[c] = t.s[c] * t.ks;
+    t.s_alone[c] = t.s[c] * (T(1) - t.ks);
+  }
   return t;
 }
 
@@ -390,10 +402,9 @@ template <class T, bool kSpecular, bool kColorMaterial>
                                               T diff, T spec) {
   // Colour products first: a zero product stays 0 even where att or spec is held at
   // kOverflowLimit, and k is held there too, so no step multiplies inf by 0.
-  const T ia = T(1) - t.ka, id = T(1) - t.kd, is = T(1) - t.ks;
-  auto ambient = [&](int c, T color) { return kColorMaterial ? t.a[c] * (t.ka * color + ia) : t.a[c]; };
-  auto diffuse = [&](int c, T color) { return kColorMaterial ? t.d[c] * (t.kd * color + id) : t.d[c]; };
-  auto specular = [&](int c, T color) { return kColorMaterial ? t.s[c] * (t.ks * color + is) : t.s[c]; };
+  auto ambient = [&](int c, T color) { return kColorMaterial ? t.a_by_colour[c] * color + t.a_alone[c] : t.a[c]; };
+  auto diffuse = [&](int c, T color) { return kColorMaterial ? t.d_by_colour[c] * color + t.d_alone[c] : t.d[c]; };
+  auto specular = [&](int c, T color) { return kColorMaterial ? t.s_by_colour[c] * color + t.s_alone[c] : t.s[c]; };
   out_r[i] += att * (ambient(0, cr) + diff * diffuse(0, cr));
   out_g[i] += att * (ambient(1, cg) + diff * diffuse(1, cg));
   out_b[i] += att * (ambient(2, cb) + diff * diffuse(2, cb));
