@@ -68,18 +68,25 @@ void raise(T* __restrict x, T* __restrict out, std::size_t n, T y, int whole) {
 #endif
   constexpr std::size_t kLanes = sizeof(Vec) / sizeof(T), kChains = 4;
   std::size_t i = 0;
+  // The chain loops unrolled by pragma: left to itself, GCC 12 unrolls these loops over the chains
+  // for AVX-512 but not for AVX2, whose chains then live on the stack, a load and a store around
+  // every multiply (AVX2 spot8 in-cache 48 -> 66 Mvertices/s, full8 34 -> 42, same bits).
   for (; i + kChains * kLanes <= n; i += kChains * kLanes) {
     Vec p[kChains], r[kChains];
+#pragma GCC unroll 4
     for (std::size_t k = 0; k < kChains; ++k) {
       std::memcpy(&p[k], x + i + k * kLanes, sizeof(Vec));
       r[k] = Vec{} + T(1);
     }
     for (unsigned e = e0; e != 0; e >>= 1) {
       if (e & 1u)
+#pragma GCC unroll 4
         for (std::size_t k = 0; k < kChains; ++k) r[k] *= p[k];
       if (e > 1u)
+#pragma GCC unroll 4
         for (std::size_t k = 0; k < kChains; ++k) p[k] *= p[k];
     }
+#pragma GCC unroll 4
     for (std::size_t k = 0; k < kChains; ++k) std::memcpy(out + i + k * kLanes, &r[k], sizeof(Vec));
   }
   for (; i < n; ++i) {
