@@ -230,6 +230,8 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
       store3(l.ambient[f], cm.ambient ? a_cl : a_cl * glm::dvec3(glm::dvec4(m.ambient)));
       store3(l.diffuse[f], cm.diffuse ? d_cl : d_cl * glm::dvec3(glm::dvec4(m.diffuse)));
       store3(l.specular[f], cm.specular ? s_cl : s_cl * glm::dvec3(glm::dvec4(m.specular)));
+      l.terms_float[f] = make_terms<float>(l.ambient[f], l.diffuse[f], l.specular[f], cm);
+      l.terms_double[f] = make_terms<double>(l.ambient[f], l.diffuse[f], l.specular[f], cm);
     }
     const double extent = std::max({std::abs(l.position[0]), std::abs(l.position[1]), std::abs(l.position[2])});
     if (!(extent <= kSafeMax)) p.reference_only = true;  // also NaN: compares false

@@ -353,43 +353,6 @@ void directional_specular_factors_estimated(const Block<float>& b, float Px, flo
 }
 #endif
 
-// The three colour terms of one light for one face, each a constant times a per-vertex factor
-// k * colour + (1 - k): k = 1 where colour material tracks that parameter (the factor is exactly
-// the colour), k = 0 where it does not (exactly 1, for finite colours). Scalars only, and no
-// select: either would stop the vertex loop from vectorising.
-template <class T>
-struct Terms {
-  T a[3], d[3], s[3];
-  T ka, kd, ks;
-  // Colour material's terms as one multiply-add per vertex, term = by_colour * colour + alone:
-  // by_colour = term * k and alone = term * (1 - k) are exact (k is 0 or 1), so the sum has the
-  // bits of term * (k * colour + (1 - k)) but for the sign of a zero, in one operation for two.
-  T a_by_colour[3], a_alone[3], d_by_colour[3], d_alone[3], s_by_colour[3], s_alone[3];
-};
-
-template <class T>
-Terms<T> terms_for(const BatchPlanData& p, const PlannedLight& l, int face) {
-  Terms<T> t;
-  const ColorMaterialKey& cm = p.color_material[face];
-  for (int c = 0; c < 3; ++c) {
-    t.a[c] = T(l.ambient[face][c]);
-    t.d[c] = T(l.diffuse[face][c]);
-    t.s[c] = T(l.specular[face][c]);
-  }
-  t.ka = cm.ambient ? T(1) : T(0);
-  t.kd = cm.diffuse ? T(1) : T(0);
-  t.ks = cm.specular ? T(1) : T(0);
-  for (int c = 0; c < 3; ++c) {
-    t.a_by_colour[c] = t.a[c] * t.ka;
-    t.a_alone[c] = t.a[c] * (T(1) - t.ka);
-    t.d_by_colour[c] = t.d[c] * t.kd;
-    t.d_alone[c] = t.d[c] * (T(1) - t.kd);
-    t.s_by_colour[c] = t.s[c] * t.ks;
-    t.s_alone[c] = t.s[c] * (T(1) - t.ks);
-  }
-  return t;
-}
-
 template <class T>
 bool same_terms(const Terms<T>& x, const Terms<T>& y) {
   for (int c = 0; c < 3; ++c)
@@ -435,8 +398,9 @@ void light_block(const BatchPlanData& p, const PlannedLight& l, Block<T>& b, std
   const T Sx = T(l.spot_direction[0]), Sy = T(l.spot_direction[1]), Sz = T(l.spot_direction[2]);
   const T cos_cutoff = T(l.cos_cutoff), spot_exponent = T(l.spot_exponent);
   const T k0 = T(l.k[0]), k1 = T(l.k[1]), k2 = T(l.k[2]), division_scale = T(l.division_scale);
-  const Terms<T> front = terms_for<T>(p, l, 0);
-  const Terms<T> back = terms_for<T>(p, l, kTwoSide ? 1 : 0);
+  // Copies: read through the plan, GCC 12 vectorises none of the loops below (spot8 9x slower).
+  const Terms<T> front = l.terms<T>(0);
+  const Terms<T> back = l.terms<T>(kTwoSide ? 1 : 0);
   const T* __restrict cr = b.cr;
   const T* __restrict cg = b.cg;
   const T* __restrict cb = b.cb;

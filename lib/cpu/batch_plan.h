@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "ffl/batch.h"
@@ -11,6 +12,43 @@
 #include "ffl/key.h"
 
 namespace ffl {
+
+// One light's three colour terms for one face in the kernels' precision T, each a constant
+// times a per-vertex factor k * colour + (1 - k): k = 1 where colour material tracks that
+// parameter (the factor is exactly the colour), k = 0 where it does not (exactly 1, for finite
+// colours). Scalars only, and no select: either would stop the vertex loop from vectorising.
+// Planned once (make_terms), where building them per block cost full8 2-3% of its time.
+template <class T>
+struct Terms {
+  T a[3] = {}, d[3] = {}, s[3] = {};
+  T ka = 0, kd = 0, ks = 0;
+  // Colour material's terms as one multiply-add per vertex, term = by_colour * colour + alone:
+  // by_colour = term * k and alone = term * (1 - k) are exact (k is 0 or 1), so the sum has the
+  // bits of term * (k * colour + (1 - k)) but for the sign of a zero, in one operation for two.
+  T a_by_colour[3] = {}, a_alone[3] = {}, d_by_colour[3] = {}, d_alone[3] = {}, s_by_colour[3] = {},
+    s_alone[3] = {};
+};
+
+template <class T>
+Terms<T> make_terms(const double (&ambient)[3], const double (&diffuse)[3], const double (&specular)[3],
+                    const ColorMaterialKey& cm) {
+  Terms<T> t;
+  t.ka = cm.ambient ? T(1) : T(0);
+  t.kd = cm.diffuse ? T(1) : T(0);
+  t.ks = cm.specular ? T(1) : T(0);
+  for (int c = 0; c < 3; ++c) {
+    t.a[c] = T(ambient[c]);
+    t.d[c] = T(diffuse[c]);
+    t.s[c] = T(specular[c]);
+    t.a_by_colour[c] = t.a[c] * t.ka;
+    t.a_alone[c] = t.a[c] * (T(1) - t.ka);
+    t.d_by_colour[c] = t.d[c] * t.kd;
+    t.d_alone[c] = t.d[c] * (T(1) - t.kd);
+    t.s_by_colour[c] = t.s[c] * t.ks;
+    t.s_alone[c] = t.s[c] * (T(1) - t.ks);
+  }
+  return t;
+}
 
 struct PlannedLight {
   int kernel = 0;            // index into the per-ISA light-kernel table (see batch_kernel-inl.h)
@@ -28,6 +66,14 @@ struct PlannedLight {
   // Per face: light x material products, or the light's colour alone where colour material
   // tracks that parameter (the kernel multiplies by the vertex colour).
   double ambient[2][3] = {}, diffuse[2][3] = {}, specular[2][3] = {};
+  // The same per face as the float and double kernels read them.
+  Terms<float> terms_float[2];
+  Terms<double> terms_double[2];
+  template <class T>
+  const Terms<T>& terms(int face) const {
+    if constexpr (std::is_same_v<T, float>) return terms_float[face];
+    else return terms_double[face];
+  }
 };
 
 // Whether a positional light's attenuation depends on the distance. GL's default (1, 0, 0) does
