@@ -746,6 +746,46 @@ template <class T>
 void store_rgba(float* __restrict dst, T* __restrict c0, T* __restrict c1, T* __restrict c2, T* __restrict c3,
                 std::size_t n, bool stream) {
   if (!stream) return store_rgba(dst, c0, c1, c2, c3, n);
+#if defined(__AVX512F__)
+  // Outputs on a line (every block but the first, where run() lines them up): sixteen vertices'
+  // channels transposed in registers and streamed, where the general path interleaves into
+  // staged and reads it back (full8 at 1M spent 19% of its time storing its four outputs).
+  if constexpr (std::is_same_v<T, float>) {
+    if (reinterpret_cast<std::uintptr_t>(dst) % 64 == 0) {
+      std::size_t i = 0;
+      // maskz forms throughout: the plain ones start from _mm512_undefined_*, which GCC 12 warns of.
+      const __mmask16 all(0xffff);
+      const __mmask8 all_pairs(0xff);
+      auto pairs = [](__m512 v) { return _mm512_castps_pd(v); };
+      for (; i + 16 <= n; i += 16) {
+        const __m512 r = load_vec(c0 + i), g = load_vec(c1 + i), b = load_vec(c2 + i), a = load_vec(c3 + i);
+        // Within each 128-bit lane: (r g) and (b a) pairs, then whole vertices: lane j of u_k
+        // holds vertex 4j + k.
+        const __m512d rg_lo = pairs(_mm512_maskz_unpacklo_ps(all, r, g)), rg_hi = pairs(_mm512_maskz_unpackhi_ps(all, r, g));
+        const __m512d ba_lo = pairs(_mm512_maskz_unpacklo_ps(all, b, a)), ba_hi = pairs(_mm512_maskz_unpackhi_ps(all, b, a));
+        const __m512 u0 = _mm512_castpd_ps(_mm512_maskz_unpacklo_pd(all_pairs, rg_lo, ba_lo));
+        const __m512 u1 = _mm512_castpd_ps(_mm512_maskz_unpackhi_pd(all_pairs, rg_lo, ba_lo));
+        const __m512 u2 = _mm512_castpd_ps(_mm512_maskz_unpacklo_pd(all_pairs, rg_hi, ba_hi));
+        const __m512 u3 = _mm512_castpd_ps(_mm512_maskz_unpackhi_pd(all_pairs, rg_hi, ba_hi));
+        // Then the 4x4 transpose of those lanes: vertices 0-3, 4-7, 8-11, 12-15.
+        auto lanes = [&](__m512 x, __m512 y, auto order) { return _mm512_maskz_shuffle_f32x4(all, x, y, order()); };
+        using Low = std::integral_constant<int, 0x44>;
+        using High = std::integral_constant<int, 0xee>;
+        using Even = std::integral_constant<int, 0x88>;
+        using Odd = std::integral_constant<int, 0xdd>;
+        const __m512 v01 = lanes(u0, u1, Low{}), v23 = lanes(u2, u3, Low{});
+        const __m512 v89 = lanes(u0, u1, High{}), v1011 = lanes(u2, u3, High{});
+        float* out = dst + 4 * i;
+        _mm512_stream_ps(out, lanes(v01, v23, Even{}));
+        _mm512_stream_ps(out + 16, lanes(v01, v23, Odd{}));
+        _mm512_stream_ps(out + 32, lanes(v89, v1011, Even{}));
+        _mm512_stream_ps(out + 48, lanes(v89, v1011, Odd{}));
+      }
+      if (i < n) store_rgba(dst + 4 * i, c0 + i, c1 + i, c2 + i, c3 + i, n - i);
+      return;
+    }
+  }
+#endif
   alignas(64) float staged[4 * kBlockSize];
   store_rgba(staged, c0, c1, c2, c3, n);
   stream_copy(dst, staged, 4 * n);
