@@ -320,9 +320,9 @@ namespace {
 // line at either end takes plain stores that each wait to read the line in first (full8 at 1M
 // vertices, outputs 16 bytes past a line: 52 against 58 Mvertices/s lined up, in alternated runs
 // on one Zen 4 core). RGBA is 16 bytes a vertex, so only outputs on 16-byte boundaries can line
-// up; the first float output decides where outputs start differently. 0 where the batch does
-// not stream or nothing needs moving. Where blocks start changes no result: each vertex is lit
-// the same wherever it sits in a block.
+// up; where the outputs sit differently within their lines, the first float output decides.
+// 0 where the batch does not stream or nothing needs moving. Where blocks start changes no
+// result: each vertex is lit the same wherever it sits in a block.
 std::size_t lead_vertices(const BatchInput& in, const BatchOutput& out) {
   constexpr std::uintptr_t kLine = 64, kVertexBytes = 4 * sizeof(float);
   const float* first = nullptr;
