@@ -944,13 +944,13 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
   const T Hx = T(l.half[0]), Hy = T(l.half[1]), Hz = T(l.half[2]);
   const T k0 = T(l.k[0]), k1 = T(l.k[1]), k2 = T(l.k[2]);
   const T merge = p.separate_specular ? T(0) : T(1);
-  T E[3], A[3], D[3], S[3];
-  for (int c = 0; c < 3; ++c) {
-    E[c] = T(p.emission[0][c]) + T(p.ambient_material[0][c]) * T(p.scene_ambient[c]);
-    A[c] = T(l.ambient[0][c]);
-    D[c] = T(l.diffuse[0][c]);
-    S[c] = T(l.specular[0][c]);
-  }
+  // The light's planned colour terms, copied (as in light_block) and without colour material.
+  const Terms<T> terms = l.terms<T>(0);
+  const T* A = terms.a;
+  const T* D = terms.d;
+  const T* S = terms.s;
+  T E[3];
+  for (int c = 0; c < 3; ++c) E[c] = T(p.emission[0][c]) + T(p.ambient_material[0][c]) * T(p.scene_ambient[c]);
   const T alpha = clamp01(T(p.alpha[0]));
   const Stream3<kAos> normal(in.normal, first);
   const Stream3<kAos> position(in.position, first);  // read only for a positional light
