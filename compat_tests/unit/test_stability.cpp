@@ -607,6 +607,25 @@ TEST_CASE("policy 1 and 3: overflow saturates; zero colour terms stay 0, never 0
       CHECK(c[1] == 0.0);  // ambient 0 x inf
     }
   }
+  SECTION("colour material: a zero colour channel stays 0 where the tracked sums pass float's range") {
+    // Three diffuse terms of 2e38 sum beyond float. Summed without the colour and multiplied by
+    // it after the lights (BatchPlanData::colour_after_sums), red would be 0 * inf = NaN.
+    Sample s = base_case();
+    s.state.color_material.enabled = true;  // GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE
+    s.state.front.specular = glm::vec4(0, 0, 0, 1);
+    s.color = glm::vec4(0, 0.5f, 1, 1);
+    for (int j = 0; j < 3; ++j) {
+      s.state.lights[j].enabled = true;
+      s.state.lights[j].diffuse = glm::vec4(2e38f, 2e38f, 2e38f, 1);
+    }
+    for (const auto& [name, c] : light_everywhere(s).paths) {
+      CAPTURE(name);
+      CHECK(finite_in_unit_range(c));
+      CHECK(c[0] == 0.0);
+      CHECK(c[1] == 1.0);
+      CHECK(c[2] == 1.0);
+    }
+  }
   SECTION("(n.h)^128 of a normal of length 2 overflows float") {
     Sample s = base_case();
     s.state.front.shininess = 128;

@@ -141,6 +141,43 @@ double shared_division_scale(const double k[3]) {
   return s;
 }
 
+// Whether BatchPlanData::colour_after_sums may apply: on each face colour material tracks whole
+// sums (ambient with diffuse, or neither of them), and each sum it tracks stays below float's
+// range at every vertex the kernels light. Bounds per light, each doubled for the spot power
+// and rounding: attenuation 1/k0 (1 for a directional light; none where k0 = 0); n.VP, |n|:
+// about 1 normalised, else kSafeMax after the range test; the specular power about 1
+// normalised, else unbounded (it is held at float's largest).
+bool colour_after_sums_fits(const BatchPlanData& p) {
+  bool tracked = false;
+  for (int f = 0; f < p.faces; ++f) {
+    const ColorMaterialKey& cm = p.color_material[f];
+    if (cm.ambient != cm.diffuse) return false;
+    tracked = tracked || cm.any();
+  }
+  if (!tracked) return false;
+  constexpr double kInf = std::numeric_limits<double>::infinity(), kLimit = 0x1p120;
+  const double normal_max = p.normalize ? 2 : 2 * kSafeMax, power_max = p.normalize ? 2 : kInf;
+  auto times = [](double bound, double term) { return term == 0 ? 0 : bound * std::abs(term); };
+  for (int f = 0; f < p.faces; ++f) {
+    double primary[3], secondary[3] = {};
+    for (int c = 0; c < 3; ++c) primary[c] = std::abs(p.scene_ambient[c]);
+    for (std::size_t j = 0; j < p.lights.size(); ++j) {
+      const PlannedLight& l = p.lights[j];
+      const double* k = l.k;
+      double att = 2;
+      if (p.key.lights[j].positional) att = k[0] > 0 && k[1] >= 0 && k[2] >= 0 ? 2 / k[0] : kInf;
+      for (int c = 0; c < 3; ++c) {
+        primary[c] += times(att, l.ambient[f][c]) + times(att * normal_max, l.diffuse[f][c]);
+        secondary[c] += times(att * power_max, l.specular[f][c]);
+      }
+    }
+    const ColorMaterialKey& cm = p.color_material[f];
+    for (int c = 0; c < 3; ++c)
+      if ((cm.ambient && !(primary[c] <= kLimit)) || (cm.specular && !(secondary[c] <= kLimit))) return false;
+  }
+  return true;
+}
+
 IsaKernels kernels_for(Isa isa, Tier tier, bool lighting) {
   switch (isa) {
 #if defined(FFL_HAVE_X86_KERNELS)
@@ -235,9 +272,15 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
     }
     const double extent = std::max({std::abs(l.position[0]), std::abs(l.position[1]), std::abs(l.position[2])});
     if (!(extent <= kSafeMax)) p.reference_only = true;  // also NaN: compares false
-    l.kernel = light_kernel_index(lk.positional, lk.spot, lk.specular, p.local_viewer, p.faces == 2,
-                                  p.color_material[0].any() || p.color_material[1].any());
     p.lights.push_back(l);
+  }
+  p.colour_after_sums = colour_after_sums_fits(p);
+  const bool colour_in_kernels =
+      (p.color_material[0].any() || p.color_material[1].any()) && !p.colour_after_sums;
+  for (std::size_t j = 0; j < p.lights.size(); ++j) {
+    const LightKey& lk = p.key.lights[j];
+    p.lights[j].kernel = light_kernel_index(lk.positional, lk.spot, lk.specular, p.local_viewer, p.faces == 2,
+                                            colour_in_kernels);
   }
   const IsaKernels kernels = kernels_for(p.isa, tier, p.lighting);
   p.block = kernels.block;

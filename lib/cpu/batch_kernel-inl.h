@@ -1190,18 +1190,19 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
     std::fill_n(b.ca, n, T(in.current_color.a));
   }
 
-  // Scene colour e_cm + a_cm * a_cs per face, from constants or the vertex colour.
+  // Scene colour e_cm + a_cm * a_cs per face, from constants or the vertex colour; a primary
+  // sum taken without the colour (colour_after_sums) starts from a_cs, and e_cm joins it later.
   for (int f = 0; f < p.faces; ++f) {
     const ColorMaterialKey& cm = p.color_material[f];
     for (int c = 0; c < 3; ++c) {
       const T e = T(p.emission[f][c]), am = T(p.ambient_material[f][c]), acs = T(p.scene_ambient[c]);
       const T* col = c == 0 ? b.cr : c == 1 ? b.cg : b.cb;
       T* pri = b.pri[f][c];
-      T* spec = b.spec[f][c];
-      for (std::size_t i = 0; i < n; ++i) {
-        pri[i] = (cm.emission ? col[i] : e) + (cm.ambient ? col[i] : am) * acs;
-        spec[i] = T(0);
-      }
+      if (p.colour_after_sums && cm.ambient)
+        std::fill_n(pri, n, acs);
+      else
+        for (std::size_t i = 0; i < n; ++i) pri[i] = (cm.emission ? col[i] : e) + (cm.ambient ? col[i] : am) * acs;
+      std::fill_n(b.spec[f][c], n, T(0));
     }
   }
 
@@ -1211,6 +1212,24 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
     prefetch_slice(next_lines, j, p.lights.size());
     const PlannedLight& l = p.lights[j];
     kKernels[static_cast<std::size_t>(l.kernel)](p, l, b, n);
+  }
+
+  // The sums the colour tracks, times the colour: a_cm = d_cm = colour, e_cm constant, or s_cm =
+  // colour. Finite sums (colour_after_sums_fits), so a zero colour gives 0.
+  if (p.colour_after_sums) {
+    for (int f = 0; f < p.faces; ++f) {
+      const ColorMaterialKey& cm = p.color_material[f];
+      for (int c = 0; c < 3; ++c) {
+        const T* __restrict col = c == 0 ? b.cr : c == 1 ? b.cg : b.cb;
+        T* __restrict pri = b.pri[f][c];
+        T* __restrict spec = b.spec[f][c];
+        const T e = T(p.emission[f][c]);
+        if (cm.ambient)
+          for (std::size_t i = 0; i < n; ++i) pri[i] = e + col[i] * pri[i];
+        if (cm.specular)
+          for (std::size_t i = 0; i < n; ++i) spec[i] = col[i] * spec[i];
+      }
+    }
   }
 
   // Clamp in place (SoA, vectorised), then interleave into each requested output with one plain

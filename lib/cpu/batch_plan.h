@@ -101,6 +101,13 @@ struct BatchPlanData {
   bool local_viewer = false;
   bool separate_specular = false;
   ColorMaterialKey color_material[2];
+  // Colour material where, on each face, the tracked parameters make up whole sums (ambient and
+  // diffuse together, or specular): the light kernels then take those sums without the vertex
+  // colour (the light's colour alone) and run_block multiplies each by the colour once, after
+  // the lights, in place of once per light (full8's sums: 29 operations a light, now 20).
+  // Only where every such sum provably stays finite (colour_after_sums_fits), so that a zero
+  // colour still gives 0 rather than 0 * inf.
+  bool colour_after_sums = false;
   double emission[2][3] = {};      // e_cm (the light's colour where tracked: unused)
   double ambient_material[2][3] = {};
   double scene_ambient[3] = {};    // a_cs
