@@ -387,9 +387,10 @@ TEST_CASE("the exact tier's error grows with the exponent no faster than its con
 }
 
 TEST_CASE("the single-light pass agrees with the general kernels and meets the contracts", "[batch]") {
-  // One light (the scene's first, its spot cone removed), one face, no colour material, read as
-  // 3-component positions, written to the front primary colour only: the single-light pass.
-  // The same inputs with a secondary output requested take the general kernels.
+  // One light (the scene's first, its spot cone removed), one face, no colour material or (every
+  // third seed) GL_AMBIENT_AND_DIFFUSE with per-vertex colours, read as 3-component positions,
+  // written to the front primary colour only: the single-light pass. The same inputs with a
+  // secondary output requested take the general kernels.
   double worst_vs_general = 0, worst_ratio = 0;
   int scenes = 0;
   for (Isa isa : compiled_isas()) {
@@ -407,15 +408,20 @@ TEST_CASE("the single-light pass agrees with the general kernels and meets the c
         if (!kept) continue;
         s.state.model.two_side = false;
         s.state.model.local_viewer = false;
-        s.state.color_material.enabled = false;
+        const bool colour = seed % 3 == 0;
+        s.state.color_material = ColorMaterial{colour, gl::FRONT_AND_BACK, gl::AMBIENT_AND_DIFFUSE};
         s.state.normalize = seed % 4 != 0;  // off: compared with the general kernels only
         const size_t n = s.normals.size() / 3;
-        std::vector<float> pos3(3 * n), sx(n), sy(n), sz(n), nx(n), ny(n), nz(n);
+        std::vector<float> pos3(3 * n), sx(n), sy(n), sz(n), nx(n), ny(n), nz(n), cr(n), cg(n), cb(n), ca(n);
         for (size_t i = 0; i < n; ++i) {
           for (int c = 0; c < 3; ++c) pos3[3 * i + c] = s.positions[4 * i + c];
           sx[i] = pos3[3 * i], sy[i] = pos3[3 * i + 1], sz[i] = pos3[3 * i + 2];
           nx[i] = s.normals[3 * i], ny[i] = s.normals[3 * i + 1], nz[i] = s.normals[3 * i + 2];
+          cr[i] = s.colors[4 * i], cg[i] = s.colors[4 * i + 1], cb[i] = s.colors[4 * i + 2], ca[i] = s.colors[4 * i + 3];
         }
+        // A NaN colour comes out NaN, as from the general kernels (docs/STABILITY.md, rule 7).
+        if (colour) cg[7] = s.colors[4 * 7 + 1] = std::nanf("");
+        const float* colours = colour ? s.colors.data() : nullptr;
         // Vertices the kernels must hand to the reference: a NaN normal, a denormal one, a
         // position far out of range.
         nx[5] = s.normals[15] = std::nanf("");
@@ -426,11 +432,14 @@ TEST_CASE("the single-light pass agrees with the general kernels and meets the c
         lighter.prepare(s.state, s.modelview, tier, isa);
         CAPTURE(isa_name(isa), tier_name(tier), seed, lighter.describe());
         REQUIRE(lighter.describe().find("single-light pass") != std::string::npos);
-        const BatchInput aos = BatchInput::aos(n, pos3.data(), 3, s.normals.data());
+        const BatchInput aos = BatchInput::aos(n, pos3.data(), 3, s.normals.data(), colours);
         Outputs single(n), both(n), soa(n), general(n);
         lighter.run(aos, {single.fp.data()});
         lighter.run(aos, {both.fp.data(), both.bp.data()});
-        lighter.run(BatchInput::soa(n, sx.data(), sy.data(), sz.data(), nx.data(), ny.data(), nz.data()), {soa.fp.data()});
+        lighter.run(colour ? BatchInput::soa(n, sx.data(), sy.data(), sz.data(), nx.data(), ny.data(), nz.data(),
+                                             cr.data(), cg.data(), cb.data(), ca.data())
+                           : BatchInput::soa(n, sx.data(), sy.data(), sz.data(), nx.data(), ny.data(), nz.data()),
+                    {soa.fp.data()});
         lighter.run(aos, general.view());
         auto same = [](float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); };
         for (size_t i = 0; i < 4 * n; ++i) {
@@ -448,12 +457,14 @@ TEST_CASE("the single-light pass agrees with the general kernels and meets the c
           }
         }
         CHECK(std::isnan(single.fp[4 * 5]));
+        if (colour) CHECK(std::isnan(single.fp[4 * 7 + 1]));
         if (s.state.normalize) {
           for (size_t i = 0; i < n; ++i) {
-            if (i == 5) continue;
+            if (i == 5 || (colour && i == 7)) continue;
             VertexInput<long double> in;
             in.position = Vec4<long double>(pos3[3 * i], pos3[3 * i + 1], pos3[3 * i + 2], 1);
             in.normal = Vec3<long double>(s.normals[3 * i], s.normals[3 * i + 1], s.normals[3 * i + 2]);
+            if (colour) in.color = Vec4<long double>(cr[i], cg[i], cb[i], ca[i]);
             in.modelview = Mat4<long double>(s.modelview);
             const LitColors<long double> ref = light_vertex(s.state, in);
             for (int c = 0; c < 4; ++c) {

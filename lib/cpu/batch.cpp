@@ -288,7 +288,9 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
   if (p.one_light_for && p.lights.size() == 1) {
     const PlannedLight& l = p.lights.front();
     const bool spot = (l.kernel & 2) != 0;
-    p.one_light = p.faces == 1 && !spot && !p.local_viewer && !l.zero_k0 && !p.color_material[0].any();
+    const ColorMaterialKey& cm = p.color_material[0];
+    const bool colour_fits = !cm.any() || (p.colour_after_sums && cm.ambient && cm.diffuse && !cm.specular);
+    p.one_light = p.faces == 1 && !spot && !p.local_viewer && !l.zero_k0 && colour_fits;
   }
   p.state = s;
   p.modelview_f = modelview;

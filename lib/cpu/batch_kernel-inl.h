@@ -906,32 +906,37 @@ inline Layout layout_of(const Strided* src, int count) {
   return aos ? Layout::Aos : (soa ? Layout::Soa : Layout::Other);
 }
 
-// Three float components per vertex, read in place: base[3i + c] (interleaved, which GCC loads
-// as one group) or c's own array.
-template <bool kAos>
-struct Stream3 {
+// kCount float components per vertex (3 or 4), read in place: base[kCount i + c] (interleaved,
+// which GCC loads as one group) or c's own array.
+template <int kCount, bool kAos>
+struct Stream {
   const float* __restrict x;
   const float* __restrict y;
   const float* __restrict z;
-  Stream3(const Strided* src, std::size_t first)
-      : x(at(src[0], first)), y(kAos ? x : at(src[1], first)), z(kAos ? x : at(src[2], first)) {}
+  const float* __restrict w;  // 4 components only
+  Stream(const Strided* src, std::size_t first)
+      : x(at(src[0], first)),
+        y(kAos ? x : at(src[1], first)),
+        z(kAos ? x : at(src[2], first)),
+        w(kAos || kCount < 4 ? x : at(src[3], first)) {}
   static const float* at(const Strided& s, std::size_t first) {
     return s.data ? s.data + static_cast<std::ptrdiff_t>(first) * s.stride : nullptr;
   }
   float operator()(int c, std::size_t i) const {
-    if constexpr (kAos) return x[3 * i + static_cast<std::size_t>(c)];
-    else return c == 0 ? x[i] : (c == 1 ? y[i] : z[i]);
+    if constexpr (kAos) return x[kCount * i + static_cast<std::size_t>(c)];
+    else return c == 0 ? x[i] : (c == 1 ? y[i] : (c == 2 ? z[i] : w[i]));
   }
 };
 
 // The single-light pass: for a plan with one light that is directional (half vector
-// precomputed) or positional without a spot, one face and no colour material, read where
-// the data lies (3-component positions, AoS or SoA) and written to the float primary outputs
-// only. One loop from the attributes to the clamped colours and one interleaving store, where
-// run_block stages every attribute in the block first: the passes cost dir1 and pos1 more than
-// their lighting. A directional light never reads the positions. The arithmetic is
-// light_block's, in the same order.
-template <class T, Tier kTier, bool kPositional, bool kSpecular, bool kNormalize, bool kAos>
+// precomputed) or positional without a spot, one face, and no colour material or colour
+// material of ambient and diffuse taken after the sums (colour_after_sums), read where the data
+// lies (3-component positions, AoS or SoA, colours in the same layout) and written to the float
+// primary outputs only. One loop from the attributes to the clamped colours and one
+// interleaving store, where run_block stages every attribute in the block first: the passes
+// cost dir1 and pos1 more than their lighting. A directional light never reads the positions.
+// The arithmetic is light_block's and run_block's, in the same order.
+template <class T, Tier kTier, bool kPositional, bool kSpecular, bool kNormalize, bool kAos, bool kColorMaterial>
 void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, std::size_t n,
                      const BatchOutput& out) {
   using M = Math<T, kTier>;
@@ -944,16 +949,23 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
   const T Hx = T(l.half[0]), Hy = T(l.half[1]), Hz = T(l.half[2]);
   const T k0 = T(l.k[0]), k1 = T(l.k[1]), k2 = T(l.k[2]);
   const T merge = p.separate_specular ? T(0) : T(1);
-  // The light's planned colour terms, copied (as in light_block) and without colour material.
+  // The light's planned colour terms, copied (as in light_block): with colour material the
+  // light's own ambient and diffuse, which the colour multiplies with a_cs after the sum.
   const Terms<T> terms = l.terms<T>(0);
   const T* A = terms.a;
   const T* D = terms.d;
   const T* S = terms.s;
-  T E[3];
-  for (int c = 0; c < 3; ++c) E[c] = T(p.emission[0][c]) + T(p.ambient_material[0][c]) * T(p.scene_ambient[c]);
+  T E[3], Acs[3];
+  for (int c = 0; c < 3; ++c) {
+    Acs[c] = T(p.scene_ambient[c]);
+    E[c] = kColorMaterial ? T(p.emission[0][c]) : T(p.emission[0][c]) + T(p.ambient_material[0][c]) * Acs[c];
+  }
   const T alpha = clamp01(T(p.alpha[0]));
-  const Stream3<kAos> normal(in.normal, first);
-  const Stream3<kAos> position(in.position, first);  // read only for a positional light
+  const Stream<3, kAos> normal(in.normal, first);
+  const Stream<3, kAos> position(in.position, first);  // read only for a positional light
+  const Stream<4, kAos> color(in.color, first);        // read only with colour material
+  // A NaN colour comes out NaN (docs/STABILITY.md), which clamp01_finite would not keep.
+  auto clamp = [](T v) { return kColorMaterial ? clamp01(v) : clamp01_finite(v); };
   float* __restrict dst = (out.front_primary ? out.front_primary : out.back_primary) + first * 4;
   // Colours go out through SoA arrays: written interleaved from this loop, GCC 12 stores them
   // element by element.
@@ -1013,7 +1025,10 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
       relight_count += bad ? 1 : 0;
       const T n_dot_VP = nx * VPx + ny * VPy + nz * VPz;
       const T diff = n_dot_VP > T(0) ? n_dot_VP : T(0);
-      auto unlit_channel = [&](int c) { return E[c] + att * (A[c] + diff * D[c]); };
+      auto unlit_channel = [&](int c) {
+        if constexpr (kColorMaterial) return E[c] + T(color(c, i)) * (Acs[c] + att * (A[c] + diff * D[c]));
+        else return E[c] + att * (A[c] + diff * D[c]);
+      };
       if constexpr (kSpecular) {  // clamped in the second loop, once the specular term is in
         r[i] = unlit_channel(0);
         g[i] = unlit_channel(1);
@@ -1024,9 +1039,9 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
         else
           specular_base[i] = n_dot_h > T(0) ? n_dot_h : T(0);
       } else {
-        r[i] = clamp01_finite(unlit_channel(0));
-        g[i] = clamp01_finite(unlit_channel(1));
-        bl[i] = clamp01_finite(unlit_channel(2));
+        r[i] = clamp(unlit_channel(0));
+        g[i] = clamp(unlit_channel(1));
+        bl[i] = clamp(unlit_channel(2));
       }
     }
   };
@@ -1035,12 +1050,16 @@ void one_light_block(const BatchPlanData& p, const BatchInput& in, std::size_t f
     raise_specular<M>(p, specular_base, specular_power, n, squared_base);
     for (std::size_t i = 0; i < n; ++i) {
       const T k = held(a[i] * held(specular_power[i]));
-      r[i] = clamp01_finite(r[i] + merge * (k * S[0]));
-      g[i] = clamp01_finite(g[i] + merge * (k * S[1]));
-      bl[i] = clamp01_finite(bl[i] + merge * (k * S[2]));
+      r[i] = clamp(r[i] + merge * (k * S[0]));
+      g[i] = clamp(g[i] + merge * (k * S[1]));
+      bl[i] = clamp(bl[i] + merge * (k * S[2]));
     }
   }
-  std::fill_n(a, n, alpha);
+  if constexpr (kColorMaterial) {
+    for (std::size_t i = 0; i < n; ++i) a[i] = clamp01(T(color(3, i)));
+  } else {
+    std::fill_n(a, n, alpha);
+  }
   const bool stream = streams_outputs(in);
   store_rgba(dst, r, g, bl, a, n, stream);
   if (out.front_primary && out.back_primary)  // one face: back = front
@@ -1064,11 +1083,15 @@ BlockFunction one_light_function(const BatchPlanData& p, const BatchInput& in, c
   const Layout normals = layout_of(in.normal, 3);
   const Layout positions = positional ? layout_of(in.position, 3) : normals;
   if (normals == Layout::Other || positions != normals) return nullptr;
-  const int index = int(positional) | int(specular) << 1 | int(p.normalize) << 2 | int(normals == Layout::Aos) << 3;
+  // Colour material needs the colours per vertex, laid out as the normals are.
+  const bool colour = p.color_material[0].any();
+  if (colour && (in.color[0].data == nullptr || layout_of(in.color, 4) != normals)) return nullptr;
+  const int index = int(positional) | int(specular) << 1 | int(p.normalize) << 2 | int(normals == Layout::Aos) << 3 |
+                    int(colour) << 4;
   static constexpr auto kTable = []<int... kI>(std::integer_sequence<int, kI...>) {
-    return std::array<BlockFunction, sizeof...(kI)>{
-        &one_light_block<T, kTier, (kI & 1) != 0, (kI & 2) != 0, (kI & 4) != 0, (kI & 8) != 0>...};
-  }(std::make_integer_sequence<int, 16>());
+    return std::array<BlockFunction, sizeof...(kI)>{&one_light_block<T, kTier, (kI & 1) != 0, (kI & 2) != 0,
+                                                                      (kI & 4) != 0, (kI & 8) != 0, (kI & 16) != 0>...};
+  }(std::make_integer_sequence<int, 32>());
   return kTable[static_cast<std::size_t>(index)];
 }
 

@@ -64,7 +64,8 @@ struct PlannedLight {
   // both 1/d and the attenuation (shared_division_scale); 0 where no s does, and elsewhere.
   double division_scale = 0;
   // Per face: light x material products, or the light's colour alone where colour material
-  // tracks that parameter (the kernel multiplies by the vertex colour).
+  // tracks that parameter (the kernel multiplies by the vertex colour, or run_block and the
+  // single-light pass do after the sum: colour_after_sums).
   double ambient[2][3] = {}, diffuse[2][3] = {}, specular[2][3] = {};
   // The same per face as the float and double kernels read them.
   Terms<float> terms_float[2];
@@ -116,8 +117,8 @@ struct BatchPlanData {
   int front_shininess_whole = 0;  // as spot_whole (a two-sided state with another back shininess: pow)
   std::vector<PlannedLight> lights;
   BlockFunction block = nullptr;
-  // One light, directional or positional without a spot, one face, no colour material, no
-  // k0 = 0, and a tier with a single-light pass (one_light_for, null for double): the pass can
+  // One light, directional or positional without a spot, one face, no colour material (or
+  // ambient and diffuse tracked, colour_after_sums), no k0 = 0, and a tier with a single-light pass (one_light_for, null for double): the pass can
   // light it (one_light_block), and run() asks one_light_for once per call whether the buffers'
   // layout allows it.
   bool one_light = false;
