@@ -386,6 +386,40 @@ TEST_CASE("the exact tier's error grows with the exponent no faster than its con
   }
 }
 
+TEST_CASE("colour material goes after the light sums where it tracks whole sums that stay finite", "[batch]") {
+  struct Case {
+    const char* name;
+    GLenum mode;
+    bool normalize;
+    float diffuse;  // the light's
+    bool after;
+  };
+  const Case cases[] = {
+      {"ambient and diffuse", gl::AMBIENT_AND_DIFFUSE, false, 1, true},
+      {"emission", gl::EMISSION, false, 1, true},
+      {"ambient alone: part of the primary sum", gl::AMBIENT, true, 1, false},
+      {"diffuse alone", gl::DIFFUSE, true, 1, false},
+      {"specular, normalised: the power is about 1", gl::SPECULAR, true, 1, true},
+      {"specular, not normalised: the power is unbounded", gl::SPECULAR, false, 1, false},
+      {"a diffuse sum that may pass float's range", gl::AMBIENT_AND_DIFFUSE, true, 1e36f, false},
+  };
+  for (const Case& c : cases) {
+    Scene s = scene_for(3);
+    s.state.color_material = ColorMaterial{true, gl::FRONT_AND_BACK, c.mode};
+    s.state.normalize = c.normalize;
+    for (Light& l : s.state.lights) {
+      l.diffuse = glm::vec4(c.diffuse, c.diffuse, c.diffuse, 1);
+      if (l.position.w != 0) l.constant_attenuation = 1;  // attenuation at most 1
+    }
+    BatchLighter lighter;
+    lighter.prepare(s.state, s.modelview, Tier::Exact);
+    CAPTURE(c.name, lighter.describe());
+    CHECK((lighter.describe().find("after the light sums") != std::string::npos) == c.after);
+    if (c.normalize && c.diffuse == 1)
+      for (Isa isa : compiled_isas()) CHECK(batch_error(s, Tier::Exact, isa) <= contract(Tier::Exact, s.max_exponent));
+  }
+}
+
 TEST_CASE("the single-light pass agrees with the general kernels and meets the contracts", "[batch]") {
   // One light (the scene's first, its spot cone removed), one face, no colour material or (every
   // third seed) GL_AMBIENT_AND_DIFFUSE with per-vertex colours, read as 3-component positions,

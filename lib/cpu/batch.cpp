@@ -435,6 +435,7 @@ std::string BatchLighter::describe() const {
     if (l.division_scale != 0)
       s += " [light" + std::to_string(p.key.lights[i].index) + ": 1/d and attenuation from one division]";
   }
+  if (p.colour_after_sums) s += " [colour material applied after the light sums]";
   if (p.one_light) s += " [single-light pass for 3-component positions and float primary outputs]";
   return s;
 }
