@@ -118,9 +118,9 @@ struct BatchPlanData {
   std::vector<PlannedLight> lights;
   BlockFunction block = nullptr;
   // One light, directional or positional without a spot, one face, no colour material (or
-  // ambient and diffuse tracked, colour_after_sums), no k0 = 0, and a tier with a single-light pass (one_light_for, null for double): the pass can
-  // light it (one_light_block), and run() asks one_light_for once per call whether the buffers'
-  // layout allows it.
+  // ambient and diffuse tracked, colour_after_sums), no k0 = 0, and a tier with a single-light
+  // pass (one_light_for, null for double): the pass can light it (one_light_block), and run()
+  // asks one_light_for once per call whether the buffers' layout allows it.
   bool one_light = false;
   OneLightChooser one_light_for = nullptr;
   // Vertices whose eye-space position or normal leaves [kSafeMin, kSafeMax] (the sum of its
