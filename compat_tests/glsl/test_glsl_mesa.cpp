@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ffl/capture.h"
@@ -120,6 +121,44 @@ TEST_CASE("per-vertex shader outputs match OSMesa's feedback colours within 1e-4
     }
     test::report_measurement(std::string("GLSL per-vertex outputs (transform feedback) vs OSMesa feedback, ") + path.name +
                                  ", max abs", worst, std::to_string(vertices) + " vertices");
+  }
+}
+
+// OSMesa's feedback has no secondary colours, so the test above cannot see them. Here all four
+// of the shader's outputs go against the long double reference, on random states (half of them
+// two-sided, where the specialised program lights both faces in one function and the uber one
+// calls a function per face).
+TEST_CASE("per-vertex shader outputs, both faces and both colours, match the long double reference within 1e-5", "[glsl]") {
+  constexpr double kTolerance = 1e-5;
+  test::RandomSceneOptions options;
+  options.max_lights = 8;
+  GlslRenderOptions specialised, uber;
+  uber.uber = true;
+  for (const auto& [name, path] : {std::pair{"specialised", specialised}, std::pair{"uber", uber}}) {
+    double worst_primary = 0, worst_secondary = 0;
+    int two_sided = 0;
+    for (int seed = 1; seed <= 120; ++seed) {
+      const std::string text = test::random_scene(static_cast<std::uint64_t>(seed), options);
+      two_sided += text.find("GL_LIGHT_MODEL_TWO_SIDE, 1") != std::string::npos;
+      const ParseResult p = parse_script(text, "random seed " + std::to_string(seed));
+      REQUIRE_FALSE(p.error);
+      const ShadeRun ours = shade_glsl(p.script, path);
+      const ShadeRun reference = shade_ffl(p.script, Precision::LongDouble);
+      INFO(name << ", seed " << seed << (ours.error ? ": " + ours.error->format() : ""));
+      REQUIRE_FALSE(ours.error);
+      REQUIRE(ours.rows.size() == reference.rows.size());
+      const ShadeDiff d = diff_rows(ours.rows, reference.rows);
+      CAPTURE(d.worst_row);
+      CHECK(d.max_primary <= kTolerance);
+      CHECK(d.max_secondary <= kTolerance);
+      worst_primary = std::max(worst_primary, d.max_primary);
+      worst_secondary = std::max(worst_secondary, d.max_secondary);
+    }
+    CHECK(two_sided > 30);
+    test::report_measurement(std::string("GLSL per-vertex outputs vs long double, ") + name + ", max abs primary",
+                             worst_primary, "120 random states, front and back");
+    test::report_measurement(std::string("GLSL per-vertex outputs vs long double, ") + name + ", max abs secondary",
+                             worst_secondary, "120 random states, front and back");
   }
 }
 
