@@ -1,10 +1,11 @@
-// GLSL stage: shader text from a ShadingKey. The equation is written once, in emit_face(); each
-// decision of the key is a Cond that is either known (the code is kept or dropped) or, in uber
-// mode, a uniform flag tested at run time. Statement order follows lib/cpu/reference.cpp so that
-// float rounding matches it as closely as a GLSL compiler allows.
+// GLSL stage: shader text from a ShadingKey. The equation is written once, in face_function()
+// and emit_light(); each decision of the key is a Cond that is either known (the code is kept or
+// dropped) or, in uber mode, a uniform flag tested at run time. Statement order follows
+// lib/cpu/reference.cpp so that float rounding matches it as closely as a GLSL compiler allows.
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "ffl/glsl.h"
 
@@ -99,8 +100,12 @@ class Generator {
     std::string lighting_code;
     stage_ = per_fragment() ? kFragment : kVertex;
     if (lit()) {
-      lighting_code = face_function(0);
-      if (two_side().kind != Cond::False) lighting_code += face_function(1);
+      if (shades_faces_together()) {
+        lighting_code = face_function(kBothFaces);
+      } else {
+        lighting_code = face_function(kFront);
+        if (two_side().kind != Cond::False) lighting_code += face_function(kBack);
+      }
     }
     p.vertex = vertex_shader(helpers, lighting_code);
     p.fragment = fragment_shader(helpers, lighting_code);
@@ -110,6 +115,11 @@ class Generator {
 
  private:
   bool per_fragment() const { return opt_.mode == LightingMode::PerFragment; }
+  // Two-sided per vertex, with the key known: one function lights both faces, and each light's
+  // VP, attenuation, spot factor, half vector and specular power are computed once, not once per
+  // face. Per fragment only the face seen is lit; the uber program tests two-sidedness at run
+  // time, so it keeps a function per face.
+  bool shades_faces_together() const { return !per_fragment() && !opt_.uber && key_.lighting && key_.two_side; }
   bool lit() const { return opt_.uber || key_.lighting; }
   Cond lighting() { return opt_.uber ? Cond::flag(global("ffl_lighting", UniformField::Lighting)) : Cond::known(key_.lighting); }
   Cond two_side() { return opt_.uber ? Cond::flag(global("ffl_two_side", UniformField::TwoSide)) : Cond::known(key_.two_side); }
@@ -160,22 +170,43 @@ class Generator {
     return Cond::known(b[which]);
   }
 
-  std::string face_function(int face) {
+  // The faces one shading function lights: one (ffl_shade_back is called with -n) or both
+  // (ffl_shade_both_faces, called with the front's n; the back's n.VP and n.h are the front's
+  // negated, which is exact, so each face gets the bits its own function would give).
+  enum Faces { kFront = 1, kBack = 2, kBothFaces = 3 };
+  static std::vector<int> faces_of(int faces) {
+    std::vector<int> list;
+    if (faces & kFront) list.push_back(0);
+    if (faces & kBack) list.push_back(1);
+    return list;
+  }
+  // A face's running sums: c_pri and c_spec, suffixed when one function lights both faces.
+  static std::string sum(const char* base, int face, int faces) {
+    return std::string(base) + (faces == kBothFaces ? kFaceSuffix[face] : "");
+  }
+
+  std::string face_function(int faces) {
     Writer w;
-    w.open(std::string("vec4 ffl_shade") + kFaceSuffix[face] + "(vec3 V, vec3 n, vec4 color, out vec3 secondary)");
-    const Cond e_cm = tracks(face, 0), a_cm = tracks(face, 1), d_cm = tracks(face, 2), s_cm = tracks(face, 3);
-    // e_cm + a_cm * a_cs: precomputed unless colour material replaces either.
-    const Cond either = any(e_cm, a_cm);
-    w.line("vec3 c_pri;");
-    w.choose(
-        either,
-        [&] {
-          const std::string e = pick(e_cm, text("color.rgb"), [&] { return face_uniform("emission", UniformField::Emission, UniformType::Vec4, face) + ".rgb"; });
-          const std::string a = pick(a_cm, text("color.rgb"), [&] { return face_uniform("ambient", UniformField::Ambient, UniformType::Vec4, face) + ".rgb"; });
-          w.line("c_pri = " + e + " + " + a + " * " + global("ffl_light_model_ambient", UniformField::LightModelAmbient, UniformType::Vec4) + ".rgb;");
-        },
-        [&] { w.line("c_pri = " + face_uniform("scene_color", UniformField::SceneColor, UniformType::Vec3, face) + ";"); });
-    w.line("vec3 c_spec = vec3(0.0);");
+    if (faces == kBothFaces)
+      w.open("vec4 ffl_shade_both_faces(vec3 V, vec3 n, vec4 color, out vec3 secondary, out vec4 back, out vec3 back_secondary)");
+    else
+      w.open(std::string("vec4 ffl_shade") + kFaceSuffix[faces_of(faces)[0]] + "(vec3 V, vec3 n, vec4 color, out vec3 secondary)");
+    for (int face : faces_of(faces)) {
+      const std::string c_pri = sum("c_pri", face, faces);
+      const Cond e_cm = tracks(face, 0), a_cm = tracks(face, 1);
+      // e_cm + a_cm * a_cs: precomputed unless colour material replaces either.
+      const Cond either = any(e_cm, a_cm);
+      w.line("vec3 " + c_pri + ";");
+      w.choose(
+          either,
+          [&] {
+            const std::string e = pick(e_cm, text("color.rgb"), [&] { return face_uniform("emission", UniformField::Emission, UniformType::Vec4, face) + ".rgb"; });
+            const std::string a = pick(a_cm, text("color.rgb"), [&] { return face_uniform("ambient", UniformField::Ambient, UniformType::Vec4, face) + ".rgb"; });
+            w.line(c_pri + " = " + e + " + " + a + " * " + global("ffl_light_model_ambient", UniformField::LightModelAmbient, UniformType::Vec4) + ".rgb;");
+          },
+          [&] { w.line(c_pri + " = " + face_uniform("scene_color", UniformField::SceneColor, UniformType::Vec3, face) + ";"); });
+      w.line("vec3 " + sum("c_spec", face, faces) + " = vec3(0.0);");
+    }
     const bool any_specular = opt_.uber || key_.any_specular();
     const Cond local_viewer = opt_.uber ? Cond::flag(global("ffl_local_viewer", UniformField::LocalViewer))
                                         : Cond::known(key_.local_viewer);
@@ -186,26 +217,41 @@ class Generator {
       w.when(Cond{Cond::Dynamic, "(" + light_uniform("enabled", UniformField::LightEnabled, UniformType::Int, "i") + " == 0)"},
              [&] { w.line("continue;"); });
       LightKey all{0, true, true, true, true, true, true};
-      emit_light(w, face, "i", all, a_cm, d_cm, s_cm, local_viewer);
+      emit_light(w, faces, "i", all, local_viewer);
       w.close();
     } else {
       for (size_t k = 0; k < key_.lights.size(); ++k) {
         w.line("// GL_LIGHT" + std::to_string(key_.lights[k].index));
         w.open("");
-        emit_light(w, face, std::to_string(k), key_.lights[k], a_cm, d_cm, s_cm, local_viewer);
+        emit_light(w, faces, std::to_string(k), key_.lights[k], local_viewer);
         w.close();
       }
     }
-    const std::string alpha = pick(d_cm, text("color.a"), [&] { return face_uniform("alpha", UniformField::Alpha, UniformType::Float, face); });
+    auto alpha = [&](int face) {
+      return pick(tracks(face, 2), text("color.a"), [&] { return face_uniform("alpha", UniformField::Alpha, UniformType::Float, face); });
+    };
+    const bool both = faces == kBothFaces;
+    const int first = faces_of(faces)[0];
     w.choose(
-        separate_specular(), [&] { w.line("secondary = c_spec;"); w.line("return vec4(c_pri, " + alpha + ");"); },
-        [&] { w.line("secondary = vec3(0.0);"); w.line("return vec4(c_pri + c_spec, " + alpha + ");"); });
+        separate_specular(),
+        [&] {
+          w.line("secondary = " + sum("c_spec", first, faces) + ";");
+          if (both) w.line("back_secondary = c_spec_back;");
+          if (both) w.line("back = vec4(c_pri_back, " + alpha(1) + ");");
+          w.line("return vec4(" + sum("c_pri", first, faces) + ", " + alpha(first) + ");");
+        },
+        [&] {
+          w.line("secondary = vec3(0.0);");
+          if (both) w.line("back_secondary = vec3(0.0);");
+          if (both) w.line("back = vec4(c_pri_back + c_spec_back, " + alpha(1) + ");");
+          w.line("return vec4(" + sum("c_pri", first, faces) + " + " + sum("c_spec", first, faces) + ", " + alpha(first) + ");");
+        });
     w.close();
     return w.str();
   }
 
-  void emit_light(Writer& w, int face, const std::string& i, const LightKey& lk, const Cond& a_cm,
-                  const Cond& d_cm, const Cond& s_cm, const Cond& local_viewer) {
+  void emit_light(Writer& w, int faces, const std::string& i, const LightKey& lk, const Cond& local_viewer) {
+    const bool both = faces == kBothFaces;
     auto flag = [&](const char* name, UniformField field, bool bit) {
       return opt_.uber ? Cond::flag(light_uniform(name, field, UniformType::Int, i)) : Cond::known(bit);
     };
@@ -247,19 +293,29 @@ class Generator {
     // A light outside its cone adds nothing, even where its specular term would overflow.
     if (!scale.empty()) w.open("if (" + scale + " != 0.0)");
     w.line("float n_dot_VP = dot(n, VP);");
-    std::string term;
-    if (opt_.uber || lk.ambient)
-      term = pick(a_cm, [&] { return "color.rgb * " + light_uniform("ambient", UniformField::LightAmbient, UniformType::Vec3, i); },
-                  [&] { return light_uniform("ambient_product", UniformField::LightAmbientProduct, UniformType::Vec3, i, face); });
-    if (opt_.uber || lk.diffuse) {
-      const std::string d =
-          pick(d_cm, [&] { return "color.rgb * " + light_uniform("diffuse", UniformField::LightDiffuse, UniformType::Vec3, i); },
-               [&] { return light_uniform("diffuse_product", UniformField::LightDiffuseProduct, UniformType::Vec3, i, face); });
-      term += (term.empty() ? "" : " + ") + std::string("max(n_dot_VP, 0.0) * ") + d;
+    for (int face : faces_of(faces)) {
+      const Cond a_cm = tracks(face, 1), d_cm = tracks(face, 2);
+      std::string term;
+      if (opt_.uber || lk.ambient)
+        term = pick(a_cm, [&] { return "color.rgb * " + light_uniform("ambient", UniformField::LightAmbient, UniformType::Vec3, i); },
+                    [&] { return light_uniform("ambient_product", UniformField::LightAmbientProduct, UniformType::Vec3, i, face); });
+      if (opt_.uber || lk.diffuse) {
+        const std::string d =
+            pick(d_cm, [&] { return "color.rgb * " + light_uniform("diffuse", UniformField::LightDiffuse, UniformType::Vec3, i); },
+                 [&] { return light_uniform("diffuse_product", UniformField::LightDiffuseProduct, UniformType::Vec3, i, face); });
+        const std::string n_dot_VP = both && face == 1 ? "-n_dot_VP" : "n_dot_VP";
+        term += (term.empty() ? "" : " + ") + std::string("max(" + n_dot_VP + ", 0.0) * ") + d;
+      }
+      if (!term.empty()) w.line(sum("c_pri", face, faces) + " += " + scaled(term) + ";");
     }
-    if (!term.empty()) w.line("c_pri += " + scaled(term) + ";");
     if (opt_.uber || lk.specular) {
-      w.open("if (n_dot_VP > 0.0)");
+      auto specular_product = [&](int face) {
+        return pick(tracks(face, 3), [&] { return "color.rgb * " + light_uniform("specular", UniformField::LightSpecular, UniformType::Vec3, i); },
+                    [&] { return light_uniform("specular_product", UniformField::LightSpecularProduct, UniformType::Vec3, i, face); });
+      };
+      auto shininess = [&](int face) { return face_uniform("shininess", UniformField::Shininess, UniformType::Float, face); };
+      // The face lit from this light's side (n.VP > 0 for the face's own n); a NaN n.VP lights neither.
+      w.open(both ? "if (n_dot_VP > 0.0 || n_dot_VP < 0.0)" : "if (n_dot_VP > 0.0)");
       // Directional light, infinite viewer: the half vector is constant and precomputed.
       const Cond constant_half = opt_.uber ? Cond{Cond::Dynamic, "(" + light_uniform("positional", UniformField::LightPositional, UniformType::Int, i) +
                                                                     " == 0 && !" + local_viewer.expr + ")"}
@@ -267,11 +323,19 @@ class Generator {
       const std::string eye_dir = local_viewer.kind == Cond::False ? "vec3(0.0, 0.0, 1.0)" : "eye_dir";
       w.line("vec3 h = " + pick(constant_half, [&] { return light_uniform("half_vector", UniformField::LightHalfVector, UniformType::Vec3, i); },
                                 [&] { return "ffl_unit(VP + " + eye_dir + ")"; }) + ";");
-      w.line("float n_dot_h = max(dot(n, h), 0.0);");
-      const std::string sp =
-          pick(s_cm, [&] { return "color.rgb * " + light_uniform("specular", UniformField::LightSpecular, UniformType::Vec3, i); },
-               [&] { return light_uniform("specular_product", UniformField::LightSpecularProduct, UniformType::Vec3, i, face); });
-      w.line("c_spec += " + scaled("ffl_pow(n_dot_h, " + face_uniform("shininess", UniformField::Shininess, UniformType::Float, face) + ") * " + sp) + ";");
+      if (both) {
+        // One power, the lit face's: where a batch of vertices is lit from both sides, the
+        // shader would otherwise raise twice.
+        w.line("bool front_lit = n_dot_VP > 0.0;");
+        w.line("float n_dot_h = max(front_lit ? dot(n, h) : -dot(n, h), 0.0);");
+        w.line("float power = ffl_pow(n_dot_h, front_lit ? " + shininess(0) + " : " + shininess(1) + ");");
+        w.line("if (front_lit) c_spec_front += " + scaled("power * " + specular_product(0)) + ";");
+        w.line("else c_spec_back += " + scaled("power * " + specular_product(1)) + ";");
+      } else {
+        const int face = faces_of(faces)[0];
+        w.line("float n_dot_h = max(dot(n, h), 0.0);");
+        w.line("c_spec += " + scaled("ffl_pow(n_dot_h, " + shininess(face) + ") * " + specular_product(face)) + ";");
+      }
       w.close();
     }
     if (!scale.empty()) w.close();
@@ -330,6 +394,15 @@ class Generator {
         lighting(),
         [&] {
           w.line("vec3 sec;");
+          if (shades_faces_together() && back_wanted) {
+            w.line("vec4 back_color;");
+            w.line("vec3 back_sec;");
+            w.line(front + " = clamp(ffl_shade_both_faces(V, n, color, sec, back_color, back_sec), 0.0, 1.0);");
+            if (secondary) w.line(front_sec + " = clamp(sec, 0.0, 1.0);");
+            w.line(back + " = clamp(back_color, 0.0, 1.0);");
+            if (secondary) w.line(back_sec + " = clamp(back_sec, 0.0, 1.0);");
+            return;
+          }
           w.line(front + " = clamp(ffl_shade_front(V, n, color, sec), 0.0, 1.0);");
           if (secondary) w.line(front_sec + " = clamp(sec, 0.0, 1.0);");
           if (!back_wanted) return;
