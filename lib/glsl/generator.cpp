@@ -286,12 +286,27 @@ class Generator {
     w.when(spot, [&] {
       w.line("float c = dot(-VP, " + light_uniform("spot_direction", UniformField::LightSpotDirection, UniformType::Vec3, i) + ");");
       // GL 2.1 lights the cone's surface too: c >= cos(cutoff).
+      // The power before the selection (see the sums below).
+      w.line("float spot_power = ffl_pow(c, " + light_uniform("spot_exponent", UniformField::LightSpotExponent, UniformType::Float, i) + ");");
       w.line("spot = c >= " + light_uniform("spot_cos_cutoff", UniformField::LightSpotCosCutoff, UniformType::Float, i) +
-             " ? ffl_pow(c, " + light_uniform("spot_exponent", UniformField::LightSpotExponent, UniformType::Float, i) + ") : 0.0;");
+             " ? spot_power : 0.0;");
     });
     auto scaled = [&](const std::string& term) { return scale.empty() ? term : scale + " * (" + term + ")"; };
-    // A light outside its cone adds nothing, even where its specular term would overflow.
-    if (!scale.empty()) w.open("if (" + scale + " != 0.0)");
+    // Selects, not branches: a SIMD shader core (llvmpipe's, or a GPU's where lanes diverge)
+    // runs both sides of a branch under masks. Mesa compiles every ?: as a branch too, and only
+    // flattens one whose sides are a few instructions, so each term is computed first and the
+    // selection only picks a sum (with branches, spot8's vertex shader ran at 0.5-0.64x Mesa's
+    // fixed function, like this at 0.95-1.0x). sum = lit ? sum + term : sum keeps the sum's
+    // bits where the light adds nothing, so a light outside its cone adds nothing even where
+    // its terms would overflow.
+    if (!scale.empty()) w.line("bool lit = " + scale + " != 0.0;");
+    auto add_where = [&](const std::string& sum_name, const std::string& condition, const std::string& term) {
+      const std::string c = scale.empty() ? condition : condition.empty() ? "lit" : "lit && " + condition;
+      if (c.empty()) return w.line(sum_name + " += " + scaled(term) + ";");
+      const std::string t = sum_name.substr(2) + "_term";  // c_pri_front -> pri_front_term
+      w.line("vec3 " + t + " = " + scaled(term) + ";");
+      w.line(sum_name + " = " + c + " ? " + sum_name + " + " + t + " : " + sum_name + ";");
+    };
     w.line("float n_dot_VP = dot(n, VP);");
     for (int face : faces_of(faces)) {
       const Cond a_cm = tracks(face, 1), d_cm = tracks(face, 2);
@@ -306,7 +321,7 @@ class Generator {
         const std::string n_dot_VP = both && face == 1 ? "-n_dot_VP" : "n_dot_VP";
         term += (term.empty() ? "" : " + ") + std::string("max(" + n_dot_VP + ", 0.0) * ") + d;
       }
-      if (!term.empty()) w.line(sum("c_pri", face, faces) + " += " + scaled(term) + ";");
+      if (!term.empty()) add_where(sum("c_pri", face, faces), "", term);
     }
     if (opt_.uber || lk.specular) {
       auto specular_product = [&](int face) {
@@ -314,8 +329,6 @@ class Generator {
                     [&] { return light_uniform("specular_product", UniformField::LightSpecularProduct, UniformType::Vec3, i, face); });
       };
       auto shininess = [&](int face) { return face_uniform("shininess", UniformField::Shininess, UniformType::Float, face); };
-      // The face lit from this light's side (n.VP > 0 for the face's own n); a NaN n.VP lights neither.
-      w.open(both ? "if (n_dot_VP > 0.0 || n_dot_VP < 0.0)" : "if (n_dot_VP > 0.0)");
       // Directional light, infinite viewer: the half vector is constant and precomputed.
       const Cond constant_half = opt_.uber ? Cond{Cond::Dynamic, "(" + light_uniform("positional", UniformField::LightPositional, UniformType::Int, i) +
                                                                     " == 0 && !" + local_viewer.expr + ")"}
@@ -323,22 +336,22 @@ class Generator {
       const std::string eye_dir = local_viewer.kind == Cond::False ? "vec3(0.0, 0.0, 1.0)" : "eye_dir";
       w.line("vec3 h = " + pick(constant_half, [&] { return light_uniform("half_vector", UniformField::LightHalfVector, UniformType::Vec3, i); },
                                 [&] { return "ffl_unit(VP + " + eye_dir + ")"; }) + ";");
+      // A face has specular where the light is on its side (n.VP > 0 for the face's own n); a
+      // NaN n.VP lights neither face.
       if (both) {
-        // One power, the lit face's: where a batch of vertices is lit from both sides, the
-        // shader would otherwise raise twice.
+        // One power, the lit face's, where the face functions raised once each.
         w.line("bool front_lit = n_dot_VP > 0.0;");
         w.line("float n_dot_h = max(front_lit ? dot(n, h) : -dot(n, h), 0.0);");
         w.line("float power = ffl_pow(n_dot_h, front_lit ? " + shininess(0) + " : " + shininess(1) + ");");
-        w.line("if (front_lit) c_spec_front += " + scaled("power * " + specular_product(0)) + ";");
-        w.line("else c_spec_back += " + scaled("power * " + specular_product(1)) + ";");
+        add_where("c_spec_front", "front_lit", "power * " + specular_product(0));
+        add_where("c_spec_back", "n_dot_VP < 0.0", "power * " + specular_product(1));
       } else {
         const int face = faces_of(faces)[0];
         w.line("float n_dot_h = max(dot(n, h), 0.0);");
-        w.line("c_spec += " + scaled("ffl_pow(n_dot_h, " + shininess(face) + ") * " + specular_product(face)) + ";");
+        w.line("float power = ffl_pow(n_dot_h, " + shininess(face) + ");");
+        add_where("c_spec", "n_dot_VP > 0.0", "power * " + specular_product(face));
       }
-      w.close();
     }
-    if (!scale.empty()) w.close();
   }
 
   // ---- shader assembly
@@ -363,8 +376,9 @@ class Generator {
   std::string helper_functions() const {
     return "// Unit vector; a zero vector stays zero (GLSL's normalize would give NaN).\n"
            "vec3 ffl_unit(vec3 v) { float len = length(v); return len > 0.0 ? v / len : v; }\n"
-           "// GL's power: x^0 = 1 for every x (GLSL leaves pow(0, 0) undefined).\n"
-           "float ffl_pow(float x, float y) { return y == 0.0 ? 1.0 : (x > 0.0 ? pow(x, y) : 0.0); }\n";
+           "// GL's power: x^0 = 1 for every x (GLSL leaves pow(0, 0) undefined). pow() is taken first,\n"
+           "// so that the selections are not branches; its value where x <= 0 is never used.\n"
+           "float ffl_pow(float x, float y) { float p = pow(x, y); return y == 0.0 ? 1.0 : (x > 0.0 ? p : 0.0); }\n";
   }
 
   std::string declarations(Stage stage) const {
