@@ -84,7 +84,7 @@ GlslProgram generate_glsl(const ShadingKey& key, const GlslOptions& options = {}
 // replace the material term (one float multiply either way, so the result is the same), unit
 // light directions and infinite-viewer half vectors for directional lights.
 struct GlslLightUniforms {
-  glm::vec4 position{0};       // eye space; w = 0 for directional
+  glm::vec4 position{0};       // eye space; positional lights' divided by w (w = 1), w = 0 for directional
   glm::vec3 direction{0};      // unit(position.xyz) for directional lights
   glm::vec3 half_vector{0};    // unit(direction + (0,0,1)), directional + infinite viewer
   glm::vec3 spot_direction{0}; // unit

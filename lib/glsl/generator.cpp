@@ -270,7 +270,7 @@ class Generator {
         positional,
         [&] {
           const std::string P = light_uniform("position", UniformField::LightPosition, UniformType::Vec4, i);
-          w.line("vec3 to_light = " + P + ".xyz / " + P + ".w - V;");
+          w.line("vec3 to_light = " + P + ".xyz - V;");  // P.xyz is divided by w (make_uniforms)
           w.line("VP = ffl_unit(to_light);");
           w.when(attenuated, [&] {
             const std::string k = light_uniform("attenuation", UniformField::LightAttenuation, UniformType::Vec3, i);

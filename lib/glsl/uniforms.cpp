@@ -17,8 +17,10 @@ glm::vec3 unit(const glm::vec3& v) {
 GlslLightUniforms light_uniforms(const LightingState& s, const Light& light) {
   GlslLightUniforms u;
   u.enabled = light.enabled;
-  u.position = light.position;
   u.positional = light.position.w != 0.0f;
+  // A positional light's xyz / w, divided once here in float, as the reference divides: in the
+  // shader it was three divisions per light and vertex (Mesa's, a reciprocal and products).
+  u.position = u.positional ? glm::vec4(glm::vec3(light.position) / light.position.w, 1.0f) : light.position;
   u.direction = unit(glm::vec3(light.position));
   u.half_vector = unit(u.direction + glm::vec3(0, 0, 1));
   u.spot_direction = unit(light.spot_direction);
