@@ -69,6 +69,35 @@ TEST_CASE("the generator emits code only for what the key needs", "[glsl]") {
   }
 }
 
+// The shape the bench measured (README, Generated GLSL): branches in the light code cost llvmpipe
+// a third of its speed, and two-sided lighting per vertex shares each light's factors.
+TEST_CASE("specialised light code has no branches; two-sided per vertex lights both faces in one function", "[glsl]") {
+  auto count = [](const std::string& text, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  for (bool two_side : {false, true}) {
+    ShadingKey k;
+    k.lighting = k.separate_specular = k.local_viewer = true;
+    k.two_side = two_side;
+    k.color_material[0] = k.color_material[1] = {false, true, true, false};
+    for (int i = 0; i < 8; ++i) k.lights.push_back({std::uint8_t(i), i % 2 == 0, i % 4 == 0, i % 2 == 0, true, true, true});
+    INFO("two-sided " << two_side);
+    const GlslProgram per_vertex = generate_glsl(k);
+    CHECK(count(per_vertex.vertex, "if (") == 0);
+    CHECK(count(per_vertex.vertex, "// GL_LIGHT") == 8);  // each light's code once
+    CHECK(mentions(per_vertex, "ffl_shade_both_faces") == two_side);
+    CHECK_FALSE(mentions(per_vertex, "ffl_shade_back("));
+    GlslOptions o;
+    o.mode = LightingMode::PerFragment;
+    const GlslProgram per_fragment = generate_glsl(k, o);
+    // Only the face that is seen: one branch on gl_FrontFacing, each face's function apart.
+    CHECK(count(per_fragment.fragment, "if (") == (two_side ? 1 : 0));
+    CHECK(mentions(per_fragment, "ffl_shade_back(") == two_side);
+  }
+}
+
 TEST_CASE("lighting off passes the colour through; uber mode declares every switch", "[glsl]") {
   const GlslProgram off = generate_glsl(make_key(LightingState{}));
   CHECK(off.vertex.find("clamp(color, 0.0, 1.0)") != std::string::npos);
