@@ -285,9 +285,9 @@ class Generator {
     }
     w.when(spot, [&] {
       w.line("float c = dot(-VP, " + light_uniform("spot_direction", UniformField::LightSpotDirection, UniformType::Vec3, i) + ");");
-      // GL 2.1 lights the cone's surface too: c >= cos(cutoff).
       // The power before the selection (see the sums below).
       w.line("float spot_power = ffl_pow(c, " + light_uniform("spot_exponent", UniformField::LightSpotExponent, UniformType::Float, i) + ");");
+      // GL 2.1 lights the cone's surface too: c >= cos(cutoff).
       w.line("spot = c >= " + light_uniform("spot_cos_cutoff", UniformField::LightSpotCosCutoff, UniformType::Float, i) +
              " ? spot_power : 0.0;");
     });
