@@ -143,6 +143,7 @@ if(FFL_BUILD_COMPAT_TESTS)
               for f in config tier threads mvertices_per_s osmesa_mvertices_per_s max_abs_error unit; do
                 test $(grep -c \"\\\"$f\\\": \" <<<\"$out\") -eq 40 || { echo \"field $f: not in 40 rows\"; exit 1; }; done;
               test $(grep -c '\"unit\": \"fragments\"' <<<\"$out\") -eq 4;
+              test $(grep -Ec '\"round_mvertices_per_s\": \\[[0-9.e+-]+, [0-9.e+-]+\\]' <<<\"$out\") -eq 40;
               ! grep -Eq 'nan|inf|\"max_abs_error\": -' <<<\"$out\";
               test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 41")
     # docs/STABILITY.md is generated; it must match the program (Release builds: sanitizer builds

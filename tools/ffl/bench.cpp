@@ -124,6 +124,7 @@ struct Row {
   int threads = 1;
   double mvps = 0, osmesa_mvps = 0, max_abs_error = -1;
   std::string unit = "vertices";  // what mvps counts: glsl-fragment rows count fragments
+  std::vector<double> round_mvps{};  // each round's best, in round order (mvps is their largest)
 };
 
 // Vertex i lit by light_vertex<long double>.
@@ -273,6 +274,9 @@ int run_bench(const std::vector<std::string_view>& args) {
                    "  repetitions, and keep their best, so that a busy spell on a shared machine slows\n"
                    "  OSMesa and ffl alike rather than one of them; every other round runs in\n"
                    "  reverse order, so that no row keeps the place it has after another.\n"
+                   "  The table keeps each row's best round; the targets of issue #4 are judged on\n"
+                   "  those, and each target's line gives in brackets its ratio within each round\n"
+                   "  (--json: round_mvertices_per_s, in round order).\n"
                    "  --no-osmesa leaves out OSMesa and the GLSL rows (no GL context at all).\n"
                    "  Defaults: 1,000,000 vertices, threads 1 and 2, 3 rounds of best of 5, DIR = out.\n";
       return 0;
@@ -370,7 +374,9 @@ int run_bench(const std::vector<std::string_view>& args) {
     for (int round = 0; round < rounds; ++round)
       for (std::size_t k = 0; k < timed.size(); ++k) {
         Timed& t = timed[round % 2 == 0 ? k : timed.size() - 1 - k];
-        t.best = std::min(t.best, t.seconds());
+        const double seconds = t.seconds();
+        t.best = std::min(t.best, seconds);
+        t.row.round_mvps.push_back(vertices / seconds / 1e6);
       }
     if (!osmesa_failure.empty()) std::cerr << "bench: OSMesa: " << osmesa_failure << "\n";
     if (!glsl_failure.empty()) std::cerr << "bench: GLSL: " << glsl_failure << "\n";
@@ -408,10 +414,17 @@ int run_bench(const std::vector<std::string_view>& args) {
     std::cout << "[\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const Row& r = rows[i];
+      std::string rounds_json;
+      for (double m : r.round_mvps) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%s%.4g", rounds_json.empty() ? "" : ", ", m);
+        rounds_json += buf;
+      }
       std::printf("  {\"config\": \"%s\", \"tier\": \"%s\", \"isa\": \"%s\", \"threads\": %d, \"mvertices_per_s\": %.4g, "
-                  "\"osmesa_mvertices_per_s\": %.4g, \"max_abs_error\": %.3g, \"unit\": \"%s\"}%s\n",
+                  "\"osmesa_mvertices_per_s\": %.4g, \"max_abs_error\": %.3g, \"unit\": \"%s\", "
+                  "\"round_mvertices_per_s\": [%s]}%s\n",
                   r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads, r.mvps, r.osmesa_mvps, r.max_abs_error,
-                  r.unit.c_str(), i + 1 < rows.size() ? "," : "");
+                  r.unit.c_str(), rounds_json.c_str(), i + 1 < rows.size() ? "," : "");
     }
     std::cout << "]\n";
     return 0;
@@ -432,22 +445,44 @@ int run_bench(const std::vector<std::string_view>& args) {
               "16-byte colour; a directional light's single-light pass reads no position): %.1f GB/s = %.0f%% of it\n",
               bandwidth / 1e9, kDir1BytesPerVertex, dir1_bytes_per_s / 1e9, 100 * dir1_bytes_per_s / bandwidth);
 
-  std::printf("\ntargets (issue #4):\n");
-  auto verdict = [](bool ok) { return ok ? "met" : "MISSED"; };
+  // Each verdict is on the best of the rounds; the ratio within each round (both sides timed in
+  // it) follows, so that a reader sees how far the machine's spells move it.
+  std::printf("\ntargets (issue #4; in brackets, the ratio within each round):\n");
+  auto verdict = [](bool ok) { return ok ? "met   " : "MISSED"; };
+  auto per_round = [](const Row& x, const Row& y, double scale) {
+    std::string s;
+    for (std::size_t k = 0; k < x.round_mvps.size() && k < y.round_mvps.size(); ++k) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.2f", s.empty() ? "" : " ", scale * x.round_mvps[k] / y.round_mvps[k]);
+      s += buf;
+    }
+    return "[" + s + "]";
+  };
   for (const char* cfg : {"dir1", "pos1", "spot8", "full8"}) {
-    const Row* e = find(cfg, "exact", 1);
-    if (e && e->osmesa_mvps > 0)
-      std::printf("  exact >= 4x OSMesa on %-5s: %5.2fx  %s\n", cfg, e->mvps / e->osmesa_mvps, verdict(e->mvps >= 4 * e->osmesa_mvps));
+    const Row *e = find(cfg, "exact", 1), *o = find(cfg, "osmesa", 1);
+    if (e && o && e->osmesa_mvps > 0)
+      std::printf("  exact >= 4x OSMesa on %-5s: %5.2fx  %s  %s\n", cfg, e->mvps / e->osmesa_mvps,
+                  verdict(e->mvps >= 4 * e->osmesa_mvps), per_round(*e, *o, 1).c_str());
   }
   if (const Row *f = find("spot8", "fast", 1), *e = find("spot8", "exact", 1); f && e)
-    std::printf("  fast >= 1.5x exact on spot8:  %5.2fx  %s\n", f->mvps / e->mvps, verdict(f->mvps >= 1.5 * e->mvps));
+    std::printf("  fast >= 1.5x exact on spot8:  %5.2fx  %s  %s\n", f->mvps / e->mvps, verdict(f->mvps >= 1.5 * e->mvps),
+                per_round(*f, *e, 1).c_str());
   if (threads > 1)
     for (const char* cfg : {"spot8", "full8"})
       if (const Row *one = find(cfg, "exact", 1), *many = find(cfg, "exact", threads); one && many)
-        std::printf("  %d threads >= 1.7x one (%s): %5.2fx  %s\n", threads, cfg, many->mvps / one->mvps,
-                    verdict(many->mvps >= 1.7 * one->mvps));
-  std::printf("  dir1 >= 50%% of copy bandwidth: %5.0f%%  %s\n", 100 * dir1_bytes_per_s / bandwidth,
-              verdict(dir1_bytes_per_s >= 0.5 * bandwidth));
+        std::printf("  %d threads >= 1.7x one (%s): %5.2fx  %s  %s\n", threads, cfg, many->mvps / one->mvps,
+                    verdict(many->mvps >= 1.7 * one->mvps), per_round(*many, *one, 1).c_str());
+  if (const Row* d = find("dir1", "exact", 1)) {
+    // The bandwidth is measured once, before the rounds: each round's share is of that figure.
+    std::string shares;
+    for (double m : d->round_mvps) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.0f%%", shares.empty() ? "" : " ", 100 * m * 1e6 * kDir1BytesPerVertex / bandwidth);
+      shares += buf;
+    }
+    std::printf("  dir1 >= 50%% of copy bandwidth: %5.0f%%  %s  [%s]\n", 100 * dir1_bytes_per_s / bandwidth,
+                verdict(dir1_bytes_per_s >= 0.5 * bandwidth), shares.c_str());
+  }
   std::printf("\nwrote %s/bench.csv and %s/bench.svg\n", out_dir.c_str(), out_dir.c_str());
   return 0;
 }
