@@ -136,8 +136,8 @@ if(FFL_BUILD_COMPAT_TESTS)
     endforeach()
     add_test(NAME cli.help COMMAND ffl_cli help)
     # `ffl bench --json` keeps DESIGN.md section 5's fields: 4 configurations x (OSMesa, GLSL per
-    # vertex and per fragment, GLM, 3 tiers x 1 and 2 threads) rows, every error measured, and
-    # the CSV beside it.
+    # vertex and per fragment, GLM, 3 tiers x 1 and 2 threads) rows, every error measured, each
+    # row's two rounds, and beside them the CSV and the plot (a spread bar per one-thread row).
     add_test(NAME cli.bench_json COMMAND bash -c
              "set -e; out=$('$<TARGET_FILE:ffl_cli>' bench --json --vertices 4096 --repetitions 1 --rounds 2 --out '${CMAKE_BINARY_DIR}/bench_smoke');
               for f in config tier threads mvertices_per_s osmesa_mvertices_per_s max_abs_error unit; do
@@ -145,6 +145,7 @@ if(FFL_BUILD_COMPAT_TESTS)
               test $(grep -c '\"unit\": \"fragments\"' <<<\"$out\") -eq 4;
               test $(grep -Ec '\"round_mvertices_per_s\": \\[[0-9.e+-]+, [0-9.e+-]+\\]' <<<\"$out\") -eq 40;
               ! grep -Eq 'nan|inf|\"max_abs_error\": -' <<<\"$out\";
+              test $(grep -o \"stroke='#999'\" '${CMAKE_BINARY_DIR}/bench_smoke/bench.svg' | wc -l) -eq 28;
               test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 41")
     # docs/STABILITY.md is generated; it must match the program (Release builds: sanitizer builds
     # may round differently in the last bits).

@@ -195,6 +195,7 @@ double run_error(const ShadeRun& run, const LightingState& s, const glm::mat4& m
 // Speed (log) against largest error (log), one panel per configuration, one marker per
 // one-thread row: circles for ffl's CPU tiers, squares for OSMesa's fixed function, triangles
 // for the generated GLSL in llvmpipe (per fragment: fragments per second), diamonds for GLM.
+// A grey bar through each marker spans its rounds' figures, the spread the machine gave it.
 void write_svg(const std::string& path, const std::vector<Row>& rows) {
   const double PW = 400, PH = 300, L = 60, T = 40, B = 40, Rm = 20;  // one panel, with margins
   const double W = 2 * PW, H = 2 * PH + 30;
@@ -224,6 +225,11 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
     for (const Row& r : rows) {
       if (r.config != cfg_names[ci] || r.threads != 1 || r.max_abs_error < 0) continue;
       const double x = x_of(r.max_abs_error), y = y_of(r.mvps);
+      if (r.round_mvps.size() > 1) {
+        const auto [lo, hi] = std::minmax_element(r.round_mvps.begin(), r.round_mvps.end());
+        out << "<line x1='" << x << "' y1='" << y_of(*lo) << "' x2='" << x << "' y2='" << y_of(*hi)
+            << "' stroke='#999' stroke-width='2'/>";
+      }
       if (r.tier == "osmesa")
         out << "<rect x='" << x - 5 << "' y='" << y - 5 << "' width='10' height='10' fill='#d95f02'/>";
       else if (r.tier.rfind("glsl", 0) == 0)
