@@ -127,6 +127,18 @@ struct Row {
   std::vector<double> round_mvps{};  // each round's best, in round order (mvps is their largest)
 };
 
+// The values, each printed by `format`, separated by `separator`.
+std::string joined(const std::vector<double>& values, const char* format, const char* separator) {
+  std::string s;
+  for (double value : values) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, format, value);
+    if (!s.empty()) s += separator;
+    s += buf;
+  }
+  return s;
+}
+
 // Vertex i lit by light_vertex<long double>.
 LitColors<long double> long_double_reference(const LightingState& s, const glm::mat4& mv, const Vertices& v,
                                              std::size_t i) {
@@ -420,17 +432,11 @@ int run_bench(const std::vector<std::string_view>& args) {
     std::cout << "[\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const Row& r = rows[i];
-      std::string rounds_json;
-      for (double m : r.round_mvps) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%s%.4g", rounds_json.empty() ? "" : ", ", m);
-        rounds_json += buf;
-      }
       std::printf("  {\"config\": \"%s\", \"tier\": \"%s\", \"isa\": \"%s\", \"threads\": %d, \"mvertices_per_s\": %.4g, "
                   "\"osmesa_mvertices_per_s\": %.4g, \"max_abs_error\": %.3g, \"unit\": \"%s\", "
                   "\"round_mvertices_per_s\": [%s]}%s\n",
                   r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads, r.mvps, r.osmesa_mvps, r.max_abs_error,
-                  r.unit.c_str(), rounds_json.c_str(), i + 1 < rows.size() ? "," : "");
+                  r.unit.c_str(), joined(r.round_mvps, "%.4g", ", ").c_str(), i + 1 < rows.size() ? "," : "");
     }
     std::cout << "]\n";
     return 0;
@@ -455,39 +461,32 @@ int run_bench(const std::vector<std::string_view>& args) {
   // it) follows, so that a reader sees how far the machine's spells move it.
   std::printf("\ntargets (issue #4; in brackets, the ratio within each round):\n");
   auto verdict = [](bool ok) { return ok ? "met   " : "MISSED"; };
-  auto per_round = [](const Row& x, const Row& y, double scale) {
-    std::string s;
-    for (std::size_t k = 0; k < x.round_mvps.size() && k < y.round_mvps.size(); ++k) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%s%.2f", s.empty() ? "" : " ", scale * x.round_mvps[k] / y.round_mvps[k]);
-      s += buf;
-    }
-    return "[" + s + "]";
+  auto per_round = [](const Row& x, const Row& y) {
+    std::vector<double> ratios;
+    for (std::size_t k = 0; k < x.round_mvps.size() && k < y.round_mvps.size(); ++k)
+      ratios.push_back(x.round_mvps[k] / y.round_mvps[k]);
+    return joined(ratios, "%.2f", " ");
   };
   for (const char* cfg : {"dir1", "pos1", "spot8", "full8"}) {
     const Row *e = find(cfg, "exact", 1), *o = find(cfg, "osmesa", 1);
     if (e && o && e->osmesa_mvps > 0)
-      std::printf("  exact >= 4x OSMesa on %-5s: %5.2fx  %s  %s\n", cfg, e->mvps / e->osmesa_mvps,
-                  verdict(e->mvps >= 4 * e->osmesa_mvps), per_round(*e, *o, 1).c_str());
+      std::printf("  exact >= 4x OSMesa on %-5s: %5.2fx  %s  [%s]\n", cfg, e->mvps / e->osmesa_mvps,
+                  verdict(e->mvps >= 4 * e->osmesa_mvps), per_round(*e, *o).c_str());
   }
   if (const Row *f = find("spot8", "fast", 1), *e = find("spot8", "exact", 1); f && e)
-    std::printf("  fast >= 1.5x exact on spot8:  %5.2fx  %s  %s\n", f->mvps / e->mvps, verdict(f->mvps >= 1.5 * e->mvps),
-                per_round(*f, *e, 1).c_str());
+    std::printf("  fast >= 1.5x exact on spot8:  %5.2fx  %s  [%s]\n", f->mvps / e->mvps, verdict(f->mvps >= 1.5 * e->mvps),
+                per_round(*f, *e).c_str());
   if (threads > 1)
     for (const char* cfg : {"spot8", "full8"})
       if (const Row *one = find(cfg, "exact", 1), *many = find(cfg, "exact", threads); one && many)
-        std::printf("  %d threads >= 1.7x one (%s): %5.2fx  %s  %s\n", threads, cfg, many->mvps / one->mvps,
-                    verdict(many->mvps >= 1.7 * one->mvps), per_round(*many, *one, 1).c_str());
+        std::printf("  %d threads >= 1.7x one (%s): %5.2fx  %s  [%s]\n", threads, cfg, many->mvps / one->mvps,
+                    verdict(many->mvps >= 1.7 * one->mvps), per_round(*many, *one).c_str());
   if (const Row* d = find("dir1", "exact", 1)) {
     // The bandwidth is measured once, before the rounds: each round's share is of that figure.
-    std::string shares;
-    for (double m : d->round_mvps) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%s%.0f%%", shares.empty() ? "" : " ", 100 * m * 1e6 * kDir1BytesPerVertex / bandwidth);
-      shares += buf;
-    }
+    std::vector<double> shares;
+    for (double m : d->round_mvps) shares.push_back(100 * m * 1e6 * kDir1BytesPerVertex / bandwidth);
     std::printf("  dir1 >= 50%% of copy bandwidth: %5.0f%%  %s  [%s]\n", 100 * dir1_bytes_per_s / bandwidth,
-                verdict(dir1_bytes_per_s >= 0.5 * bandwidth), shares.c_str());
+                verdict(dir1_bytes_per_s >= 0.5 * bandwidth), joined(shares, "%.0f%%", " ").c_str());
   }
   std::printf("\nwrote %s/bench.csv and %s/bench.svg\n", out_dir.c_str(), out_dir.c_str());
   return 0;
