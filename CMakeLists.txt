@@ -147,6 +147,15 @@ if(FFL_BUILD_COMPAT_TESTS)
               ! grep -Eq 'nan|inf|\"max_abs_error\": -' <<<\"$out\";
               test $(grep -o \"stroke='#999'\" '${CMAKE_BINARY_DIR}/bench_smoke/bench.svg' | wc -l) -eq 28;
               test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 41")
+    # --config picks configurations by name, spot8-frac among them (10 rows, a panel of its own);
+    # a name it does not know is bad usage.
+    add_test(NAME cli.bench_config COMMAND bash -c
+             "set -e; out=$('$<TARGET_FILE:ffl_cli>' bench --json --config spot8-frac --vertices 4096 --repetitions 1 --rounds 1 --out '${CMAKE_BINARY_DIR}/bench_config');
+              test $(grep -c '\"config\": \"spot8-frac\"' <<<\"$out\") -eq 10;
+              test $(grep -c '\"config\": ' <<<\"$out\") -eq 10;
+              test $(grep -c '>spot8-frac</text>' '${CMAKE_BINARY_DIR}/bench_config/bench.svg') -eq 1;
+              ! grep -Eq 'nan|inf|\"max_abs_error\": -' <<<\"$out\";
+              set +e; '$<TARGET_FILE:ffl_cli>' bench --config spot8,bogus >/dev/null 2>&1; test $? -eq 2")
     # docs/STABILITY.md is generated; it must match the program (Release builds: sanitizer builds
     # may round differently in the last bits).
     if(CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -33,9 +33,12 @@ struct Config {
   std::string script;  // state only: the same calls go to ffl and to OSMesa
   bool colors;         // per-vertex colours (colour material)
   int outputs;         // colour outputs written per vertex (front/back x primary/secondary)
+  bool by_default;     // DESIGN.md's four run unless --config names others
 };
 
-std::string spot_lights() {
+// Eight spot lights around the vertices. `fraction` is added to each spot exponent (whole ones
+// take repeated squaring in the batch kernels, others the tiers' pow).
+std::string spot_lights(double fraction = 0) {
   std::string s;
   for (int i = 0; i < 8; ++i) {
     const double a = i * 0.785398, x = 2.5 * std::cos(a), y = 2.5 * std::sin(a), z = 1.0 + 0.25 * i;
@@ -45,33 +48,38 @@ std::string spot_lights() {
                   "glLightfv(GL_LIGHT%d, GL_SPECULAR, {0.6, 0.6, 0.6, 1});"
                   "glLightfv(GL_LIGHT%d, GL_POSITION, {%.4f, %.4f, %.4f, 1});"
                   "glLightfv(GL_LIGHT%d, GL_SPOT_DIRECTION, {%.4f, %.4f, %.4f});"
-                  "glLightf(GL_LIGHT%d, GL_SPOT_CUTOFF, %d); glLightf(GL_LIGHT%d, GL_SPOT_EXPONENT, %d);"
+                  "glLightf(GL_LIGHT%d, GL_SPOT_CUTOFF, %d); glLightf(GL_LIGHT%d, GL_SPOT_EXPONENT, %g);"
                   "glLightf(GL_LIGHT%d, GL_LINEAR_ATTENUATION, 0.3); glLightf(GL_LIGHT%d, GL_QUADRATIC_ATTENUATION, 0.1);\n",
-                  i, i, i, i, x, y, z, i, -x, -y, -z, i, 40 + 5 * i, i, 4 + 2 * i, i, i);
+                  i, i, i, i, x, y, z, i, -x, -y, -z, i, 40 + 5 * i, i, 4 + 2 * i + fraction, i, i);
     s += buf;
   }
   return s;
 }
 
 std::vector<Config> configs() {
-  const std::string view = "glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glTranslatef(0, 0, -4);\n"
-                           "glEnable(GL_LIGHTING);\n"
-                           "glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, {0.8, 0.8, 0.8, 1});\n"
-                           "glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 32);\n";
+  auto view = [](const char* shininess) {
+    return std::string("glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glTranslatef(0, 0, -4);\n"
+                       "glEnable(GL_LIGHTING);\n"
+                       "glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, {0.8, 0.8, 0.8, 1});\n"
+                       "glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, ") + shininess + ");\n";
+  };
   return {
       {"dir1", "one directional light, diffuse and specular (shininess 32), infinite viewer",
-       view + "glEnable(GL_LIGHT0); glLightfv(GL_LIGHT0, GL_POSITION, {1, 1, 1, 0});", false, 1},
+       view("32") + "glEnable(GL_LIGHT0); glLightfv(GL_LIGHT0, GL_POSITION, {1, 1, 1, 0});", false, 1, true},
       {"pos1", "one positional light, attenuation k0=1, k1=0.5, k2=0.25",
-       view + "glEnable(GL_LIGHT0); glLightfv(GL_LIGHT0, GL_POSITION, {1, 1, 1, 1});"
-              "glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5); glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.25);",
-       false, 1},
-      {"spot8", "eight positional spot lights with attenuation and specular", view + spot_lights(), false, 1},
+       view("32") + "glEnable(GL_LIGHT0); glLightfv(GL_LIGHT0, GL_POSITION, {1, 1, 1, 1});"
+                    "glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5); glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.25);",
+       false, 1, true},
+      {"spot8", "eight positional spot lights with attenuation and specular", view("32") + spot_lights(), false, 1, true},
       {"full8", "spot8 + two-sided, local viewer, GL_NORMALIZE, separate specular, colour material",
-       view + spot_lights() +
+       view("32") + spot_lights() +
            "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1); glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);"
            "glEnable(GL_NORMALIZE); glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);"
            "glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE); glEnable(GL_COLOR_MATERIAL);",
-       true, 4},
+       true, 4, true},
+      // Not DESIGN.md's: what the fast tier's pow buys where the exponents are not whole.
+      {"spot8-frac", "spot8 with shininess 32.5 and spot exponents 4.5 to 18.5 (not whole)",
+       view("32.5") + spot_lights(0.5), false, 1, false},
   };
 }
 
@@ -204,24 +212,27 @@ double run_error(const ShadeRun& run, const LightingState& s, const glm::mat4& m
                               color_sum);
 }
 
-// Speed (log) against largest error (log), one panel per configuration, one marker per
+// Speed (log) against largest error (log), one panel per configuration (two to a row, in the
+// rows' order), one marker per
 // one-thread row: circles for ffl's CPU tiers, squares for OSMesa's fixed function, triangles
 // for the generated GLSL in llvmpipe (per fragment: fragments per second), diamonds for GLM.
 // A grey bar through each marker spans its rounds' figures, the spread the machine gave it.
 void write_svg(const std::string& path, const std::vector<Row>& rows) {
+  std::vector<std::string> panels;
+  for (const Row& r : rows)
+    if (std::find(panels.begin(), panels.end(), r.config) == panels.end()) panels.push_back(r.config);
   const double PW = 400, PH = 300, L = 60, T = 40, B = 40, Rm = 20;  // one panel, with margins
-  const double W = 2 * PW, H = 2 * PH + 30;
+  const double W = 2 * PW, H = double((panels.size() + 1) / 2) * PH + 30;
   std::ofstream out(path + ".tmp");
   out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
       << "' font-family='sans-serif' font-size='11'>\n<rect width='100%' height='100%' fill='white'/>\n"
       << "<text x='" << L << "' y='20' font-size='14'>ffl bench: speed against largest error vs long double (1 thread; "
          "glsl-fragment in Mfragments/s)</text>\n";
-  const char* cfg_names[] = {"dir1", "pos1", "spot8", "full8"};
-  for (int ci = 0; ci < 4; ++ci) {
-    const double ox = (ci % 2) * PW, oy = 30 + (ci / 2) * PH;
+  for (std::size_t ci = 0; ci < panels.size(); ++ci) {
+    const double ox = double(ci % 2) * PW, oy = 30 + double(ci / 2) * PH;
     auto x_of = [&](double e) { return ox + L + (std::log10(std::clamp(e, 1e-9, 1e-2)) + 9) / 7 * (PW - L - Rm); };
     auto y_of = [&](double m) { return oy + PH - B - std::log10(std::clamp(m, 1.0, 1e4)) / 4 * (PH - T - B); };
-    out << "<text x='" << ox + L << "' y='" << oy + T - 10 << "' font-size='13' font-weight='bold'>" << cfg_names[ci]
+    out << "<text x='" << ox + L << "' y='" << oy + T - 10 << "' font-size='13' font-weight='bold'>" << panels[ci]
         << "</text>\n";
     for (int d = -9; d <= -2; ++d)
       out << "<line x1='" << x_of(std::pow(10, d)) << "' y1='" << oy + T << "' x2='" << x_of(std::pow(10, d)) << "' y2='"
@@ -235,7 +246,7 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
         << "<text x='" << ox + 14 << "' y='" << oy + PH / 2 << "' transform='rotate(-90 " << ox + 14 << " " << oy + PH / 2
         << ")'>Mvertices/s</text>\n";
     for (const Row& r : rows) {
-      if (r.config != cfg_names[ci] || r.threads != 1 || r.max_abs_error < 0) continue;
+      if (r.config != panels[ci] || r.threads != 1 || r.max_abs_error < 0) continue;
       const double x = x_of(r.max_abs_error), y = y_of(r.mvps);
       if (r.round_mvps.size() > 1) {
         const auto [lo, hi] = std::minmax_element(r.round_mvps.begin(), r.round_mvps.end());
@@ -270,7 +281,7 @@ int run_bench(const std::vector<std::string_view>& args) {
   std::size_t vertices = 1'000'000;
   int threads = 2, repetitions = 5, rounds = 3;
   bool json = false, with_osmesa = true;
-  std::string out_dir = "out";
+  std::string out_dir = "out", config_list;
   for (std::size_t i = 0; i < args.size(); ++i) {
     auto next = [&]() -> std::string { return i + 1 < args.size() ? std::string(args[++i]) : std::string(); };
     if (args[i] == "--json") json = true;
@@ -280,9 +291,10 @@ int run_bench(const std::vector<std::string_view>& args) {
     else if (args[i] == "--repetitions") repetitions = std::atoi(next().c_str());
     else if (args[i] == "--rounds") rounds = std::atoi(next().c_str());
     else if (args[i] == "--out") out_dir = next();
+    else if (args[i] == "--config") config_list = next();
     else if (args[i] == "-h" || args[i] == "--help") {
       std::cout << "usage: ffl bench [--json] [--vertices N] [--threads N] [--repetitions N] [--rounds N] [--out DIR]\n"
-                   "                 [--no-osmesa]\n"
+                   "                 [--config NAME,...] [--no-osmesa]\n"
                    "  Times every tier (double, exact, fast), a plain GLM loop, OSMesa's fixed-function\n"
                    "  vertex stage and ffl's generated GLSL in the same llvmpipe (per vertex, and per\n"
                    "  fragment over a quad of as many fragments) on the same vertices for dir1, pos1,\n"
@@ -295,6 +307,10 @@ int run_bench(const std::vector<std::string_view>& args) {
                    "  The table keeps each row's best round; the targets of issue #4 are judged on\n"
                    "  those, and each target's line gives in brackets its ratio within each round\n"
                    "  (--json: round_mvertices_per_s, in round order).\n"
+                   "  --config runs the named configurations only, in the order given: dir1, pos1,\n"
+                   "  spot8, full8 (the default four), and spot8-frac, spot8 with exponents that are\n"
+                   "  not whole (shininess 32.5, spot exponents 4.5 to 18.5), which shows what the fast\n"
+                   "  tier's pow buys over exact's; `all` runs the five.\n"
                    "  --no-osmesa leaves out OSMesa and the GLSL rows (no GL context at all).\n"
                    "  Defaults: 1,000,000 vertices, threads 1 and 2, 3 rounds of best of 5, DIR = out.\n";
       return 0;
@@ -307,12 +323,32 @@ int run_bench(const std::vector<std::string_view>& args) {
     std::cerr << "ffl bench: need --vertices >= 1024, --threads >= 1, --repetitions >= 1, --rounds >= 1\n";
     return 2;
   }
+  std::vector<Config> selected;
+  {
+    const std::vector<Config> all = configs();
+    if (config_list.empty() || config_list == "all") {
+      for (const Config& c : all)
+        if (c.by_default || !config_list.empty()) selected.push_back(c);
+    } else {
+      for (std::size_t begin = 0; begin <= config_list.size();) {
+        const std::size_t end = std::min(config_list.find(',', begin), config_list.size());
+        const std::string name = config_list.substr(begin, end - begin);
+        const auto c = std::find_if(all.begin(), all.end(), [&](const Config& x) { return name == x.name; });
+        if (c == all.end()) {
+          std::cerr << "ffl bench: unknown configuration '" << name << "' (dir1, pos1, spot8, full8, spot8-frac, all)\n";
+          return 2;
+        }
+        selected.push_back(*c);
+        begin = end + 1;
+      }
+    }
+  }
   constexpr std::size_t kErrorSample = 20000, kSample = 400;
   std::vector<Row> rows;
   const double bandwidth = copy_bandwidth_bytes_per_s();
   double dir1_bytes_per_s = 0;
 
-  for (const Config& cfg : configs()) {
+  for (const Config& cfg : selected) {
     if (!json) std::cerr << "bench: " << cfg.name << " (" << cfg.description << ")\n";
     const ParseResult parsed = parse_script(cfg.script, cfg.name);
     Context ctx;
@@ -441,12 +477,14 @@ int run_bench(const std::vector<std::string_view>& args) {
     std::cout << "]\n";
     return 0;
   }
-  std::printf("\n%-6s %-13s %-9s %7s %12s %10s %12s\n", "config", "tier", "isa", "threads", "Mvertices/s", "x OSMesa",
+  int config_width = 6;  // as wide as the longest name
+  for (const Row& r : rows) config_width = std::max(config_width, static_cast<int>(r.config.size()));
+  std::printf("\n%-*s %-13s %-9s %7s %12s %10s %12s\n", config_width, "config", "tier", "isa", "threads", "Mvertices/s", "x OSMesa",
               "max |error|");
   for (const Row& r : rows) {
     char ratio[16] = "";  // a fragment rate is not a vertex rate: no ratio
     if (r.osmesa_mvps > 0 && r.unit == "vertices") std::snprintf(ratio, sizeof ratio, "%.2f", r.mvps / r.osmesa_mvps);
-    std::printf("%-6s %-13s %-9s %7d %12.1f %10s %12.3g%s\n", r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads,
+    std::printf("%-*s %-13s %-9s %7d %12.1f %10s %12.3g%s\n", config_width, r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads,
                 r.mvps, ratio, r.max_abs_error, r.unit == "vertices" ? "" : "  (Mfragments/s)");
   }
   std::printf("\n%zu vertices per configuration, best of %d alternating rounds of best of %d; errors against long "
@@ -476,6 +514,8 @@ int run_bench(const std::vector<std::string_view>& args) {
   if (const Row *f = find("spot8", "fast", 1), *e = find("spot8", "exact", 1); f && e)
     std::printf("  fast >= 1.5x exact on spot8:  %5.2fx  %s  [%s]\n", f->mvps / e->mvps, verdict(f->mvps >= 1.5 * e->mvps),
                 per_round(*f, *e).c_str());
+  if (const Row *f = find("spot8-frac", "fast", 1), *e = find("spot8-frac", "exact", 1); f && e)
+    std::printf("  (not a target) fast / exact on spot8-frac: %5.2fx  [%s]\n", f->mvps / e->mvps, per_round(*f, *e).c_str());
   if (threads > 1)
     for (const char* cfg : {"spot8", "full8"})
       if (const Row *one = find(cfg, "exact", 1), *many = find(cfg, "exact", threads); one && many)

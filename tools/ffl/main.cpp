@@ -38,12 +38,12 @@ commands:
                             specular, vertices with w != 1); docs/MESA_DIFFERENCES.md
         --strict            exit 3 if any call raised a GL error
   bench [--json] [--vertices N] [--threads N] [--repetitions N] [--rounds N] [--out DIR]
-        [--no-osmesa]
+        [--config NAME,...] [--no-osmesa]
         Time the double, exact and fast tiers, a plain GLM loop, OSMesa's fixed function and
         the generated GLSL in llvmpipe (per vertex; per fragment, in fragments) on the same
-        vertices (dir1, pos1, spot8, full8) in alternating rounds, with each one's largest
-        error against long double; check issue #4's targets; write DIR/bench.csv and
-        DIR/bench.svg.
+        vertices (dir1, pos1, spot8, full8; --config also spot8-frac, whose exponents are
+        not whole) in alternating rounds, with each one's largest error against long
+        double; check issue #4's targets; write DIR/bench.csv and DIR/bench.svg.
   glsl SCRIPT [--mode per-vertex|per-fragment] [--dialect 120|330|es300] [--uber]
         Print the vertex and fragment shaders generated for the state at the script's
         first glVertex (or at its end). --uber: the one program for every key.
