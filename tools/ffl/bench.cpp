@@ -213,8 +213,7 @@ double run_error(const ShadeRun& run, const LightingState& s, const glm::mat4& m
 }
 
 // Speed (log) against largest error (log), one panel per configuration (two to a row, in the
-// rows' order), one marker per
-// one-thread row: circles for ffl's CPU tiers, squares for OSMesa's fixed function, triangles
+// rows' order), one marker per one-thread row: circles for ffl's CPU tiers, squares for OSMesa's fixed function, triangles
 // for the generated GLSL in llvmpipe (per fragment: fragments per second), diamonds for GLM.
 // A grey bar through each marker spans its rounds' figures, the spread the machine gave it.
 void write_svg(const std::string& path, const std::vector<Row>& rows) {
@@ -275,6 +274,29 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
   std::filesystem::rename(path + ".tmp", path);
 }
 
+// The configurations --config names (comma-separated, or `all`; empty: DESIGN.md's four), in
+// its order. False, with a message, for a name it does not know.
+bool select_configs(const std::string& list, std::vector<Config>& selected) {
+  const std::vector<Config> all = configs();
+  if (list.empty() || list == "all") {
+    for (const Config& c : all)
+      if (c.by_default || !list.empty()) selected.push_back(c);
+    return true;
+  }
+  for (std::size_t begin = 0; begin <= list.size();) {
+    const std::size_t end = std::min(list.find(',', begin), list.size());
+    const std::string name = list.substr(begin, end - begin);
+    const auto c = std::find_if(all.begin(), all.end(), [&](const Config& x) { return name == x.name; });
+    if (c == all.end()) {
+      std::cerr << "ffl bench: unknown configuration '" << name << "' (dir1, pos1, spot8, full8, spot8-frac, all)\n";
+      return false;
+    }
+    selected.push_back(*c);
+    begin = end + 1;
+  }
+  return true;
+}
+
 }  // namespace
 
 int run_bench(const std::vector<std::string_view>& args) {
@@ -324,25 +346,7 @@ int run_bench(const std::vector<std::string_view>& args) {
     return 2;
   }
   std::vector<Config> selected;
-  {
-    const std::vector<Config> all = configs();
-    if (config_list.empty() || config_list == "all") {
-      for (const Config& c : all)
-        if (c.by_default || !config_list.empty()) selected.push_back(c);
-    } else {
-      for (std::size_t begin = 0; begin <= config_list.size();) {
-        const std::size_t end = std::min(config_list.find(',', begin), config_list.size());
-        const std::string name = config_list.substr(begin, end - begin);
-        const auto c = std::find_if(all.begin(), all.end(), [&](const Config& x) { return name == x.name; });
-        if (c == all.end()) {
-          std::cerr << "ffl bench: unknown configuration '" << name << "' (dir1, pos1, spot8, full8, spot8-frac, all)\n";
-          return 2;
-        }
-        selected.push_back(*c);
-        begin = end + 1;
-      }
-    }
-  }
+  if (!select_configs(config_list, selected)) return 2;
   constexpr std::size_t kErrorSample = 20000, kSample = 400;
   std::vector<Row> rows;
   const double bandwidth = copy_bandwidth_bytes_per_s();
