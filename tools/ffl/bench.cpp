@@ -132,7 +132,7 @@ struct Row {
   int threads = 1;
   double mvps = 0, osmesa_mvps = 0, max_abs_error = -1;
   std::string unit = "vertices";  // what mvps counts: glsl-fragment rows count fragments
-  std::vector<double> round_mvps{};  // each round's best, in round order (mvps is their largest)
+  std::vector<double> round_mvps{};  // each round's best, in round order; mvps is the largest
 };
 
 // The values, each printed by `format`, separated by `separator`.
@@ -213,8 +213,9 @@ double run_error(const ShadeRun& run, const LightingState& s, const glm::mat4& m
 }
 
 // Speed (log) against largest error (log), one panel per configuration (two to a row, in the
-// rows' order), one marker per one-thread row: circles for ffl's CPU tiers, squares for OSMesa's fixed function, triangles
-// for the generated GLSL in llvmpipe (per fragment: fragments per second), diamonds for GLM.
+// rows' order), one marker per one-thread row: circles for ffl's CPU tiers, squares for
+// OSMesa's fixed function, triangles for the generated GLSL in llvmpipe (per fragment:
+// fragments per second), diamonds for GLM.
 // A grey bar through each marker spans its rounds' figures, the spread the machine gave it.
 void write_svg(const std::string& path, const std::vector<Row>& rows) {
   std::vector<std::string> panels;
@@ -288,7 +289,9 @@ bool select_configs(const std::string& list, std::vector<Config>& selected) {
     const std::string name = list.substr(begin, end - begin);
     const auto c = std::find_if(all.begin(), all.end(), [&](const Config& x) { return name == x.name; });
     if (c == all.end()) {
-      std::cerr << "ffl bench: unknown configuration '" << name << "' (dir1, pos1, spot8, full8, spot8-frac, all)\n";
+      std::cerr << "ffl bench: unknown configuration '" << name << "' (";
+      for (const Config& known : all) std::cerr << known.name << ", ";
+      std::cerr << "all)\n";
       return false;
     }
     selected.push_back(*c);
@@ -369,7 +372,6 @@ int run_bench(const std::vector<std::string_view>& args) {
       Row row;
       std::function<double()> seconds;  // best of `repetitions`, this round
       std::function<double()> error;    // runs once more and measures against long double
-      double best = 1e30;
     };
     std::vector<Timed> timed;
     std::vector<float> fp(4 * vertices), bp(4 * vertices), fs(4 * vertices), bs(4 * vertices);
@@ -432,15 +434,14 @@ int run_bench(const std::vector<std::string_view>& args) {
     for (int round = 0; round < rounds; ++round)
       for (std::size_t k = 0; k < timed.size(); ++k) {
         Timed& t = timed[round % 2 == 0 ? k : timed.size() - 1 - k];
-        const double seconds = t.seconds();
-        t.best = std::min(t.best, seconds);
-        t.row.round_mvps.push_back(vertices / seconds / 1e6);
+        const double mvps = vertices / t.seconds() / 1e6;
+        t.row.round_mvps.push_back(mvps);
+        t.row.mvps = std::max(t.row.mvps, mvps);
       }
     if (!osmesa_failure.empty()) std::cerr << "bench: OSMesa: " << osmesa_failure << "\n";
     if (!glsl_failure.empty()) std::cerr << "bench: GLSL: " << glsl_failure << "\n";
-    const double osmesa_mvps = with_osmesa && osmesa_failure.empty() ? vertices / timed.front().best / 1e6 : 0;
+    const double osmesa_mvps = with_osmesa && osmesa_failure.empty() ? timed.front().row.mvps : 0;
     for (Timed& t : timed) {
-      t.row.mvps = vertices / t.best / 1e6;
       t.row.osmesa_mvps = osmesa_mvps;
       // One error per tier: the thread count does not change the results (a [batch] test).
       const bool same_tier = !rows.empty() && rows.back().config == t.row.config && rows.back().tier == t.row.tier;
@@ -483,13 +484,13 @@ int run_bench(const std::vector<std::string_view>& args) {
   }
   int config_width = 6;  // as wide as the longest name
   for (const Row& r : rows) config_width = std::max(config_width, static_cast<int>(r.config.size()));
-  std::printf("\n%-*s %-13s %-9s %7s %12s %10s %12s\n", config_width, "config", "tier", "isa", "threads", "Mvertices/s", "x OSMesa",
-              "max |error|");
+  std::printf("\n%-*s %-13s %-9s %7s %12s %10s %12s\n", config_width, "config", "tier", "isa", "threads", "Mvertices/s",
+              "x OSMesa", "max |error|");
   for (const Row& r : rows) {
     char ratio[16] = "";  // a fragment rate is not a vertex rate: no ratio
     if (r.osmesa_mvps > 0 && r.unit == "vertices") std::snprintf(ratio, sizeof ratio, "%.2f", r.mvps / r.osmesa_mvps);
-    std::printf("%-*s %-13s %-9s %7d %12.1f %10s %12.3g%s\n", config_width, r.config.c_str(), r.tier.c_str(), r.isa.c_str(), r.threads,
-                r.mvps, ratio, r.max_abs_error, r.unit == "vertices" ? "" : "  (Mfragments/s)");
+    std::printf("%-*s %-13s %-9s %7d %12.1f %10s %12.3g%s\n", config_width, r.config.c_str(), r.tier.c_str(),
+                r.isa.c_str(), r.threads, r.mvps, ratio, r.max_abs_error, r.unit == "vertices" ? "" : "  (Mfragments/s)");
   }
   std::printf("\n%zu vertices per configuration, best of %d alternating rounds of best of %d; errors against long "
               "double on %zu vertices (OSMesa and GLSL: %zu, read back by feedback, transform feedback and one-pixel "
