@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(ffl VERSION 0.1.0 LANGUAGES C CXX)
+project(ffl VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,6 +12,7 @@ option(FFL_BUILD_TOOLS "Build the ffl command-line tool (needs OSMesa for --refe
 option(FFL_BUILD_COMPAT_TESTS "Build the Catch2 tests, including the OSMesa diffs" ON)
 
 find_package(glm REQUIRED)
+include(GNUInstallDirs)
 
 # ---------------------------------------------------------------- core library: GLM + std only
 add_library(ffl
@@ -43,35 +44,49 @@ if(FFL_ENABLE_SIMD AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_definitions(ffl PRIVATE FFL_HAVE_X86_KERNELS)
 endif()
 find_package(Threads REQUIRED)
-target_link_libraries(ffl PUBLIC Threads::Threads)
+target_link_libraries(ffl PUBLIC Threads::Threads glm::glm)
+# The headers are C++20 (the C API's are plain C): say so to every target that links ffl.
+target_compile_features(ffl PUBLIC cxx_std_20)
+configure_file(lib/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/ffl/version.h @ONLY)
 target_include_directories(ffl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(ffl PUBLIC glm::glm)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(ffl PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(ffl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# ---------------------------------------------------------------- reference back ends (GL lives here)
+# ---------------------------------------------------------------- GL-facing libraries
+# ffl_render: OSMesa's fixed function as the reference (feedback, VBO throughput), ffl's GLSL drawn
+# in OSMesa or EGL, float read-back and PNGs. ffl_draw: the C API's capture drawn through it. Only
+# these (and what links them: the command line, the tests, the samples) see GL.
+option(FFL_BUILD_DRAW "Build ffl_render and ffl_draw (need OSMesa, EGL and libpng)" ON)
 if(FFL_BUILD_TOOLS OR FFL_BUILD_COMPAT_TESTS)
+  set(FFL_BUILD_DRAW ON)
+endif()
+if(FFL_BUILD_DRAW)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
   find_package(PNG REQUIRED)
-  add_library(ffl_backends
-    tools/backends/osmesa_reference.cpp
-    tools/backends/render.cpp
-    tools/backends/shade.cpp
-    tools/backends/osmesa_throughput.cpp
+  add_library(ffl_render
+    lib/render/osmesa_reference.cpp
+    lib/render/render.cpp
+    lib/render/shade.cpp
+    lib/render/osmesa_throughput.cpp
   )
-  target_include_directories(ffl_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/backends)
-  target_link_libraries(ffl_backends PUBLIC ffl PkgConfig::OSMESA PkgConfig::EGL PNG::PNG)
-  target_compile_options(ffl_backends PRIVATE -Wall -Wextra)
-endif()
+  add_library(ffl::render ALIAS ffl_render)
+  # Its headers are the project's own (tools, tests, samples include "render/render.h"); the
+  # installed library carries them as ffl_draw's implementation only.
+  target_include_directories(ffl_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>)
+  target_link_libraries(ffl_render PUBLIC ffl PRIVATE PkgConfig::OSMESA PkgConfig::EGL PNG::PNG)
+  target_compile_options(ffl_render PRIVATE -Wall -Wextra)
+  set_target_properties(ffl_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
 
-# The C drop-in API's drawing half (links GL through the back ends).
-if(FFL_BUILD_TOOLS OR FFL_BUILD_COMPAT_TESTS)
   add_library(ffl_draw lib/draw/gl_draw.cpp)
-  target_link_libraries(ffl_draw PUBLIC ffl_backends)
+  add_library(ffl::draw ALIAS ffl_draw)
+  target_link_libraries(ffl_draw PUBLIC ffl PRIVATE ffl_render)
+  target_compile_options(ffl_draw PRIVATE -Wall -Wextra)
+  set_target_properties(ffl_draw PROPERTIES EXPORT_NAME draw POSITION_INDEPENDENT_CODE ON)
 endif()
 
 # Classic GL 1.x programs, each built twice from one source: against OSMesa's GL, and against
@@ -82,7 +97,7 @@ if(FFL_BUILD_SAMPLES AND FFL_BUILD_TOOLS)
   foreach(sample ${FFL_SAMPLES})
     add_executable(sample_${sample}_osmesa samples/legacy/${sample}.c samples/legacy/geometry.c samples/legacy/main_osmesa.cpp)
     target_include_directories(sample_${sample}_osmesa PRIVATE samples/legacy)
-    target_link_libraries(sample_${sample}_osmesa PRIVATE ffl_backends m)
+    target_link_libraries(sample_${sample}_osmesa PRIVATE ffl_render m)
     add_executable(sample_${sample}_ffl samples/legacy/${sample}.c samples/legacy/geometry.c samples/legacy/main_ffl.cpp)
     target_include_directories(sample_${sample}_ffl PRIVATE samples/legacy)
     target_compile_definitions(sample_${sample}_ffl PRIVATE FFL_DROP_IN)
@@ -96,7 +111,7 @@ if(FFL_BUILD_TOOLS)
     tools/ffl/render_commands.cpp tools/ffl/report.cpp
     tools/ffl/stability.cpp)
   set_target_properties(ffl_cli PROPERTIES OUTPUT_NAME ffl)
-  target_link_libraries(ffl_cli PRIVATE ffl_backends)
+  target_link_libraries(ffl_cli PRIVATE ffl_render)
   target_compile_options(ffl_cli PRIVATE -Wall -Wextra)
 endif()
 
@@ -120,7 +135,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/mesa/test_mesa_random.cpp
   )
   target_include_directories(ffl_tests PRIVATE compat_tests)
-  target_link_libraries(ffl_tests PRIVATE ffl_backends Catch2::Catch2)
+  target_link_libraries(ffl_tests PRIVATE ffl_render Catch2::Catch2)
   target_compile_definitions(ffl_tests PRIVATE FFL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     FFL_REPORT_PATH="${CMAKE_BINARY_DIR}/measurements.txt")
   catch_discover_tests(ffl_tests)
@@ -135,6 +150,11 @@ if(FFL_BUILD_COMPAT_TESTS)
       add_test(NAME "cli.shade_osmesa.${name}" COMMAND ffl_cli shade ${scene} --reference osmesa --strict)
     endforeach()
     add_test(NAME cli.help COMMAND ffl_cli help)
+    # Bad input gets a located error and exit 2; --version names the Mesa found.
+    add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/cli/check_errors.sh $<TARGET_FILE:ffl_cli>)
+    # Installed into a fresh prefix, the README's three examples build and agree (as a user builds them).
+    add_test(NAME consumer.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/consumer/check_install.sh
+             ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
     # `ffl bench --json` keeps DESIGN.md section 5's fields: 4 configurations x (OSMesa, GLSL per
     # vertex and per fragment, GLM, 3 tiers x 1 and 2 threads) rows, every error measured, each
     # row's two rounds, and beside them the CSV and the plot (a spread bar per one-thread row).
@@ -188,18 +208,55 @@ if(FFL_BUILD_FUZZERS)
   endforeach()
 endif()
 
-# ---------------------------------------------------------------- install: find_package(ffl) and pkg-config
-include(GNUInstallDirs)
+# ---------------------------------------------------------------- install: find_package(ffl), pkg-config, .deb
+# find_package(ffl) gives ffl::ffl; ffl::draw too where OSMesa, EGL and libpng are found
+# (find_package(ffl REQUIRED COMPONENTS draw) insists on it).
 include(CMakePackageConfigHelpers)
+set(FFL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ffl)
 install(TARGETS ffl EXPORT fflTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ffl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT fflTargets NAMESPACE ffl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ffl)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fflConfig.cmake.in
-  "@PACKAGE_INIT@\ninclude(CMakeFindDependencyMacro)\nfind_dependency(glm)\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/fflTargets.cmake\")\n")
-configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/fflConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/fflConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ffl)
+install(EXPORT fflTargets NAMESPACE ffl:: DESTINATION ${FFL_CMAKE_DIR})
+install(DIRECTORY include/ffl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN gl_draw.h EXCLUDE)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/ffl/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffl)
+set(FFL_PC_FILES ffl)
+if(FFL_BUILD_DRAW)
+  install(TARGETS ffl_render ffl_draw EXPORT fflDrawTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT fflDrawTargets NAMESPACE ffl:: DESTINATION ${FFL_CMAKE_DIR})
+  install(FILES include/ffl/gl_draw.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffl)
+  list(APPEND FFL_PC_FILES ffl_draw)
+endif()
+if(FFL_BUILD_TOOLS)
+  install(TARGETS ffl_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+configure_package_config_file(cmake/fflConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/fflConfig.cmake
+  INSTALL_DESTINATION ${FFL_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fflConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fflConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fflConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ffl)
-configure_file(tools/ffl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/ffl.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ffl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  DESTINATION ${FFL_CMAKE_DIR})
+# The .pc files name the prefix installed to (cmake --install --prefix, or the package's /usr),
+# so they are written at install time rather than at configure time.
+foreach(pc ${FFL_PC_FILES})
+  install(CODE "
+    set(PROJECT_VERSION \"${PROJECT_VERSION}\")
+    set(CMAKE_INSTALL_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
+    set(CMAKE_INSTALL_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
+    configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/cmake/${pc}.pc.in\" \"${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/${pc}.pc\" @ONLY)")
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
+
+# cpack -G DEB --config build/CPackConfig.cmake: one package with the libraries, headers, CMake
+# and pkg-config files and the ffl command. Its shared-library Depends come from dpkg-shlibdeps.
+set(CPACK_PACKAGE_NAME ffl)
+set(CPACK_PACKAGE_VENDOR "ffl developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "OpenGL fixed-function lighting as a C++ library, checked against Mesa")
+set(CPACK_PACKAGE_CONTACT "ffl developers <ffl@localhost>")
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION libdevel)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The headers include GLM's; ffl::draw's consumers link OSMesa, EGL and libpng themselves.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libosmesa6-dev, libegl-dev, libpng-dev, libegl-mesa0, libgl1-mesa-dri, pkg-config")
+set(CPACK_PACKAGE_FILE_NAME_DEFAULT ON)
+include(CPack)

@@ -19,9 +19,9 @@
 #include <GL/glext.h>
 
 #include "harness/random_scene.h"
-#include "osmesa_reference.h"
-#include "render.h"
-#include "shade.h"
+#include "render/osmesa_reference.h"
+#include "render/render.h"
+#include "render/shade.h"
 
 using namespace ffl;
 

@@ -122,7 +122,8 @@ std::string random_scene(std::uint64_t seed, const RandomSceneOptions& options) 
     return w.text();
   }
   // The vertices' modelview scales by [0.75, 1.33] per axis and normals are 0.6 to 1.4 long, so
-  // eye normals stay under 1.9 and (n.h)^128 under FLT_MAX: overflow is issue #5's business.
+  // eye normals stay under 1.9 and (n.h)^128 under FLT_MAX: overflow and the other extremes are
+  // the [stability] tests' business.
   w.random_modelview(0.75, 1.33);
   w.line("glBegin(GL_TRIANGLES);");
   for (int v = 0; v < options.vertices; ++v) {

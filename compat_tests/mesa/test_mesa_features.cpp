@@ -7,7 +7,7 @@
 #include <map>
 
 #include "harness/random_scene.h"
-#include "shade.h"
+#include "render/shade.h"
 
 using namespace ffl;
 

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "harness/random_scene.h"
-#include "shade.h"
+#include "render/shade.h"
 
 using namespace ffl;
 

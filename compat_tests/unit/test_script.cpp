@@ -92,6 +92,33 @@ TEST_CASE("syntax errors carry FILE:LINE:COL", "[script]") {
   CHECK(parse_error("glEnable(@)") == "bad.glc:1:10: error: unexpected character '@'");
 }
 
+TEST_CASE("nesting is bounded, comments must close, and a file must be a readable script", "[script]") {
+  auto braces = [](int depth) {
+    return "glLightfv(GL_LIGHT0, GL_POSITION, " + std::string(depth, '{') + "1, 1, 1, 0" + std::string(depth, '}') + ")";
+  };
+  // 256 levels are C's initialisers flattened; one more is refused where it opens, and a
+  // hostile depth is refused as cleanly (it used to overflow the stack).
+  REQUIRE(!parse_script(braces(256), "deep.glc").error);
+  CHECK(parse_script(braces(256), "deep.glc").script.calls.at(0).args.at(2).values.size() == 4);
+  CHECK(parse_error(braces(257)) == "bad.glc:1:291: error: '{' arrays nested deeper than 256 levels");
+  CHECK(parse_error(braces(100000)) == "bad.glc:1:291: error: '{' arrays nested deeper than 256 levels");
+  std::string casts = "glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, ";
+  for (int i = 0; i < 100000; ++i) casts += "(GLfloat)";
+  CHECK(parse_error(casts + "2)") == "bad.glc:1:2343: error: casts nested deeper than 256 levels");
+
+  CHECK(parse_error("glEnable(GL_LIGHTING);\n  /* never closed\nglEnable(GL_LIGHT0);") ==
+        "bad.glc:2:3: error: unterminated /* comment");
+  CHECK(parse_error("glEnable(GL_LIGHTING); /**/") == "no error");
+
+  const ParseResult directory = load_script(FFL_SOURCE_DIR "/samples");
+  REQUIRE(directory.error);
+  CHECK(directory.error->format() == FFL_SOURCE_DIR "/samples: error: is a directory, not a script");
+  const ParseResult missing = load_script(FFL_SOURCE_DIR "/samples/no-such.glc");
+  REQUIRE(missing.error);
+  CHECK(missing.error->format() ==
+        FFL_SOURCE_DIR "/samples/no-such.glc: error: cannot read it: No such file or directory");
+}
+
 TEST_CASE("argument errors are reported at the argument and stop the replay", "[script]") {
   const ParseResult parsed = parse_script("glEnable(GL_LIGHTING)\nglLightfv(GL_LIGHT0, GL_POSITION, {1, 2, 3})\n", "a.glc");
   REQUIRE_FALSE(parsed.error);

@@ -1,11 +1,11 @@
-// ffl/gl_draw.h: the C API's capture drawn by the rendering back end (tools/backends/render.h).
+// ffl/gl_draw.h: the C API's capture drawn by the rendering back end (lib/render/render.h).
 #include "ffl/gl_draw.h"
 
 #include <algorithm>
 #include <string>
 
 #include "ffl/capture.h"
-#include "render.h"
+#include "render/render.h"
 
 namespace {
 

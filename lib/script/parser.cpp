@@ -1,6 +1,11 @@
 // Script stage: the call-script parser (DESIGN.md section 4). C syntax and `apitrace dump`
 // lines; every syntax error carries FILE:LINE:COL.
 #include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <system_error>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -13,8 +18,10 @@ namespace ffl {
 
 std::string Diagnostic::format() const {
   const char* kind = severity == Severity::Error ? "error" : severity == Severity::Warning ? "warning" : "note";
-  std::string out = file + ":" + std::to_string(where.line);
-  if (has_column) out += ":" + std::to_string(where.column);
+  // Line 0: about the file as a whole (it cannot be read, it is too large).
+  std::string out = file;
+  if (where.line > 0) out += ":" + std::to_string(where.line);
+  if (where.line > 0 && has_column) out += ":" + std::to_string(where.column);
   return out + ": " + kind + ": " + message;
 }
 
@@ -35,9 +42,14 @@ class Lexer {
   // Returns false and sets `error` on a malformed token.
   bool next(Token& t, std::string& error) {
     bool new_line = at_line_start_;
-    skip_space_and_comments(new_line);
+    const std::optional<SourceLocation> open_comment = skip_space_and_comments(new_line);
     t = Token{};
     t.where = {line_, column()};
+    if (open_comment) {
+      t.where = *open_comment;
+      error = "unterminated /* comment";
+      return false;
+    }
     t.starts_line = new_line;
     at_line_start_ = false;
     if (pos_ >= text_.size()) return true;
@@ -83,7 +95,8 @@ class Lexer {
     line_start_ = pos_ + 1;
   }
 
-  void skip_space_and_comments(bool& new_line) {
+  // Returns where a /* comment began when the text ends inside it.
+  std::optional<SourceLocation> skip_space_and_comments(bool& new_line) {
     while (pos_ < text_.size()) {
       const char c = text_[pos_];
       if (c == '\n') {
@@ -97,16 +110,19 @@ class Lexer {
       } else if (text_.substr(pos_, 2) == "//") {
         while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
       } else if (text_.substr(pos_, 2) == "/*") {
+        const SourceLocation start{line_, column()};
         pos_ += 2;
         while (pos_ < text_.size() && text_.substr(pos_, 2) != "*/") {
           if (text_[pos_] == '\n') newline();
           ++pos_;
         }
-        pos_ = std::min(pos_ + 2, text_.size());
+        if (pos_ >= text_.size()) return start;
+        pos_ += 2;
       } else {
-        return;
+        return std::nullopt;
       }
     }
+    return std::nullopt;
   }
 
   bool only_blanks_before() const {
@@ -310,7 +326,21 @@ class Parser {
     return true;
   }
 
+  // Arrays nest and casts chain by recursion; a bound keeps hostile input off the stack's end.
+  struct NestingGuard {
+    int& depth;
+    explicit NestingGuard(int& d) : depth(d) { ++depth; }
+    ~NestingGuard() { --depth; }
+  };
+  bool too_deep(const char* what) {
+    if (nesting_ <= kMaxNesting) return false;
+    error_at(tok_.where, std::string(what) + " nested deeper than " + std::to_string(kMaxNesting) + " levels");
+    return true;
+  }
+
   bool parse_array(std::vector<double>& out) {
+    const NestingGuard guard(nesting_);
+    if (too_deep("'{' arrays")) return false;
     if (!expect("{")) return false;
     while (!is_punct("}")) {
       if (is_punct("{")) {  // nested initialisers flatten, as a C 2D array would
@@ -355,6 +385,8 @@ class Parser {
     }
     // A C cast: (GLfloat) 0.5
     if (is_punct("(")) {
+      const NestingGuard guard(nesting_);
+      if (too_deep("casts")) return false;
       if (!advance()) return false;
       if (tok_.kind != Token::Kind::Ident || !is_type_name(tok_.text)) {
         error_at(tok_.where, "expected a value, found '('");
@@ -394,10 +426,12 @@ class Parser {
     return false;
   }
 
+  static constexpr int kMaxNesting = 256;
   Lexer lexer_;
   std::string file_;
   Token tok_;
   Diagnostic error_;
+  int nesting_ = 0;
 };
 
 }  // namespace
@@ -419,8 +453,13 @@ ParseResult load_script(const std::string& path) {
     r.error = Diagnostic{Diagnostic::Severity::Error, path, {0, 0}, false, std::move(message)};
     return r;
   };
+  // A pipe or device is read as it comes (its size is not known ahead); a directory is refused.
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (ec) return fail("cannot read it: " + ec.message());
+  if (std::filesystem::is_directory(status)) return fail("is a directory, not a script");
   std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return fail("cannot open file");
+  if (!in) return fail(std::string("cannot open it: ") + std::strerror(errno));
   // A script is parsed whole; refuse one too large to hold rather than exhaust memory.
   const std::streamoff size = in.tellg();
   if (size > static_cast<std::streamoff>(kMaxScriptBytes))

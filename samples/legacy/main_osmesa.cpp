@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include "osmesa_reference.h"
-#include "render.h"
+#include "render/osmesa_reference.h"
+#include "render/render.h"
 #include "sample.h"
 
 int main(int argc, char** argv) {

@@ -15,7 +15,9 @@
 #include "report.h"
 #include "stability.h"
 #include "ffl/context.h"
-#include "shade.h"
+#include "ffl/version.h"
+#include "render/osmesa_reference.h"
+#include "render/shade.h"
 
 namespace {
 
@@ -43,7 +45,7 @@ commands:
         the generated GLSL in llvmpipe (per vertex; per fragment, in fragments) on the same
         vertices (dir1, pos1, spot8, full8; --config also spot8-frac, whose exponents are
         not whole) in alternating rounds, with each one's largest error against long
-        double; check issue #4's targets; write DIR/bench.csv and DIR/bench.svg.
+        double; check the speed targets; write DIR/bench.csv and DIR/bench.svg.
   glsl SCRIPT [--mode per-vertex|per-fragment] [--dialect 120|330|es300] [--uber]
         Print the vertex and fragment shaders generated for the state at the script's
         first glVertex (or at its end). --uber: the one program for every key.
@@ -71,6 +73,8 @@ commands:
         with each one's distance from long double in 8-bit levels and the case's conditioning
         (levels per input ulp). --markdown prints docs/STABILITY.md, the policy included.
   help  Show this text.
+  --version
+        Print ffl's version and the Mesa (OSMesa) found at run time.
 
 Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).
 )";
@@ -171,6 +175,11 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   if (command == "help" || command == "-h" || command == "--help") {
     std::cout << kUsage;
+    return kExitOk;
+  }
+  if (command == "--version" || command == "version") {
+    std::cout << "ffl " << FFL_VERSION_STRING << "\n"
+              << "OSMesa: " << ffl::osmesa_version() << "\n";
     return kExitOk;
   }
   if (command == "shade") return run_shade(args);

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cli.h"
-#include "render.h"
+#include "render/render.h"
 
 namespace ffl {
 namespace {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "cli.h"
-#include "render.h"
+#include "render/render.h"
 
 namespace ffl {
 namespace {

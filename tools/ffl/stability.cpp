@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "cli.h"
-#include "render.h"
-#include "shade.h"
+#include "render/render.h"
+#include "render/shade.h"
 
 namespace ffl {
 namespace {

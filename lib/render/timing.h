@@ -1,5 +1,5 @@
-// Back ends and tools: the best wall-clock time of `repetitions` calls of f, which is what every
-// throughput figure here reports (on a shared machine, noise only ever adds time).
+// The best wall-clock time of `repetitions` calls of f, which is what every throughput figure
+// here reports (on a shared machine, noise only ever adds time).
 #pragma once
 
 #include <algorithm>

@@ -1,5 +1,4 @@
-// Tool back end: per-vertex shading of a call script, by ffl's reference evaluator (or its fast
-// batch tier) or by
+// Per-vertex shading of a call script, by ffl's reference evaluator (or its batch tiers) or by
 // OSMesa, one row per glVertex in script order (the `ffl shade` contract, DESIGN.md section 5).
 #pragma once
 

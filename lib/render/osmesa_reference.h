@@ -1,5 +1,6 @@
 // Reference back end: Mesa's real fixed-function pipeline through OSMesa, read back per vertex
-// with GL_FEEDBACK (DESIGN.md section 3). Only the tools and compat_tests include this.
+// with GL_FEEDBACK (DESIGN.md section 3). Only the GL-facing libraries, the command line and
+// compat_tests include this.
 #pragma once
 
 #include <functional>
@@ -45,6 +46,10 @@ class OsmesaContext {
   std::vector<float> buffer_;
   bool ok_ = false;
 };
+
+// What OSMesa reports at run time, "GL_VERSION | GL_RENDERER" (for `ffl --version`), or why no
+// context could be made.
+std::string osmesa_version();
 
 // A GlApi over the current GL context that forwards state calls to GL and, for every glVertex
 // between glBegin/glEnd, asks GL for that vertex's front and back colour: each vertex is fed

@@ -57,6 +57,14 @@ std::string OsmesaContext::renderer() const {
   return std::string(r ? r : "?") + " | " + (v ? v : "?");
 }
 
+std::string osmesa_version() {
+  const OsmesaContext context;
+  if (!context.ok()) return "unavailable (OSMesaCreateContextExt failed)";
+  const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return std::string(v ? v : "?") + " | " + (r ? r : "?");
+}
+
 FeedbackRecorder::FeedbackRecorder(VertexSink sink) : feedback_(256), sink_(std::move(sink)) {
   // Facing must come from the window-space winding of our two triangles alone.
   glDisable(GL_CULL_FACE);

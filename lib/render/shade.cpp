@@ -1,4 +1,4 @@
-// Tool back end: `ffl shade` for both sides of the comparison.
+// Per-vertex shading for both sides of the comparison (`ffl shade`, the [mesa] tests).
 #include "shade.h"
 
 #include <algorithm>

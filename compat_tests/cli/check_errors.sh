@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# cli.errors: what `ffl shade` says of bad input (exit 2 and a located message, never a crash),
+# and `ffl --version`.   check_errors.sh FFL
+set -uo pipefail
+ffl=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+# expect NAME STATUS PATTERN ARGS...: ffl ARGS exits STATUS and its stderr matches PATTERN.
+expect() {
+  local name=$1 status=$2 pattern=$3
+  shift 3
+  "$ffl" "$@" >"$work/out" 2>"$work/err"
+  local got=$?
+  if [ "$got" -ne "$status" ] || ! grep -Eq -- "$pattern" "$work/err"; then
+    echo "FAIL $name: exit $got (want $status), stderr:"; head -c 600 "$work/err"; echo
+    failures=$((failures + 1))
+  else
+    echo "ok   $name: $(head -n 1 "$work/err" | sed "s|$work/||")"
+  fi
+}
+
+{ printf 'glEnable(GL_LIGHT0);\nglLightfv(GL_LIGHT0, GL_POSITION, '
+  head -c 100000 /dev/zero | tr '\0' '{'; echo '1'; } >"$work/braces.glc"
+expect "100,000 nested braces" 2 "braces.glc:2:291: error: '\{' arrays nested deeper than 256 levels" shade "$work/braces.glc"
+
+{ printf 'glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, '
+  for _ in $(seq 1000); do printf '(GLfloat)'; done; echo '2)'; } >"$work/casts.glc"
+expect "1,000 chained casts" 2 "casts.glc:1:2343: error: casts nested deeper than 256 levels" shade "$work/casts.glc"
+
+printf 'glEnable(GL_LIGHTING);\n/* opened\nglEnable(GL_LIGHT0);\n' >"$work/comment.glc"
+expect "unterminated comment" 2 "comment.glc:2:1: error: unterminated /\* comment" shade "$work/comment.glc"
+
+mkdir "$work/scripts.glc"
+expect "a directory" 2 "scripts.glc: error: is a directory, not a script$" shade "$work/scripts.glc"
+expect "a missing file" 2 "missing.glc: error: cannot read it: No such file or directory" shade "$work/missing.glc"
+expect "an unknown command" 2 "^ffl: unknown command 'shades'" shades x
+
+if "$ffl" --version >"$work/version" 2>&1 && grep -Eq '^ffl [0-9]+\.[0-9]+\.[0-9]+$' "$work/version" &&
+   grep -Eq '^OSMesa: .*Mesa [0-9]+\.[0-9]+' "$work/version"; then
+  echo "ok   --version: $(tr '\n' ' ' <"$work/version")"
+else
+  echo "FAIL --version:"; cat "$work/version"; failures=$((failures + 1))
+fi
+[ "$failures" -eq 0 ]
