@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # cli.errors: what `ffl shade` says of bad input (exit 2 and a located message, never a crash),
-# and `ffl --version`.   check_errors.sh FFL
+# each command's --help, and `ffl --version`.   check_errors.sh FFL
 set -uo pipefail
 ffl=$1
 work=$(mktemp -d)
@@ -36,6 +36,13 @@ mkdir "$work/scripts.glc"
 expect "a directory" 2 "scripts.glc: error: is a directory, not a script$" shade "$work/scripts.glc"
 expect "a missing file" 2 "missing.glc: error: cannot read it: No such file or directory" shade "$work/missing.glc"
 expect "an unknown command" 2 "^ffl: unknown command 'shades'" shades x
+
+for command in shade render compare glsl explain report stability; do
+  if ! "$ffl" "$command" --help >"$work/help" 2>&1 || ! head -n 1 "$work/help" | grep -q "^usage: ffl $command"; then
+    echo "FAIL $command --help:"; head -n 3 "$work/help"; failures=$((failures + 1))
+  fi
+done
+echo "ok   each command's --help: its own usage"
 
 if "$ffl" --version >"$work/version" 2>&1 && grep -Eq '^ffl [0-9]+\.[0-9]+\.[0-9]+$' "$work/version" &&
    grep -Eq '^OSMesa: .*Mesa [0-9]+\.[0-9]+' "$work/version"; then

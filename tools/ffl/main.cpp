@@ -1,5 +1,6 @@
 // The ffl command-line tool (DESIGN.md section 5). Exit status: 0 success, 1 a comparison
 // outside its tolerance, 2 bad usage or input, 3 a GL error with --strict.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -79,6 +80,33 @@ commands:
 Exit status: 0 ok, 1 comparison outside tolerance, 2 bad usage or input, 3 GL error (--strict).
 )";
 
+// The part of kUsage about one command: its line at two spaces' indent and the lines indented
+// further below it, then the exit statuses; empty for a name that is not a command.
+std::string command_usage(std::string_view command) {
+  const std::string_view usage = kUsage;
+  std::string out = "usage: ffl ";
+  std::size_t at = std::string_view::npos;
+  for (std::size_t line = usage.find('\n'); line != std::string_view::npos; line = usage.find('\n', line + 1)) {
+    const std::string_view rest = usage.substr(line + 1);
+    if (rest.starts_with("  ") && rest.substr(2).starts_with(command) &&
+        (rest.size() == 2 + command.size() || rest[2 + command.size()] == ' ' || rest[2 + command.size()] == '\n')) {
+      at = line + 3;
+      break;
+    }
+  }
+  if (at == std::string_view::npos) return {};  // not a command
+  std::size_t end = usage.find('\n', at);
+  while (end != std::string_view::npos && usage.substr(end + 1).starts_with("    ")) end = usage.find('\n', end + 1);
+  out += usage.substr(at, end - at);
+  out += "\n\n";
+  out += usage.substr(usage.rfind("Exit status"));
+  return out;
+}
+
+bool asks_for_help(const std::vector<std::string_view>& args) {
+  return std::any_of(args.begin(), args.end(), [](std::string_view a) { return a == "-h" || a == "--help"; });
+}
+
 void print_number(std::string& out, double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", v);
@@ -110,9 +138,6 @@ int run_shade(const std::vector<std::string_view>& args) {
       options.match_mesa = true;
     } else if (a == "--strict") {
       strict = true;
-    } else if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
-      return kExitOk;
     } else if (!a.empty() && a[0] == '-') {
       return usage_error("unknown option " + std::string(a));
     } else if (script_path.empty()) {
@@ -180,6 +205,11 @@ int main(int argc, char** argv) {
   if (command == "--version" || command == "version") {
     std::cout << "ffl " << FFL_VERSION_STRING << "\n"
               << "OSMesa: " << ffl::osmesa_version() << "\n";
+    return kExitOk;
+  }
+  // `ffl bench --help` has more to say than its lines here; it answers itself.
+  if (const std::string usage = command_usage(command); command != "bench" && asks_for_help(args) && !usage.empty()) {
+    std::cout << usage;
     return kExitOk;
   }
   if (command == "shade") return run_shade(args);
