@@ -152,9 +152,12 @@ if(FFL_BUILD_COMPAT_TESTS)
     add_test(NAME cli.help COMMAND ffl_cli help)
     # Bad input gets a located error and exit 2; --version names the Mesa found.
     add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/cli/check_errors.sh $<TARGET_FILE:ffl_cli>)
-    # Installed into a fresh prefix, the README's three examples build and agree (as a user builds them).
-    add_test(NAME consumer.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/consumer/check_install.sh
-             ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+    # Installed into a fresh prefix, the README's three examples build and agree (as a user builds
+    # them). Not in sanitizer builds, whose libraries a user's plain compiler flags cannot link.
+    if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+      add_test(NAME consumer.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/consumer/check_install.sh
+               ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+    endif()
     # `ffl bench --json` keeps DESIGN.md section 5's fields: 4 configurations x (OSMesa, GLSL per
     # vertex and per fragment, GLM, 3 tiers x 1 and 2 threads) rows, every error measured, each
     # row's two rounds, and beside them the CSV and the plot (a spread bar per one-thread row).
