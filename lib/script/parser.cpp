@@ -2,15 +2,15 @@
 // lines; every syntax error carries FILE:LINE:COL.
 #include <cctype>
 #include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <optional>
-#include <system_error>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <system_error>
 
 #include "ffl/script.h"
 
