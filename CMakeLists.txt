@@ -125,6 +125,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/unit/test_cpu.cpp
     compat_tests/unit/test_script.cpp
     compat_tests/unit/test_batch.cpp
+    compat_tests/unit/test_batch_plans.cpp
     compat_tests/unit/test_threads.cpp
     compat_tests/unit/test_capi.cpp
     compat_tests/unit/test_stability.cpp

@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
+#include "ffl/key.h"
 #include "ffl/state.h"
 
 namespace ffl {
@@ -100,8 +102,12 @@ class BatchLighter {
   BatchLighter& operator=(BatchLighter&&) noexcept;
 
   // Plans the state once: the kernels, the constants, the instruction set. Call again after any
-  // state change; run() never re-examines the state.
+  // state change; run() never re-examines the state. The lighter keeps the plans of the last
+  // kCachedPlans keys: a change that keeps the key (a material's colour, a light's position),
+  // or returns to a key seen before, re-derives that plan's values in place and allocates
+  // nothing.
   void prepare(const LightingState& state, const glm::mat4& modelview, Tier tier, Isa isa = best_isa());
+  static constexpr std::size_t kCachedPlans = 64;
 
   // Lights input.count vertices. Blocks are split between `threads` workers at fixed block
   // boundaries, so the results do not depend on the thread count. On x86 the kernels run with
@@ -116,7 +122,9 @@ class BatchLighter {
   std::string describe() const;
 
  private:
-  std::unique_ptr<BatchPlanData> plan_;
+  std::vector<std::unique_ptr<BatchPlanData>> plans_;  // by key, tier and ISA; most recently used last
+  BatchPlanData* plan_ = nullptr;                      // the current one: plans_.back()
+  ShadingKey key_;                                     // prepare()'s, kept for its storage
 };
 
 }  // namespace ffl

@@ -68,6 +68,8 @@ struct ShadingKey {
 };
 
 ShadingKey make_key(const LightingState& state);
+// The same into `key`, reusing its storage (BatchLighter::prepare makes one per state change).
+void make_key(const LightingState& state, ShadingKey& key);
 std::string to_string(const ShadingKey& key);
 
 struct ShadingKeyHash {

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #if defined(__SSE__) || defined(__x86_64__)
@@ -188,36 +190,62 @@ IsaKernels kernels_for(Isa isa, Tier tier, bool lighting) {
   }
 }
 
-}  // namespace
+// The values of a light that depend on the light alone (its position, cone and attenuation
+// are in eye space already): unchanged while the light is.
+void plan_light_geometry(PlannedLight& l, const Light& light, const LightKey& lk, Tier tier) {
+  l = PlannedLight{};
+  const glm::dvec4 P(light.position);
+  if (lk.positional) {
+    store3(l.position, glm::dvec3(P) / P.w);
+  } else {
+    const glm::dvec3 VP = unit(glm::dvec3(P));
+    store3(l.position, VP);
+    store3(l.half, unit(VP + glm::dvec3(0, 0, 1)));
+  }
+  l.k[0] = light.constant_attenuation;
+  l.k[1] = light.linear_attenuation;
+  l.k[2] = light.quadratic_attenuation;
+  if (lk.positional && attenuated(l) && tier != Tier::Double) l.division_scale = shared_division_scale(l.k);
+  l.zero_k0 = lk.positional && l.k[0] == 0;
+  if (lk.spot) {
+    store3(l.spot_direction, unit(glm::dvec3(light.spot_direction)));
+    l.cos_cutoff = std::cos(double(light.spot_cutoff) * std::numbers::pi / 180.0) - cone_tolerance(tier);
+    l.spot_exponent = light.spot_exponent;
+    l.spot_whole = whole_exponent(light.spot_exponent);
+  }
+}
 
-BatchLighter::BatchLighter() : plan_(std::make_unique<BatchPlanData>()) {}
-BatchLighter::~BatchLighter() = default;
-BatchLighter::BatchLighter(BatchLighter&&) noexcept = default;
-BatchLighter& BatchLighter::operator=(BatchLighter&&) noexcept = default;
-Tier BatchLighter::tier() const { return plan_->tier; }
-Isa BatchLighter::isa() const { return plan_->isa; }
+// Bit for bit, so that a zero's sign or a NaN's payload counts as a change.
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
 
-void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, Tier tier, Isa isa) {
-  BatchPlanData p;
-  p.tier = tier;
-  p.isa = isa_supported(isa) ? isa : Isa::Baseline;
-  p.key = make_key(s);
+// Everything a plan derives from the state and modelview, for the key, tier and ISA it has.
+// What depends only on the modelview, or only on one light, is derived again only where that
+// changed since the plan was last made from p.state and p.modelview_f. Every other field is set
+// every time.
+void plan_values(BatchPlanData& p, const LightingState& s, const glm::mat4& modelview) {
+  const Tier tier = p.tier;
+  const bool known = p.derived && p.state.lights.size() == s.lights.size();
   p.lighting = s.lighting;
   p.faces = p.key.two_side ? 2 : 1;
-  const glm::dmat4 mv(modelview);
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) p.modelview[c * 4 + r] = mv[c][r];
-  p.affine = mv[0][3] == 0 && mv[1][3] == 0 && mv[2][3] == 0 && mv[3][3] == 1;
-  // n_eye = transpose(M3^-1) n (section 2.11.3); rescale by the third row of M3^-1.
-  const glm::dmat3 inv = normal_inverse(mv);
-  const glm::dmat3 normal_matrix = glm::transpose(inv);
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) p.normal_matrix[c * 3 + r] = normal_matrix[c][r];
-  p.normalize = p.key.normalize;  // normal_scale stays 1 then: scaling before normalising is moot
-  if (p.key.rescale_normal) {
+  if (!known || !same_bits(modelview, p.modelview_f)) {
+    const glm::dmat4 mv(modelview);
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) p.modelview[c * 4 + r] = mv[c][r];
+    p.affine = mv[0][3] == 0 && mv[1][3] == 0 && mv[2][3] == 0 && mv[3][3] == 1;
+    // n_eye = transpose(M3^-1) n (section 2.11.3); rescale by the third row of M3^-1.
+    const glm::dmat3 inv = normal_inverse(mv);
+    const glm::dmat3 normal_matrix = glm::transpose(inv);
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) p.normal_matrix[c * 3 + r] = normal_matrix[c][r];
+    // normal_scale stays 1 under GL_NORMALIZE: scaling before normalising is moot.
     const double len = glm::length(glm::dvec3(inv[0][2], inv[1][2], inv[2][2]));
-    p.normal_scale = len > 0 ? 1 / len : 1;
+    p.normal_scale = p.key.rescale_normal && len > 0 ? 1 / len : 1;
   }
+  p.normalize = p.key.normalize;
   p.local_viewer = p.key.local_viewer;
   p.separate_specular = p.key.separate_specular;
   p.color_material[0] = p.key.color_material[0];
@@ -233,32 +261,15 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
 
   p.front_shininess_whole = whole_exponent(p.shininess[0]);
 
-  for (const LightKey& lk : p.key.lights) {
+  p.lights.resize(p.key.lights.size());
+  p.reference_only = false;
+  for (std::size_t j = 0; j < p.key.lights.size(); ++j) {
+    const LightKey& lk = p.key.lights[j];
     const Light& light = s.lights[lk.index];
-    PlannedLight l;
-    const glm::dvec4 P(light.position);
-    if (lk.positional) {
-      store3(l.position, glm::dvec3(P) / P.w);
-    } else {
-      const glm::dvec3 VP = unit(glm::dvec3(P));
-      store3(l.position, VP);
-      store3(l.half, unit(VP + glm::dvec3(0, 0, 1)));
-    }
-    l.k[0] = light.constant_attenuation;
-    l.k[1] = light.linear_attenuation;
-    l.k[2] = light.quadratic_attenuation;
-    if (lk.positional && attenuated(l) && tier != Tier::Double) l.division_scale = shared_division_scale(l.k);
-    if (lk.positional && l.k[0] == 0) {
-      l.zero_k0 = true;
-      // 1/0 at every vertex: the reference's limit (policy 3) for the whole state.
-      if (l.k[1] == 0 && l.k[2] == 0) p.reference_only = true;
-    }
-    if (lk.spot) {
-      store3(l.spot_direction, unit(glm::dvec3(light.spot_direction)));
-      l.cos_cutoff = std::cos(double(light.spot_cutoff) * std::numbers::pi / 180.0) - cone_tolerance(tier);
-      l.spot_exponent = light.spot_exponent;
-      l.spot_whole = whole_exponent(light.spot_exponent);
-    }
+    PlannedLight& l = p.lights[j];
+    if (!known || !same_bits(light, p.state.lights[lk.index])) plan_light_geometry(l, light, lk, tier);
+    // 1/0 at every vertex: the reference's limit (policy 3) for the whole state.
+    if (l.zero_k0 && l.k[1] == 0 && l.k[2] == 0) p.reference_only = true;
     for (int f = 0; f < p.faces; ++f) {
       const Material& m = s.material(f == 1);
       const ColorMaterialKey& cm = p.color_material[f];
@@ -272,7 +283,6 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
     }
     const double extent = std::max({std::abs(l.position[0]), std::abs(l.position[1]), std::abs(l.position[2])});
     if (!(extent <= kSafeMax)) p.reference_only = true;  // also NaN: compares false
-    p.lights.push_back(l);
   }
   p.colour_after_sums = colour_after_sums_fits(p);
   const bool colour_in_kernels =
@@ -285,6 +295,7 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
   const IsaKernels kernels = kernels_for(p.isa, tier, p.lighting);
   p.block = kernels.block;
   p.one_light_for = kernels.one_light;
+  p.one_light = false;
   if (p.one_light_for && p.lights.size() == 1) {
     const PlannedLight& l = p.lights.front();
     const bool spot = (l.kernel & 2) != 0;
@@ -292,9 +303,43 @@ void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, T
     const bool colour_fits = !cm.any() || (p.colour_after_sums && cm.ambient && cm.diffuse && !cm.specular);
     p.one_light = p.faces == 1 && !spot && !p.local_viewer && !l.zero_k0 && colour_fits;
   }
-  p.state = s;
+  p.state = s;  // the same number of lights as before: assigned in place
   p.modelview_f = modelview;
-  *plan_ = std::move(p);
+  p.derived = true;
+}
+
+}  // namespace
+
+BatchLighter::BatchLighter() : plans_(1) {
+  plans_.front() = std::make_unique<BatchPlanData>();
+  plan_ = plans_.front().get();
+}
+BatchLighter::~BatchLighter() = default;
+BatchLighter::BatchLighter(BatchLighter&&) noexcept = default;
+BatchLighter& BatchLighter::operator=(BatchLighter&&) noexcept = default;
+Tier BatchLighter::tier() const { return plan_->tier; }
+Isa BatchLighter::isa() const { return plan_->isa; }
+
+void BatchLighter::prepare(const LightingState& s, const glm::mat4& modelview, Tier tier, Isa isa) {
+  if (!isa_supported(isa)) isa = Isa::Baseline;
+  make_key(s, key_);
+  // The most recently used plans come last; the one for this key, tier and ISA moves there.
+  const auto same = [&](const std::unique_ptr<BatchPlanData>& p) {
+    return p->tier == tier && p->isa == isa && p->key == key_;
+  };
+  auto found = std::find_if(plans_.rbegin(), plans_.rend(), same);
+  if (found != plans_.rend()) {
+    std::rotate(found.base() - 1, found.base(), plans_.end());
+  } else {
+    if (plans_.size() >= kCachedPlans) plans_.erase(plans_.begin());
+    auto plan = std::make_unique<BatchPlanData>();
+    plan->tier = tier;
+    plan->isa = isa;
+    plan->key = key_;
+    plans_.push_back(std::move(plan));
+  }
+  plan_ = plans_.back().get();
+  plan_values(*plan_, s, modelview);
 }
 
 namespace {

@@ -128,8 +128,9 @@ struct BatchPlanData {
   // the tier's precision: there the kernels' squared lengths would overflow or underflow.
   // reference_only sends every vertex there, for states the kernels cannot light at all (a
   // light beyond that range, all-zero attenuation).
-  LightingState state;
+  LightingState state{0};  // no lights until planned, so that a fresh plan allocates nothing
   glm::mat4 modelview_f{1.0f};
+  bool derived = false;     // state and modelview_f are what the values were derived from
   bool reference_only = false;
 };
 

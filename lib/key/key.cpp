@@ -17,8 +17,16 @@ bool ShadingKey::any_specular() const {
 
 ShadingKey make_key(const LightingState& s) {
   ShadingKey k;
+  make_key(s, k);
+  return k;
+}
+
+void make_key(const LightingState& s, ShadingKey& k) {
+  k.lights.clear();  // keeps its storage: a key made again for the next state allocates nothing
+  k.two_side = k.local_viewer = k.separate_specular = k.normalize = k.rescale_normal = false;
+  k.color_material[0] = k.color_material[1] = ColorMaterialKey{};
   k.lighting = s.lighting;
-  if (!s.lighting) return k;
+  if (!s.lighting) return;
   k.two_side = s.model.two_side;
   k.local_viewer = s.model.local_viewer;
   k.separate_specular = s.model.separate_specular;
@@ -47,7 +55,6 @@ ShadingKey make_key(const LightingState& s) {
     }
     k.lights.push_back(l);
   }
-  return k;
 }
 
 std::vector<std::uint64_t> ShadingKey::words() const {
