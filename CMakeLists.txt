@@ -73,6 +73,7 @@ if(FFL_BUILD_DRAW)
     lib/render/render.cpp
     lib/render/shade.cpp
     lib/render/osmesa_throughput.cpp
+    lib/render/draws.cpp
   )
   add_library(ffl::render ALIAS ffl_render)
   # Its headers are the project's own (tools, tests, samples include "render/render.h"); the
@@ -107,7 +108,7 @@ if(FFL_BUILD_SAMPLES AND FFL_BUILD_TOOLS)
 endif()
 
 if(FFL_BUILD_TOOLS)
-  add_executable(ffl_cli tools/ffl/main.cpp tools/ffl/bench.cpp tools/ffl/glm_baseline.cpp tools/ffl/glsl_commands.cpp
+  add_executable(ffl_cli tools/ffl/main.cpp tools/ffl/bench.cpp tools/ffl/bench_draws.cpp tools/ffl/glm_baseline.cpp tools/ffl/glsl_commands.cpp
     tools/ffl/render_commands.cpp tools/ffl/report.cpp
     tools/ffl/stability.cpp)
   set_target_properties(ffl_cli PROPERTIES OUTPUT_NAME ffl)
@@ -159,18 +160,30 @@ if(FFL_BUILD_COMPAT_TESTS)
       add_test(NAME consumer.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/consumer/check_install.sh
                ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
     endif()
-    # `ffl bench --json` keeps DESIGN.md section 5's fields: 4 configurations x (OSMesa, GLSL per
-    # vertex and per fragment, GLM, 3 tiers x 1 and 2 threads) rows, every error measured, each
-    # row's two rounds, and beside them the CSV and the plot (a spread bar per one-thread row).
+    # `ffl bench --json` keeps DESIGN.md section 5's fields: 4 single-state configurations x
+    # (OSMesa, GLSL per vertex and per fragment, GLM, 3 tiers x 1 and 2 threads) rows and 3
+    # draw-by-draw ones x (OSMesa VBO and immediate, exact, C API, GLSL), every error measured,
+    # each row's two rounds, and beside them the CSV and the plot (a spread bar per one-thread row).
     add_test(NAME cli.bench_json COMMAND bash -c
              "set -e; out=$('$<TARGET_FILE:ffl_cli>' bench --json --vertices 4096 --repetitions 1 --rounds 2 --out '${CMAKE_BINARY_DIR}/bench_smoke');
               for f in config tier threads mvertices_per_s osmesa_mvertices_per_s max_abs_error unit; do
-                test $(grep -c \"\\\"$f\\\": \" <<<\"$out\") -eq 40 || { echo \"field $f: not in 40 rows\"; exit 1; }; done;
+                test $(grep -c \"\\\"$f\\\": \" <<<\"$out\") -eq 55 || { echo \"field $f: not in 55 rows\"; exit 1; }; done;
               test $(grep -c '\"unit\": \"fragments\"' <<<\"$out\") -eq 4;
-              test $(grep -Ec '\"round_mvertices_per_s\": \\[[0-9.e+-]+, [0-9.e+-]+\\]' <<<\"$out\") -eq 40;
+              test $(grep -Ec '\"round_mvertices_per_s\": \\[[0-9.e+-]+, [0-9.e+-]+\\]' <<<\"$out\") -eq 55;
               ! grep -Eq 'nan|inf|\"max_abs_error\": -' <<<\"$out\";
-              test $(grep -o \"stroke='#999'\" '${CMAKE_BINARY_DIR}/bench_smoke/bench.svg' | wc -l) -eq 28;
-              test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 41")
+              test $(grep -o \"stroke='#999'\" '${CMAKE_BINARY_DIR}/bench_smoke/bench.svg' | wc -l) -eq 43;
+              test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 56")
+    # The draw-by-draw configurations: their five rows each, every path within 1e-4 of long double
+    # on the sampled draws (OSMesa's and the GLSL's read back per vertex under each draw's state).
+    add_test(NAME cli.bench_draws COMMAND bash -c
+             "set -e; out=$('$<TARGET_FILE:ffl_cli>' bench --json --config draws100,draws24,keys64 --vertices 6400 --repetitions 1 --rounds 1 --out '${CMAKE_BINARY_DIR}/bench_draws');
+              for t in osmesa osmesa-immediate exact capi glsl-vertex; do
+                test $(grep -c \"\\\"tier\\\": \\\"$t\\\"\" <<<\"$out\") -eq 3 || { echo \"tier $t: not in 3 rows\"; exit 1; }; done;
+              test $(grep -c '\"config\": ' <<<\"$out\") -eq 15;
+              grep -o '\"max_abs_error\": [^,]*' <<<\"$out\" | awk '{ if (!($2 >= 0 && $2 <= 1e-4)) { print \"error \" $2; exit 1 } }';
+              text=$('$<TARGET_FILE:ffl_cli>' bench --config draws100 --vertices 6400 --repetitions 1 --rounds 1 --out '${CMAKE_BINARY_DIR}/bench_draws');
+              grep -Eq 'prepare\\(\\) after a material change <= 200 ns: +[0-9]+ ns' <<<\"$text\";
+              grep -q 'draws100: exact >= 8x OSMesa VBO draws' <<<\"$text\"")
     # --config picks configurations by name, spot8-frac among them (10 rows, a panel of its own);
     # a name it does not know is bad usage.
     add_test(NAME cli.bench_config COMMAND bash -c

@@ -10,6 +10,7 @@
 #include <png.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +22,7 @@
 
 #include "ffl/capture.h"
 #include "ffl/cpu.h"
+#include "draws.h"
 #include "osmesa_reference.h"
 #include "timing.h"
 
@@ -679,6 +681,84 @@ GlslThroughput glsl_throughput(LightingMode mode, const LightingState& state, co
     gl.DeleteProgram(program);
     result.best_seconds = best;
     result.items = mode == LightingMode::PerVertex ? count : static_cast<std::size_t>(size) * static_cast<std::size_t>(size);
+    return error;
+  });
+  return result;
+}
+
+DrawsTiming glsl_draws_throughput(const std::vector<LightingState>& states, const glm::mat4& modelview,
+                                  const std::vector<Draw>& draws, std::size_t count, const float* positions,
+                                  const float* normals, const float* colors, int repetitions) {
+  DrawsTiming result;
+  setenv("LP_NUM_THREADS", "1", 0);
+  GlslRenderOptions o;
+  o.width = o.height = 1;
+  std::string renderer;
+  result.error = in_glsl_context(o, renderer, [&](GlFunctions& gl, auto) -> std::string {
+    GlFunctions::current = &gl;
+    GlslOptions go;
+    go.dialect = o.dialect;
+    go.mode = LightingMode::PerVertex;
+    struct Built {
+      GlslProgram generated;
+      GLuint program = 0;
+    };
+    std::map<std::vector<std::uint64_t>, Built> programs;  // by key
+    std::string error;
+    // Every key's program, generated and compiled before the timing, and drawn once so that
+    // llvmpipe's machine code exists too.
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const LightingState& state : states) {
+      go.max_lights = static_cast<int>(state.lights.size());
+      Built& b = programs[make_key(state).words()];
+      if (b.program) continue;
+      b.generated = generate_glsl(make_key(state), go);
+      b.program = build_program(gl, b.generated, false, error);
+      if (!error.empty()) return error;
+    }
+    GLuint vao = 0, vbo = 0;
+    gl.GenVertexArrays(1, &vao);
+    gl.BindVertexArray(vao);
+    gl.GenBuffers(1, &vbo);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    std::vector<float> data(positions, positions + 3 * count);
+    data.insert(data.end(), normals, normals + 3 * count);
+    if (colors) data.insert(data.end(), colors, colors + 4 * count);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    gl.VertexAttribPointer(GlslAttributes::kPosition, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl.VertexAttribPointer(GlslAttributes::kNormal, 3, GL_FLOAT, GL_FALSE, 0,
+                           reinterpret_cast<void*>(count * 3 * sizeof(float)));
+    gl.EnableVertexAttribArray(GlslAttributes::kPosition);
+    gl.EnableVertexAttribArray(GlslAttributes::kNormal);
+    if (colors) {
+      gl.VertexAttribPointer(GlslAttributes::kColor, 4, GL_FLOAT, GL_FALSE, 0,
+                             reinterpret_cast<void*>(count * 6 * sizeof(float)));
+      gl.EnableVertexAttribArray(GlslAttributes::kColor);
+    }
+    gl.Enable(GL_RASTERIZER_DISCARD);
+    // Per draw: the key, its program (a switch where it differs from the last), the uniforms.
+    auto frame = [&] {
+      GLuint bound = 0;
+      for (std::size_t i = 0; i < draws.size(); ++i) {
+        const LightingState& state = states[i];
+        const ShadingKey key = make_key(state);
+        const Built& b = programs.find(key.words())->second;
+        if (b.program != bound) gl.UseProgram(bound = b.program);
+        go.max_lights = static_cast<int>(state.lights.size());
+        upload_uniforms(gl.uniform_table(), b.program, b.generated, make_uniforms(state, key, modelview, glm::mat4(1), go));
+        gl.DrawArrays(GL_POINTS, static_cast<GLint>(draws[i].first), static_cast<GLsizei>(draws[i].count));
+      }
+      gl.Finish();
+    };
+    frame();
+    result.compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.programs = static_cast<int>(programs.size());
+    result.best_seconds = best_seconds_of(repetitions, frame);
+    if (gl.GetError() != GL_NO_ERROR) error = "GL error while drawing";
+    gl.Disable(GL_RASTERIZER_DISCARD);
+    gl.DeleteBuffers(1, &vbo);
+    gl.DeleteVertexArrays(1, &vao);
+    for (auto& [words, b] : programs) gl.DeleteProgram(b.program);
     return error;
   });
   return result;

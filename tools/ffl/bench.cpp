@@ -18,6 +18,7 @@
 #include "ffl/capture.h"
 #include "ffl/cpu.h"
 #include "ffl/script.h"
+#include "bench_rows.h"
 #include "glm_baseline.h"
 #include "render/osmesa_throughput.h"
 #include "render/render.h"
@@ -27,13 +28,17 @@
 namespace ffl {
 namespace {
 
+using bench::joined;
+using bench::Row;
+using bench::Timed;
+
 struct Config {
   const char* name;
   const char* description;
   std::string script;  // state only: the same calls go to ffl and to OSMesa
   bool colors;         // per-vertex colours (colour material)
   int outputs;         // colour outputs written per vertex (front/back x primary/secondary)
-  bool by_default;     // DESIGN.md's four run unless --config names others
+  bool by_default;     // run unless --config names others (all but the -frac ones)
 };
 
 // Eight spot lights around the vertices. `fraction` is added to each spot exponent (whole ones
@@ -63,6 +68,10 @@ std::vector<Config> configs() {
                        "glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, {0.8, 0.8, 0.8, 1});\n"
                        "glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, ") + shininess + ");\n";
   };
+  const std::string full8_extras =
+      "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1); glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);"
+      "glEnable(GL_NORMALIZE); glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);"
+      "glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE); glEnable(GL_COLOR_MATERIAL);";
   return {
       {"dir1", "one directional light, diffuse and specular (shininess 32), infinite viewer",
        view("32") + "glEnable(GL_LIGHT0); glLightfv(GL_LIGHT0, GL_POSITION, {1, 1, 1, 0});", false, 1, true},
@@ -72,14 +81,12 @@ std::vector<Config> configs() {
        false, 1, true},
       {"spot8", "eight positional spot lights with attenuation and specular", view("32") + spot_lights(), false, 1, true},
       {"full8", "spot8 + two-sided, local viewer, GL_NORMALIZE, separate specular, colour material",
-       view("32") + spot_lights() +
-           "glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1); glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);"
-           "glEnable(GL_NORMALIZE); glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);"
-           "glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE); glEnable(GL_COLOR_MATERIAL);",
-       true, 4, true},
-      // Not DESIGN.md's: what the fast tier's pow buys where the exponents are not whole.
+       view("32") + spot_lights() + full8_extras, true, 4, true},
+      // What the fast tier's pow buys where the exponents are not whole.
       {"spot8-frac", "spot8 with shininess 32.5 and spot exponents 4.5 to 18.5 (not whole)",
        view("32.5") + spot_lights(0.5), false, 1, false},
+      {"full8-frac", "full8 with shininess 32.5 and spot exponents 4.5 to 18.5 (not whole)",
+       view("32.5") + spot_lights(0.5) + full8_extras, true, 4, false},
   };
 }
 
@@ -125,26 +132,6 @@ double copy_bandwidth_bytes_per_s() {
   std::vector<char> a(bytes, 1), b(bytes, 2);
   const double t = best_seconds(5, [&] { std::memcpy(b.data(), a.data(), bytes); });
   return 2.0 * static_cast<double>(bytes) / t;
-}
-
-struct Row {
-  std::string config, tier, isa;
-  int threads = 1;
-  double mvps = 0, osmesa_mvps = 0, max_abs_error = -1;
-  std::string unit = "vertices";  // what mvps counts: glsl-fragment rows count fragments
-  std::vector<double> round_mvps{};  // each round's best, in round order; mvps is the largest
-};
-
-// The values, each printed by `format`, separated by `separator`.
-std::string joined(const std::vector<double>& values, const char* format, const char* separator) {
-  std::string s;
-  for (double value : values) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, format, value);
-    if (!s.empty()) s += separator;
-    s += buf;
-  }
-  return s;
 }
 
 // Vertex i lit by light_vertex<long double>.
@@ -275,27 +262,36 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
   std::filesystem::rename(path + ".tmp", path);
 }
 
-// The configurations --config names (comma-separated, or `all`; empty: DESIGN.md's four), in
-// its order. False, with a message, for a name it does not know.
-bool select_configs(const std::string& list, std::vector<Config>& selected) {
+// The configurations --config names (comma-separated, or `all`; empty: the default ones), in
+// its order: single-state ones into `selected`, draw-by-draw ones (bench_draws.cpp) into
+// `draws`. False, with a message, for a name it does not know.
+bool select_configs(const std::string& list, std::vector<Config>& selected, std::vector<std::string>& draws) {
   const std::vector<Config> all = configs();
+  const std::vector<std::string>& draw_names = bench::draw_config_names();
   if (list.empty() || list == "all") {
     for (const Config& c : all)
       if (c.by_default || !list.empty()) selected.push_back(c);
+    draws = draw_names;
     return true;
   }
   for (std::size_t begin = 0; begin <= list.size();) {
     const std::size_t end = std::min(list.find(',', begin), list.size());
     const std::string name = list.substr(begin, end - begin);
-    const auto c = std::find_if(all.begin(), all.end(), [&](const Config& x) { return name == x.name; });
-    if (c == all.end()) {
-      std::cerr << "ffl bench: unknown configuration '" << name << "' (";
-      for (const Config& known : all) std::cerr << known.name << ", ";
-      std::cerr << "all)\n";
-      return false;
-    }
-    selected.push_back(*c);
     begin = end + 1;
+    const auto c = std::find_if(all.begin(), all.end(), [&](const Config& x) { return name == x.name; });
+    if (c != all.end()) {
+      selected.push_back(*c);
+      continue;
+    }
+    if (std::find(draw_names.begin(), draw_names.end(), name) != draw_names.end()) {
+      draws.push_back(name);
+      continue;
+    }
+    std::cerr << "ffl bench: unknown configuration '" << name << "' (";
+    for (const Config& known : all) std::cerr << known.name << ", ";
+    for (const std::string& known : draw_names) std::cerr << known << ", ";
+    std::cerr << "all)\n";
+    return false;
   }
   return true;
 }
@@ -333,9 +329,16 @@ int run_bench(const std::vector<std::string_view>& args) {
                    "  those, and each target's line gives in brackets its ratio within each round\n"
                    "  (--json: round_mvertices_per_s, in round order).\n"
                    "  --config runs the named configurations only, in the order given: dir1, pos1,\n"
-                   "  spot8, full8 (the default four), and spot8-frac, spot8 with exponents that are\n"
-                   "  not whole (shininess 32.5, spot exponents 4.5 to 18.5), which shows what the fast\n"
-                   "  tier's pow buys over exact's; `all` runs the five.\n"
+                   "  spot8, full8, and the draw-by-draw ones (all seven by default): draws100 (draws\n"
+                   "  of 100 vertices with the diffuse colour and shininess changed between them, 2\n"
+                   "  lights; --vertices / 100 draws), draws24 (24 teapots of 1,000 vertices, each\n"
+                   "  another material) and keys64 (64 draws, each another key). These time OSMesa\n"
+                   "  from VBOs (the ratio's base) and in immediate mode (osmesa-immediate), the batch\n"
+                   "  exact tier with prepare() before every draw, the C API (capi: captured, then\n"
+                   "  lit), and the per-vertex GLSL with its program switches and uniform uploads.\n"
+                   "  Also spot8-frac and full8-frac, with exponents that are not whole (shininess\n"
+                   "  32.5, spot exponents 4.5 to 18.5), which show what the fast tier's pow buys over\n"
+                   "  exact's; `all` runs the nine.\n"
                    "  --no-osmesa leaves out OSMesa and the GLSL rows (no GL context at all).\n"
                    "  Defaults: 1,000,000 vertices, threads 1 and 2, 3 rounds of best of 5, DIR = out.\n";
       return 0;
@@ -349,10 +352,12 @@ int run_bench(const std::vector<std::string_view>& args) {
     return 2;
   }
   std::vector<Config> selected;
-  if (!select_configs(config_list, selected)) return 2;
+  std::vector<std::string> draw_configs;
+  if (!select_configs(config_list, selected, draw_configs)) return 2;
   constexpr std::size_t kErrorSample = 20000, kSample = 400;
   std::vector<Row> rows;
-  const double bandwidth = copy_bandwidth_bytes_per_s();
+  const bool with_dir1 = std::any_of(selected.begin(), selected.end(), [](const Config& c) { return c.name == std::string("dir1"); });
+  const double bandwidth = with_dir1 ? copy_bandwidth_bytes_per_s() : 0;  // what dir1's share is of
   double dir1_bytes_per_s = 0;
 
   for (const Config& cfg : selected) {
@@ -368,11 +373,6 @@ int run_bench(const std::vector<std::string_view>& args) {
 
     // Every measurement of this configuration, timed in `rounds` alternating rounds and kept at
     // its best, so that OSMesa and ffl share the machine's quiet and busy spells alike.
-    struct Timed {
-      Row row;
-      std::function<double()> seconds;  // best of `repetitions`, this round
-      std::function<double()> error;    // runs once more and measures against long double
-    };
     std::vector<Timed> timed;
     std::vector<float> fp(4 * vertices), bp(4 * vertices), fs(4 * vertices), bs(4 * vertices);
     const float* back = state.model.two_side ? bp.data() : nullptr;
@@ -429,15 +429,7 @@ int run_bench(const std::vector<std::string_view>& args) {
                            return error_vs_long_double(state, mv, v, sample, fp.data(), back);
                          }});
     }
-    // Every other round in reverse order, so that no row always runs right after the same one
-    // (a 2-thread row, say) and keeps the advantage or the handicap of its place.
-    for (int round = 0; round < rounds; ++round)
-      for (std::size_t k = 0; k < timed.size(); ++k) {
-        Timed& t = timed[round % 2 == 0 ? k : timed.size() - 1 - k];
-        const double mvps = vertices / t.seconds() / 1e6;
-        t.row.round_mvps.push_back(mvps);
-        t.row.mvps = std::max(t.row.mvps, mvps);
-      }
+    bench::run_rounds(timed, rounds, double(vertices));
     if (!osmesa_failure.empty()) std::cerr << "bench: OSMesa: " << osmesa_failure << "\n";
     if (!glsl_failure.empty()) std::cerr << "bench: GLSL: " << glsl_failure << "\n";
     const double osmesa_mvps = with_osmesa && osmesa_failure.empty() ? timed.front().row.mvps : 0;
@@ -450,6 +442,12 @@ int run_bench(const std::vector<std::string_view>& args) {
       if (t.row.config == "dir1" && t.row.tier == "exact" && t.row.threads == 1)
         dir1_bytes_per_s = t.row.mvps * 1e6 * kDir1BytesPerVertex;
     }
+  }
+
+  bench::DrawNotes notes;
+  for (const std::string& name : draw_configs) {
+    if (!json) std::cerr << "bench: " << name << "\n";
+    if (!bench::run_draw_config(name, vertices, repetitions, rounds, with_osmesa, rows, notes)) return 1;
   }
 
   std::filesystem::create_directories(out_dir);
@@ -494,11 +492,13 @@ int run_bench(const std::vector<std::string_view>& args) {
   }
   std::printf("\n%zu vertices per configuration, best of %d alternating rounds of best of %d; errors against long "
               "double on %zu vertices (OSMesa and GLSL: %zu, read back by feedback, transform feedback and one-pixel "
-              "draws; glsl-fragment: the colour sum).\n", vertices, rounds, repetitions, std::min(kErrorSample, vertices),
-              kSample);
-  std::printf("copy bandwidth, one core: %.1f GB/s; dir1 exact moves %.0f B/vertex (reads a 12-byte normal, writes a "
-              "16-byte colour; a directional light's single-light pass reads no position): %.1f GB/s = %.0f%% of it\n",
-              bandwidth / 1e9, kDir1BytesPerVertex, dir1_bytes_per_s / 1e9, 100 * dir1_bytes_per_s / bandwidth);
+              "draws; glsl-fragment: the colour sum; the draw-by-draw configurations: the first 25 vertices of their "
+              "first 8 draws).\n", vertices, rounds, repetitions, std::min(kErrorSample, vertices), kSample);
+  for (const std::string& line : notes.lines) std::printf("%s\n", line.c_str());
+  if (dir1_bytes_per_s > 0)
+    std::printf("copy bandwidth, one core: %.1f GB/s; dir1 exact moves %.0f B/vertex (reads a 12-byte normal, writes "
+                "a 16-byte colour; a directional light's single-light pass reads no position): %.1f GB/s = %.0f%% of it\n",
+                bandwidth / 1e9, kDir1BytesPerVertex, dir1_bytes_per_s / 1e9, 100 * dir1_bytes_per_s / bandwidth);
 
   // Each verdict is on the best of the rounds; the ratio within each round (both sides timed in
   // it) follows, so that a reader sees how far the machine's spells move it.
@@ -537,6 +537,12 @@ int run_bench(const std::vector<std::string_view>& args) {
     std::printf("  dir1 >= 50%% of copy bandwidth: %5.0f%%  %s  [%s]\n", 100 * dir1_bytes_per_s / bandwidth,
                 verdict(dir1_bytes_per_s >= 0.5 * bandwidth), joined(shares, "%.0f%%", " ").c_str());
   }
+  if (const Row *e = find("draws100", "exact", 1), *o = find("draws100", "osmesa", 1); e && o && e->osmesa_mvps > 0)
+    std::printf("  draws100: exact >= 8x OSMesa VBO draws: %5.2fx  %s  [%s]\n", e->mvps / e->osmesa_mvps,
+                verdict(e->mvps >= 8 * e->osmesa_mvps), per_round(*e, *o).c_str());
+  if (notes.prepare_ns >= 0)
+    std::printf("  prepare() after a material change <= 200 ns: %4.0f ns  %s\n", notes.prepare_ns,
+                verdict(notes.prepare_ns <= 200));
   std::printf("\nwrote %s/bench.csv and %s/bench.svg\n", out_dir.c_str(), out_dir.c_str());
   return 0;
 }

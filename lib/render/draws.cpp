@@ -1,0 +1,105 @@
+// Small draws with state changes between them, timed in OSMesa's fixed function.
+#include "draws.h"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "osmesa_reference.h"
+#include "timing.h"
+
+namespace ffl {
+
+void apply(const StateChange& c, GlApi& gl) {
+  switch (c.call) {
+    case StateChange::Call::Enable: gl.Enable(c.target); break;
+    case StateChange::Call::Disable: gl.Disable(c.target); break;
+    case StateChange::Call::Lightfv: gl.Lightfv(c.target, c.pname, c.values); break;
+    case StateChange::Call::Lightf: gl.Lightf(c.target, c.pname, c.values[0]); break;
+    case StateChange::Call::Materialfv: gl.Materialfv(c.target, c.pname, c.values); break;
+    case StateChange::Call::Materialf: gl.Materialf(c.target, c.pname, c.values[0]); break;
+  }
+}
+
+std::string to_script(const StateChange& c) {
+  const std::string target = enum_name(c.target), pname = enum_name(c.pname);
+  char values[160];
+  std::snprintf(values, sizeof values, "{%.9g, %.9g, %.9g, %.9g}", c.values[0], c.values[1], c.values[2], c.values[3]);
+  char scalar[32];
+  std::snprintf(scalar, sizeof scalar, "%.9g", c.values[0]);
+  switch (c.call) {
+    case StateChange::Call::Enable: return "glEnable(" + target + ");";
+    case StateChange::Call::Disable: return "glDisable(" + target + ");";
+    case StateChange::Call::Lightfv: return "glLightfv(" + target + ", " + pname + ", " + values + ");";
+    case StateChange::Call::Lightf: return "glLightf(" + target + ", " + pname + ", " + scalar + ");";
+    case StateChange::Call::Materialfv: return "glMaterialfv(" + target + ", " + pname + ", " + values + ");";
+    case StateChange::Call::Materialf: return "glMaterialf(" + target + ", " + pname + ", " + scalar + ");";
+  }
+  return {};
+}
+
+DrawsTiming osmesa_draws_throughput(const Script& setup, const std::vector<Draw>& draws, std::size_t count,
+                                    const float* positions, const float* normals, const float* colors, bool immediate,
+                                    int repetitions) {
+  DrawsTiming result;
+  setenv("LP_NUM_THREADS", "1", 0);  // as every OSMesa figure of the bench: one core
+  OsmesaContext context;
+  if (!context.ok()) {
+    result.error = "could not create an OSMesa context";
+    return result;
+  }
+  FeedbackRecorder state_calls;  // forwards the state calls to GL as they are
+  if (const ReplayResult replayed = replay(setup, state_calls); replayed.error) {
+    result.error = replayed.error->format();
+    return result;
+  }
+  GLuint vbo = 0;
+  if (!immediate) {
+    const std::size_t n_off = count * 3 * sizeof(float), c_off = count * 6 * sizeof(float);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * (colors ? 10 : 6) * sizeof(float)), nullptr,
+                 GL_STATIC_DRAW);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(n_off), positions);
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(n_off), static_cast<GLsizeiptr>(n_off), normals);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, nullptr);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, 0, reinterpret_cast<const void*>(n_off));
+    if (colors) {
+      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(c_off), static_cast<GLsizeiptr>(count * 4 * sizeof(float)),
+                      colors);
+      glEnableClientState(GL_COLOR_ARRAY);
+      glColorPointer(4, GL_FLOAT, 0, reinterpret_cast<const void*>(c_off));
+    }
+  }
+  glEnable(GL_RASTERIZER_DISCARD);
+  auto frame = [&] {
+    for (const Draw& d : draws) {
+      for (const StateChange& c : d.changes) apply(c, state_calls);
+      if (immediate) {
+        glBegin(GL_POINTS);
+        for (std::size_t i = d.first; i < d.first + d.count; ++i) {
+          if (colors) glColor4fv(colors + 4 * i);
+          glNormal3fv(normals + 3 * i);
+          glVertex3fv(positions + 3 * i);
+        }
+        glEnd();
+      } else {
+        glDrawArrays(GL_POINTS, static_cast<GLint>(d.first), static_cast<GLsizei>(d.count));
+      }
+    }
+    glFinish();
+  };
+  frame();  // Mesa's fixed-function programs for every state, compiled outside the timing
+  result.best_seconds = best_seconds_of(repetitions, frame);
+  if (glGetError() != GL_NO_ERROR) result.error = "GL error while drawing";
+  if (vbo) glDeleteBuffers(1, &vbo);
+  return result;
+}
+
+}  // namespace ffl
