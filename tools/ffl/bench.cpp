@@ -240,7 +240,7 @@ void write_svg(const std::string& path, const std::vector<Row>& rows) {
         out << "<line x1='" << x << "' y1='" << y_of(*lo) << "' x2='" << x << "' y2='" << y_of(*hi)
             << "' stroke='#999' stroke-width='2'/>";
       }
-      if (r.tier == "osmesa")
+      if (r.tier.rfind("osmesa", 0) == 0)  // from VBOs, and in immediate mode
         out << "<rect x='" << x - 5 << "' y='" << y - 5 << "' width='10' height='10' fill='#d95f02'/>";
       else if (r.tier.rfind("glsl", 0) == 0)
         out << "<polygon points='" << x << "," << y - 6 << " " << x - 6 << "," << y + 5 << " " << x + 6 << "," << y + 5
