@@ -482,12 +482,12 @@ int run_bench(const std::vector<std::string_view>& args) {
   }
   int config_width = 6;  // as wide as the longest name
   for (const Row& r : rows) config_width = std::max(config_width, static_cast<int>(r.config.size()));
-  std::printf("\n%-*s %-13s %-9s %7s %12s %10s %12s\n", config_width, "config", "tier", "isa", "threads", "Mvertices/s",
+  std::printf("\n%-*s %-16s %-9s %7s %12s %10s %12s\n", config_width, "config", "tier", "isa", "threads", "Mvertices/s",
               "x OSMesa", "max |error|");
   for (const Row& r : rows) {
     char ratio[16] = "";  // a fragment rate is not a vertex rate: no ratio
     if (r.osmesa_mvps > 0 && r.unit == "vertices") std::snprintf(ratio, sizeof ratio, "%.2f", r.mvps / r.osmesa_mvps);
-    std::printf("%-*s %-13s %-9s %7d %12.1f %10s %12.3g%s\n", config_width, r.config.c_str(), r.tier.c_str(),
+    std::printf("%-*s %-16s %-9s %7d %12.1f %10s %12.3g%s\n", config_width, r.config.c_str(), r.tier.c_str(),
                 r.isa.c_str(), r.threads, r.mvps, ratio, r.max_abs_error, r.unit == "vertices" ? "" : "  (Mfragments/s)");
   }
   std::printf("\n%zu vertices per configuration, best of %d alternating rounds of best of %d; errors against long "
