@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include "osmesa_reference.h"
+#include "osmesa_throughput.h"
 #include "timing.h"
 
 namespace ffl {
@@ -57,26 +58,7 @@ DrawsTiming osmesa_draws_throughput(const Script& setup, const std::vector<Draw>
     result.error = replayed.error->format();
     return result;
   }
-  GLuint vbo = 0;
-  if (!immediate) {
-    const std::size_t n_off = count * 3 * sizeof(float), c_off = count * 6 * sizeof(float);
-    glGenBuffers(1, &vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * (colors ? 10 : 6) * sizeof(float)), nullptr,
-                 GL_STATIC_DRAW);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(n_off), positions);
-    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(n_off), static_cast<GLsizeiptr>(n_off), normals);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, nullptr);
-    glEnableClientState(GL_NORMAL_ARRAY);
-    glNormalPointer(GL_FLOAT, 0, reinterpret_cast<const void*>(n_off));
-    if (colors) {
-      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(c_off), static_cast<GLsizeiptr>(count * 4 * sizeof(float)),
-                      colors);
-      glEnableClientState(GL_COLOR_ARRAY);
-      glColorPointer(4, GL_FLOAT, 0, reinterpret_cast<const void*>(c_off));
-    }
-  }
+  const GLuint vbo = immediate ? 0 : vertex_array_buffer(count, positions, normals, colors);
   glEnable(GL_RASTERIZER_DISCARD);
   auto frame = [&] {
     for (const Draw& d : draws) {

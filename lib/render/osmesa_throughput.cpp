@@ -30,25 +30,7 @@ ThroughputResult osmesa_vertex_throughput(const Script& state_script, std::size_
     result.error = replayed.error->format();
     return result;
   }
-  const std::size_t floats = count * (3 + 3 + (colors ? 4 : 0));
-  std::vector<float> interleaved;
-  interleaved.reserve(floats);
-  GLuint vbo = 0;
-  glGenBuffers(1, &vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  const std::size_t n_off = count * 3 * sizeof(float), c_off = count * 6 * sizeof(float);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(floats * sizeof(float)), nullptr, GL_STATIC_DRAW);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(n_off), positions);
-  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(n_off), static_cast<GLsizeiptr>(n_off), normals);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, nullptr);
-  glEnableClientState(GL_NORMAL_ARRAY);
-  glNormalPointer(GL_FLOAT, 0, reinterpret_cast<const void*>(n_off));
-  if (colors) {
-    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(c_off), static_cast<GLsizeiptr>(count * 4 * sizeof(float)), colors);
-    glEnableClientState(GL_COLOR_ARRAY);
-    glColorPointer(4, GL_FLOAT, 0, reinterpret_cast<const void*>(c_off));
-  }
+  const unsigned vbo = vertex_array_buffer(count, positions, normals, colors);
   glEnable(GL_RASTERIZER_DISCARD);
   glDrawArrays(GL_POINTS, 0, 1024);  // compile the fixed-function program outside the timing
   glFinish();
@@ -59,6 +41,28 @@ ThroughputResult osmesa_vertex_throughput(const Script& state_script, std::size_
   if (glGetError() != GL_NO_ERROR) result.error = "GL error while drawing";
   glDeleteBuffers(1, &vbo);
   return result;
+}
+
+unsigned vertex_array_buffer(std::size_t count, const float* positions, const float* normals, const float* colors) {
+  const std::size_t n_off = count * 3 * sizeof(float), c_off = count * 6 * sizeof(float);
+  GLuint vbo = 0;
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * (colors ? 10 : 6) * sizeof(float)), nullptr,
+               GL_STATIC_DRAW);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(n_off), positions);
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(n_off), static_cast<GLsizeiptr>(n_off), normals);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, nullptr);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glNormalPointer(GL_FLOAT, 0, reinterpret_cast<const void*>(n_off));
+  if (colors) {
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(c_off), static_cast<GLsizeiptr>(count * 4 * sizeof(float)),
+                    colors);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(4, GL_FLOAT, 0, reinterpret_cast<const void*>(c_off));
+  }
+  return vbo;
 }
 
 }  // namespace ffl

@@ -19,4 +19,8 @@ struct ThroughputResult {
 ThroughputResult osmesa_vertex_throughput(const Script& state_script, std::size_t count, const float* positions,
                                           const float* normals, const float* colors, int repetitions);
 
+// One VBO of the vertices' positions (xyz), normals and optional RGBA colours, all float, bound
+// as the fixed function's vertex, normal and colour arrays in the current context. Returns it.
+unsigned vertex_array_buffer(std::size_t count, const float* positions, const float* normals, const float* colors);
+
 }  // namespace ffl

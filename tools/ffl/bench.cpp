@@ -175,10 +175,7 @@ Script sample_script(const Config& cfg, const Vertices& v, std::size_t n) {
                     v.colors[4 * i + 2], v.colors[4 * i + 3]);
       text += buf;
     }
-    std::snprintf(buf, sizeof buf, "glNormal3f(%.9g, %.9g, %.9g); glVertex3f(%.9g, %.9g, %.9g);\n", v.normals[3 * i],
-                  v.normals[3 * i + 1], v.normals[3 * i + 2], v.positions[3 * i], v.positions[3 * i + 1],
-                  v.positions[3 * i + 2]);
-    text += buf;
+    text += bench::point_calls(&v.normals[3 * i], &v.positions[3 * i]);
   }
   text += "glEnd();\n";
   return parse_script(text, cfg.name).script;

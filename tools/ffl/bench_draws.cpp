@@ -204,15 +204,11 @@ double sample_error(const std::vector<LightingState>& states, const glm::mat4& m
 Script sample_script(const DrawConfig& c) {
   std::string text = kView;
   for (const StateChange& s : c.setup) text += to_script(s) + "\n";
-  char buf[200];
   for (std::size_t d = 0; d < std::min(kSampleDraws, c.draws.size()); ++d) {
     for (const StateChange& s : c.draws[d].changes) text += to_script(s) + "\n";
     text += "glBegin(GL_POINTS);\n";
     for (std::size_t i = c.draws[d].first; i < c.draws[d].first + std::min(kSampleVertices, c.draws[d].count); ++i) {
-      std::snprintf(buf, sizeof buf, "glNormal3f(%.9g, %.9g, %.9g); glVertex3f(%.9g, %.9g, %.9g);\n", c.normals[3 * i],
-                    c.normals[3 * i + 1], c.normals[3 * i + 2], c.positions[3 * i], c.positions[3 * i + 1],
-                    c.positions[3 * i + 2]);
-      text += buf;
+      text += point_calls(&c.normals[3 * i], &c.positions[3 * i]);
     }
     text += "glEnd();\n";
   }

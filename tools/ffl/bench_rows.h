@@ -50,6 +50,14 @@ inline std::string joined(const std::vector<double>& values, const char* format,
   return s;
 }
 
+// A vertex as call-script text, for the back ends that read colours back per vertex.
+inline std::string point_calls(const float* normal, const float* position) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "glNormal3f(%.9g, %.9g, %.9g); glVertex3f(%.9g, %.9g, %.9g);\n", normal[0], normal[1],
+                normal[2], position[0], position[1], position[2]);
+  return buf;
+}
+
 // The draw-by-draw configurations (bench_draws.cpp): many small draws with state changes between
 // them. `vertices` scales draws100 (vertices / 100 draws); draws24 and keys64 draw up to 1,000
 // vertices a draw. `notes` gets what the rows do not carry: prepare()'s cost per change, the
