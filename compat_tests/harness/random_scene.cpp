@@ -9,6 +9,8 @@
 
 #include <glm/glm.hpp>
 
+#include "ffl/script.h"
+
 namespace ffl::test {
 namespace {
 
@@ -146,6 +148,17 @@ void report_measurement(const std::string& name, double value, const std::string
   std::ofstream(FFL_REPORT_PATH, std::ios::app) << name << " = " << value << (detail.empty() ? "" : "  (" + detail + ")")
                                                 << "\n";
 #endif
+}
+
+std::optional<Capture> captured(const std::string& script_text) {
+  const ParseResult parsed = parse_script(script_text, "random.glc");
+  if (parsed.error) return std::nullopt;
+  Context ctx;
+  Capture capture;
+  CaptureListener listener(capture);
+  ctx.set_vertex_listener(&listener);
+  if (replay(parsed.script, ctx).error) return std::nullopt;
+  return capture;
 }
 
 }  // namespace ffl::test

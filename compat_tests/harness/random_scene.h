@@ -3,7 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+
+#include "ffl/capture.h"
 
 namespace ffl::test {
 
@@ -19,6 +22,10 @@ struct RandomSceneOptions {
 
 // The same seed always gives the same text.
 std::string random_scene(std::uint64_t seed, const RandomSceneOptions& options = {});
+
+// The script text replayed into a fresh Context, with every vertex captured under the state it
+// is lit with; nullopt when the text does not parse or replay.
+std::optional<Capture> captured(const std::string& script_text);
 
 // Appends "name value" to the measurement log that `./run test` prints after ctest.
 void report_measurement(const std::string& name, double value, const std::string& detail = "");

@@ -27,16 +27,11 @@ struct Scene {
 Scene scene_for(std::uint64_t seed, int vertices = 64) {
   test::RandomSceneOptions options;
   options.vertices = vertices;
-  const ParseResult parsed = parse_script(test::random_scene(seed, options), "random.glc");
-  REQUIRE_FALSE(parsed.error);
-  Context ctx;
-  Capture capture;
-  CaptureListener listener(capture);
-  ctx.set_vertex_listener(&listener);
-  REQUIRE_FALSE(replay(parsed.script, ctx).error);
-  Scene s{capture.states.front(), capture.vertices.front().modelview, {}, {}, {}, 0};
+  const std::optional<Capture> capture = test::captured(test::random_scene(seed, options));
+  REQUIRE(capture);
+  Scene s{capture->states.front(), capture->vertices.front().modelview, {}, {}, {}, 0};
   s.state.normalize = true;
-  for (const CapturedVertex& v : capture.vertices) {
+  for (const CapturedVertex& v : capture->vertices) {
     s.positions.insert(s.positions.end(), {v.position.x, v.position.y, v.position.z, v.position.w});
     s.normals.insert(s.normals.end(), {v.normal.x, v.normal.y, v.normal.z});
     s.colors.insert(s.colors.end(), {v.color.r, v.color.g, v.color.b, v.color.a});

@@ -10,8 +10,6 @@
 #include <vector>
 
 #include "ffl/batch.h"
-#include "ffl/capture.h"
-#include "ffl/script.h"
 #include "harness/random_scene.h"
 
 namespace {
@@ -41,15 +39,10 @@ struct Drawn {
 Drawn random_drawn(std::uint64_t seed) {
   test::RandomSceneOptions options;
   options.vertices = 30;
-  const ParseResult parsed = parse_script(test::random_scene(seed, options), "random.glc");
-  REQUIRE_FALSE(parsed.error);
-  Context ctx;
-  Capture capture;
-  CaptureListener listener(capture);
-  ctx.set_vertex_listener(&listener);
-  REQUIRE_FALSE(replay(parsed.script, ctx).error);
-  Drawn d{capture.states.front(), capture.vertices.front().modelview, {}, {}, {}};
-  for (const CapturedVertex& v : capture.vertices) {
+  const std::optional<Capture> capture = test::captured(test::random_scene(seed, options));
+  REQUIRE(capture);
+  Drawn d{capture->states.front(), capture->vertices.front().modelview, {}, {}, {}};
+  for (const CapturedVertex& v : capture->vertices) {
     d.positions.insert(d.positions.end(), {v.position.x, v.position.y, v.position.z, v.position.w});
     d.normals.insert(d.normals.end(), {v.normal.x, v.normal.y, v.normal.z});
     d.colors.insert(d.colors.end(), {v.color.r, v.color.g, v.color.b, v.color.a});

@@ -274,13 +274,9 @@ TEST_CASE("the float path stays within 1e-5 of long double on random scenes", "[
   double worst = 0;
   std::uint64_t worst_seed = 0;
   for (std::uint64_t seed = 1; seed <= 2000; ++seed) {
-    const ParseResult parsed = parse_script(test::random_scene(seed), "random.glc");
-    REQUIRE_FALSE(parsed.error);
-    Context ctx;
-    Capture capture;
-    CaptureListener listener(capture);
-    ctx.set_vertex_listener(&listener);
-    REQUIRE_FALSE(replay(parsed.script, ctx).error);
+    const std::optional<Capture> captured = test::captured(test::random_scene(seed));
+    REQUIRE(captured);
+    const Capture& capture = *captured;
     for (const CapturedVertex& v : capture.vertices) {
       VertexInput<float> f{v.position, v.normal, v.color, v.modelview};
       VertexInput<long double> l{Vec4<long double>(v.position), Vec3<long double>(v.normal),
