@@ -14,17 +14,33 @@
 
 namespace {
 // Allocations made on this thread. The whole test binary's operator new counts into it; nothing
-// else changes (malloc and free underneath, as the default does).
+// else changes (malloc and free underneath, as the default does). Every form but the aligned
+// ones is replaced, so that no block is allocated by one allocator and freed by another (which
+// AddressSanitizer, whose own operator new would otherwise serve the forms left out, reports).
 thread_local std::size_t g_allocations = 0;
+
+void* counted_malloc(std::size_t size) noexcept {
+  ++g_allocations;
+  return std::malloc(size ? size : 1);
+}
 }  // namespace
 
 void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
+  if (void* p = counted_malloc(size)) return p;
   throw std::bad_alloc();
 }
+void* operator new[](std::size_t size) {
+  if (void* p = counted_malloc(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_malloc(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_malloc(size); }
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 using namespace ffl;
 
