@@ -1,5 +1,5 @@
 // Small draws with state changes between them, timed in OSMesa's fixed function.
-#include "draws.h"
+#include "render/draws.h"
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "osmesa_reference.h"
-#include "osmesa_throughput.h"
-#include "timing.h"
+#include "render/osmesa_reference.h"
+#include "render/osmesa_throughput.h"
+#include "render/timing.h"
 
 namespace ffl {
 

@@ -1,5 +1,5 @@
 // Reference back end: OSMesa context and per-vertex feedback (DESIGN.md section 3).
-#include "osmesa_reference.h"
+#include "render/osmesa_reference.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>

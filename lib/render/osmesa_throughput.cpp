@@ -1,5 +1,5 @@
 // Reference back end: llvmpipe's fixed-function vertex stage timed in isolation.
-#include "osmesa_throughput.h"
+#include "render/osmesa_throughput.h"
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "osmesa_reference.h"
-#include "timing.h"
+#include "render/osmesa_reference.h"
+#include "render/timing.h"
 
 namespace ffl {
 

@@ -1,5 +1,5 @@
 // Rendering back end: fixed function through OSMesa, generated GLSL through OSMesa or EGL.
-#include "render.h"
+#include "render/render.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
@@ -22,9 +22,9 @@
 
 #include "ffl/capture.h"
 #include "ffl/cpu.h"
-#include "draws.h"
-#include "osmesa_reference.h"
-#include "timing.h"
+#include "render/draws.h"
+#include "render/osmesa_reference.h"
+#include "render/timing.h"
 
 namespace ffl {
 namespace {

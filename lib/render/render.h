@@ -16,7 +16,7 @@
 #include "ffl/capture.h"
 #include "ffl/glsl.h"
 #include "ffl/script.h"
-#include "shade.h"
+#include "render/shade.h"
 
 namespace ffl {
 

@@ -1,12 +1,12 @@
 // Per-vertex shading for both sides of the comparison (`ffl shade`, the [mesa] tests).
-#include "shade.h"
+#include "render/shade.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "ffl/batch.h"
 #include "ffl/context.h"
-#include "osmesa_reference.h"
+#include "render/osmesa_reference.h"
 
 namespace ffl {
 namespace {
