@@ -601,6 +601,34 @@ ShadeRun shade_glsl_per_fragment(const Script& script, const GlslRenderOptions& 
       });
 }
 
+namespace {
+
+// One buffer of `count` vertices' positions (xyz), normals and optional RGBA colours, as
+// separate arrays, bound to the generated programs' attributes in a new vertex array (`vao`).
+GLuint attribute_buffer(GlFunctions& gl, std::size_t count, const float* positions, const float* normals,
+                        const float* colors, GLuint& vao) {
+  GLuint vbo = 0;
+  gl.GenVertexArrays(1, &vao);
+  gl.BindVertexArray(vao);
+  gl.GenBuffers(1, &vbo);
+  gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+  std::vector<float> data(positions, positions + 3 * count);
+  data.insert(data.end(), normals, normals + 3 * count);
+  if (colors) data.insert(data.end(), colors, colors + 4 * count);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+  gl.VertexAttribPointer(GlslAttributes::kPosition, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  gl.VertexAttribPointer(GlslAttributes::kNormal, 3, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<void*>(count * 3 * sizeof(float)));
+  gl.EnableVertexAttribArray(GlslAttributes::kPosition);
+  gl.EnableVertexAttribArray(GlslAttributes::kNormal);
+  if (colors) {
+    gl.VertexAttribPointer(GlslAttributes::kColor, 4, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<void*>(count * 6 * sizeof(float)));
+    gl.EnableVertexAttribArray(GlslAttributes::kColor);
+  }
+  return vbo;
+}
+
+}  // namespace
+
 GlslThroughput glsl_throughput(LightingMode mode, const LightingState& state, const glm::mat4& modelview,
                                std::size_t count, const float* positions, const float* normals, const float* colors,
                                int repetitions, int size) {
@@ -648,24 +676,8 @@ GlslThroughput glsl_throughput(LightingMode mode, const LightingState& state, co
       uniforms.modelview_projection = glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0), glm::vec4(0, 0, 0, 1));
     }
     upload_uniforms(gl.uniform_table(), program, generated, uniforms);
-    GLuint vao = 0, vbo = 0;
-    gl.GenVertexArrays(1, &vao);
-    gl.BindVertexArray(vao);
-    gl.GenBuffers(1, &vbo);
-    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
-    const std::size_t n_off = n * 3 * sizeof(float), c_off = n * 6 * sizeof(float);
-    std::vector<float> data(p, p + 3 * n);
-    data.insert(data.end(), nrm, nrm + 3 * n);
-    if (col) data.insert(data.end(), col, col + 4 * n);
-    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
-    gl.VertexAttribPointer(GlslAttributes::kPosition, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    gl.VertexAttribPointer(GlslAttributes::kNormal, 3, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<void*>(n_off));
-    gl.EnableVertexAttribArray(GlslAttributes::kPosition);
-    gl.EnableVertexAttribArray(GlslAttributes::kNormal);
-    if (col) {
-      gl.VertexAttribPointer(GlslAttributes::kColor, 4, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<void*>(c_off));
-      gl.EnableVertexAttribArray(GlslAttributes::kColor);
-    }
+    GLuint vao = 0;
+    const GLuint vbo = attribute_buffer(gl, n, p, nrm, col, vao);
     auto draw = [&] {
       gl.DrawArrays(mode == LightingMode::PerVertex ? GL_POINTS : GL_TRIANGLES, 0, static_cast<GLsizei>(n));
       gl.Finish();
@@ -710,31 +722,15 @@ DrawsTiming glsl_draws_throughput(const std::vector<LightingState>& states, cons
     const auto t0 = std::chrono::steady_clock::now();
     for (const LightingState& state : states) {
       go.max_lights = static_cast<int>(state.lights.size());
-      Built& b = programs[make_key(state).words()];
+      const ShadingKey key = make_key(state);
+      Built& b = programs[key.words()];
       if (b.program) continue;
-      b.generated = generate_glsl(make_key(state), go);
+      b.generated = generate_glsl(key, go);
       b.program = build_program(gl, b.generated, false, error);
       if (!error.empty()) return error;
     }
-    GLuint vao = 0, vbo = 0;
-    gl.GenVertexArrays(1, &vao);
-    gl.BindVertexArray(vao);
-    gl.GenBuffers(1, &vbo);
-    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
-    std::vector<float> data(positions, positions + 3 * count);
-    data.insert(data.end(), normals, normals + 3 * count);
-    if (colors) data.insert(data.end(), colors, colors + 4 * count);
-    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
-    gl.VertexAttribPointer(GlslAttributes::kPosition, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    gl.VertexAttribPointer(GlslAttributes::kNormal, 3, GL_FLOAT, GL_FALSE, 0,
-                           reinterpret_cast<void*>(count * 3 * sizeof(float)));
-    gl.EnableVertexAttribArray(GlslAttributes::kPosition);
-    gl.EnableVertexAttribArray(GlslAttributes::kNormal);
-    if (colors) {
-      gl.VertexAttribPointer(GlslAttributes::kColor, 4, GL_FLOAT, GL_FALSE, 0,
-                             reinterpret_cast<void*>(count * 6 * sizeof(float)));
-      gl.EnableVertexAttribArray(GlslAttributes::kColor);
-    }
+    GLuint vao = 0;
+    const GLuint vbo = attribute_buffer(gl, count, positions, normals, colors, vao);
     gl.Enable(GL_RASTERIZER_DISCARD);
     // Per draw: the key, its program (a switch where it differs from the last), the uniforms.
     auto frame = [&] {
