@@ -6,41 +6,16 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include <cstdlib>
-#include <vector>
-
-#include "render/osmesa_reference.h"
-#include "render/timing.h"
+#include "render/draws.h"
 
 namespace ffl {
 
 ThroughputResult osmesa_vertex_throughput(const Script& state_script, std::size_t count, const float* positions,
                                           const float* normals, const float* colors, int repetitions) {
-  ThroughputResult result;
-  // llvmpipe's vertex stage runs on the calling thread; keep its rasteriser threads out of it.
-  setenv("LP_NUM_THREADS", "1", 0);
-  OsmesaContext context;
-  if (!context.ok()) {
-    result.error = "could not create an OSMesa context";
-    return result;
-  }
-  FeedbackRecorder state_sink;  // forwards the state calls to GL as they are
-  const ReplayResult replayed = replay(state_script, state_sink);
-  if (replayed.error) {
-    result.error = replayed.error->format();
-    return result;
-  }
-  const unsigned vbo = vertex_array_buffer(count, positions, normals, colors);
-  glEnable(GL_RASTERIZER_DISCARD);
-  glDrawArrays(GL_POINTS, 0, 1024);  // compile the fixed-function program outside the timing
-  glFinish();
-  result.best_seconds = best_seconds_of(repetitions, [&] {
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
-    glFinish();
-  });
-  if (glGetError() != GL_NO_ERROR) result.error = "GL error while drawing";
-  glDeleteBuffers(1, &vbo);
-  return result;
+  // One draw of every vertex from a VBO, with no state change before it.
+  const DrawsTiming t = osmesa_draws_throughput(state_script, {Draw{{}, 0, count}}, count, positions, normals, colors,
+                                                false, repetitions);
+  return {t.best_seconds, t.error};
 }
 
 unsigned vertex_array_buffer(std::size_t count, const float* positions, const float* normals, const float* colors) {
