@@ -114,40 +114,32 @@ DrawConfig keys64(std::size_t vertices) {
   DrawConfig c{"keys64", "64 draws of up to 1,000 vertices, each with another key (1-8 lights of mixed kinds)", {}, {}, {}, {}};
   c.setup = {enable(gl::LIGHTING), materialfv(gl::SPECULAR, 0.6f, 0.6f, 0.6f), shininess(24)};
   const std::size_t per_draw = std::clamp<std::size_t>(vertices / 64, 1, 1000);
+  // Each candidate draw's changes are made on a Context, whose key decides whether it is new.
   std::set<std::vector<std::uint64_t>> keys;
-  LightingState state;
-  state.lighting = true;
-  state.front.specular = glm::vec4(0.6f, 0.6f, 0.6f, 1);
+  Context ctx;
+  for (const StateChange& s : c.setup) apply(s, ctx);
   for (std::uint32_t seed = 1; c.draws.size() < 64; ++seed) {
     std::mt19937 rng(seed);
     const int lights = 1 + int(rng() % 8);
     Draw d{{}, per_draw * c.draws.size(), per_draw};
     for (int j = 0; j < 8; ++j) {
-      state.lights[j] = Light{};
       if (j >= lights) {
         d.changes.push_back(disable(GLenum(gl::LIGHT0 + j)));
         continue;
       }
       const unsigned kind = rng() % 4;  // directional, positional, attenuated, spot
       const float a = 0.785398f * float(j);
-      const float w = kind == 0 ? 0.0f : 1.0f;
       d.changes.push_back(enable(GLenum(gl::LIGHT0 + j)));
       d.changes.push_back(lightfv(j, gl::DIFFUSE, 0.4f, 0.4f, 0.35f, 1));
       d.changes.push_back(lightfv(j, gl::SPECULAR, 0.5f, 0.5f, 0.5f, 1));
-      d.changes.push_back(lightfv(j, gl::POSITION, 2.5f * std::cos(a), 2.5f * std::sin(a), 1.5f, w));
+      d.changes.push_back(lightfv(j, gl::POSITION, 2.5f * std::cos(a), 2.5f * std::sin(a), 1.5f, kind == 0 ? 0.0f : 1.0f));
       d.changes.push_back(lightf(j, gl::LINEAR_ATTENUATION, kind >= 2 ? 0.3f : 0.0f));
       d.changes.push_back(lightf(j, gl::SPOT_CUTOFF, kind == 3 ? 45.0f : 180.0f));
       d.changes.push_back(lightfv(j, gl::SPOT_DIRECTION, -std::cos(a), -std::sin(a), -0.5f, 0));
       d.changes.push_back(lightf(j, gl::SPOT_EXPONENT, kind == 3 ? 8.0f : 0.0f));
-      Light& l = state.lights[j];
-      l.enabled = true;
-      l.diffuse = glm::vec4(0.4f, 0.4f, 0.35f, 1);
-      l.specular = glm::vec4(0.5f);
-      l.position.w = w;
-      l.linear_attenuation = kind >= 2 ? 0.3f : 0.0f;
-      l.spot_cutoff = kind == 3 ? 45.0f : 180.0f;
     }
-    if (keys.insert(make_key(state).words()).second) c.draws.push_back(std::move(d));
+    for (const StateChange& s : d.changes) apply(s, ctx);
+    if (keys.insert(make_key(ctx.state()).words()).second) c.draws.push_back(std::move(d));
   }
   random_vertices(per_draw * 64, c.positions, c.normals);
   return c;
