@@ -18,6 +18,7 @@ include(GNUInstallDirs)
 add_library(ffl
   lib/state/state.cpp
   lib/state/context.cpp
+  lib/state/display_lists.cpp
   lib/key/key.cpp
   lib/glsl/generator.cpp
   lib/glsl/uniforms.cpp
@@ -94,7 +95,7 @@ endif()
 # ffl's drop-in header (FFL_DROP_IN). Each writes PNGs into the directory it is given.
 option(FFL_BUILD_SAMPLES "Build the legacy sample programs both ways" ON)
 if(FFL_BUILD_SAMPLES AND FFL_BUILD_TOOLS)
-  set(FFL_SAMPLES directional_light materials color_material moving_light spotlights two_sided)
+  set(FFL_SAMPLES directional_light materials color_material moving_light spotlights two_sided gear_lists)
   foreach(sample ${FFL_SAMPLES})
     add_executable(sample_${sample}_osmesa samples/legacy/${sample}.c samples/legacy/geometry.c samples/legacy/main_osmesa.cpp)
     target_include_directories(sample_${sample}_osmesa PRIVATE samples/legacy)
@@ -129,6 +130,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/unit/test_batch_plans.cpp
     compat_tests/unit/test_threads.cpp
     compat_tests/unit/test_capi.cpp
+    compat_tests/unit/test_display_lists.cpp
     compat_tests/unit/test_stability.cpp
     compat_tests/glsl/test_glsl_generator.cpp
     compat_tests/glsl/test_glsl_mesa.cpp

@@ -19,13 +19,18 @@ extern "C" {
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
 typedef unsigned int GLbitfield;
+typedef void GLvoid;
 typedef signed char GLbyte;
 typedef short GLshort;
 typedef int GLint;
 typedef int GLsizei;
 typedef unsigned char GLubyte;
+typedef unsigned short GLushort;
+typedef unsigned int GLuint;
 typedef float GLfloat;
+typedef float GLclampf;
 typedef double GLdouble;
+typedef double GLclampd;
 
 /* GL's enum values for the calls below (GL 2.1's gl.h), unless <GL/gl.h> came first. */
 #ifndef GL_VERSION_1_1
@@ -114,6 +119,22 @@ typedef double GLdouble;
 #define GL_TRUE 1
 #define GL_FALSE 0
 #define GL_ACCUM_BUFFER_BIT 0x00000200
+#define GL_COMPILE 0x1300
+#define GL_COMPILE_AND_EXECUTE 0x1301
+#define GL_LIST_MODE 0x0B30
+#define GL_MAX_LIST_NESTING 0x0B31
+#define GL_LIST_BASE 0x0B32
+#define GL_LIST_INDEX 0x0B33
+#define GL_BYTE 0x1400
+#define GL_UNSIGNED_BYTE 0x1401
+#define GL_SHORT 0x1402
+#define GL_UNSIGNED_SHORT 0x1403
+#define GL_INT 0x1404
+#define GL_UNSIGNED_INT 0x1405
+#define GL_FLOAT 0x1406
+#define GL_2_BYTES 0x1407
+#define GL_3_BYTES 0x1408
+#define GL_4_BYTES 0x1409
 #endif
 
 typedef struct FflContext FflContext;
@@ -220,6 +241,18 @@ void fflClear(GLbitfield mask);
 GLenum fflGetError(void);
 void fflGetFloatv(GLenum pname, GLfloat* params);
 void fflGetIntegerv(GLenum pname, GLint* params);
+
+/* Display lists (GL 2.1 section 5.4). Every call above except the queries, fflGetError and
+ * the list management calls themselves can be compiled into a list; glCallList replays it
+ * under the state current then. Lists may call lists, 64 deep (GL_MAX_LIST_NESTING). */
+GLuint fflGenLists(GLsizei range);
+void fflNewList(GLuint list, GLenum mode);
+void fflEndList(void);
+void fflCallList(GLuint list);
+void fflCallLists(GLsizei n, GLenum type, const GLvoid* lists);
+void fflListBase(GLuint base);
+void fflDeleteLists(GLuint list, GLsizei range);
+GLboolean fflIsList(GLuint list);
 
 /* GLU and GLUT helpers, issued as the GL calls they make. */
 void fflgluPerspective(GLdouble fovy, GLdouble aspect, GLdouble z_near, GLdouble z_far);

@@ -12,6 +12,7 @@ namespace ffl {
 using GLenum = std::uint32_t;
 using GLboolean = std::uint8_t;
 using GLint = std::int32_t;
+using GLuint = std::uint32_t;
 using GLsizei = std::int32_t;
 using GLfloat = float;
 using GLdouble = double;
@@ -118,11 +119,35 @@ inline constexpr GLenum MAX_PROJECTION_STACK_DEPTH = 0x0D38;
 inline constexpr GLenum MAX_TEXTURE_STACK_DEPTH = 0x0D39;
 inline constexpr GLenum VIEWPORT = 0x0BA2;
 
+// Display lists (GL 2.1 section 5.4) and the types glCallLists reads
+inline constexpr GLenum COMPILE = 0x1300;
+inline constexpr GLenum COMPILE_AND_EXECUTE = 0x1301;
+inline constexpr GLenum LIST_MODE = 0x0B30;
+inline constexpr GLenum MAX_LIST_NESTING = 0x0B31;
+inline constexpr GLenum LIST_BASE = 0x0B32;
+inline constexpr GLenum LIST_INDEX = 0x0B33;
+inline constexpr GLenum BYTE = 0x1400;
+inline constexpr GLenum UNSIGNED_BYTE = 0x1401;
+inline constexpr GLenum SHORT = 0x1402;
+inline constexpr GLenum UNSIGNED_SHORT = 0x1403;
+inline constexpr GLenum INT = 0x1404;
+inline constexpr GLenum UNSIGNED_INT = 0x1405;
+inline constexpr GLenum FLOAT = 0x1406;
+inline constexpr GLenum TWO_BYTES = 0x1407;    // GL_2_BYTES
+inline constexpr GLenum THREE_BYTES = 0x1408;  // GL_3_BYTES
+inline constexpr GLenum FOUR_BYTES = 0x1409;   // GL_4_BYTES
+
 // glClear bits
 inline constexpr GLbitfield DEPTH_BUFFER_BIT = 0x0100;
 inline constexpr GLbitfield STENCIL_BUFFER_BIT = 0x0400;
 inline constexpr GLbitfield COLOR_BUFFER_BIT = 0x4000;
 }  // namespace gl
+
+// How many values glLight, glMaterial and glLightModel read for `pname`; 0 for a name they
+// do not take.
+int light_param_count(GLenum pname);
+int material_param_count(GLenum pname);
+int light_model_param_count(GLenum pname);
 
 // Name <-> value lookups for call scripts and messages ("GL_LIGHT3", "GL_INVALID_VALUE").
 // GL_LIGHTi is accepted for any i in 0..4095.

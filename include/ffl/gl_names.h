@@ -91,6 +91,14 @@
 #define glGetError fflGetError
 #define glGetFloatv fflGetFloatv
 #define glGetIntegerv fflGetIntegerv
+#define glGenLists fflGenLists
+#define glNewList fflNewList
+#define glEndList fflEndList
+#define glCallList fflCallList
+#define glCallLists fflCallLists
+#define glListBase fflListBase
+#define glDeleteLists fflDeleteLists
+#define glIsList fflIsList
 #define gluPerspective fflgluPerspective
 #define gluLookAt fflgluLookAt
 #define glutSolidSphere fflglutSolidSphere

@@ -10,6 +10,7 @@
 #include "ffl/capture.h"
 #include "ffl/context.h"
 #include "ffl/cpu.h"
+#include "ffl/display_lists.h"
 #include "ffl/glu.h"
 
 struct FflContext {
@@ -17,6 +18,7 @@ struct FflContext {
     context.set_vertex_listener(&listener);
   }
   ffl::Context context;
+  ffl::DisplayListApi gl{context};  // every GL call goes through here, so any can be compiled into a list
   ffl::Capture capture;
   ffl::CaptureListener listener;
 };
@@ -25,7 +27,13 @@ namespace {
 
 thread_local FflContext* g_current = nullptr;
 
-// Runs `f` on the current context; without one, does nothing.
+// Runs `f` on the current context's GL calls (through its display lists); without one, does
+// nothing.
+template <class F>
+void with_gl(F f) {
+  if (g_current) f(g_current->gl);
+}
+// The same for the queries, which GL never compiles into a list.
 template <class F>
 void with_context(F f) {
   if (g_current) f(g_current->context);
@@ -38,20 +46,20 @@ R query(F f, R none) {
 
 // A pointer GL would read: null is GL_INVALID_VALUE here, where GL would crash.
 template <class T>
-bool readable(ffl::Context& c, const T* p) {
+bool readable(ffl::DisplayListApi& c, const T* p) {
   if (!p) c.record_error(ffl::gl::INVALID_VALUE);
   return p != nullptr;
 }
 
 // GLUT tessellation counts, bounded as in call scripts so that no call can exhaust memory.
-bool tessellation_ok(ffl::Context& c, GLint a, GLint b) {
+bool tessellation_ok(ffl::DisplayListApi& c, GLint a, GLint b) {
   const bool ok = a >= 0 && b >= 0 && a <= 4096 && b <= 4096;
   if (!ok) c.record_error(ffl::gl::INVALID_VALUE);
   return ok;
 }
 
 template <class T>
-void load_transposed(ffl::Context& c, const T* m, bool multiply) {
+void load_transposed(ffl::DisplayListApi& c, const T* m, bool multiply) {
   if (!readable(c, m)) return;
   glm::dmat4 t;
   for (int r = 0; r < 4; ++r)
@@ -105,120 +113,137 @@ size_t fflLightCaptured(GLfloat* front, GLfloat* back, GLfloat* front_secondary,
   return n;
 }
 
-void fflEnable(GLenum cap) { with_context([&](ffl::Context& c) { c.Enable(cap); }); }
-void fflDisable(GLenum cap) { with_context([&](ffl::Context& c) { c.Disable(cap); }); }
+void fflEnable(GLenum cap) { with_gl([&](ffl::DisplayListApi& c) { c.Enable(cap); }); }
+void fflDisable(GLenum cap) { with_gl([&](ffl::DisplayListApi& c) { c.Disable(cap); }); }
 GLboolean fflIsEnabled(GLenum cap) { return query([&](ffl::Context& c) { return c.IsEnabled(cap); }, GLboolean(0)); }
 
-void fflLightf(GLenum l, GLenum p, GLfloat v) { with_context([&](ffl::Context& c) { c.Lightf(l, p, v); }); }
-void fflLighti(GLenum l, GLenum p, GLint v) { with_context([&](ffl::Context& c) { c.Lighti(l, p, v); }); }
-void fflLightfv(GLenum l, GLenum p, const GLfloat* v) { with_context([&](ffl::Context& c) { c.Lightfv(l, p, v); }); }
-void fflLightiv(GLenum l, GLenum p, const GLint* v) { with_context([&](ffl::Context& c) { c.Lightiv(l, p, v); }); }
+void fflLightf(GLenum l, GLenum p, GLfloat v) { with_gl([&](ffl::DisplayListApi& c) { c.Lightf(l, p, v); }); }
+void fflLighti(GLenum l, GLenum p, GLint v) { with_gl([&](ffl::DisplayListApi& c) { c.Lighti(l, p, v); }); }
+void fflLightfv(GLenum l, GLenum p, const GLfloat* v) { with_gl([&](ffl::DisplayListApi& c) { c.Lightfv(l, p, v); }); }
+void fflLightiv(GLenum l, GLenum p, const GLint* v) { with_gl([&](ffl::DisplayListApi& c) { c.Lightiv(l, p, v); }); }
 void fflGetLightfv(GLenum l, GLenum p, GLfloat* v) { with_context([&](ffl::Context& c) { c.GetLightfv(l, p, v); }); }
 void fflGetLightiv(GLenum l, GLenum p, GLint* v) { with_context([&](ffl::Context& c) { c.GetLightiv(l, p, v); }); }
-void fflMaterialf(GLenum f, GLenum p, GLfloat v) { with_context([&](ffl::Context& c) { c.Materialf(f, p, v); }); }
-void fflMateriali(GLenum f, GLenum p, GLint v) { with_context([&](ffl::Context& c) { c.Materiali(f, p, v); }); }
-void fflMaterialfv(GLenum f, GLenum p, const GLfloat* v) { with_context([&](ffl::Context& c) { c.Materialfv(f, p, v); }); }
-void fflMaterialiv(GLenum f, GLenum p, const GLint* v) { with_context([&](ffl::Context& c) { c.Materialiv(f, p, v); }); }
+void fflMaterialf(GLenum f, GLenum p, GLfloat v) { with_gl([&](ffl::DisplayListApi& c) { c.Materialf(f, p, v); }); }
+void fflMateriali(GLenum f, GLenum p, GLint v) { with_gl([&](ffl::DisplayListApi& c) { c.Materiali(f, p, v); }); }
+void fflMaterialfv(GLenum f, GLenum p, const GLfloat* v) { with_gl([&](ffl::DisplayListApi& c) { c.Materialfv(f, p, v); }); }
+void fflMaterialiv(GLenum f, GLenum p, const GLint* v) { with_gl([&](ffl::DisplayListApi& c) { c.Materialiv(f, p, v); }); }
 void fflGetMaterialfv(GLenum f, GLenum p, GLfloat* v) { with_context([&](ffl::Context& c) { c.GetMaterialfv(f, p, v); }); }
 void fflGetMaterialiv(GLenum f, GLenum p, GLint* v) { with_context([&](ffl::Context& c) { c.GetMaterialiv(f, p, v); }); }
-void fflLightModelf(GLenum p, GLfloat v) { with_context([&](ffl::Context& c) { c.LightModelf(p, v); }); }
-void fflLightModeli(GLenum p, GLint v) { with_context([&](ffl::Context& c) { c.LightModeli(p, v); }); }
-void fflLightModelfv(GLenum p, const GLfloat* v) { with_context([&](ffl::Context& c) { c.LightModelfv(p, v); }); }
-void fflLightModeliv(GLenum p, const GLint* v) { with_context([&](ffl::Context& c) { c.LightModeliv(p, v); }); }
-void fflColorMaterial(GLenum f, GLenum m) { with_context([&](ffl::Context& c) { c.ColorMaterial(f, m); }); }
-void fflShadeModel(GLenum m) { with_context([&](ffl::Context& c) { c.ShadeModel(m); }); }
-void fflFrontFace(GLenum m) { with_context([&](ffl::Context& c) { c.FrontFace(m); }); }
+void fflLightModelf(GLenum p, GLfloat v) { with_gl([&](ffl::DisplayListApi& c) { c.LightModelf(p, v); }); }
+void fflLightModeli(GLenum p, GLint v) { with_gl([&](ffl::DisplayListApi& c) { c.LightModeli(p, v); }); }
+void fflLightModelfv(GLenum p, const GLfloat* v) { with_gl([&](ffl::DisplayListApi& c) { c.LightModelfv(p, v); }); }
+void fflLightModeliv(GLenum p, const GLint* v) { with_gl([&](ffl::DisplayListApi& c) { c.LightModeliv(p, v); }); }
+void fflColorMaterial(GLenum f, GLenum m) { with_gl([&](ffl::DisplayListApi& c) { c.ColorMaterial(f, m); }); }
+void fflShadeModel(GLenum m) { with_gl([&](ffl::DisplayListApi& c) { c.ShadeModel(m); }); }
+void fflFrontFace(GLenum m) { with_gl([&](ffl::DisplayListApi& c) { c.FrontFace(m); }); }
 
-void fflMatrixMode(GLenum m) { with_context([&](ffl::Context& c) { c.MatrixMode(m); }); }
-void fflLoadIdentity(void) { with_context([&](ffl::Context& c) { c.LoadIdentity(); }); }
-void fflLoadMatrixf(const GLfloat* m) { with_context([&](ffl::Context& c) { c.LoadMatrixf(m); }); }
-void fflLoadMatrixd(const GLdouble* m) { with_context([&](ffl::Context& c) { c.LoadMatrixd(m); }); }
-void fflMultMatrixf(const GLfloat* m) { with_context([&](ffl::Context& c) { c.MultMatrixf(m); }); }
-void fflMultMatrixd(const GLdouble* m) { with_context([&](ffl::Context& c) { c.MultMatrixd(m); }); }
-void fflLoadTransposeMatrixf(const GLfloat* m) { with_context([&](ffl::Context& c) { load_transposed(c, m, false); }); }
-void fflLoadTransposeMatrixd(const GLdouble* m) { with_context([&](ffl::Context& c) { load_transposed(c, m, false); }); }
-void fflMultTransposeMatrixf(const GLfloat* m) { with_context([&](ffl::Context& c) { load_transposed(c, m, true); }); }
-void fflMultTransposeMatrixd(const GLdouble* m) { with_context([&](ffl::Context& c) { load_transposed(c, m, true); }); }
-void fflPushMatrix(void) { with_context([&](ffl::Context& c) { c.PushMatrix(); }); }
-void fflPopMatrix(void) { with_context([&](ffl::Context& c) { c.PopMatrix(); }); }
-void fflTranslatef(GLfloat x, GLfloat y, GLfloat z) { with_context([&](ffl::Context& c) { c.Translatef(x, y, z); }); }
-void fflTranslated(GLdouble x, GLdouble y, GLdouble z) { with_context([&](ffl::Context& c) { c.Translated(x, y, z); }); }
-void fflRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { with_context([&](ffl::Context& c) { c.Rotatef(a, x, y, z); }); }
-void fflRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) { with_context([&](ffl::Context& c) { c.Rotated(a, x, y, z); }); }
-void fflScalef(GLfloat x, GLfloat y, GLfloat z) { with_context([&](ffl::Context& c) { c.Scalef(x, y, z); }); }
-void fflScaled(GLdouble x, GLdouble y, GLdouble z) { with_context([&](ffl::Context& c) { c.Scaled(x, y, z); }); }
+void fflMatrixMode(GLenum m) { with_gl([&](ffl::DisplayListApi& c) { c.MatrixMode(m); }); }
+void fflLoadIdentity(void) { with_gl([&](ffl::DisplayListApi& c) { c.LoadIdentity(); }); }
+void fflLoadMatrixf(const GLfloat* m) { with_gl([&](ffl::DisplayListApi& c) { c.LoadMatrixf(m); }); }
+void fflLoadMatrixd(const GLdouble* m) { with_gl([&](ffl::DisplayListApi& c) { c.LoadMatrixd(m); }); }
+void fflMultMatrixf(const GLfloat* m) { with_gl([&](ffl::DisplayListApi& c) { c.MultMatrixf(m); }); }
+void fflMultMatrixd(const GLdouble* m) { with_gl([&](ffl::DisplayListApi& c) { c.MultMatrixd(m); }); }
+void fflLoadTransposeMatrixf(const GLfloat* m) { with_gl([&](ffl::DisplayListApi& c) { load_transposed(c, m, false); }); }
+void fflLoadTransposeMatrixd(const GLdouble* m) { with_gl([&](ffl::DisplayListApi& c) { load_transposed(c, m, false); }); }
+void fflMultTransposeMatrixf(const GLfloat* m) { with_gl([&](ffl::DisplayListApi& c) { load_transposed(c, m, true); }); }
+void fflMultTransposeMatrixd(const GLdouble* m) { with_gl([&](ffl::DisplayListApi& c) { load_transposed(c, m, true); }); }
+void fflPushMatrix(void) { with_gl([&](ffl::DisplayListApi& c) { c.PushMatrix(); }); }
+void fflPopMatrix(void) { with_gl([&](ffl::DisplayListApi& c) { c.PopMatrix(); }); }
+void fflTranslatef(GLfloat x, GLfloat y, GLfloat z) { with_gl([&](ffl::DisplayListApi& c) { c.Translatef(x, y, z); }); }
+void fflTranslated(GLdouble x, GLdouble y, GLdouble z) { with_gl([&](ffl::DisplayListApi& c) { c.Translatef(GLfloat(x), GLfloat(y), GLfloat(z)); }); }
+void fflRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { with_gl([&](ffl::DisplayListApi& c) { c.Rotatef(a, x, y, z); }); }
+void fflRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) { with_gl([&](ffl::DisplayListApi& c) { c.Rotatef(GLfloat(a), GLfloat(x), GLfloat(y), GLfloat(z)); }); }
+void fflScalef(GLfloat x, GLfloat y, GLfloat z) { with_gl([&](ffl::DisplayListApi& c) { c.Scalef(x, y, z); }); }
+void fflScaled(GLdouble x, GLdouble y, GLdouble z) { with_gl([&](ffl::DisplayListApi& c) { c.Scalef(GLfloat(x), GLfloat(y), GLfloat(z)); }); }
 void fflFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
-  with_context([&](ffl::Context& c) { c.Frustum(l, r, b, t, n, f); });
+  with_gl([&](ffl::DisplayListApi& c) { c.Frustum(l, r, b, t, n, f); });
 }
 void fflOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
-  with_context([&](ffl::Context& c) { c.Ortho(l, r, b, t, n, f); });
+  with_gl([&](ffl::DisplayListApi& c) { c.Ortho(l, r, b, t, n, f); });
 }
 
-void fflBegin(GLenum mode) { with_context([&](ffl::Context& c) { c.Begin(mode); }); }
-void fflEnd(void) { with_context([&](ffl::Context& c) { c.End(); }); }
-void fflVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { with_context([&](ffl::Context& c) { c.Vertex4f(x, y, z, w); }); }
+void fflBegin(GLenum mode) { with_gl([&](ffl::DisplayListApi& c) { c.Begin(mode); }); }
+void fflEnd(void) { with_gl([&](ffl::DisplayListApi& c) { c.End(); }); }
+void fflVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { with_gl([&](ffl::DisplayListApi& c) { c.Vertex4f(x, y, z, w); }); }
 void fflVertex2f(GLfloat x, GLfloat y) { fflVertex4f(x, y, 0, 1); }
 void fflVertex3f(GLfloat x, GLfloat y, GLfloat z) { fflVertex4f(x, y, z, 1); }
 void fflVertex2d(GLdouble x, GLdouble y) { fflVertex4f(GLfloat(x), GLfloat(y), 0, 1); }
 void fflVertex3d(GLdouble x, GLdouble y, GLdouble z) { fflVertex4f(GLfloat(x), GLfloat(y), GLfloat(z), 1); }
 void fflVertex4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w) { fflVertex4f(GLfloat(x), GLfloat(y), GLfloat(z), GLfloat(w)); }
-void fflVertex2fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(v[0], v[1], 0, 1); }); }
-void fflVertex3fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(v[0], v[1], v[2], 1); }); }
-void fflVertex4fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(v[0], v[1], v[2], v[3]); }); }
-void fflVertex2dv(const GLdouble* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), 0, 1); }); }
+void fflVertex2fv(const GLfloat* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(v[0], v[1], 0, 1); }); }
+void fflVertex3fv(const GLfloat* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(v[0], v[1], v[2], 1); }); }
+void fflVertex4fv(const GLfloat* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(v[0], v[1], v[2], v[3]); }); }
+void fflVertex2dv(const GLdouble* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), 0, 1); }); }
 void fflVertex3dv(const GLdouble* v) {
-  with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), 1); });
+  with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), 1); });
 }
 void fflVertex4dv(const GLdouble* v) {
-  with_context([&](ffl::Context& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), GLfloat(v[3])); });
+  with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), GLfloat(v[3])); });
 }
-void fflNormal3f(GLfloat x, GLfloat y, GLfloat z) { with_context([&](ffl::Context& c) { c.Normal3f(x, y, z); }); }
+void fflNormal3f(GLfloat x, GLfloat y, GLfloat z) { with_gl([&](ffl::DisplayListApi& c) { c.Normal3f(x, y, z); }); }
 void fflNormal3d(GLdouble x, GLdouble y, GLdouble z) { fflNormal3f(GLfloat(x), GLfloat(y), GLfloat(z)); }
 void fflNormal3b(GLbyte x, GLbyte y, GLbyte z) { fflNormal3f(ffl::signed_to_float(x, 8), ffl::signed_to_float(y, 8), ffl::signed_to_float(z, 8)); }
 void fflNormal3s(GLshort x, GLshort y, GLshort z) { fflNormal3f(ffl::signed_to_float(x, 16), ffl::signed_to_float(y, 16), ffl::signed_to_float(z, 16)); }
 void fflNormal3i(GLint x, GLint y, GLint z) { fflNormal3f(ffl::signed_to_float(x, 32), ffl::signed_to_float(y, 32), ffl::signed_to_float(z, 32)); }
-void fflNormal3fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Normal3f(v[0], v[1], v[2]); }); }
-void fflNormal3dv(const GLdouble* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Normal3f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2])); }); }
-void fflNormal3bv(const GLbyte* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflNormal3b(v[0], v[1], v[2]); }); }
-void fflNormal3sv(const GLshort* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflNormal3s(v[0], v[1], v[2]); }); }
-void fflNormal3iv(const GLint* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflNormal3i(v[0], v[1], v[2]); }); }
-void fflColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { with_context([&](ffl::Context& c) { c.Color4f(r, g, b, a); }); }
+void fflNormal3fv(const GLfloat* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Normal3f(v[0], v[1], v[2]); }); }
+void fflNormal3dv(const GLdouble* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Normal3f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2])); }); }
+void fflNormal3bv(const GLbyte* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflNormal3b(v[0], v[1], v[2]); }); }
+void fflNormal3sv(const GLshort* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflNormal3s(v[0], v[1], v[2]); }); }
+void fflNormal3iv(const GLint* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflNormal3i(v[0], v[1], v[2]); }); }
+void fflColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { with_gl([&](ffl::DisplayListApi& c) { c.Color4f(r, g, b, a); }); }
 void fflColor3f(GLfloat r, GLfloat g, GLfloat b) { fflColor4f(r, g, b, 1); }
 void fflColor3d(GLdouble r, GLdouble g, GLdouble b) { fflColor4f(GLfloat(r), GLfloat(g), GLfloat(b), 1); }
 void fflColor4d(GLdouble r, GLdouble g, GLdouble b, GLdouble a) { fflColor4f(GLfloat(r), GLfloat(g), GLfloat(b), GLfloat(a)); }
 void fflColor3ub(GLubyte r, GLubyte g, GLubyte b) { fflColor4f(ub(r), ub(g), ub(b), 1); }
 void fflColor4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) { fflColor4f(ub(r), ub(g), ub(b), ub(a)); }
-void fflColor3fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Color4f(v[0], v[1], v[2], 1); }); }
-void fflColor4fv(const GLfloat* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) c.Color4f(v[0], v[1], v[2], v[3]); }); }
-void fflColor3dv(const GLdouble* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflColor3d(v[0], v[1], v[2]); }); }
-void fflColor4dv(const GLdouble* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflColor4d(v[0], v[1], v[2], v[3]); }); }
-void fflColor3ubv(const GLubyte* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflColor3ub(v[0], v[1], v[2]); }); }
-void fflColor4ubv(const GLubyte* v) { with_context([&](ffl::Context& c) { if (readable(c, v)) fflColor4ub(v[0], v[1], v[2], v[3]); }); }
+void fflColor3fv(const GLfloat* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(v[0], v[1], v[2], 1); }); }
+void fflColor4fv(const GLfloat* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(v[0], v[1], v[2], v[3]); }); }
+void fflColor3dv(const GLdouble* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflColor3d(v[0], v[1], v[2]); }); }
+void fflColor4dv(const GLdouble* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflColor4d(v[0], v[1], v[2], v[3]); }); }
+void fflColor3ubv(const GLubyte* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflColor3ub(v[0], v[1], v[2]); }); }
+void fflColor4ubv(const GLubyte* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflColor4ub(v[0], v[1], v[2], v[3]); }); }
 
-void fflViewport(GLint x, GLint y, GLsizei w, GLsizei h) { with_context([&](ffl::Context& c) { c.Viewport(x, y, w, h); }); }
-void fflClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { with_context([&](ffl::Context& c) { c.ClearColor(r, g, b, a); }); }
-void fflClear(GLbitfield mask) { with_context([&](ffl::Context& c) { c.Clear(mask); }); }
-GLenum fflGetError(void) { return query([&](ffl::Context& c) { return c.GetError(); }, GLenum(0)); }
-void fflGetFloatv(GLenum p, GLfloat* v) { with_context([&](ffl::Context& c) { c.GetFloatv(p, v); }); }
-void fflGetIntegerv(GLenum p, GLint* v) { with_context([&](ffl::Context& c) { c.GetIntegerv(p, v); }); }
+void fflViewport(GLint x, GLint y, GLsizei w, GLsizei h) { with_gl([&](ffl::DisplayListApi& c) { c.Viewport(x, y, w, h); }); }
+void fflClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { with_gl([&](ffl::DisplayListApi& c) { c.ClearColor(r, g, b, a); }); }
+void fflClear(GLbitfield mask) { with_gl([&](ffl::DisplayListApi& c) { c.Clear(mask); }); }
+GLenum fflGetError(void) { return g_current ? g_current->gl.GetError() : GLenum(0); }
+void fflGetFloatv(GLenum p, GLfloat* v) {
+  GLint list_state = 0;
+  if (g_current && v && g_current->gl.get_list_state(p, &list_state)) *v = static_cast<GLfloat>(list_state);
+  else with_context([&](ffl::Context& c) { c.GetFloatv(p, v); });
+}
+void fflGetIntegerv(GLenum p, GLint* v) {
+  if (!(g_current && v && g_current->gl.get_list_state(p, v))) with_context([&](ffl::Context& c) { c.GetIntegerv(p, v); });
+}
+
+GLuint fflGenLists(GLsizei range) { return g_current ? g_current->gl.GenLists(range) : 0; }
+void fflNewList(GLuint list, GLenum mode) { with_gl([&](ffl::DisplayListApi& c) { c.NewList(list, mode); }); }
+void fflEndList(void) { with_gl([&](ffl::DisplayListApi& c) { c.EndList(); }); }
+void fflCallList(GLuint list) { with_gl([&](ffl::DisplayListApi& c) { c.CallList(list); }); }
+void fflCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
+  with_gl([&](ffl::DisplayListApi& c) { c.CallLists(n, type, lists); });
+}
+void fflListBase(GLuint base) { with_gl([&](ffl::DisplayListApi& c) { c.ListBase(base); }); }
+void fflDeleteLists(GLuint list, GLsizei range) { with_gl([&](ffl::DisplayListApi& c) { c.DeleteLists(list, range); }); }
+GLboolean fflIsList(GLuint list) { return g_current ? g_current->gl.IsList(list) : GLboolean(0); }
 
 void fflgluPerspective(GLdouble fovy, GLdouble aspect, GLdouble n, GLdouble f) {
-  with_context([&](ffl::Context& c) { ffl::glu_perspective(c, fovy, aspect, n, f); });
+  with_gl([&](ffl::DisplayListApi& c) { ffl::glu_perspective(c, fovy, aspect, n, f); });
 }
 void fflgluLookAt(GLdouble ex, GLdouble ey, GLdouble ez, GLdouble cx, GLdouble cy, GLdouble cz, GLdouble ux, GLdouble uy,
                   GLdouble uz) {
-  with_context([&](ffl::Context& c) { ffl::glu_look_at(c, ex, ey, ez, cx, cy, cz, ux, uy, uz); });
+  with_gl([&](ffl::DisplayListApi& c) { ffl::glu_look_at(c, ex, ey, ez, cx, cy, cz, ux, uy, uz); });
 }
 void fflglutSolidSphere(GLdouble r, GLint slices, GLint stacks) {
-  with_context([&](ffl::Context& c) { if (tessellation_ok(c, slices, stacks)) ffl::glut_solid_sphere(c, r, slices, stacks); });
+  with_gl([&](ffl::DisplayListApi& c) { if (tessellation_ok(c, slices, stacks)) ffl::glut_solid_sphere(c, r, slices, stacks); });
 }
-void fflglutSolidCube(GLdouble size) { with_context([&](ffl::Context& c) { ffl::glut_solid_cube(c, size); }); }
+void fflglutSolidCube(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_solid_cube(c, size); }); }
 void fflglutSolidTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
-  with_context([&](ffl::Context& c) { if (tessellation_ok(c, sides, rings)) ffl::glut_solid_torus(c, inner, outer, sides, rings); });
+  with_gl([&](ffl::DisplayListApi& c) { if (tessellation_ok(c, sides, rings)) ffl::glut_solid_torus(c, inner, outer, sides, rings); });
 }
 void fflglutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks) {
-  with_context([&](ffl::Context& c) { if (tessellation_ok(c, slices, stacks)) ffl::glut_solid_cone(c, base, height, slices, stacks); });
+  with_gl([&](ffl::DisplayListApi& c) { if (tessellation_ok(c, slices, stacks)) ffl::glut_solid_cone(c, base, height, slices, stacks); });
 }
-void fflglutSolidTeapot(GLdouble size) { with_context([&](ffl::Context& c) { ffl::glut_solid_teapot(c, size); }); }
+void fflglutSolidTeapot(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_solid_teapot(c, size); }); }
 
 }  // extern "C"

@@ -1,7 +1,9 @@
 // Script stage: replays parsed calls into a GlApi (DESIGN.md section 4). Variants are folded
 // into the GlApi's core calls exactly as GL converts them (GL 2.1 table 2.9 for integer
 // normals and colours); GLU and GLUT helpers expand into matrices and immediate-mode geometry.
+#include <algorithm>
 #include <array>
+#include <cstring>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -11,8 +13,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "ffl/script.h"
+#include "ffl/display_lists.h"
 #include "ffl/glu.h"
+#include "ffl/script.h"
 
 namespace ffl {
 namespace {
@@ -58,7 +61,8 @@ class Args {
   const ScriptCall& call_;
 };
 
-using Handler = std::function<std::optional<CallError>(const ScriptCall&, GlApi&)>;
+// Every handler issues into the display-list layer, so that any call can be compiled into a list.
+using Handler = std::function<std::optional<CallError>(const ScriptCall&, DisplayListApi&)>;
 
 GLenum as_enum(double v) {
   return v >= 0 && v <= std::numeric_limits<GLenum>::max() ? static_cast<GLenum>(v) : 0xFFFFFFFFu;
@@ -68,28 +72,16 @@ GLint as_int(double v) {
   return static_cast<GLint>(std::clamp(v, -2147483648.0, 2147483647.0));
 }
 
-int light_values(GLenum pname) {
-  switch (pname) {
-    case gl::POSITION: case gl::AMBIENT: case gl::DIFFUSE: case gl::SPECULAR: return 4;
-    case gl::SPOT_DIRECTION: return 3;
-    default: return 1;
-  }
-}
-int material_values(GLenum pname) {
-  switch (pname) {
-    case gl::AMBIENT: case gl::DIFFUSE: case gl::SPECULAR: case gl::EMISSION: case gl::AMBIENT_AND_DIFFUSE: return 4;
-    case gl::COLOR_INDEXES: return 3;
-    default: return 1;
-  }
-}
-int light_model_values(GLenum pname) { return pname == gl::LIGHT_MODEL_AMBIENT ? 4 : 1; }
+// An unknown pname reads one value: GL rejects it, and the script still has to say it.
+int light_values(GLenum pname) { return std::max(1, light_param_count(pname)); }
+int material_values(GLenum pname) { return std::max(1, material_param_count(pname)); }
+int light_model_values(GLenum pname) { return std::max(1, light_model_param_count(pname)); }
 
-// Signed integer to float for normals, GL 2.1 table 2.9: (2c + 1) / (2^b - 1).
 // Vector parameter calls (glLightfv, glMaterialiv, glLightModelfv...): `lead` enum arguments,
 // the last of them the pname, then an array at least as long as that pname reads.
 template <class F>
 Handler vector_parameter(int lead, int (*count_of)(GLenum), F f) {
-  return [=](const ScriptCall& call, GlApi& api) -> std::optional<CallError> {
+  return [=](const ScriptCall& call, DisplayListApi& api) -> std::optional<CallError> {
     Args a(call);
     if (auto e = a.expect_count(lead + 1)) return e;
     std::array<double, 2> idx{};
@@ -113,7 +105,7 @@ std::vector<GLint> to_ints(const std::vector<double>& v) {
 // Calls taking N scalars, converted to double.
 template <size_t N, class F>
 Handler scalars(F f) {
-  return [=](const ScriptCall& call, GlApi& api) -> std::optional<CallError> {
+  return [=](const ScriptCall& call, DisplayListApi& api) -> std::optional<CallError> {
     Args a(call);
     if (auto e = a.expect_count(N)) return e;
     std::array<double, N> v{};
@@ -131,7 +123,7 @@ constexpr double kMaxTessellation = 4096;
 template <size_t N, class F>
 Handler tessellated(size_t first, F f) {
   const Handler inner = scalars<N>(f);
-  return [=](const ScriptCall& call, GlApi& api) -> std::optional<CallError> {
+  return [=](const ScriptCall& call, DisplayListApi& api) -> std::optional<CallError> {
     Args a(call);
     if (auto e = a.expect_count(N)) return e;
     for (size_t i = first; i < first + 2; ++i) {
@@ -148,7 +140,7 @@ Handler tessellated(size_t first, F f) {
 // Vector forms (glVertex3fv, glColor4ubv...): one array of N values, handed on as scalars.
 template <size_t N, class F>
 Handler vector_of(F f) {
-  return [=](const ScriptCall& call, GlApi& api) -> std::optional<CallError> {
+  return [=](const ScriptCall& call, DisplayListApi& api) -> std::optional<CallError> {
     Args a(call);
     if (auto e = a.expect_count(1)) return e;
     std::vector<double> values;
@@ -163,7 +155,7 @@ Handler vector_of(F f) {
 // A 4x4 matrix argument (column-major as GL; `transpose` for the *TransposeMatrix calls).
 template <class F>
 Handler matrix_call(bool transpose, F f) {
-  return [=](const ScriptCall& call, GlApi& api) -> std::optional<CallError> {
+  return [=](const ScriptCall& call, DisplayListApi& api) -> std::optional<CallError> {
     Args a(call);
     if (auto e = a.expect_count(1)) return e;
     std::vector<double> m;
@@ -190,6 +182,44 @@ void vertex(GlApi& api, double x, double y, double z, double w) { api.Vertex4f(f
 
 void glu_perspective_call(GlApi& api, const A4& v) { glu_perspective(api, v[0], v[1], v[2], v[3]); }
 void glu_look_at_call(GlApi& api, const A9& v) { glu_look_at(api, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]); }
+
+// glCallLists(n, type, {names}): the array holds n names of `type`, or for GL_2_BYTES,
+// GL_3_BYTES and GL_4_BYTES n groups of that many bytes, and is packed as GL would read it.
+std::optional<CallError> call_lists(const ScriptCall& call, DisplayListApi& gl) {
+  Args a(call);
+  if (auto e = a.expect_count(3)) return e;
+  double n = 0, type_value = 0;
+  if (auto e = a.scalar(0, n)) return e;
+  if (auto e = a.scalar(1, type_value)) return e;
+  const GLenum type = as_enum(type_value);
+  const GLsizei count = as_int(n);
+  size_t values_per_name = 1, width = 1;
+  switch (type) {
+    case gl::SHORT: case gl::UNSIGNED_SHORT: width = 2; break;
+    case gl::INT: case gl::UNSIGNED_INT: case gl::FLOAT: width = 4; break;
+    case gl::TWO_BYTES: case gl::THREE_BYTES: case gl::FOUR_BYTES: values_per_name = 2 + (type - gl::TWO_BYTES); break;
+    default: break;  // bytes, or a type GL rejects before reading
+  }
+  std::vector<double> values;
+  if (auto e = a.array(2, static_cast<size_t>(std::max(count, 0)) * values_per_name, values)) return e;
+  std::vector<unsigned char> packed(values.size() * width);
+  for (size_t i = 0; i < values.size(); ++i) {
+    unsigned char* out = packed.data() + i * width;
+    if (type == gl::FLOAT) {
+      const float f = f32(values[i]);
+      std::memcpy(out, &f, 4);
+    } else {
+      // Two's complement, cut to the type's width and stored in the machine's order.
+      const auto bits = static_cast<std::uint32_t>(static_cast<std::int64_t>(std::clamp(values[i], -2147483648.0, 4294967295.0)));
+      const auto half = static_cast<std::uint16_t>(bits);
+      if (width == 4) std::memcpy(out, &bits, 4);
+      else if (width == 2) std::memcpy(out, &half, 2);
+      else out[0] = static_cast<unsigned char>(bits);
+    }
+  }
+  gl.CallLists(count, type, packed.data());
+  return std::nullopt;
+}
 
 const std::map<std::string, Handler, std::less<>>& handlers() {
   static const std::map<std::string, Handler, std::less<>> table = [] {
@@ -301,6 +331,15 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     t["glClearColor"] = scalars<4>([](GlApi& api, const A4& v) { api.ClearColor(f32(v[0]), f32(v[1]), f32(v[2]), f32(v[3])); });
     t["glClear"] = scalars<1>([](GlApi& api, const A1& v) { api.Clear(as_enum(v[0])); });
 
+    t["glGenLists"] = scalars<1>([](DisplayListApi& gl, const A1& v) { gl.GenLists(as_int(v[0])); });
+    t["glNewList"] = scalars<2>([](DisplayListApi& gl, const A2& v) { gl.NewList(as_enum(v[0]), as_enum(v[1])); });
+    t["glEndList"] = scalars<0>([](DisplayListApi& gl, const std::array<double, 0>&) { gl.EndList(); });
+    t["glCallList"] = scalars<1>([](DisplayListApi& gl, const A1& v) { gl.CallList(as_enum(v[0])); });
+    t["glListBase"] = scalars<1>([](DisplayListApi& gl, const A1& v) { gl.ListBase(as_enum(v[0])); });
+    t["glDeleteLists"] = scalars<2>([](DisplayListApi& gl, const A2& v) { gl.DeleteLists(as_enum(v[0]), as_int(v[1])); });
+    t["glIsList"] = scalars<1>([](DisplayListApi& gl, const A1& v) { gl.IsList(as_enum(v[0])); });
+    t["glCallLists"] = call_lists;
+
     t["glutSolidSphere"] = tessellated<3>(1, [](GlApi& api, const A3& v) {
       glut_solid_sphere(api, v[0], as_int(v[1]), as_int(v[2]));
     });
@@ -321,8 +360,9 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
 
 bool is_supported_call(std::string_view name) { return handlers().count(name) > 0; }
 
-ReplayResult replay(const Script& script, GlApi& api) {
+ReplayResult replay(const Script& script, GlApi& target) {
   ReplayResult result;
+  DisplayListApi api(target);
   api.GetError();  // start from a clean error flag
   for (const ScriptCall& call : script.calls) {
     const auto it = handlers().find(call.name);

@@ -29,36 +29,6 @@ bool is_color_pname(GLenum pname) {
          pname == gl::EMISSION || pname == gl::AMBIENT_AND_DIFFUSE || pname == gl::LIGHT_MODEL_AMBIENT;
 }
 
-// Number of values a glLight pname takes; 0 for an unknown name.
-int light_value_count(GLenum pname) {
-  switch (pname) {
-    case gl::AMBIENT: case gl::DIFFUSE: case gl::SPECULAR: case gl::POSITION: return 4;
-    case gl::SPOT_DIRECTION: return 3;
-    case gl::SPOT_EXPONENT: case gl::SPOT_CUTOFF: case gl::CONSTANT_ATTENUATION:
-    case gl::LINEAR_ATTENUATION: case gl::QUADRATIC_ATTENUATION: return 1;
-    default: return 0;
-  }
-}
-
-int material_value_count(GLenum pname) {
-  switch (pname) {
-    case gl::AMBIENT: case gl::DIFFUSE: case gl::SPECULAR: case gl::EMISSION:
-    case gl::AMBIENT_AND_DIFFUSE: return 4;
-    case gl::COLOR_INDEXES: return 3;
-    case gl::SHININESS: return 1;
-    default: return 0;
-  }
-}
-
-int light_model_value_count(GLenum pname) {
-  switch (pname) {
-    case gl::LIGHT_MODEL_AMBIENT: return 4;
-    case gl::LIGHT_MODEL_LOCAL_VIEWER: case gl::LIGHT_MODEL_TWO_SIDE:
-    case gl::LIGHT_MODEL_COLOR_CONTROL: return 1;
-    default: return 0;
-  }
-}
-
 bool valid_face(GLenum face) { return face == gl::FRONT || face == gl::BACK || face == gl::FRONT_AND_BACK; }
 
 // Converts integer parameters the way GL 2.1 section 2.14.2 says: colours are mapped with
@@ -156,7 +126,7 @@ void Context::set_light(GLenum light, GLenum pname, const float* v, int count) {
   if (reject_inside_begin_end()) return;
   Light* l = light_for(light);
   if (!l) return;
-  const int needed = light_value_count(pname);
+  const int needed = light_param_count(pname);
   if (needed == 0 || (count == 1 && needed != 1)) return record_error(gl::INVALID_ENUM);
   if (v == nullptr) return record_error(gl::INVALID_VALUE);
   switch (pname) {
@@ -197,7 +167,7 @@ void Context::Lighti(GLenum light, GLenum pname, GLint param) {
 void Context::Lightfv(GLenum light, GLenum pname, const GLfloat* params) { set_light(light, pname, params, 4); }
 void Context::Lightiv(GLenum light, GLenum pname, const GLint* params) {
   if (params == nullptr) return set_light(light, pname, nullptr, 4);
-  const auto f = ints_to_floats<4>(pname, params, std::max(1, light_value_count(pname)));
+  const auto f = ints_to_floats<4>(pname, params, std::max(1, light_param_count(pname)));
   set_light(light, pname, f.data(), 4);
 }
 
@@ -205,7 +175,7 @@ void Context::GetLightfv(GLenum light, GLenum pname, GLfloat* params) {
   if (reject_inside_begin_end()) return;
   const Light* l = light_for(light);
   if (!l) return;
-  if (light_value_count(pname) == 0) return record_error(gl::INVALID_ENUM);
+  if (light_param_count(pname) == 0) return record_error(gl::INVALID_ENUM);
   if (params == nullptr) return record_error(gl::INVALID_VALUE);
   auto put = [&](const float* src, int n) { std::copy(src, src + n, params); };
   switch (pname) {
@@ -224,7 +194,7 @@ void Context::GetLightfv(GLenum light, GLenum pname, GLfloat* params) {
 }
 
 void Context::GetLightiv(GLenum light, GLenum pname, GLint* params) {
-  get_as_ints([&](float* f) { GetLightfv(light, pname, f); }, params, light_value_count(pname), is_color_pname(pname));
+  get_as_ints([&](float* f) { GetLightfv(light, pname, f); }, params, light_param_count(pname), is_color_pname(pname));
 }
 
 // The integer glGet forms: the float query with its own error flag, then GL 2.1's conversion
@@ -245,7 +215,7 @@ void Context::get_as_ints(const std::function<void(float*)>& get_floats, GLint* 
 void Context::set_material(GLenum face, GLenum pname, const float* v, int count) {
   // glMaterial is one of the few calls GL allows between glBegin and glEnd.
   if (!valid_face(face)) return record_error(gl::INVALID_ENUM);
-  const int needed = material_value_count(pname);
+  const int needed = material_param_count(pname);
   if (needed == 0 || (count == 1 && needed != 1)) return record_error(gl::INVALID_ENUM);
   if (v == nullptr) return record_error(gl::INVALID_VALUE);
   if (pname == gl::SHININESS && (v[0] < 0.0f || v[0] > kMaxShininess)) return record_error(gl::INVALID_VALUE);
@@ -280,14 +250,14 @@ void Context::Materiali(GLenum face, GLenum pname, GLint param) {
 void Context::Materialfv(GLenum face, GLenum pname, const GLfloat* params) { set_material(face, pname, params, 4); }
 void Context::Materialiv(GLenum face, GLenum pname, const GLint* params) {
   if (params == nullptr) return set_material(face, pname, nullptr, 4);
-  const auto f = ints_to_floats<4>(pname, params, std::max(1, material_value_count(pname)));
+  const auto f = ints_to_floats<4>(pname, params, std::max(1, material_param_count(pname)));
   set_material(face, pname, f.data(), 4);
 }
 
 void Context::GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
   if (reject_inside_begin_end()) return;
   // GL 2.1 section 6.1.8: GetMaterial takes GL_FRONT or GL_BACK, and not AMBIENT_AND_DIFFUSE.
-  if ((face != gl::FRONT && face != gl::BACK) || material_value_count(pname) == 0 ||
+  if ((face != gl::FRONT && face != gl::BACK) || material_param_count(pname) == 0 ||
       pname == gl::AMBIENT_AND_DIFFUSE)
     return record_error(gl::INVALID_ENUM);
   if (params == nullptr) return record_error(gl::INVALID_VALUE);
@@ -305,7 +275,7 @@ void Context::GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
 }
 
 void Context::GetMaterialiv(GLenum face, GLenum pname, GLint* params) {
-  get_as_ints([&](float* f) { GetMaterialfv(face, pname, f); }, params, material_value_count(pname),
+  get_as_ints([&](float* f) { GetMaterialfv(face, pname, f); }, params, material_param_count(pname),
               is_color_pname(pname));
 }
 
@@ -336,7 +306,7 @@ void Context::ColorMaterial(GLenum face, GLenum mode) {
 
 void Context::set_light_model(GLenum pname, const float* v, int count) {
   if (reject_inside_begin_end()) return;
-  const int needed = light_model_value_count(pname);
+  const int needed = light_model_param_count(pname);
   if (needed == 0 || (count == 1 && needed != 1)) return record_error(gl::INVALID_ENUM);
   if (v == nullptr) return record_error(gl::INVALID_VALUE);
   switch (pname) {
@@ -363,7 +333,7 @@ void Context::LightModeli(GLenum pname, GLint param) {
 void Context::LightModelfv(GLenum pname, const GLfloat* params) { set_light_model(pname, params, 4); }
 void Context::LightModeliv(GLenum pname, const GLint* params) {
   if (params == nullptr) return set_light_model(pname, nullptr, 4);
-  const auto f = ints_to_floats<4>(pname, params, std::max(1, light_model_value_count(pname)));
+  const auto f = ints_to_floats<4>(pname, params, std::max(1, light_model_param_count(pname)));
   set_light_model(pname, f.data(), 4);
 }
 

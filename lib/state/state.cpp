@@ -113,6 +113,22 @@ constexpr std::array kEnums{
     NamedEnum{"GL_DEPTH_BUFFER_BIT", gl::DEPTH_BUFFER_BIT},
     NamedEnum{"GL_STENCIL_BUFFER_BIT", gl::STENCIL_BUFFER_BIT},
     NamedEnum{"GL_COLOR_BUFFER_BIT", gl::COLOR_BUFFER_BIT},
+    NamedEnum{"GL_COMPILE", gl::COMPILE},
+    NamedEnum{"GL_COMPILE_AND_EXECUTE", gl::COMPILE_AND_EXECUTE},
+    NamedEnum{"GL_LIST_MODE", gl::LIST_MODE},
+    NamedEnum{"GL_MAX_LIST_NESTING", gl::MAX_LIST_NESTING},
+    NamedEnum{"GL_LIST_BASE", gl::LIST_BASE},
+    NamedEnum{"GL_LIST_INDEX", gl::LIST_INDEX},
+    NamedEnum{"GL_BYTE", gl::BYTE},
+    NamedEnum{"GL_UNSIGNED_BYTE", gl::UNSIGNED_BYTE},
+    NamedEnum{"GL_SHORT", gl::SHORT},
+    NamedEnum{"GL_UNSIGNED_SHORT", gl::UNSIGNED_SHORT},
+    NamedEnum{"GL_INT", gl::INT},
+    NamedEnum{"GL_UNSIGNED_INT", gl::UNSIGNED_INT},
+    NamedEnum{"GL_FLOAT", gl::FLOAT},
+    NamedEnum{"GL_2_BYTES", gl::TWO_BYTES},
+    NamedEnum{"GL_3_BYTES", gl::THREE_BYTES},
+    NamedEnum{"GL_4_BYTES", gl::FOUR_BYTES},
     NamedEnum{"GL_FALSE", 0},
     NamedEnum{"GL_TRUE", 1},
 };
@@ -121,6 +137,35 @@ constexpr std::string_view kLightPrefix = "GL_LIGHT";
 constexpr GLenum kLastLightEnum = 0x4FFF;
 
 }  // namespace
+
+int light_param_count(GLenum pname) {
+  switch (pname) {
+    case gl::AMBIENT: case gl::DIFFUSE: case gl::SPECULAR: case gl::POSITION: return 4;
+    case gl::SPOT_DIRECTION: return 3;
+    case gl::SPOT_EXPONENT: case gl::SPOT_CUTOFF: case gl::CONSTANT_ATTENUATION:
+    case gl::LINEAR_ATTENUATION: case gl::QUADRATIC_ATTENUATION: return 1;
+    default: return 0;
+  }
+}
+
+int material_param_count(GLenum pname) {
+  switch (pname) {
+    case gl::AMBIENT: case gl::DIFFUSE: case gl::SPECULAR: case gl::EMISSION:
+    case gl::AMBIENT_AND_DIFFUSE: return 4;
+    case gl::COLOR_INDEXES: return 3;
+    case gl::SHININESS: return 1;
+    default: return 0;
+  }
+}
+
+int light_model_param_count(GLenum pname) {
+  switch (pname) {
+    case gl::LIGHT_MODEL_AMBIENT: return 4;
+    case gl::LIGHT_MODEL_LOCAL_VIEWER: case gl::LIGHT_MODEL_TWO_SIDE:
+    case gl::LIGHT_MODEL_COLOR_CONTROL: return 1;
+    default: return 0;
+  }
+}
 
 std::optional<GLenum> enum_from_name(std::string_view name) {
   for (const NamedEnum& e : kEnums)

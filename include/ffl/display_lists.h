@@ -1,0 +1,117 @@
+// State stage: GL's display lists (GL 2.1 section 5.4) in front of any GlApi. While a list is
+// being compiled each call is recorded, with its array arguments copied, instead of (GL_COMPILE)
+// or as well as (GL_COMPILE_AND_EXECUTE) reaching the target; glCallList replays the recorded
+// calls into the target, so state calls in a list take effect when it is called, under the state
+// current then. ffl's Context, the C API and the call-script replayer (into Context or Mesa) all
+// draw through one of these.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "ffl/gl_api.h"
+
+namespace ffl {
+
+class DisplayListApi final : public GlApi {
+ public:
+  // GL_MAX_LIST_NESTING: GL 2.1 requires at least 64, Mesa's value. A call deeper than this
+  // is ignored, which also ends a list that calls itself.
+  static constexpr int kMaxNesting = 64;
+
+  explicit DisplayListApi(GlApi& target) : target_(target) {}
+  DisplayListApi(const DisplayListApi&) = delete;
+  DisplayListApi& operator=(const DisplayListApi&) = delete;
+
+  // --- The list calls. GenLists, DeleteLists and IsList run at once even while compiling, as
+  // GL says; CallList, CallLists and ListBase are compiled like any other call. ---
+  GLuint GenLists(GLsizei range);
+  void NewList(GLuint list, GLenum mode);
+  void EndList();
+  void CallList(GLuint list);
+  // `type` is GL_BYTE ... GL_FLOAT or GL_2_BYTES, GL_3_BYTES, GL_4_BYTES; `lists` holds n names.
+  void CallLists(GLsizei n, GLenum type, const void* lists);
+  void ListBase(GLuint base);
+  void DeleteLists(GLuint list, GLsizei range);
+  GLboolean IsList(GLuint list);
+  // glGetIntegerv of GL_LIST_BASE, GL_LIST_INDEX, GL_LIST_MODE and GL_MAX_LIST_NESTING; false
+  // (and nothing written) for any other name.
+  bool get_list_state(GLenum pname, GLint* value) const;
+
+  bool compiling() const { return compiling_ != nullptr; }
+  // Records a GL error of the front end's own (a null pointer, a bad count), merged with the
+  // target's as one GL error flag: the first error stays until GetError.
+  void record_error(GLenum error);
+
+  // --- GlApi: recorded while compiling, passed to the target while executing. ---
+  void Enable(GLenum cap) override;
+  void Disable(GLenum cap) override;
+  void Lightf(GLenum light, GLenum pname, GLfloat param) override;
+  void Lighti(GLenum light, GLenum pname, GLint param) override;
+  void Lightfv(GLenum light, GLenum pname, const GLfloat* params) override;
+  void Lightiv(GLenum light, GLenum pname, const GLint* params) override;
+  void Materialf(GLenum face, GLenum pname, GLfloat param) override;
+  void Materiali(GLenum face, GLenum pname, GLint param) override;
+  void Materialfv(GLenum face, GLenum pname, const GLfloat* params) override;
+  void Materialiv(GLenum face, GLenum pname, const GLint* params) override;
+  void LightModelf(GLenum pname, GLfloat param) override;
+  void LightModeli(GLenum pname, GLint param) override;
+  void LightModelfv(GLenum pname, const GLfloat* params) override;
+  void LightModeliv(GLenum pname, const GLint* params) override;
+  void ColorMaterial(GLenum face, GLenum mode) override;
+  void ShadeModel(GLenum mode) override;
+  void FrontFace(GLenum mode) override;
+  void MatrixMode(GLenum mode) override;
+  void LoadIdentity() override;
+  void LoadMatrixf(const GLfloat* m) override;
+  void LoadMatrixd(const GLdouble* m) override;
+  void MultMatrixf(const GLfloat* m) override;
+  void MultMatrixd(const GLdouble* m) override;
+  void PushMatrix() override;
+  void PopMatrix() override;
+  void Translatef(GLfloat x, GLfloat y, GLfloat z) override;
+  void Rotatef(GLfloat angle_degrees, GLfloat x, GLfloat y, GLfloat z) override;
+  void Scalef(GLfloat x, GLfloat y, GLfloat z) override;
+  void Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) override;
+  void Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) override;
+  void Begin(GLenum mode) override;
+  void End() override;
+  void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
+  void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
+  void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
+  void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void Clear(GLbitfield mask) override;
+  GLenum GetError() override;  // never compiled
+
+ private:
+  using Command = std::function<void(GlApi&)>;
+  using List = std::vector<Command>;
+
+  // Records `command` into the list being compiled, and runs it on the target unless the list
+  // is GL_COMPILE.
+  template <class F>
+  void issue(F&& command);
+  void execute(GLuint list);
+  void call_lists(const std::vector<GLuint>& offsets);
+  // GL rejects the list calls between glBegin and glEnd; this mirrors the target's own rule
+  // (glBegin opens a primitive when none is open, glEnd closes it) as executed.
+  bool reject_inside_begin_end();
+  void track_begin(GLenum mode);
+
+  GlApi& target_;
+  std::map<GLuint, List> lists_;    // every name in use; GenLists makes empty ones
+  GLuint highest_name_ = 0;         // names are handed out above every name used so far
+  std::unique_ptr<List> compiling_; // the list between NewList and EndList
+  GLuint compiling_name_ = 0;
+  bool compile_and_execute_ = false;
+  GLuint list_base_ = 0;
+  int depth_ = 0;                   // glCallList nesting now executing
+  bool inside_begin_end_ = false;
+  GLenum error_ = gl::NO_ERROR;
+};
+
+}  // namespace ffl

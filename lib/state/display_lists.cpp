@@ -1,0 +1,312 @@
+// State stage: display lists, GL 2.1 section 5.4. Recorded calls hold copies of their arguments
+// (a pointer argument is copied for as many values as GL reads), so a list never refers to the
+// caller's memory; each call is validated by the target when the list runs, as GL validates it.
+#include "ffl/display_lists.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <optional>
+
+namespace ffl {
+namespace {
+
+// The values GL reads through a pointer argument, copied; none for a null pointer, which the
+// target then rejects when the list runs.
+template <class T, size_t N>
+std::optional<std::array<T, N>> copy_values(const T* p, int count) {
+  if (p == nullptr) return std::nullopt;
+  std::array<T, N> out{};
+  std::copy_n(p, std::clamp(count, 0, static_cast<int>(N)), out.begin());
+  return out;
+}
+
+template <class T, size_t N>
+const T* pointer_to(const std::optional<std::array<T, N>>& values) {
+  return values ? values->data() : nullptr;
+}
+
+// The list names glCallLists reads from `data`, GL 2.1 section 5.4: signed and unsigned
+// integers as they are, floats truncated, GL_n_BYTES as big-endian unsigned n-byte numbers.
+// Empty for a type GL does not take.
+std::optional<std::vector<GLuint>> list_names(GLsizei n, GLenum type, const void* data) {
+  std::vector<GLuint> out(static_cast<size_t>(n));
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  auto read = [&]<class T>(T, size_t i) {
+    T v;
+    std::memcpy(&v, bytes + i * sizeof(T), sizeof(T));
+    return v;
+  };
+  for (size_t i = 0; i < out.size(); ++i) {
+    switch (type) {
+      case gl::BYTE: out[i] = static_cast<GLuint>(read(std::int8_t{}, i)); break;
+      case gl::UNSIGNED_BYTE: out[i] = read(std::uint8_t{}, i); break;
+      case gl::SHORT: out[i] = static_cast<GLuint>(read(std::int16_t{}, i)); break;
+      case gl::UNSIGNED_SHORT: out[i] = read(std::uint16_t{}, i); break;
+      case gl::INT: out[i] = static_cast<GLuint>(read(std::int32_t{}, i)); break;
+      case gl::UNSIGNED_INT: out[i] = read(std::uint32_t{}, i); break;
+      case gl::FLOAT: {
+        // Converting a float outside GLint's range is undefined: saturate, NaN as 0.
+        const float f = read(float{}, i);
+        out[i] = f != f ? 0u : static_cast<GLuint>(static_cast<GLint>(std::clamp(f, -2147483648.0f, 2147483520.0f)));
+        break;
+      }
+      case gl::TWO_BYTES: case gl::THREE_BYTES: case gl::FOUR_BYTES: {
+        const size_t width = 2 + (type - gl::TWO_BYTES);
+        GLuint v = 0;
+        for (size_t b = 0; b < width; ++b) v = (v << 8) | bytes[i * width + b];
+        out[i] = v;
+        break;
+      }
+      default: return std::nullopt;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void DisplayListApi::record_error(GLenum error) {
+  if (error_ != gl::NO_ERROR) return;
+  // One flag over both: an error the target already holds came first.
+  error_ = target_.GetError();
+  if (error_ == gl::NO_ERROR) error_ = error;
+}
+
+GLenum DisplayListApi::GetError() {
+  if (error_ == gl::NO_ERROR) return target_.GetError();
+  const GLenum e = error_;
+  error_ = gl::NO_ERROR;
+  target_.GetError();  // anything the target found since came later, and one flag drops it
+  return e;
+}
+
+bool DisplayListApi::reject_inside_begin_end() {
+  if (inside_begin_end_) record_error(gl::INVALID_OPERATION);
+  return inside_begin_end_;
+}
+
+template <class F>
+void DisplayListApi::issue(F&& command) {
+  if (compiling_) {
+    compiling_->emplace_back(command);
+    if (!compile_and_execute_) return;
+  }
+  command(target_);
+}
+
+// ---------------------------------------------------------------- the list calls
+
+GLuint DisplayListApi::GenLists(GLsizei range) {
+  if (reject_inside_begin_end()) return 0;
+  if (range < 0) {
+    record_error(gl::INVALID_VALUE);
+    return 0;
+  }
+  if (range == 0) return 0;
+  if (highest_name_ > ~GLuint(0) - static_cast<GLuint>(range)) {
+    record_error(gl::OUT_OF_MEMORY);  // no block of that many unused names is left above
+    return 0;
+  }
+  const GLuint first = highest_name_ + 1;
+  for (GLuint i = 0; i < static_cast<GLuint>(range); ++i) lists_[first + i];
+  highest_name_ = first + static_cast<GLuint>(range) - 1;
+  return first;
+}
+
+void DisplayListApi::NewList(GLuint list, GLenum mode) {
+  if (list == 0) return record_error(gl::INVALID_VALUE);
+  if (mode != gl::COMPILE && mode != gl::COMPILE_AND_EXECUTE) return record_error(gl::INVALID_ENUM);
+  if (compiling_ || reject_inside_begin_end()) return record_error(gl::INVALID_OPERATION);
+  compiling_ = std::make_unique<List>();
+  compiling_name_ = list;
+  compile_and_execute_ = mode == gl::COMPILE_AND_EXECUTE;
+}
+
+void DisplayListApi::EndList() {
+  if (!compiling_ || reject_inside_begin_end()) return record_error(gl::INVALID_OPERATION);
+  // The old contents stay callable until here: the list being compiled may call its own name.
+  lists_[compiling_name_] = std::move(*compiling_);
+  highest_name_ = std::max(highest_name_, compiling_name_);
+  compiling_.reset();
+  compiling_name_ = 0;
+}
+
+void DisplayListApi::execute(GLuint list) {
+  if (depth_ >= kMaxNesting) return;
+  const auto it = lists_.find(list);
+  if (it == lists_.end()) return;  // GL: calling an unused name does nothing
+  ++depth_;
+  for (const Command& command : it->second) command(target_);
+  --depth_;
+}
+
+void DisplayListApi::call_lists(const std::vector<GLuint>& offsets) {
+  for (GLuint offset : offsets) execute(list_base_ + offset);  // the base current as they run
+}
+
+void DisplayListApi::CallList(GLuint list) {
+  issue([this, list](GlApi&) { execute(list); });
+}
+
+void DisplayListApi::CallLists(GLsizei n, GLenum type, const void* lists) {
+  if (n < 0) return record_error(gl::INVALID_VALUE);
+  if (n > 0 && lists == nullptr) return record_error(gl::INVALID_VALUE);
+  auto names = list_names(n, type, lists);
+  if (!names) return record_error(gl::INVALID_ENUM);
+  issue([this, names = std::move(*names)](GlApi&) { call_lists(names); });
+}
+
+void DisplayListApi::ListBase(GLuint base) {
+  issue([this, base](GlApi&) { list_base_ = base; });
+}
+
+void DisplayListApi::DeleteLists(GLuint list, GLsizei range) {
+  if (reject_inside_begin_end()) return;
+  if (range < 0) return record_error(gl::INVALID_VALUE);
+  if (range == 0) return;
+  // Names past GLuint's end do not exist; an unused name in the range is ignored.
+  const GLuint span = static_cast<GLuint>(range) - 1;
+  const GLuint last = list > ~GLuint(0) - span ? ~GLuint(0) : list + span;
+  lists_.erase(lists_.lower_bound(list), lists_.upper_bound(last));
+}
+
+GLboolean DisplayListApi::IsList(GLuint list) {
+  if (reject_inside_begin_end()) return 0;
+  return lists_.count(list) > 0 ? 1 : 0;
+}
+
+bool DisplayListApi::get_list_state(GLenum pname, GLint* value) const {
+  switch (pname) {
+    case gl::LIST_BASE: *value = static_cast<GLint>(list_base_); return true;
+    case gl::LIST_INDEX: *value = static_cast<GLint>(compiling_name_); return true;
+    case gl::LIST_MODE:
+      *value = compiling_ ? static_cast<GLint>(compile_and_execute_ ? gl::COMPILE_AND_EXECUTE : gl::COMPILE) : 0;
+      return true;
+    case gl::MAX_LIST_NESTING: *value = kMaxNesting; return true;
+    default: return false;
+  }
+}
+
+// ---------------------------------------------------------------- recorded GL calls
+
+void DisplayListApi::track_begin(GLenum mode) {
+  if (!inside_begin_end_ && mode <= gl::POLYGON) inside_begin_end_ = true;
+}
+
+void DisplayListApi::Enable(GLenum cap) { issue([=](GlApi& gl) { gl.Enable(cap); }); }
+void DisplayListApi::Disable(GLenum cap) { issue([=](GlApi& gl) { gl.Disable(cap); }); }
+
+void DisplayListApi::Lightf(GLenum light, GLenum pname, GLfloat param) {
+  issue([=](GlApi& gl) { gl.Lightf(light, pname, param); });
+}
+void DisplayListApi::Lighti(GLenum light, GLenum pname, GLint param) {
+  issue([=](GlApi& gl) { gl.Lighti(light, pname, param); });
+}
+void DisplayListApi::Lightfv(GLenum light, GLenum pname, const GLfloat* params) {
+  issue([=, v = copy_values<GLfloat, 4>(params, light_param_count(pname))](GlApi& gl) {
+    gl.Lightfv(light, pname, pointer_to(v));
+  });
+}
+void DisplayListApi::Lightiv(GLenum light, GLenum pname, const GLint* params) {
+  issue([=, v = copy_values<GLint, 4>(params, light_param_count(pname))](GlApi& gl) {
+    gl.Lightiv(light, pname, pointer_to(v));
+  });
+}
+void DisplayListApi::Materialf(GLenum face, GLenum pname, GLfloat param) {
+  issue([=](GlApi& gl) { gl.Materialf(face, pname, param); });
+}
+void DisplayListApi::Materiali(GLenum face, GLenum pname, GLint param) {
+  issue([=](GlApi& gl) { gl.Materiali(face, pname, param); });
+}
+void DisplayListApi::Materialfv(GLenum face, GLenum pname, const GLfloat* params) {
+  issue([=, v = copy_values<GLfloat, 4>(params, material_param_count(pname))](GlApi& gl) {
+    gl.Materialfv(face, pname, pointer_to(v));
+  });
+}
+void DisplayListApi::Materialiv(GLenum face, GLenum pname, const GLint* params) {
+  issue([=, v = copy_values<GLint, 4>(params, material_param_count(pname))](GlApi& gl) {
+    gl.Materialiv(face, pname, pointer_to(v));
+  });
+}
+void DisplayListApi::LightModelf(GLenum pname, GLfloat param) {
+  issue([=](GlApi& gl) { gl.LightModelf(pname, param); });
+}
+void DisplayListApi::LightModeli(GLenum pname, GLint param) {
+  issue([=](GlApi& gl) { gl.LightModeli(pname, param); });
+}
+void DisplayListApi::LightModelfv(GLenum pname, const GLfloat* params) {
+  issue([=, v = copy_values<GLfloat, 4>(params, light_model_param_count(pname))](GlApi& gl) {
+    gl.LightModelfv(pname, pointer_to(v));
+  });
+}
+void DisplayListApi::LightModeliv(GLenum pname, const GLint* params) {
+  issue([=, v = copy_values<GLint, 4>(params, light_model_param_count(pname))](GlApi& gl) {
+    gl.LightModeliv(pname, pointer_to(v));
+  });
+}
+void DisplayListApi::ColorMaterial(GLenum face, GLenum mode) {
+  issue([=](GlApi& gl) { gl.ColorMaterial(face, mode); });
+}
+void DisplayListApi::ShadeModel(GLenum mode) { issue([=](GlApi& gl) { gl.ShadeModel(mode); }); }
+void DisplayListApi::FrontFace(GLenum mode) { issue([=](GlApi& gl) { gl.FrontFace(mode); }); }
+
+void DisplayListApi::MatrixMode(GLenum mode) { issue([=](GlApi& gl) { gl.MatrixMode(mode); }); }
+void DisplayListApi::LoadIdentity() { issue([](GlApi& gl) { gl.LoadIdentity(); }); }
+void DisplayListApi::LoadMatrixf(const GLfloat* m) {
+  issue([v = copy_values<GLfloat, 16>(m, 16)](GlApi& gl) { gl.LoadMatrixf(pointer_to(v)); });
+}
+void DisplayListApi::LoadMatrixd(const GLdouble* m) {
+  issue([v = copy_values<GLdouble, 16>(m, 16)](GlApi& gl) { gl.LoadMatrixd(pointer_to(v)); });
+}
+void DisplayListApi::MultMatrixf(const GLfloat* m) {
+  issue([v = copy_values<GLfloat, 16>(m, 16)](GlApi& gl) { gl.MultMatrixf(pointer_to(v)); });
+}
+void DisplayListApi::MultMatrixd(const GLdouble* m) {
+  issue([v = copy_values<GLdouble, 16>(m, 16)](GlApi& gl) { gl.MultMatrixd(pointer_to(v)); });
+}
+void DisplayListApi::PushMatrix() { issue([](GlApi& gl) { gl.PushMatrix(); }); }
+void DisplayListApi::PopMatrix() { issue([](GlApi& gl) { gl.PopMatrix(); }); }
+void DisplayListApi::Translatef(GLfloat x, GLfloat y, GLfloat z) {
+  issue([=](GlApi& gl) { gl.Translatef(x, y, z); });
+}
+void DisplayListApi::Rotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) {
+  issue([=](GlApi& gl) { gl.Rotatef(angle, x, y, z); });
+}
+void DisplayListApi::Scalef(GLfloat x, GLfloat y, GLfloat z) { issue([=](GlApi& gl) { gl.Scalef(x, y, z); }); }
+void DisplayListApi::Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  issue([=](GlApi& gl) { gl.Frustum(l, r, b, t, n, f); });
+}
+void DisplayListApi::Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  issue([=](GlApi& gl) { gl.Ortho(l, r, b, t, n, f); });
+}
+
+void DisplayListApi::Begin(GLenum mode) {
+  issue([this, mode](GlApi& gl) {
+    track_begin(mode);
+    gl.Begin(mode);
+  });
+}
+void DisplayListApi::End() {
+  issue([this](GlApi& gl) {
+    inside_begin_end_ = false;
+    gl.End();
+  });
+}
+void DisplayListApi::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
+  issue([=](GlApi& gl) { gl.Vertex4f(x, y, z, w); });
+}
+void DisplayListApi::Normal3f(GLfloat x, GLfloat y, GLfloat z) { issue([=](GlApi& gl) { gl.Normal3f(x, y, z); }); }
+void DisplayListApi::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  issue([=](GlApi& gl) { gl.Color4f(r, g, b, a); });
+}
+
+void DisplayListApi::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  issue([=](GlApi& gl) { gl.Viewport(x, y, width, height); });
+}
+void DisplayListApi::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  issue([=](GlApi& gl) { gl.ClearColor(r, g, b, a); });
+}
+void DisplayListApi::Clear(GLbitfield mask) { issue([=](GlApi& gl) { gl.Clear(mask); }); }
+
+}  // namespace ffl
