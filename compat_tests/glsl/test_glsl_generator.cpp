@@ -128,7 +128,7 @@ TEST_CASE("the program cache returns one program per key and options", "[glsl]")
 // separate_specular, normalize, rescale when not normalize: 24) with every valid single-light key
 // (positional, spot, attenuated only when positional, ambient, diffuse, specular: 48), which is
 // 1,152 keys; lighting off; colour material in each of GL's five modes per face (20); an
-// eight-light key; and the uber programs for 1 and 8 lights. Each is generated in 3 dialects x 2
+// eight-light key; GL_FLAT with lighting off and on; and the uber programs for 1 and 8 lights. Each is generated in 3 dialects x 2
 // modes and compiled; 64 of them per dialect and mode (evenly spaced) are also linked as pairs.
 // Capped at 1,200 keys so that the test stays under a minute.
 TEST_CASE("every generated shader compiles and links under glslangValidator", "[glsl]") {
@@ -170,7 +170,13 @@ TEST_CASE("every generated shader compiles and links under glslangValidator", "[
   eight.lighting = eight.two_side = eight.separate_specular = true;
   for (int i = 0; i < 8; ++i) eight.lights.push_back({std::uint8_t(i), true, true, true, true, true, true});
   keys.push_back(eight);
-  REQUIRE(keys.size() == 1 + 24 * 48 + 20 + 1);
+  // GL_FLAT: lighting off, and the eight-light key with both colours.
+  ShadingKey flat_off;
+  flat_off.flat = true;
+  keys.push_back(flat_off);
+  eight.flat = true;
+  keys.push_back(eight);
+  REQUIRE(keys.size() == 1 + 24 * 48 + 20 + 1 + 2);
   REQUIRE(keys.size() <= 1200);
 
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ffl_glsl_" + std::to_string(::getpid()));

@@ -287,3 +287,74 @@ TEST_CASE("Mesa leaves the colour sum unclamped in a float buffer, even with GL_
   glFinish();
   CHECK(context.pixels()[0] == 2.0f);  // primary 1 (clamped) + secondary 1 (clamped), not clamped again
 }
+
+TEST_CASE("GL_FLAT: every primitive type takes its provoking vertex's colour, as Mesa's fixed function", "[glsl][mesa][flat]") {
+  const ParseResult parsed = load_script(FFL_SOURCE_DIR "/samples/scripts/flat_shading.glc");
+  REQUIRE_FALSE(parsed.error);
+  constexpr int kSize = 128;
+  const RenderResult reference = render_fixed_function(parsed.script, kSize, kSize);
+  REQUIRE_FALSE(reference.error);
+  GlslRenderOptions o330, egl;
+  o330.dialect = egl.dialect = GlslDialect::Glsl330;
+  egl.context = GlslContext::EglCore;
+  const std::pair<const char*, RenderResult> drawn[] = {
+      {"CPU", render_cpu(parsed.script, kSize, kSize)},
+      {"OSMesa GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = o330; o.width = o.height = kSize; return o; }())},
+      {"EGL core GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = egl; o.width = o.height = kSize; return o; }())}};
+  for (const auto& [name, ours] : drawn) {
+    INFO(name);
+    REQUIRE_FALSE(ours.error);
+    const ImageDiff d = diff_images(reference.image, ours.image);
+    CHECK(d.pixels > 4000);
+    CHECK(d.pixels_over_1_level == 0);
+    CHECK(d.coverage_mismatch == 0);
+    test::report_measurement(std::string("GL_FLAT image vs OSMesa, ") + name + ", max abs", d.max_abs,
+                             std::to_string(d.pixels) + " pixels");
+  }
+  // Smooth shading differs, so the comparison above sees the provoking vertex.
+  Script smooth = parsed.script;
+  std::erase_if(smooth.calls, [](const ScriptCall& c) { return c.name == "glShadeModel"; });
+  CHECK(diff_images(reference.image, render_fixed_function(smooth, kSize, kSize).image).pixels_over_1_level > 1000);
+
+  // GLSL 1.20 has no flat varyings: it draws smooth and says so.
+  GlslRenderOptions o120;
+  o120.width = o120.height = kSize;
+  const RenderResult legacy = render_glsl(parsed.script, o120);
+  REQUIRE_FALSE(legacy.error);
+  CHECK(std::any_of(legacy.warnings.begin(), legacy.warnings.end(),
+                    [](const Diagnostic& d) { return d.message.find("GL_FLAT is drawn smooth") != std::string::npos; }));
+}
+
+TEST_CASE("GL_FLAT per fragment lights each primitive with its provoking vertex's normal and colour", "[glsl][flat]") {
+  // With a directional light, an infinite viewer and no specular term, the lit colour depends
+  // on the normal and colour alone: per fragment with flat inputs it is then the per-vertex
+  // flat colour at every pixel. (GL_NORMALIZE: per fragment the normal is always renormalised.)
+  const std::string text = R"(
+    glMatrixMode(GL_PROJECTION); glOrtho(-1, 1, -1, 1, -1, 1);
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0); glEnable(GL_NORMALIZE);
+    glLightfv(GL_LIGHT0, GL_POSITION, {0.3, 0.5, 1, 0});
+    glLightfv(GL_LIGHT0, GL_SPECULAR, {0, 0, 0, 1});
+    glEnable(GL_COLOR_MATERIAL);
+    glShadeModel(GL_FLAT);
+    glBegin(GL_QUAD_STRIP);
+      glColor3f(1, 0, 0); glNormal3f(-0.5, 0, 1); glVertex2f(-0.9, -0.9);
+      glColor3f(0, 1, 0); glNormal3f(-0.5, 0.3, 1); glVertex2f(-0.9, 0.9);
+      glColor3f(0, 0, 1); glNormal3f(0, 0, 1); glVertex2f(0, -0.9);
+      glColor3f(1, 1, 0); glNormal3f(0.2, 0.4, 1); glVertex2f(0, 0.9);
+      glColor3f(0, 1, 1); glNormal3f(0.5, 0, 1); glVertex2f(0.9, -0.9);
+      glColor3f(1, 0, 1); glNormal3f(0.5, -0.3, 1); glVertex2f(0.9, 0.9);
+    glEnd();
+  )";
+  const Script script = parse_script(text, "flat_per_fragment.glc").script;
+  GlslRenderOptions per_vertex, per_fragment;
+  per_vertex.dialect = per_fragment.dialect = GlslDialect::Glsl330;
+  per_vertex.width = per_vertex.height = per_fragment.width = per_fragment.height = 96;
+  per_fragment.mode = LightingMode::PerFragment;
+  const RenderResult pv = render_glsl(script, per_vertex), pf = render_glsl(script, per_fragment);
+  REQUIRE_FALSE(pv.error);
+  REQUIRE_FALSE(pf.error);
+  const ImageDiff d = diff_images(pv.image, pf.image);
+  CHECK(d.pixels > 3000);
+  CHECK(d.pixels_over_1_level == 0);
+  CHECK(diff_images(render_fixed_function(script, 96, 96).image, pf.image).pixels_over_1_level == 0);
+}

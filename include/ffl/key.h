@@ -30,6 +30,8 @@ namespace ffl {
 // (0,0,1)), separate_specular (off: no secondary varyings), normalize / rescale_normal (off: no
 // code), and color_material per face (off: no colour attribute; the light x material products
 // are uniforms, where on the tracked term multiplies the vertex colour in the shader).
+// flat (glShadeModel(GL_FLAT), kept with lighting off too): the colour varyings, and per
+// fragment the normal and colour, take the provoking vertex's value (GLSL `flat`).
 // A light that is not enabled emits nothing at all.
 //
 struct LightKey {
@@ -58,6 +60,7 @@ struct ShadingKey {
   bool separate_specular = false;  // separate_specular
   bool normalize = false;          // normalize
   bool rescale_normal = false;     // rescale_normals (only when normalize is off)
+  bool flat = false;               // Mesa: the rasteriser's flatshade, not a vertex-program bit
   ColorMaterialKey color_material[2];  // front, back
   std::vector<LightKey> lights;        // enabled lights only, in index order
 

@@ -368,9 +368,11 @@ class Generator {
     if (legacy()) return std::string("attribute ") + type + " " + name + ";\n";
     return "layout(location = " + std::to_string(location) + ") in " + type + " " + name + ";\n";
   }
-  std::string varying(bool fragment, const char* type, const char* name) const {
+  // `shaded`: a colour that GL_FLAT takes from the provoking vertex. GLSL 1.20 has no `flat`;
+  // its drawer says so (lib/render/render.cpp).
+  std::string varying(bool fragment, const char* type, const char* name, bool shaded = false) const {
     if (legacy()) return std::string("varying ") + type + " " + name + ";\n";
-    return std::string(fragment ? "in " : "out ") + type + " " + name + ";\n";
+    return std::string(shaded && key_.flat ? "flat " : "") + (fragment ? "in " : "out ") + type + " " + name + ";\n";
   }
 
   std::string helper_functions() const {
@@ -465,16 +467,16 @@ class Generator {
         body.line("ffl_v_normal = vec3(0.0, 0.0, 1.0);");
       }
       if (needs_color()) body.line("ffl_v_color = ffl_color;");
-      outputs = varying(false, "vec3", "ffl_v_eye") + varying(false, "vec3", "ffl_v_normal") +
-                (needs_color() ? varying(false, "vec4", "ffl_v_color") : "");
+      outputs = varying(false, "vec3", "ffl_v_eye") + varying(false, "vec3", "ffl_v_normal", true) +
+                (needs_color() ? varying(false, "vec4", "ffl_v_color", true) : "");
     } else {
       const bool color = needs_color();
       body.line(needs_eye ? "vec3 V = eye.xyz / eye.w;" : "vec3 V = vec3(0.0);  // not read: directional lights, infinite viewer");
       body.line(std::string("vec4 color = ") + (color ? "ffl_color" : "vec4(1.0)") + ";");
       if (lit()) emit_eye_normal(body);
       emit_shading(body, "ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary", true);
-      outputs = varying(false, "vec4", "ffl_v_front") + varying(false, "vec4", "ffl_v_back") +
-                (sec ? varying(false, "vec3", "ffl_v_front_secondary") + varying(false, "vec3", "ffl_v_back_secondary") : "");
+      outputs = varying(false, "vec4", "ffl_v_front", true) + varying(false, "vec4", "ffl_v_back", true) +
+                (sec ? varying(false, "vec3", "ffl_v_front_secondary", true) + varying(false, "vec3", "ffl_v_back_secondary", true) : "");
     }
     body.close();
     std::string inputs = attribute(GlslAttributes::kPosition, "vec4", "ffl_position");
@@ -526,11 +528,11 @@ class Generator {
     body.close();
     std::string inputs;
     if (per_fragment()) {
-      inputs = varying(true, "vec3", "ffl_v_eye") + varying(true, "vec3", "ffl_v_normal") +
-               (needs_color() ? varying(true, "vec4", "ffl_v_color") : "");
+      inputs = varying(true, "vec3", "ffl_v_eye") + varying(true, "vec3", "ffl_v_normal", true) +
+               (needs_color() ? varying(true, "vec4", "ffl_v_color", true) : "");
     } else {
-      inputs = varying(true, "vec4", "ffl_v_front") + varying(true, "vec4", "ffl_v_back") +
-               (sec ? varying(true, "vec3", "ffl_v_front_secondary") + varying(true, "vec3", "ffl_v_back_secondary") : "");
+      inputs = varying(true, "vec4", "ffl_v_front", true) + varying(true, "vec4", "ffl_v_back", true) +
+               (sec ? varying(true, "vec3", "ffl_v_front_secondary", true) + varying(true, "vec3", "ffl_v_back_secondary", true) : "");
     }
     if (!legacy()) inputs += "layout(location = 0) out vec4 ffl_frag_color;\n";
     const bool lights_here = per_fragment();

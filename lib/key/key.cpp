@@ -26,6 +26,7 @@ void make_key(const LightingState& s, ShadingKey& k) {
   k.two_side = k.local_viewer = k.separate_specular = k.normalize = k.rescale_normal = false;
   k.color_material[0] = k.color_material[1] = ColorMaterialKey{};
   k.lighting = s.lighting;
+  k.flat = s.shade_model == gl::FLAT;
   if (!s.lighting) return;
   k.two_side = s.model.two_side;
   k.local_viewer = s.model.local_viewer;
@@ -66,7 +67,7 @@ std::vector<std::uint64_t> ShadingKey::words() const {
   w.push_back(std::uint64_t(lighting) | std::uint64_t(two_side) << 1 | std::uint64_t(local_viewer) << 2 |
               std::uint64_t(separate_specular) << 3 | std::uint64_t(normalize) << 4 |
               std::uint64_t(rescale_normal) << 5 | cm_bits(color_material[0]) << 6 | cm_bits(color_material[1]) << 10 |
-              std::uint64_t(lights.size()) << 16);
+              std::uint64_t(flat) << 14 | std::uint64_t(lights.size()) << 16);
   for (const LightKey& l : lights)
     w.push_back(std::uint64_t(l.index) | std::uint64_t(l.positional) << 16 | std::uint64_t(l.spot) << 17 |
                 std::uint64_t(l.attenuated) << 18 | std::uint64_t(l.ambient) << 19 | std::uint64_t(l.diffuse) << 20 |
@@ -84,7 +85,7 @@ size_t ShadingKeyHash::operator()(const ShadingKey& key) const {
 }
 
 std::string to_string(const ShadingKey& k) {
-  if (!k.lighting) return "lighting off";
+  if (!k.lighting) return k.flat ? "lighting off flat" : "lighting off";
   std::string s;
   auto flag = [&](bool on, const char* name) {
     if (on) s += std::string(s.empty() ? "" : " ") + name;
@@ -94,6 +95,7 @@ std::string to_string(const ShadingKey& k) {
   flag(k.separate_specular, "separate_specular");
   flag(k.normalize, "normalize");
   flag(k.rescale_normal, "rescale_normal");
+  flag(k.flat, "flat");
   for (int f = 0; f < 2; ++f) {
     const ColorMaterialKey& c = k.color_material[f];
     if (!c.any()) continue;

@@ -197,7 +197,9 @@ class EglTarget {
 
 // GL has no quads or polygons in the core profile: the same vertices as triangles. Quads are
 // split along the diagonal from their second to fourth vertex, as Mesa splits them, so that
-// colours interpolate the same way.
+// colours interpolate the same way. Each triangle ends with the quad's or polygon's provoking
+// vertex (GL 2.1 table 2.12: a quad's last, a polygon's first), which the core profile's
+// last-vertex convention then uses for GL_FLAT.
 std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count) {
   std::vector<GLuint> idx;
   if (mode == GL_QUADS) {
@@ -206,9 +208,9 @@ std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count) {
   } else if (mode == GL_QUAD_STRIP) {
     // Quad i is (2i, 2i+1, 2i+3, 2i+2); split along 2i to 2i+3, as Mesa splits it.
     for (GLuint q = 0; q + 4 <= count; q += 2)
-      for (GLuint k : {0u, 1u, 3u, 0u, 3u, 2u}) idx.push_back(first + q + k);
+      for (GLuint k : {0u, 1u, 3u, 2u, 0u, 3u}) idx.push_back(first + q + k);
   } else if (mode == GL_POLYGON) {
-    for (GLuint k = 1; k + 1 < count; ++k) idx.insert(idx.end(), {first, first + k, first + k + 1});
+    for (GLuint k = 1; k + 1 < count; ++k) idx.insert(idx.end(), {first + k, first + k + 1, first});
   }
   return idx;
 }
@@ -298,8 +300,8 @@ class GlslDrawer {
           notes.push_back("the lighting state changes inside a glBegin/glEnd; the GLSL path draws each primitive with its first vertex's state");
           warned_mid_primitive = true;
         }
-      if (state.shade_model == gl::FLAT && !warned_flat) {
-        notes.push_back("GL_FLAT is not modelled by the generated shaders; drawn smooth");
+      if (state.shade_model == gl::FLAT && o_.dialect == GlslDialect::Glsl120 && !warned_flat) {
+        notes.push_back("GLSL 1.20 has no flat varyings: GL_FLAT is drawn smooth (GLSL 3.30 and ES 3.00 draw it)");
         warned_flat = true;
       }
       GlslOptions go;
@@ -506,6 +508,7 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixf(glm::value_ptr(first.modelview));
     glFrontFace(capture.states[first.state].front_face);
+    glShadeModel(capture.states[first.state].shade_model);  // GL picks the provoking vertex's colours
     // Front faces get the front colours, back faces the back colours: one pass each.
     for (bool back : {false, true}) {
       glCullFace(back ? GL_FRONT : GL_BACK);

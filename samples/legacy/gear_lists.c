@@ -1,6 +1,6 @@
 /* Three toothed gears, each built once into a display list with its own material and drawn
- * through glCallList under its own rotation, as the classic gears demo draws them: a
- * directional (w = 0) light set under the view, GL_NORMALIZE for the lists' scaled normals, and
+ * through glCallList under its own rotation, as the classic gears demo draws them: GL_FLAT
+ * faces and a smooth bore, a directional (w = 0) light set under the view, GL_NORMALIZE for the lists' scaled normals, and
  * a fourth list that calls the other three. */
 #include <math.h>
 
@@ -15,6 +15,7 @@ static void gear(float inner, float outer, float width, int teeth, float depth) 
   const float da = 2.0f * 3.14159265f / (float)teeth / 4.0f;
   int i;
 
+  glShadeModel(GL_FLAT); /* faceted faces and teeth; compiled into the list like any call */
   glNormal3f(0.0f, 0.0f, 1.0f); /* front face */
   glBegin(GL_QUAD_STRIP);
   for (i = 0; i <= teeth; ++i) {
@@ -77,7 +78,8 @@ static void gear(float inner, float outer, float width, int teeth, float depth) 
   glVertex3f(r1, 0.0f, -width * 0.5f);
   glEnd();
 
-  glBegin(GL_QUAD_STRIP); /* the bore */
+  glShadeModel(GL_SMOOTH);
+  glBegin(GL_QUAD_STRIP); /* the bore, smooth */
   for (i = 0; i <= teeth; ++i) {
     const float a = (float)i * 2.0f * 3.14159265f / (float)teeth;
     glNormal3f(-cosf(a), -sinf(a), 0.0f);
