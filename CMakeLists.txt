@@ -131,6 +131,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/unit/test_threads.cpp
     compat_tests/unit/test_capi.cpp
     compat_tests/unit/test_display_lists.cpp
+    compat_tests/unit/test_attrib.cpp
     compat_tests/unit/test_stability.cpp
     compat_tests/glsl/test_glsl_generator.cpp
     compat_tests/glsl/test_glsl_mesa.cpp

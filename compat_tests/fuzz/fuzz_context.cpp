@@ -77,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     float out[16];
     ffl::GLint iout[16];
     const Snapshot before(c);
-    switch (op % 40) {
+    switch (op % 42) {
       case 0: c.Enable(a); break;
       case 1: c.Disable(a); break;
       case 2: c.Lightf(a, b, v[0]); break;
@@ -118,6 +118,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 37: c.GetFloatv(a, null ? nullptr : out); break;
       case 38: c.GetIntegerv(a, null ? nullptr : iout); break;
       case 39: (void)c.IsEnabled(a); break;
+      case 40: c.PushAttrib(a); break;
+      case 41: c.PopAttrib(); break;
     }
     const ffl::GLenum error = c.GetError();
     if (error != ffl::gl::NO_ERROR && !same(before, Snapshot(c))) {

@@ -31,6 +31,7 @@ struct ContextLimits {
   int max_modelview_depth = 32;        // Mesa's values; GL 2.1 requires at least 32 and 2
   int max_projection_depth = 32;
   int max_texture_depth = 10;
+  int max_attrib_depth = 16;           // GL_MAX_ATTRIB_STACK_DEPTH
 };
 
 class Context final : public GlApi {
@@ -73,6 +74,11 @@ class Context final : public GlApi {
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
   void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
   void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  // The groups ffl holds: CURRENT (colour, normal), LIGHTING, ENABLE, TRANSFORM (matrix mode,
+  // normalize, rescale), POLYGON (cull enable, front face), COLOR_BUFFER (clear colour),
+  // DEPTH_BUFFER (depth test), VIEWPORT; other bits are accepted and hold nothing here.
+  void PushAttrib(GLbitfield mask) override;
+  void PopAttrib() override;
   void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void Clear(GLbitfield mask) override;
@@ -109,6 +115,9 @@ class Context final : public GlApi {
   const ContextLimits& limits() const { return limits_; }
 
   void set_vertex_listener(VertexListener* listener) { listener_ = listener; }
+  // Reproduces Mesa's departures from GL 2.1's state machine (docs/MESA_DIFFERENCES.md): its
+  // glPopAttrib(GL_ENABLE_BIT) leaves the GL_LIGHTi enables as they are.
+  void set_match_mesa(bool on) { match_mesa_ = on; }
 
   // Records a GL error (the first one sticks until GetError), for front ends that validate
   // arguments of their own: the C API's null pointers and tessellation counts.
@@ -126,6 +135,17 @@ class Context final : public GlApi {
   void get_as_ints(const std::function<void(float*)>& get_floats, GLint* params, int count, bool color);
   bool set_capability(GLenum cap, bool value);
   std::vector<glm::mat4>& current_stack();
+  // What glPushAttrib saved; PopAttrib restores the groups in `mask` only.
+  struct AttribFrame {
+    GLbitfield mask;
+    LightingState state;
+    glm::vec3 normal;
+    glm::vec4 color;
+    int matrix_mode_index;
+    std::array<GLint, 4> viewport;
+    glm::vec4 clear_color;
+    bool cull_face, depth_test;
+  };
   void mult_current(const glm::mat4& m);
 
   ContextLimits limits_;
@@ -138,10 +158,12 @@ class Context final : public GlApi {
   glm::vec4 clear_color_{0.0f, 0.0f, 0.0f, 0.0f};
   bool cull_face_ = false;
   bool depth_test_ = false;
+  std::vector<AttribFrame> attrib_stack_;
   GLenum begin_mode_ = kNoPrimitive;
   GLenum error_ = gl::NO_ERROR;
   std::uint64_t state_version_ = 0;
   VertexListener* listener_ = nullptr;
+  bool match_mesa_ = false;
 };
 
 }  // namespace ffl

@@ -119,6 +119,15 @@ typedef double GLclampd;
 #define GL_TRUE 1
 #define GL_FALSE 0
 #define GL_ACCUM_BUFFER_BIT 0x00000200
+#define GL_CURRENT_BIT 0x00000001
+#define GL_POLYGON_BIT 0x00000008
+#define GL_LIGHTING_BIT 0x00000040
+#define GL_VIEWPORT_BIT 0x00000800
+#define GL_TRANSFORM_BIT 0x00001000
+#define GL_ENABLE_BIT 0x00002000
+#define GL_ALL_ATTRIB_BITS 0xFFFFFFFF
+#define GL_ATTRIB_STACK_DEPTH 0x0BB0
+#define GL_MAX_ATTRIB_STACK_DEPTH 0x0D35
 #define GL_COMPILE 0x1300
 #define GL_COMPILE_AND_EXECUTE 0x1301
 #define GL_LIST_MODE 0x0B30
@@ -234,6 +243,10 @@ void fflColor3ubv(const GLubyte* v);
 void fflColor4fv(const GLfloat* v);
 void fflColor4dv(const GLdouble* v);
 void fflColor4ubv(const GLubyte* v);
+
+/* The attribute stack (16 deep): the groups ffl holds are listed in ffl/context.h. */
+void fflPushAttrib(GLbitfield mask);
+void fflPopAttrib(void);
 
 void fflViewport(GLint x, GLint y, GLsizei width, GLsizei height);
 void fflClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a);

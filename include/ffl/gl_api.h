@@ -49,6 +49,9 @@ class GlApi {
   virtual void Normal3f(GLfloat x, GLfloat y, GLfloat z) = 0;
   virtual void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) = 0;
 
+  virtual void PushAttrib(GLbitfield mask) = 0;
+  virtual void PopAttrib() = 0;
+
   virtual void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) = 0;
   virtual void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) = 0;
   virtual void Clear(GLbitfield mask) = 0;

@@ -137,6 +137,17 @@ inline constexpr GLenum TWO_BYTES = 0x1407;    // GL_2_BYTES
 inline constexpr GLenum THREE_BYTES = 0x1408;  // GL_3_BYTES
 inline constexpr GLenum FOUR_BYTES = 0x1409;   // GL_4_BYTES
 
+// glPushAttrib groups (GL 2.1 table 6.x "attribute" column) and their stack
+inline constexpr GLbitfield CURRENT_BIT = 0x0001;
+inline constexpr GLbitfield POLYGON_BIT = 0x0008;
+inline constexpr GLbitfield LIGHTING_BIT = 0x0040;
+inline constexpr GLbitfield VIEWPORT_BIT = 0x0800;
+inline constexpr GLbitfield TRANSFORM_BIT = 0x1000;
+inline constexpr GLbitfield ENABLE_BIT = 0x2000;
+inline constexpr GLbitfield ALL_ATTRIB_BITS = 0xFFFFFFFF;
+inline constexpr GLenum ATTRIB_STACK_DEPTH = 0x0BB0;
+inline constexpr GLenum MAX_ATTRIB_STACK_DEPTH = 0x0D35;
+
 // glClear bits
 inline constexpr GLbitfield DEPTH_BUFFER_BIT = 0x0100;
 inline constexpr GLbitfield STENCIL_BUFFER_BIT = 0x0400;

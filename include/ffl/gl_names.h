@@ -85,6 +85,8 @@
 #define glColor4fv fflColor4fv
 #define glColor4dv fflColor4dv
 #define glColor4ubv fflColor4ubv
+#define glPushAttrib fflPushAttrib
+#define glPopAttrib fflPopAttrib
 #define glViewport fflViewport
 #define glClearColor fflClearColor
 #define glClear fflClear

@@ -203,6 +203,8 @@ void fflColor4dv(const GLdouble* v) { with_gl([&](ffl::DisplayListApi& c) { if (
 void fflColor3ubv(const GLubyte* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflColor3ub(v[0], v[1], v[2]); }); }
 void fflColor4ubv(const GLubyte* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflColor4ub(v[0], v[1], v[2], v[3]); }); }
 
+void fflPushAttrib(GLbitfield mask) { with_gl([&](ffl::DisplayListApi& c) { c.PushAttrib(mask); }); }
+void fflPopAttrib(void) { with_gl([&](ffl::DisplayListApi& c) { c.PopAttrib(); }); }
 void fflViewport(GLint x, GLint y, GLsizei w, GLsizei h) { with_gl([&](ffl::DisplayListApi& c) { c.Viewport(x, y, w, h); }); }
 void fflClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { with_gl([&](ffl::DisplayListApi& c) { c.ClearColor(r, g, b, a); }); }
 void fflClear(GLbitfield mask) { with_gl([&](ffl::DisplayListApi& c) { c.Clear(mask); }); }

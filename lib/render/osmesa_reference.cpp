@@ -100,6 +100,8 @@ void FeedbackRecorder::ShadeModel(GLenum mode) {
   if (reject_inside_begin_end()) return;
   if (mode != GL_FLAT && mode != GL_SMOOTH) glShadeModel(mode);  // keep GL's error for bad values
 }
+void FeedbackRecorder::PushAttrib(GLbitfield mask) { if (reject_inside_begin_end()) return; glPushAttrib(mask); }
+void FeedbackRecorder::PopAttrib() { if (reject_inside_begin_end()) return; glPopAttrib(); }
 void FeedbackRecorder::FrontFace(GLenum mode) { if (reject_inside_begin_end()) return; glFrontFace(mode); }
 void FeedbackRecorder::MatrixMode(GLenum mode) { if (reject_inside_begin_end()) return; glMatrixMode(mode); }
 void FeedbackRecorder::LoadIdentity() { if (reject_inside_begin_end()) return; glLoadIdentity(); }

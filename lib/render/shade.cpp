@@ -71,6 +71,7 @@ double max_abs(const glm::dvec4& a, const glm::dvec4& b) {
 ShadeRun shade_ffl(const Script& script, Precision precision, const ReferenceOptions& options, const RowSink& sink) {
   ShadeRun run;
   Context ctx;
+  ctx.set_match_mesa(options.match_mesa);
   StreamingShader shader(precision, options, sink);
   ctx.set_vertex_listener(&shader);
   ReplayResult replayed = replay(script, ctx);

@@ -325,6 +325,8 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     t["glColor4ub"] = scalars<4>(color4ub);
     t["glColor4ubv"] = vector_of<4>(color4ub);
 
+    t["glPushAttrib"] = scalars<1>([](GlApi& api, const A1& v) { api.PushAttrib(as_enum(v[0])); });
+    t["glPopAttrib"] = scalars<0>([](GlApi& api, const std::array<double, 0>&) { api.PopAttrib(); });
     t["glViewport"] = scalars<4>([](GlApi& api, const A4& v) {
       api.Viewport(as_int(v[0]), as_int(v[1]), as_int(v[2]), as_int(v[3]));
     });

@@ -489,6 +489,60 @@ void Context::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   }
 }
 
+// ---------------------------------------------------------------- attribute stack (section 6.1.14)
+
+void Context::PushAttrib(GLbitfield mask) {
+  if (reject_inside_begin_end()) return;
+  if (static_cast<int>(attrib_stack_.size()) >= limits_.max_attrib_depth) return record_error(gl::STACK_OVERFLOW);
+  attrib_stack_.push_back({mask, state_, current_normal_, current_color_, matrix_mode_index_, viewport_, clear_color_,
+                           cull_face_, depth_test_});
+}
+
+void Context::PopAttrib() {
+  if (reject_inside_begin_end()) return;
+  if (attrib_stack_.empty()) return record_error(gl::STACK_UNDERFLOW);
+  const AttribFrame f = std::move(attrib_stack_.back());
+  attrib_stack_.pop_back();
+  auto has = [&](GLbitfield group) { return (f.mask & group) != 0; };
+  const LightingState& s = f.state;
+  if (has(gl::CURRENT_BIT)) {
+    current_color_ = f.color;
+    current_normal_ = f.normal;
+  }
+  if (has(gl::LIGHTING_BIT)) {  // every lighting value, and the lighting enables
+    state_.lights = s.lights;
+    state_.front = s.front;
+    state_.back = s.back;
+    state_.model = s.model;
+    state_.color_material = s.color_material;
+    state_.lighting = s.lighting;
+    state_.shade_model = s.shade_model;
+  }
+  if (has(gl::ENABLE_BIT)) {
+    state_.lighting = s.lighting;
+    if (!match_mesa_)  // GL 2.1 table 6.11 puts each GL_LIGHTi enable in this group too
+      for (size_t i = 0; i < state_.lights.size(); ++i) state_.lights[i].enabled = s.lights[i].enabled;
+    state_.color_material.enabled = s.color_material.enabled;
+    state_.normalize = s.normalize;
+    state_.rescale_normal = s.rescale_normal;
+    cull_face_ = f.cull_face;
+    depth_test_ = f.depth_test;
+  }
+  if (has(gl::TRANSFORM_BIT)) {
+    matrix_mode_index_ = f.matrix_mode_index;
+    state_.normalize = s.normalize;
+    state_.rescale_normal = s.rescale_normal;
+  }
+  if (has(gl::POLYGON_BIT)) {
+    cull_face_ = f.cull_face;
+    state_.front_face = s.front_face;
+  }
+  if (has(gl::COLOR_BUFFER_BIT)) clear_color_ = f.clear_color;
+  if (has(gl::DEPTH_BUFFER_BIT)) depth_test_ = f.depth_test;
+  if (has(gl::VIEWPORT_BIT)) viewport_ = f.viewport;
+  ++state_version_;
+}
+
 void Context::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   if (reject_inside_begin_end()) return;
   if (width < 0 || height < 0) return record_error(gl::INVALID_VALUE);
@@ -518,6 +572,8 @@ void Context::GetFloatv(GLenum pname, GLfloat* params) {
     case gl::MAX_MODELVIEW_STACK_DEPTH: params[0] = static_cast<float>(limits_.max_modelview_depth); break;
     case gl::MAX_PROJECTION_STACK_DEPTH: params[0] = static_cast<float>(limits_.max_projection_depth); break;
     case gl::MAX_TEXTURE_STACK_DEPTH: params[0] = static_cast<float>(limits_.max_texture_depth); break;
+    case gl::MAX_ATTRIB_STACK_DEPTH: params[0] = static_cast<float>(limits_.max_attrib_depth); break;
+    case gl::ATTRIB_STACK_DEPTH: params[0] = static_cast<float>(attrib_stack_.size()); break;
     case gl::MODELVIEW_STACK_DEPTH: params[0] = static_cast<float>(stacks_[0].size()); break;
     case gl::PROJECTION_STACK_DEPTH: params[0] = static_cast<float>(stacks_[1].size()); break;
     case gl::TEXTURE_STACK_DEPTH: params[0] = static_cast<float>(stacks_[2].size()); break;

@@ -301,6 +301,9 @@ void DisplayListApi::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   issue([=](GlApi& gl) { gl.Color4f(r, g, b, a); });
 }
 
+void DisplayListApi::PushAttrib(GLbitfield mask) { issue([=](GlApi& gl) { gl.PushAttrib(mask); }); }
+void DisplayListApi::PopAttrib() { issue([](GlApi& gl) { gl.PopAttrib(); }); }
+
 void DisplayListApi::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   issue([=](GlApi& gl) { gl.Viewport(x, y, width, height); });
 }
