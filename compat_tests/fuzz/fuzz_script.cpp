@@ -9,6 +9,28 @@
 #include "ffl/cpu.h"
 #include "ffl/script.h"
 
+namespace {
+
+// Captures the first kKept vertices only: display lists that call each other can replay
+// millions, and only a bounded number is lit below.
+class BoundedCapture final : public ffl::VertexListener {
+ public:
+  static constexpr std::size_t kKept = 512;
+  explicit BoundedCapture(ffl::Capture& out) : inner_(out), out_(out) {}
+  void on_begin(const ffl::Context& c, ffl::GLenum mode) override {
+    if (out_.vertices.size() < kKept) inner_.on_begin(c, mode);
+  }
+  void on_vertex(const ffl::Context& c, const glm::vec4& p) override {
+    if (out_.vertices.size() < kKept) inner_.on_vertex(c, p);
+  }
+
+ private:
+  ffl::CaptureListener inner_;
+  ffl::Capture& out_;
+};
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 1 << 16) return 0;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -20,12 +42,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   ffl::Context ctx;
   ffl::Capture capture;
-  ffl::CaptureListener listener(capture);
+  BoundedCapture listener(capture);
   ctx.set_vertex_listener(&listener);
   const ffl::ReplayResult replayed = ffl::replay(parsed.script, ctx);
   for (const ffl::Diagnostic& w : replayed.warnings) (void)w.format();
   // Light a bounded number of vertices in every precision and tier.
-  const std::size_t n = std::min<std::size_t>(capture.vertices.size(), 512);
+  const std::size_t n = std::min<std::size_t>(capture.vertices.size(), BoundedCapture::kKept);
   for (std::size_t i = 0; i < n; ++i) {
     const ffl::CapturedVertex& v = capture.vertices[i];
     const ffl::LightingState& s = capture.states[v.state];

@@ -343,3 +343,27 @@ TEST_CASE("display lists in call scripts, as C and as an apitrace dump", "[lists
   REQUIRE(refused.error);
   CHECK(refused.error->format() == "short.glc:1:28: error: glCallLists reads 6 values here, the array has 3");
 }
+
+TEST_CASE("lists that multiply stop at the call budget with GL_OUT_OF_MEMORY, never hanging", "[lists]") {
+  Rig r;
+  // List 1 calls itself twice: 2^64 calls in GL. ffl stops after kMaxExecutedCalls.
+  r.gl.NewList(1, gl::COMPILE);
+  r.gl.Normal3f(0, 0, 1);
+  r.gl.CallList(1);
+  r.gl.CallList(1);
+  r.gl.EndList();
+  r.gl.CallList(1);
+  CHECK(r.gl.GetError() == gl::OUT_OF_MEMORY);
+  // The next outermost call has a budget of its own, and a list within it runs whole.
+  r.gl.NewList(2, gl::COMPILE);
+  r.point(5);
+  r.gl.EndList();
+  r.gl.CallList(2);
+  CHECK(r.xs() == std::vector<float>{5});
+  CHECK(r.gl.GetError() == gl::NO_ERROR);
+  // Names glCallLists would copy past its bound, and a type GL does not take even with n = 0.
+  r.gl.CallLists(DisplayListApi::kMaxCallListsNames + 1, gl::UNSIGNED_BYTE, "x");
+  CHECK(r.gl.GetError() == gl::OUT_OF_MEMORY);
+  r.gl.CallLists(0, 0x140A /* GL_DOUBLE */, nullptr);
+  CHECK(r.gl.GetError() == gl::INVALID_ENUM);
+}

@@ -21,6 +21,12 @@ class DisplayListApi final : public GlApi {
   // GL_MAX_LIST_NESTING: GL 2.1 requires at least 64, Mesa's value. A call deeper than this
   // is ignored, which also ends a list that calls itself.
   static constexpr int kMaxNesting = 64;
+  // Lists that call lists more than once can multiply: a list calling itself twice would run
+  // 2^64 calls. GL sets no bound; ffl stops an outermost glCallList after this many recorded
+  // calls with GL_OUT_OF_MEMORY (the state is then undefined, as GL says of that error).
+  static constexpr std::uint64_t kMaxExecutedCalls = std::uint64_t(1) << 24;
+  // glCallLists copies its names: more than this many is GL_OUT_OF_MEMORY.
+  static constexpr GLsizei kMaxCallListsNames = GLsizei(1) << 26;
 
   explicit DisplayListApi(GlApi& target) : target_(target) {}
   DisplayListApi(const DisplayListApi&) = delete;
@@ -112,6 +118,7 @@ class DisplayListApi final : public GlApi {
   bool compile_and_execute_ = false;
   GLuint list_base_ = 0;
   int depth_ = 0;                   // glCallList nesting now executing
+  std::uint64_t executed_ = 0;      // recorded calls run by the outermost glCallList so far
   bool inside_begin_end_ = false;
   GLenum error_ = gl::NO_ERROR;
 };

@@ -26,10 +26,13 @@ const T* pointer_to(const std::optional<std::array<T, N>>& values) {
   return values ? values->data() : nullptr;
 }
 
+// GL_BYTE ... GL_FLOAT, GL_2_BYTES, GL_3_BYTES and GL_4_BYTES are consecutive values.
+bool is_list_name_type(GLenum type) { return type >= gl::BYTE && type <= gl::FOUR_BYTES; }
+
 // The list names glCallLists reads from `data`, GL 2.1 section 5.4: signed and unsigned
 // integers as they are, floats truncated, GL_n_BYTES as big-endian unsigned n-byte numbers.
-// Empty for a type GL does not take.
-std::optional<std::vector<GLuint>> list_names(GLsizei n, GLenum type, const void* data) {
+// `type` is one that is_list_name_type accepts.
+std::vector<GLuint> list_names(GLsizei n, GLenum type, const void* data) {
   std::vector<GLuint> out(static_cast<size_t>(n));
   const auto* bytes = static_cast<const unsigned char*>(data);
   auto read = [&]<class T>(T, size_t i) {
@@ -58,7 +61,7 @@ std::optional<std::vector<GLuint>> list_names(GLsizei n, GLenum type, const void
         out[i] = v;
         break;
       }
-      default: return std::nullopt;
+      default: break;
     }
   }
   return out;
@@ -136,8 +139,15 @@ void DisplayListApi::execute(GLuint list) {
   if (depth_ >= kMaxNesting) return;
   const auto it = lists_.find(list);
   if (it == lists_.end()) return;  // GL: calling an unused name does nothing
+  if (depth_ == 0) executed_ = 0;  // an outermost call: a fresh budget
   ++depth_;
-  for (const Command& command : it->second) command(target_);
+  for (const Command& command : it->second) {
+    if (++executed_ > kMaxExecutedCalls) {
+      if (executed_ == kMaxExecutedCalls + 1) record_error(gl::OUT_OF_MEMORY);
+      break;
+    }
+    command(target_);
+  }
   --depth_;
 }
 
@@ -151,10 +161,10 @@ void DisplayListApi::CallList(GLuint list) {
 
 void DisplayListApi::CallLists(GLsizei n, GLenum type, const void* lists) {
   if (n < 0) return record_error(gl::INVALID_VALUE);
+  if (!is_list_name_type(type)) return record_error(gl::INVALID_ENUM);
   if (n > 0 && lists == nullptr) return record_error(gl::INVALID_VALUE);
-  auto names = list_names(n, type, lists);
-  if (!names) return record_error(gl::INVALID_ENUM);
-  issue([this, names = std::move(*names)](GlApi&) { call_lists(names); });
+  if (n > kMaxCallListsNames) return record_error(gl::OUT_OF_MEMORY);  // ffl copies the names
+  issue([this, names = list_names(n, type, lists)](GlApi&) { call_lists(names); });
 }
 
 void DisplayListApi::ListBase(GLuint base) {
