@@ -35,6 +35,10 @@ expect "unterminated comment" 2 "comment.glc:2:1: error: unterminated /\* commen
 mkdir "$work/scripts.glc"
 expect "a directory" 2 "scripts.glc: error: is a directory, not a script$" shade "$work/scripts.glc"
 expect "a missing file" 2 "missing.glc: error: cannot read it: No such file or directory" shade "$work/missing.glc"
+printf 'glBegin(GL_POINTS); glVertex3f(0, 0, 0); glEnd();\nglXSwapBuffers(dpy = 0x55d4c1e2a2a0, drawable = 79691778)\nglBegin(GL_POINTS); glVertex3f(1, 0, 0); glEnd();\n' >"$work/frames.glc"
+expect "a frame past the last" 2 "frames.glc has 2 frames \\(0-1\\); frame 2 does not exist" render "$work/frames.glc" --frame 2 --out "$work/x.png"
+expect "a malformed --frames" 2 "^ffl: --frames takes A-B or N" shade "$work/frames.glc" --frames 1-0
+expect "--frame with a range" 2 "^ffl: --frame takes one frame number N" compare "$work/frames.glc" --frame 0-1
 expect "an unknown command" 2 "^ffl: unknown command 'shades'" shades x
 
 for command in shade render compare glsl explain report stability; do

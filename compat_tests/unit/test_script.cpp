@@ -226,3 +226,64 @@ TEST_CASE("the sphere's normals point away from its centre", "[script]") {
     CHECK(glm::dot(glm::vec3(v.position), v.normal) == Approx(2.0f).margin(1e-5));
   }
 }
+
+TEST_CASE("frames split at buffer swaps; later frames see earlier frames' state and lists", "[script][frames]") {
+  const char* text = R"(
+    12 glNewList(list = 1, mode = GL_COMPILE)
+    13 glBegin(mode = GL_POINTS)
+    14 glVertex3f(x = 1, y = 0, z = 0)
+    15 glEnd()
+    16 glEndList()
+    17 glCallList(list = 1)
+    18 glXSwapBuffers(dpy = 0x55d4c1e2a2a0, drawable = 79691778)
+    19 glColor3f(red = 0.5, green = 0.25, blue = 1)
+    20 glCallList(list = 1)
+    21 glBegin(mode = GL_POINTS)
+    22 glVertex3f(x = 2, y = 0, z = 0)
+    23 glEnd()
+    24 eglSwapBuffers(dpy = 0x1, surface = 0x2) = EGL_TRUE
+    25 glCallList(list = 1)
+  )";
+  ParseResult parsed = parse_script(text, "frames.glc");
+  REQUIRE_FALSE(parsed.error);
+  CHECK(parsed.notes.empty());
+  CHECK(frame_count(parsed.script) == 3);
+  auto xs = [&](FrameRange frames) {
+    parsed.script.frames = frames;
+    Context ctx;
+    Capture capture;
+    CaptureListener listener(capture);
+    ctx.set_vertex_listener(&listener);
+    REQUIRE_FALSE(replay(parsed.script, ctx).error);
+    std::vector<float> out;
+    for (const CapturedVertex& v : capture.vertices) out.push_back(v.position.x);
+    return std::make_pair(out, capture);
+  };
+  CHECK(xs({}).first == std::vector<float>{1, 1, 2, 1});
+  CHECK(xs({0, 0}).first == std::vector<float>{1});
+  const auto [frame1, capture1] = xs({1, 1});
+  CHECK(frame1 == std::vector<float>{1, 2});  // the list compiled in frame 0, called in frame 1
+  CHECK(capture1.vertices[0].color == glm::vec4(0.5f, 0.25f, 1, 1));
+  CHECK(xs({1, 2}).first == std::vector<float>{1, 2, 1});
+  CHECK(xs({3, 9}).first.empty());
+
+  const std::optional<FrameRange> one = parse_frame_range("7");
+  REQUIRE(one);
+  CHECK((one->first == 7 && one->last == 7));
+  const std::optional<FrameRange> range = parse_frame_range("2-5");
+  REQUIRE(range);
+  CHECK(range->first == 2);
+  CHECK(range->last == 5);
+  for (const char* bad : {"", "-1", "5-2", "a", "1-", "1-2-3", "9999999999"}) CHECK_FALSE(parse_frame_range(bad));
+  CHECK(frame_count(parse_script("glEnable(GL_LIGHTING);", "one.glc").script) == 1);
+  CHECK(frame_count(parse_script("glutSwapBuffers();", "swap.glc").script) == 1);
+}
+
+TEST_CASE("skipped calls: a note when they change nothing ffl models, a warning when vertices are lost", "[script]") {
+  const ParseResult parsed = parse_script("glBindTexture(GL_TEXTURE_2D, 1);\nglDrawArrays(GL_TRIANGLES, 0, 3);\n", "s.glc");
+  REQUIRE_FALSE(parsed.error);
+  REQUIRE(parsed.notes.size() == 2);
+  CHECK(parsed.notes[0].format() == "s.glc:1: note: skipped glBindTexture: it does not affect lighting or geometry");
+  CHECK(parsed.notes[1].format() ==
+        "s.glc:2: warning: not replayed: glDrawArrays draws or feeds geometry that call scripts do not model, so its vertices are missing");
+}

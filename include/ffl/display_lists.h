@@ -48,6 +48,9 @@ class DisplayListApi final : public GlApi {
   bool get_list_state(GLenum pname, GLint* value) const;
 
   bool compiling() const { return compiling_ != nullptr; }
+  // While off, glVertex reaches the target from no call and no list (glBegin and glEnd still
+  // do, so GL's errors stay): replay() draws only the frames a script asks for this way.
+  void set_drawing(bool on) { drawing_ = on; }
   // Records a GL error of the front end's own (a null pointer, a bad count), merged with the
   // target's as one GL error flag: the first error stays until GetError.
   void record_error(GLenum error);
@@ -120,6 +123,7 @@ class DisplayListApi final : public GlApi {
   int depth_ = 0;                   // glCallList nesting now executing
   std::uint64_t executed_ = 0;      // recorded calls run by the outermost glCallList so far
   bool inside_begin_end_ = false;
+  bool drawing_ = true;
   GLenum error_ = gl::NO_ERROR;
 };
 

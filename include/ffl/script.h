@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -41,9 +42,20 @@ struct ScriptCall {
   SourceLocation where;
 };
 
+// Frames are split at each buffer swap (glXSwapBuffers, eglSwapBuffers, wglSwapBuffers,
+// glutSwapBuffers): frame 0 is everything before the first, as apitrace numbers them.
+struct FrameRange {
+  int first = 0;
+  int last = std::numeric_limits<int>::max();
+  bool contains(int frame) const { return frame >= first && frame <= last; }
+};
+
 struct Script {
   std::string file;
   std::vector<ScriptCall> calls;
+  // The frames whose vertices are drawn; every state call of every frame is still replayed, so
+  // a later frame sees the state (and the display lists) that earlier ones left.
+  FrameRange frames;
 };
 
 struct ParseResult {
@@ -70,5 +82,11 @@ ReplayResult replay(const Script& script, GlApi& api);
 
 // True when `name` is a call that replay() understands.
 bool is_supported_call(std::string_view name);
+// True for the buffer swaps that end a frame.
+bool is_frame_end(std::string_view name);
+// The number of frames in the script: one more than its buffer swaps, less a trailing empty one.
+int frame_count(const Script& script);
+// Parses "N" or "A-B" (0-based, inclusive) as --frame and --frames take it; nullopt if malformed.
+std::optional<FrameRange> parse_frame_range(std::string_view text);
 
 }  // namespace ffl

@@ -212,13 +212,15 @@ class Parser {
       if (!advance()) return fail(result);
       if (!expect("(")) return fail(result);
       const bool supported = is_supported_call(call.name);
-      if (supported) {
+      if (is_frame_end(call.name)) {  // a frame boundary; its display and surface do not matter
+        if (!skip_balanced()) return fail(result);
+        result.script.calls.push_back(std::move(call));
+      } else if (supported) {
         if (!parse_args(call)) return fail(result);
         result.script.calls.push_back(std::move(call));
       } else {
         if (!skip_balanced()) return fail(result);
-        result.notes.push_back(Diagnostic{Diagnostic::Severity::Note, file_, call.where, false,
-                                          "skipped " + call.name + ": it does not affect lighting or geometry"});
+        result.notes.push_back(skipped(call));
       }
       // apitrace dump: "glGetError() = GL_NO_ERROR": the result runs to the end of the line.
       if (is_punct("=")) {
@@ -231,6 +233,21 @@ class Parser {
   }
 
  private:
+  // What a skipped call costs: calls that draw or feed drawing lose vertices, which is a warning;
+  // the others (textures, fog, blending, buffers, queries) change neither lighting nor geometry.
+  Diagnostic skipped(const ScriptCall& call) const {
+    static constexpr std::string_view kDrawing[] = {
+        "glDraw", "glMultiDraw", "glArrayElement", "glEval", "glMap1", "glMap2", "glMapGrid", "glRect",
+        "glVertexPointer", "glNormalPointer", "glColorPointer", "glInterleavedArrays", "glEnableClientState",
+        "glDisableClientState", "glVertexAttrib", "glutSolid", "glutWire", "glu"};
+    for (std::string_view prefix : kDrawing)
+      if (call.name.compare(0, prefix.size(), prefix) == 0)
+        return Diagnostic{Diagnostic::Severity::Warning, file_, call.where, false,
+                          "not replayed: " + call.name + " draws or feeds geometry that call scripts do not model, so its vertices are missing"};
+    return Diagnostic{Diagnostic::Severity::Note, file_, call.where, false,
+                      "skipped " + call.name + ": it does not affect lighting or geometry"};
+  }
+
   ParseResult& fail(ParseResult& r) {
     r.error = error_;
     r.script.calls.clear();

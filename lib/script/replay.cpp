@@ -358,15 +358,62 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
   return table;
 }
 
+constexpr std::string_view kFrameEnds[] = {"glXSwapBuffers", "eglSwapBuffers", "wglSwapBuffers", "glutSwapBuffers"};
+
 }  // namespace
 
-bool is_supported_call(std::string_view name) { return handlers().count(name) > 0; }
+bool is_frame_end(std::string_view name) {
+  return std::find(std::begin(kFrameEnds), std::end(kFrameEnds), name) != std::end(kFrameEnds);
+}
+
+bool is_supported_call(std::string_view name) { return handlers().count(name) > 0 || is_frame_end(name); }
+
+int frame_count(const Script& script) {
+  int swaps = 0;
+  bool after_last_swap = false;  // any call after the last swap makes one more frame
+  for (const ScriptCall& call : script.calls) {
+    if (is_frame_end(call.name)) {
+      ++swaps;
+      after_last_swap = false;
+    } else {
+      after_last_swap = true;
+    }
+  }
+  return swaps + (after_last_swap || swaps == 0 ? 1 : 0);
+}
+
+std::optional<FrameRange> parse_frame_range(std::string_view text) {
+  auto number = [](std::string_view s, int& out) {
+    if (s.empty() || s.size() > 9) return false;
+    out = 0;
+    for (char c : s) {
+      if (c < '0' || c > '9') return false;
+      out = out * 10 + (c - '0');
+    }
+    return true;
+  };
+  FrameRange r;
+  const size_t dash = text.find('-');
+  if (dash == std::string_view::npos) {
+    if (!number(text, r.first)) return std::nullopt;
+    r.last = r.first;
+  } else if (!number(text.substr(0, dash), r.first) || !number(text.substr(dash + 1), r.last) || r.last < r.first) {
+    return std::nullopt;
+  }
+  return r;
+}
 
 ReplayResult replay(const Script& script, GlApi& target) {
   ReplayResult result;
   DisplayListApi api(target);
   api.GetError();  // start from a clean error flag
+  int frame = 0;
+  api.set_drawing(script.frames.contains(frame));
   for (const ScriptCall& call : script.calls) {
+    if (is_frame_end(call.name)) {  // its arguments (display, surface) do not matter here
+      api.set_drawing(script.frames.contains(++frame));
+      continue;
+    }
     const auto it = handlers().find(call.name);
     if (it == handlers().end()) {  // parse_script drops these; a hand-built Script may not
       result.error = Diagnostic{Diagnostic::Severity::Error, script.file, call.where, true, "unsupported call " + call.name};

@@ -304,7 +304,9 @@ void DisplayListApi::End() {
   });
 }
 void DisplayListApi::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
-  issue([=](GlApi& gl) { gl.Vertex4f(x, y, z, w); });
+  issue([=, this](GlApi& gl) {
+    if (drawing_) gl.Vertex4f(x, y, z, w);
+  });
 }
 void DisplayListApi::Normal3f(GLfloat x, GLfloat y, GLfloat z) { issue([=](GlApi& gl) { gl.Normal3f(x, y, z); }); }
 void DisplayListApi::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {

@@ -31,4 +31,22 @@ inline std::optional<Script> load_or_report(const std::string& path) {
   return std::move(parsed.script);
 }
 
+// Selects the frames to draw (--frame N, --frames A-B). A range past the script's last frame is
+// a usage error; with no range, a script of several frames draws them all, and a note says so.
+inline bool select_frames(Script& script, const std::optional<FrameRange>& range) {
+  const int frames = frame_count(script);
+  if (!range) {
+    if (frames > 1)
+      std::cerr << script.file << ": note: " << frames << " frames (split at buffer swaps), all drawn; --frame N picks one\n";
+    return true;
+  }
+  if (range->first >= frames) {
+    std::cerr << "ffl: " << script.file << " has " << frames << " frame" << (frames == 1 ? "" : "s")
+              << " (0-" << frames - 1 << "); frame " << range->first << " does not exist\n";
+    return false;
+  }
+  script.frames = *range;
+  return true;
+}
+
 }  // namespace ffl::cli

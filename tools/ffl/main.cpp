@@ -28,7 +28,8 @@ using namespace ffl::cli;
 constexpr const char* kUsage = R"(usage: ffl <command> [options]
 
 commands:
-  shade SCRIPT [--precision exact|fast|double] [--reference osmesa] [--match-mesa] [--strict]
+  shade SCRIPT [--precision exact|fast|double] [--reference osmesa] [--match-mesa] [--frames A-B]
+        [--strict]
         Light every glVertex of a call script and print CSV, one row per vertex:
         vertex,r,g,b,a,back_r,...,back_sec_b (front/back primary, front/back secondary).
         --precision exact   float evaluation of GL 2.1 section 2.14.1 (default)
@@ -39,6 +40,8 @@ commands:
                             (read back by GL_FEEDBACK; secondary columns are empty)
         --match-mesa        reproduce where OSMesa departs from GL 2.1 (shininess 0
                             specular, vertices with w != 1); docs/MESA_DIFFERENCES.md
+        --frames A-B        only the vertices of frames A to B (or one, N); frames are split
+                            at buffer swaps, 0 first, and every frame's state is replayed
         --strict            exit 3 if any call raised a GL error
   bench [--json] [--vertices N] [--threads N] [--repetitions N] [--rounds N] [--out DIR]
         [--config NAME,...] [--no-osmesa]
@@ -56,11 +59,13 @@ commands:
         Print the shading key for that state: lights, their kind, the terms kept, and the
         size of each generated program.
   render SCRIPT --out FILE.png [--backend glsl|cpu|osmesa] [--mode per-vertex|per-fragment]
-        [--context osmesa|egl] [--dialect 120|330] [--uber] [--size WxH]
+        [--context osmesa|egl] [--dialect 120|330] [--uber] [--size WxH] [--frame N]
         Draw the script with ffl's generated GLSL (in OSMesa's compatibility context, or an
         EGL surfaceless core context), with ffl's CPU lighting (GL only rasterises), or with
-        OSMesa's fixed function; 256x256 by default.
-  compare SCRIPT [--mode ...] [--backend glsl|cpu] [--context ...] [--size WxH] [--out DIR] [--json]
+        OSMesa's fixed function; 256x256 by default. --frame N draws frame N alone (a trace
+        split at its buffer swaps, 0 first); by default every frame is drawn.
+  compare SCRIPT [--mode ...] [--backend glsl|cpu] [--context ...] [--size WxH] [--frame N] [--out DIR]
+        [--json]
         Draw it both ways and compare pixel by pixel (float read-back). Prints max and mean
         |difference|, and the count of pixels more than one 8-bit level apart (exit 1 if any).
         --out DIR writes SCRIPT.reference.png, SCRIPT.ffl.png and SCRIPT.diff.png (white = 4/255).
@@ -120,6 +125,7 @@ int run_shade(const std::vector<std::string_view>& args) {
   ffl::Precision precision = ffl::Precision::Exact;
   bool osmesa = false, strict = false;
   ffl::ReferenceOptions options;
+  std::optional<ffl::FrameRange> frames;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     auto value = [&](std::string_view flag) -> std::string_view {
@@ -138,6 +144,9 @@ int run_shade(const std::vector<std::string_view>& args) {
       osmesa = true;
     } else if (a == "--match-mesa") {
       options.match_mesa = true;
+    } else if (a == "--frames") {
+      frames = ffl::parse_frame_range(value(a));
+      if (!frames) return usage_error("--frames takes A-B or N (frame numbers from 0)");
     } else if (a == "--strict") {
       strict = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -152,8 +161,8 @@ int run_shade(const std::vector<std::string_view>& args) {
   if (options.match_mesa && precision == ffl::Precision::Fast)
     return usage_error("--match-mesa applies to --precision exact and double only");
 
-  const std::optional<ffl::Script> script = load_or_report(script_path);
-  if (!script) return kExitUsage;
+  std::optional<ffl::Script> script = load_or_report(script_path);
+  if (!script || !select_frames(*script, frames)) return kExitUsage;
   // A dry replay into a bare Context finds argument errors before any row is printed; the real
   // pass then streams rows out as vertices are lit, so memory stays flat.
   {

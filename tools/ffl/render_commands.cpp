@@ -19,6 +19,7 @@ using namespace cli;
 struct Args {
   std::string script, out, backend = "glsl";
   GlslRenderOptions glsl;
+  std::optional<FrameRange> frame;
   bool json = false, dialect_given = false;
   std::string error;
 };
@@ -61,6 +62,10 @@ Args parse(const std::vector<std::string_view>& args, bool compare) {
       }
       a.glsl.width = w;
       a.glsl.height = h;
+    } else if (f == "--frame") {
+      const std::string_view v = value();
+      a.frame = parse_frame_range(v);
+      if ((!a.frame || a.frame->first != a.frame->last) && a.error.empty()) a.error = "--frame takes one frame number N (0 is the first)";
     } else if (f == "--out") {
       a.out = value();
     } else if (compare && f == "--json") {
@@ -91,8 +96,8 @@ int run_render(const std::vector<std::string_view>& args) {
   const Args a = parse(args, false);
   if (!a.error.empty()) return usage_error(a.error);
   if (a.out.empty()) return usage_error("render needs --out FILE.png");
-  const std::optional<Script> script = load_or_report(a.script);
-  if (!script) return kExitUsage;
+  std::optional<Script> script = load_or_report(a.script);
+  if (!script || !select_frames(*script, a.frame)) return kExitUsage;
   const RenderResult r = a.backend == "osmesa" ? render_fixed_function(*script, a.glsl.width, a.glsl.height)
                          : a.backend == "cpu"  ? render_cpu(*script, a.glsl.width, a.glsl.height)
                                                : render_glsl(*script, a.glsl);
@@ -109,8 +114,8 @@ int run_render(const std::vector<std::string_view>& args) {
 int run_compare(const std::vector<std::string_view>& args) {
   const Args a = parse(args, true);
   if (!a.error.empty()) return usage_error(a.error);
-  const std::optional<Script> script = load_or_report(a.script);
-  if (!script) return kExitUsage;
+  std::optional<Script> script = load_or_report(a.script);
+  if (!script || !select_frames(*script, a.frame)) return kExitUsage;
   const RenderResult reference = render_fixed_function(*script, a.glsl.width, a.glsl.height);
   if (!report(reference)) return kExitUsage;
   const RenderResult ours = a.backend == "cpu" ? render_cpu(*script, a.glsl.width, a.glsl.height) : render_glsl(*script, a.glsl);
