@@ -228,3 +228,66 @@ TEST_CASE("C API without a current context: calls do nothing and queries give 0"
   fflDestroyContext(a);  // releases it too
   CHECK(fflGetCurrentContext() == nullptr);
 }
+
+TEST_CASE("the GL 1.x calls ffl does not model compile, do nothing and are named once", "[capi]") {
+  FflContext* context = fflCreateContext(8);
+  fflMakeCurrent(context);
+  CHECK(std::string(fflAcceptedCalls()).empty());
+  fflEnable(GL_BLEND);
+  fflEnable(GL_TEXTURE_2D);
+  fflEnable(GL_AUTO_NORMAL);
+  CHECK(fflGetError() == GL_NO_ERROR);
+  CHECK(fflIsEnabled(GL_BLEND));
+  CHECK_FALSE(fflIsEnabled(GL_FOG));
+  fflPushAttrib(GL_ENABLE_BIT);
+  fflDisable(GL_BLEND);
+  fflPopAttrib();
+  CHECK(fflIsEnabled(GL_BLEND));
+  fflEnable(0x1234);
+  CHECK(fflGetError() == GL_INVALID_ENUM);  // still an error for a value GL does not name
+
+  fflDepthFunc(GL_LEQUAL);
+  fflBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  fflDepthFunc(GL_LESS);
+  fflHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
+  GLuint textures[2] = {};
+  fflGenTextures(2, textures);
+  CHECK(textures[0] == 1);
+  CHECK(textures[1] == 2);
+  CHECK(fflIsTexture(2));
+  CHECK(fflRenderMode(GL_RENDER) == 0);
+  CHECK(std::string(fflAcceptedCalls()) == "glBlendFunc glDepthFunc glGenTextures glHint glIsTexture glRenderMode");
+  CHECK(fflGetError() == GL_NO_ERROR);
+
+  CHECK(std::string(reinterpret_cast<const char*>(fflGetString(GL_VENDOR))) == "ffl");
+  CHECK(std::string(reinterpret_cast<const char*>(fflGetString(GL_VERSION))).rfind("2.1 ffl ", 0) == 0);
+  CHECK(std::string(reinterpret_cast<const char*>(fflGetString(GL_EXTENSIONS))).empty());
+  CHECK(fflGetString(0x1234) == nullptr);
+  CHECK(fflGetError() == GL_INVALID_ENUM);
+
+  // The clear colour of the last colour clear is the frame's background.
+  CHECK_FALSE(ffl::current_capture()->background);
+  fflClearColor(0.25f, 0.5f, 2.0f, 1.0f);
+  fflClear(GL_DEPTH_BUFFER_BIT);
+  CHECK_FALSE(ffl::current_capture()->background);
+  fflClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  REQUIRE(ffl::current_capture()->background);
+  CHECK(*ffl::current_capture()->background == glm::vec4(0.25f, 0.5f, 1.0f, 1.0f));  // clamped as GL clamps it
+  GLfloat clear[4] = {};
+  fflGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+  CHECK(clear[2] == 1.0f);
+  fflDestroyContext(context);
+}
+
+TEST_CASE("call scripts and traces name every GL 1.x enum", "[script]") {
+  const ffl::ParseResult parsed = ffl::parse_script(
+      "glEnable(cap = GL_BLEND); glEnable(GL_TEXTURE_2D); glDisable(GL_FOG); glEnable(GL_LIGHTING);", "enums.glc");
+  REQUIRE_FALSE(parsed.error);
+  ffl::Context ctx;
+  const ffl::ReplayResult r = ffl::replay(parsed.script, ctx);
+  CHECK(r.warnings.empty());
+  CHECK(ctx.IsEnabled(GL_BLEND));
+  CHECK(ffl::enum_name(GL_FOG) == "GL_FOG");
+  CHECK(ffl::enum_name(GL_LIGHT0) == "GL_LIGHT0");  // the canonical name of a shared value stays
+  CHECK(*ffl::enum_from_name("GL_ONE_MINUS_SRC_ALPHA") == 0x0303u);
+}

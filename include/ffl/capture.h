@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -31,6 +32,9 @@ struct Capture {
   std::vector<LightingState> states;  // one snapshot per distinct state seen at a vertex
   std::vector<CapturedVertex> vertices;
   std::vector<CapturedPrimitive> primitives;
+  // The clear colour of the last glClear(GL_COLOR_BUFFER_BIT), the frame's background; none
+  // when the colour buffer was not cleared.
+  std::optional<glm::vec4> background;
 };
 
 class CaptureListener final : public VertexListener {
@@ -38,6 +42,7 @@ class CaptureListener final : public VertexListener {
   explicit CaptureListener(Capture& out) : out_(out) {}
   void on_begin(const Context& ctx, GLenum mode) override;
   void on_vertex(const Context& ctx, const glm::vec4& object_position) override;
+  void on_clear(const Context& ctx, GLbitfield mask) override;
 
  private:
   Capture& out_;

@@ -24,6 +24,8 @@ class VertexListener {
   virtual void on_begin(const Context&, GLenum /*mode*/) {}
   virtual void on_vertex(const Context&, const glm::vec4& object_position) = 0;
   virtual void on_end(const Context&) {}
+  // glClear, after validation: the mask it cleared (a frame's background is clear_color()).
+  virtual void on_clear(const Context&, GLbitfield /*mask*/) {}
 };
 
 struct ContextLimits {
@@ -33,6 +35,10 @@ struct ContextLimits {
   int max_texture_depth = 10;
   int max_attrib_depth = 16;           // GL_MAX_ATTRIB_STACK_DEPTH
 };
+
+// The GL 2.1 capabilities that Context accepts and reports without modelling them (blending,
+// fog, textures, stencil, ...): nothing ffl draws depends on them.
+bool is_unmodelled_capability(GLenum cap);
 
 class Context final : public GlApi {
  public:
@@ -105,6 +111,7 @@ class Context final : public GlApi {
   const glm::vec3& current_normal() const { return current_normal_; }
   const glm::vec4& current_color() const { return current_color_; }
   const std::array<GLint, 4>& viewport() const { return viewport_; }
+  const glm::vec4& clear_color() const { return clear_color_; }
   // Depths of the modelview, projection and texture stacks.
   std::array<int, 3> stack_depths() const {
     return {static_cast<int>(stacks_[0].size()), static_cast<int>(stacks_[1].size()), static_cast<int>(stacks_[2].size())};
@@ -145,6 +152,7 @@ class Context final : public GlApi {
     std::array<GLint, 4> viewport;
     glm::vec4 clear_color;
     bool cull_face, depth_test;
+    std::uint64_t other_capabilities;
   };
   void mult_current(const glm::mat4& m);
 
@@ -158,6 +166,9 @@ class Context final : public GlApi {
   glm::vec4 clear_color_{0.0f, 0.0f, 0.0f, 0.0f};
   bool cull_face_ = false;
   bool depth_test_ = false;
+  // GL 2.1's other capabilities (blending, fog, textures, ...): accepted and reported by
+  // glIsEnabled as GL would, though nothing ffl draws depends on them.
+  std::uint64_t other_capabilities_ = 0;
   std::vector<AttribFrame> attrib_stack_;
   GLenum begin_mode_ = kNoPrimitive;
   GLenum error_ = gl::NO_ERROR;

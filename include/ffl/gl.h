@@ -32,118 +32,9 @@ typedef float GLclampf;
 typedef double GLdouble;
 typedef double GLclampd;
 
-/* GL's enum values for the calls below (GL 2.1's gl.h), unless <GL/gl.h> came first. */
+/* GL's enum values (through GL 1.3), unless <GL/gl.h> came first. */
 #ifndef GL_VERSION_1_1
-#define GL_NO_ERROR 0
-#define GL_INVALID_ENUM 0x0500
-#define GL_INVALID_VALUE 0x0501
-#define GL_INVALID_OPERATION 0x0502
-#define GL_STACK_OVERFLOW 0x0503
-#define GL_STACK_UNDERFLOW 0x0504
-#define GL_OUT_OF_MEMORY 0x0505
-#define GL_LIGHTING 0x0B50
-#define GL_LIGHT0 0x4000
-#define GL_LIGHT1 0x4001
-#define GL_LIGHT2 0x4002
-#define GL_LIGHT3 0x4003
-#define GL_LIGHT4 0x4004
-#define GL_LIGHT5 0x4005
-#define GL_LIGHT6 0x4006
-#define GL_LIGHT7 0x4007
-#define GL_NORMALIZE 0x0BA1
-#define GL_RESCALE_NORMAL 0x803A
-#define GL_COLOR_MATERIAL 0x0B57
-#define GL_CULL_FACE 0x0B44
-#define GL_DEPTH_TEST 0x0B71
-#define GL_AMBIENT 0x1200
-#define GL_DIFFUSE 0x1201
-#define GL_SPECULAR 0x1202
-#define GL_POSITION 0x1203
-#define GL_SPOT_DIRECTION 0x1204
-#define GL_SPOT_EXPONENT 0x1205
-#define GL_SPOT_CUTOFF 0x1206
-#define GL_CONSTANT_ATTENUATION 0x1207
-#define GL_LINEAR_ATTENUATION 0x1208
-#define GL_QUADRATIC_ATTENUATION 0x1209
-#define GL_EMISSION 0x1600
-#define GL_SHININESS 0x1601
-#define GL_AMBIENT_AND_DIFFUSE 0x1602
-#define GL_COLOR_INDEXES 0x1603
-#define GL_FRONT 0x0404
-#define GL_BACK 0x0405
-#define GL_FRONT_AND_BACK 0x0408
-#define GL_LIGHT_MODEL_LOCAL_VIEWER 0x0B51
-#define GL_LIGHT_MODEL_TWO_SIDE 0x0B52
-#define GL_LIGHT_MODEL_AMBIENT 0x0B53
-#define GL_LIGHT_MODEL_COLOR_CONTROL 0x81F8
-#define GL_SINGLE_COLOR 0x81F9
-#define GL_SEPARATE_SPECULAR_COLOR 0x81FA
-#define GL_FLAT 0x1D00
-#define GL_SMOOTH 0x1D01
-#define GL_CW 0x0900
-#define GL_CCW 0x0901
-#define GL_MODELVIEW 0x1700
-#define GL_PROJECTION 0x1701
-#define GL_TEXTURE 0x1702
-#define GL_POINTS 0x0000
-#define GL_LINES 0x0001
-#define GL_LINE_LOOP 0x0002
-#define GL_LINE_STRIP 0x0003
-#define GL_TRIANGLES 0x0004
-#define GL_TRIANGLE_STRIP 0x0005
-#define GL_TRIANGLE_FAN 0x0006
-#define GL_QUADS 0x0007
-#define GL_QUAD_STRIP 0x0008
-#define GL_POLYGON 0x0009
-#define GL_CURRENT_COLOR 0x0B00
-#define GL_CURRENT_NORMAL 0x0B02
-#define GL_SHADE_MODEL 0x0B54
-#define GL_COLOR_MATERIAL_FACE 0x0B55
-#define GL_COLOR_MATERIAL_PARAMETER 0x0B56
-#define GL_FRONT_FACE 0x0B46
-#define GL_MATRIX_MODE 0x0BA0
-#define GL_MODELVIEW_STACK_DEPTH 0x0BA3
-#define GL_PROJECTION_STACK_DEPTH 0x0BA4
-#define GL_TEXTURE_STACK_DEPTH 0x0BA5
-#define GL_MODELVIEW_MATRIX 0x0BA6
-#define GL_PROJECTION_MATRIX 0x0BA7
-#define GL_TEXTURE_MATRIX 0x0BA8
-#define GL_MAX_LIGHTS 0x0D31
-#define GL_MAX_MODELVIEW_STACK_DEPTH 0x0D36
-#define GL_MAX_PROJECTION_STACK_DEPTH 0x0D38
-#define GL_MAX_TEXTURE_STACK_DEPTH 0x0D39
-#define GL_VIEWPORT 0x0BA2
-#define GL_DEPTH_BUFFER_BIT 0x0100
-#define GL_STENCIL_BUFFER_BIT 0x0400
-#define GL_COLOR_BUFFER_BIT 0x4000
-#define GL_TRUE 1
-#define GL_FALSE 0
-#define GL_ACCUM_BUFFER_BIT 0x00000200
-#define GL_CURRENT_BIT 0x00000001
-#define GL_POLYGON_BIT 0x00000008
-#define GL_LIGHTING_BIT 0x00000040
-#define GL_VIEWPORT_BIT 0x00000800
-#define GL_TRANSFORM_BIT 0x00001000
-#define GL_ENABLE_BIT 0x00002000
-#define GL_ALL_ATTRIB_BITS 0xFFFFFFFF
-#define GL_ATTRIB_STACK_DEPTH 0x0BB0
-#define GL_MAX_ATTRIB_STACK_DEPTH 0x0D35
-#define GL_COMPILE 0x1300
-#define GL_COMPILE_AND_EXECUTE 0x1301
-#define GL_LIST_MODE 0x0B30
-#define GL_MAX_LIST_NESTING 0x0B31
-#define GL_LIST_BASE 0x0B32
-#define GL_LIST_INDEX 0x0B33
-#define GL_BYTE 0x1400
-#define GL_UNSIGNED_BYTE 0x1401
-#define GL_SHORT 0x1402
-#define GL_UNSIGNED_SHORT 0x1403
-#define GL_INT 0x1404
-#define GL_UNSIGNED_INT 0x1405
-#define GL_FLOAT 0x1406
-#define GL_2_BYTES 0x1407
-#define GL_3_BYTES 0x1408
-#define GL_4_BYTES 0x1409
+#include "ffl/gl_enum_values.h"
 #endif
 
 typedef struct FflContext FflContext;
@@ -266,6 +157,86 @@ void fflCallLists(GLsizei n, GLenum type, const GLvoid* lists);
 void fflListBase(GLuint base);
 void fflDeleteLists(GLuint list, GLsizei range);
 GLboolean fflIsList(GLuint list);
+
+/* glGetString: GL_VENDOR "ffl", GL_RENDERER, GL_VERSION "2.1 ffl X.Y.Z", GL_EXTENSIONS "". */
+const GLubyte* fflGetString(GLenum name);
+/* GL_COLOR_CLEAR_VALUE and the other queries above also answer through fflGetFloatv. */
+
+/* Accepted and not modelled: GL 1.x calls that change neither lighting nor the geometry ffl
+ * captures (depth, culling and raster state, blending, fog, textures, pixels, selection), so
+ * that old programs compile and run. Each does nothing; fflAcceptedCalls() names those that were
+ * called (ffl/glut.h prints them when a program ends). fflGenTextures hands out names,
+ * fflRenderMode returns 0. */
+void fflDepthFunc(GLenum func);
+void fflDepthMask(GLboolean flag);
+void fflDepthRange(GLclampd z_near, GLclampd z_far);
+void fflClearDepth(GLclampd depth);
+void fflCullFace(GLenum mode);
+void fflPolygonMode(GLenum face, GLenum mode);
+void fflScissor(GLint x, GLint y, GLsizei width, GLsizei height);
+void fflPointSize(GLfloat size);
+void fflLineWidth(GLfloat width);
+void fflLineStipple(GLint factor, GLushort pattern);
+void fflPolygonStipple(const GLubyte* mask);
+void fflPolygonOffset(GLfloat factor, GLfloat units);
+void fflHint(GLenum target, GLenum mode);
+void fflFlush(void);
+void fflFinish(void);
+void fflBlendFunc(GLenum sfactor, GLenum dfactor);
+void fflAlphaFunc(GLenum func, GLclampf ref);
+void fflColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a);
+void fflLogicOp(GLenum opcode);
+void fflStencilFunc(GLenum func, GLint ref, GLuint mask);
+void fflStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+void fflStencilMask(GLuint mask);
+void fflClearStencil(GLint s);
+void fflClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
+void fflAccum(GLenum op, GLfloat value);
+void fflDrawBuffer(GLenum mode);
+void fflReadBuffer(GLenum mode);
+void fflPixelStorei(GLenum pname, GLint param);
+void fflPixelZoom(GLfloat x, GLfloat y);
+void fflFogf(GLenum pname, GLfloat param);
+void fflFogi(GLenum pname, GLint param);
+void fflFogfv(GLenum pname, const GLfloat* params);
+void fflFogiv(GLenum pname, const GLint* params);
+void fflClipPlane(GLenum plane, const GLdouble* equation);
+void fflTexParameteri(GLenum target, GLenum pname, GLint param);
+void fflTexParameterf(GLenum target, GLenum pname, GLfloat param);
+void fflTexParameterfv(GLenum target, GLenum pname, const GLfloat* params);
+void fflTexEnvi(GLenum target, GLenum pname, GLint param);
+void fflTexEnvf(GLenum target, GLenum pname, GLfloat param);
+void fflTexEnvfv(GLenum target, GLenum pname, const GLfloat* params);
+void fflTexGeni(GLenum coord, GLenum pname, GLint param);
+void fflTexGenf(GLenum coord, GLenum pname, GLfloat param);
+void fflTexGenfv(GLenum coord, GLenum pname, const GLfloat* params);
+void fflTexImage1D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLint border, GLenum format, GLenum type, const GLvoid* pixels);
+void fflTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type, const GLvoid* pixels);
+void fflTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels);
+void fflBindTexture(GLenum target, GLuint texture);
+void fflDeleteTextures(GLsizei n, const GLuint* textures);
+void fflTexCoord1f(GLfloat s);
+void fflTexCoord2f(GLfloat s, GLfloat t);
+void fflTexCoord2d(GLdouble s, GLdouble t);
+void fflTexCoord2fv(const GLfloat* v);
+void fflTexCoord3f(GLfloat s, GLfloat t, GLfloat r);
+void fflEdgeFlag(GLboolean flag);
+void fflRasterPos2f(GLfloat x, GLfloat y);
+void fflRasterPos2i(GLint x, GLint y);
+void fflRasterPos3f(GLfloat x, GLfloat y, GLfloat z);
+void fflBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte* bitmap);
+void fflDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels);
+void fflInitNames(void);
+void fflLoadName(GLuint name);
+void fflPushName(GLuint name);
+void fflPopName(void);
+void fflSelectBuffer(GLsizei size, GLuint* buffer);
+void fflGenTextures(GLsizei n, GLuint* textures);
+GLboolean fflIsTexture(GLuint texture);
+GLint fflRenderMode(GLenum mode);
+/* The accepted calls made on the current context so far, by GL name, space-separated ("" if
+ * none, or without a context). */
+const char* fflAcceptedCalls(void);
 
 /* GLU and GLUT helpers, issued as the GL calls they make. */
 void fflgluPerspective(GLdouble fovy, GLdouble aspect, GLdouble z_near, GLdouble z_far);

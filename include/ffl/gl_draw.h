@@ -18,7 +18,8 @@ typedef enum {
 } FflDrawPath;
 
 /* Draws the current context's captured geometry into a width x height float RGBA image, bottom
- * row first (4 floats per pixel). The viewport is the whole image; colour clears to (0,0,0,0).
+ * row first (4 floats per pixel). The viewport is the whole image; colour clears to the colour
+ * of the program's last glClear(GL_COLOR_BUFFER_BIT), or (0,0,0,0) if it cleared none.
  * Returns 0, or -1 with fflDrawError() saying why. */
 int fflDrawCaptured(FflDrawPath path, int width, int height, GLfloat* rgba);
 /* The same, written to an 8-bit PNG (atomically: nothing is left behind on failure). */

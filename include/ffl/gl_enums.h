@@ -118,6 +118,7 @@ inline constexpr GLenum MAX_MODELVIEW_STACK_DEPTH = 0x0D36;
 inline constexpr GLenum MAX_PROJECTION_STACK_DEPTH = 0x0D38;
 inline constexpr GLenum MAX_TEXTURE_STACK_DEPTH = 0x0D39;
 inline constexpr GLenum VIEWPORT = 0x0BA2;
+inline constexpr GLenum COLOR_CLEAR_VALUE = 0x0C22;
 
 // Display lists (GL 2.1 section 5.4) and the types glCallLists reads
 inline constexpr GLenum COMPILE = 0x1300;

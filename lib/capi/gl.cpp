@@ -4,6 +4,8 @@
 #include "ffl/gl.h"
 
 #include <algorithm>
+#include <set>
+#include <string>
 
 #include <glm/glm.hpp>
 
@@ -12,6 +14,7 @@
 #include "ffl/cpu.h"
 #include "ffl/display_lists.h"
 #include "ffl/glu.h"
+#include "ffl/version.h"
 
 struct FflContext {
   explicit FflContext(int max_lights) : context(ffl::ContextLimits{.max_lights = max_lights}), listener(capture) {
@@ -21,6 +24,9 @@ struct FflContext {
   ffl::DisplayListApi gl{context};  // every GL call goes through here, so any can be compiled into a list
   ffl::Capture capture;
   ffl::CaptureListener listener;
+  std::set<std::string> accepted;  // the accepted, unmodelled calls made, by GL name
+  std::string accepted_text;
+  GLuint next_texture = 1;
 };
 
 namespace {
@@ -69,6 +75,14 @@ void load_transposed(ffl::DisplayListApi& c, const T* m, bool multiply) {
 }
 
 float ub(GLubyte c) { return static_cast<float>(c / 255.0); }
+
+// An accepted call that ffl does not model: remembered by name for fflAcceptedCalls.
+void accepted(const char* gl_name) {
+  if (!g_current || !g_current->accepted.insert(gl_name).second) return;
+  g_current->accepted_text.clear();
+  for (const std::string& name : g_current->accepted)
+    g_current->accepted_text += (g_current->accepted_text.empty() ? "" : " ") + name;
+}
 
 }  // namespace
 
@@ -228,6 +242,98 @@ void fflCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
 void fflListBase(GLuint base) { with_gl([&](ffl::DisplayListApi& c) { c.ListBase(base); }); }
 void fflDeleteLists(GLuint list, GLsizei range) { with_gl([&](ffl::DisplayListApi& c) { c.DeleteLists(list, range); }); }
 GLboolean fflIsList(GLuint list) { return g_current ? g_current->gl.IsList(list) : GLboolean(0); }
+
+const GLubyte* fflGetString(GLenum name) {
+  static const std::string version = std::string("2.1 ffl ") + FFL_VERSION_STRING;
+  const char* text = nullptr;
+  switch (name) {
+    case 0x1F00: text = "ffl"; break;
+    case 0x1F01: text = "ffl fixed-function lighting (GL 2.1 section 2.14.1)"; break;
+    case 0x1F02: text = version.c_str(); break;
+    case 0x1F03: text = ""; break;
+    default: if (g_current) g_current->gl.record_error(ffl::gl::INVALID_ENUM); break;
+  }
+  return reinterpret_cast<const GLubyte*>(text);
+}
+
+void fflDepthFunc(GLenum) { accepted("glDepthFunc"); }
+void fflDepthMask(GLboolean) { accepted("glDepthMask"); }
+void fflDepthRange(GLclampd, GLclampd) { accepted("glDepthRange"); }
+void fflClearDepth(GLclampd) { accepted("glClearDepth"); }
+void fflCullFace(GLenum) { accepted("glCullFace"); }
+void fflPolygonMode(GLenum, GLenum) { accepted("glPolygonMode"); }
+void fflScissor(GLint, GLint, GLsizei, GLsizei) { accepted("glScissor"); }
+void fflPointSize(GLfloat) { accepted("glPointSize"); }
+void fflLineWidth(GLfloat) { accepted("glLineWidth"); }
+void fflLineStipple(GLint, GLushort) { accepted("glLineStipple"); }
+void fflPolygonStipple(const GLubyte*) { accepted("glPolygonStipple"); }
+void fflPolygonOffset(GLfloat, GLfloat) { accepted("glPolygonOffset"); }
+void fflHint(GLenum, GLenum) { accepted("glHint"); }
+void fflFlush(void) { accepted("glFlush"); }
+void fflFinish(void) { accepted("glFinish"); }
+void fflBlendFunc(GLenum, GLenum) { accepted("glBlendFunc"); }
+void fflAlphaFunc(GLenum, GLclampf) { accepted("glAlphaFunc"); }
+void fflColorMask(GLboolean, GLboolean, GLboolean, GLboolean) { accepted("glColorMask"); }
+void fflLogicOp(GLenum) { accepted("glLogicOp"); }
+void fflStencilFunc(GLenum, GLint, GLuint) { accepted("glStencilFunc"); }
+void fflStencilOp(GLenum, GLenum, GLenum) { accepted("glStencilOp"); }
+void fflStencilMask(GLuint) { accepted("glStencilMask"); }
+void fflClearStencil(GLint) { accepted("glClearStencil"); }
+void fflClearAccum(GLfloat, GLfloat, GLfloat, GLfloat) { accepted("glClearAccum"); }
+void fflAccum(GLenum, GLfloat) { accepted("glAccum"); }
+void fflDrawBuffer(GLenum) { accepted("glDrawBuffer"); }
+void fflReadBuffer(GLenum) { accepted("glReadBuffer"); }
+void fflPixelStorei(GLenum, GLint) { accepted("glPixelStorei"); }
+void fflPixelZoom(GLfloat, GLfloat) { accepted("glPixelZoom"); }
+void fflFogf(GLenum, GLfloat) { accepted("glFogf"); }
+void fflFogi(GLenum, GLint) { accepted("glFogi"); }
+void fflFogfv(GLenum, const GLfloat*) { accepted("glFogfv"); }
+void fflFogiv(GLenum, const GLint*) { accepted("glFogiv"); }
+void fflClipPlane(GLenum, const GLdouble*) { accepted("glClipPlane"); }
+void fflTexParameteri(GLenum, GLenum, GLint) { accepted("glTexParameteri"); }
+void fflTexParameterf(GLenum, GLenum, GLfloat) { accepted("glTexParameterf"); }
+void fflTexParameterfv(GLenum, GLenum, const GLfloat*) { accepted("glTexParameterfv"); }
+void fflTexEnvi(GLenum, GLenum, GLint) { accepted("glTexEnvi"); }
+void fflTexEnvf(GLenum, GLenum, GLfloat) { accepted("glTexEnvf"); }
+void fflTexEnvfv(GLenum, GLenum, const GLfloat*) { accepted("glTexEnvfv"); }
+void fflTexGeni(GLenum, GLenum, GLint) { accepted("glTexGeni"); }
+void fflTexGenf(GLenum, GLenum, GLfloat) { accepted("glTexGenf"); }
+void fflTexGenfv(GLenum, GLenum, const GLfloat*) { accepted("glTexGenfv"); }
+void fflTexImage1D(GLenum, GLint, GLint, GLsizei, GLint, GLenum, GLenum, const GLvoid*) { accepted("glTexImage1D"); }
+void fflTexImage2D(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const GLvoid*) { accepted("glTexImage2D"); }
+void fflTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, const GLvoid*) { accepted("glTexSubImage2D"); }
+void fflBindTexture(GLenum, GLuint) { accepted("glBindTexture"); }
+void fflDeleteTextures(GLsizei, const GLuint*) { accepted("glDeleteTextures"); }
+void fflTexCoord1f(GLfloat) { accepted("glTexCoord1f"); }
+void fflTexCoord2f(GLfloat, GLfloat) { accepted("glTexCoord2f"); }
+void fflTexCoord2d(GLdouble, GLdouble) { accepted("glTexCoord2d"); }
+void fflTexCoord2fv(const GLfloat*) { accepted("glTexCoord2fv"); }
+void fflTexCoord3f(GLfloat, GLfloat, GLfloat) { accepted("glTexCoord3f"); }
+void fflEdgeFlag(GLboolean) { accepted("glEdgeFlag"); }
+void fflRasterPos2f(GLfloat, GLfloat) { accepted("glRasterPos2f"); }
+void fflRasterPos2i(GLint, GLint) { accepted("glRasterPos2i"); }
+void fflRasterPos3f(GLfloat, GLfloat, GLfloat) { accepted("glRasterPos3f"); }
+void fflBitmap(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*) { accepted("glBitmap"); }
+void fflDrawPixels(GLsizei, GLsizei, GLenum, GLenum, const GLvoid*) { accepted("glDrawPixels"); }
+void fflInitNames(void) { accepted("glInitNames"); }
+void fflLoadName(GLuint) { accepted("glLoadName"); }
+void fflPushName(GLuint) { accepted("glPushName"); }
+void fflPopName(void) { accepted("glPopName"); }
+void fflSelectBuffer(GLsizei, GLuint*) { accepted("glSelectBuffer"); }
+void fflGenTextures(GLsizei n, GLuint* textures) {
+  accepted("glGenTextures");
+  if (!g_current || !textures || n < 0) return;
+  for (GLsizei i = 0; i < n; ++i) textures[i] = g_current->next_texture++;
+}
+GLboolean fflIsTexture(GLuint texture) {
+  accepted("glIsTexture");
+  return g_current && texture != 0 && texture < g_current->next_texture;
+}
+GLint fflRenderMode(GLenum) {
+  accepted("glRenderMode");
+  return 0;
+}
+const char* fflAcceptedCalls(void) { return g_current ? g_current->accepted_text.c_str() : ""; }
 
 void fflgluPerspective(GLdouble fovy, GLdouble aspect, GLdouble n, GLdouble f) {
   with_gl([&](ffl::DisplayListApi& c) { ffl::glu_perspective(c, fovy, aspect, n, f); });

@@ -1,6 +1,8 @@
 // Reference back end: OSMesa context and per-vertex feedback (DESIGN.md section 3).
 #include "render/osmesa_reference.h"
 
+#include "ffl/context.h"
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -30,12 +32,12 @@ OsmesaContext::~OsmesaContext() {
   if (context_) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
 }
 
-void OsmesaContext::begin_frame() {
+void OsmesaContext::begin_frame(const glm::vec4& background) {
   glViewport(0, 0, width_, height_);
   // A float colour buffer leaves fragment colours unclamped by default (GL_FIXED_ONLY); clamp
   // them as the fixed-point framebuffers that fixed-function programs were written for do.
   glClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE);
-  glClearColor(0, 0, 0, 0);
+  glClearColor(background.r, background.g, background.b, background.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -80,8 +82,16 @@ bool FeedbackRecorder::reject_inside_begin_end() {
   return true;
 }
 
-void FeedbackRecorder::Enable(GLenum cap) { if (reject_inside_begin_end()) return; if (cap != GL_CULL_FACE) glEnable(cap); }
-void FeedbackRecorder::Disable(GLenum cap) { if (reject_inside_begin_end()) return; if (cap != GL_CULL_FACE) glDisable(cap); }
+// Culling would hide one of the two feedback triangles; the capabilities ffl does not model
+// (fog, textures, blending, ...) stay off, so that Mesa draws what ffl is compared on.
+void FeedbackRecorder::Enable(GLenum cap) {
+  if (reject_inside_begin_end()) return;
+  if (cap != GL_CULL_FACE && !is_unmodelled_capability(cap)) glEnable(cap);
+}
+void FeedbackRecorder::Disable(GLenum cap) {
+  if (reject_inside_begin_end()) return;
+  if (cap != GL_CULL_FACE && !is_unmodelled_capability(cap)) glDisable(cap);
+}
 void FeedbackRecorder::Lightf(GLenum l, GLenum p, GLfloat v) { if (reject_inside_begin_end()) return; glLightf(l, p, v); }
 void FeedbackRecorder::Lighti(GLenum l, GLenum p, GLint v) { if (reject_inside_begin_end()) return; glLighti(l, p, v); }
 void FeedbackRecorder::Lightfv(GLenum l, GLenum p, const GLfloat* v) { if (reject_inside_begin_end()) return; glLightfv(l, p, v); }

@@ -35,8 +35,8 @@ class OsmesaContext {
   const std::vector<float>& pixels() const { return buffer_; }
 
   // For drawing a picture with GL's fixed-function stages: the whole buffer as viewport,
-  // colour cleared to (0,0,0,0) and depth to 1, depth test GL_LESS, fragment colours clamped.
-  void begin_frame();
+  // colour cleared to `background` and depth to 1, depth test GL_LESS, fragment colours clamped.
+  void begin_frame(const glm::vec4& background = glm::vec4(0.0f));
   // After glFinish, the buffer clamped to [0, 1] as a fixed-point framebuffer stores it.
   std::vector<float> clamped_pixels() const;
 

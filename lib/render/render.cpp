@@ -386,9 +386,9 @@ class GlslDrawer {
   std::map<const GlslProgram*, GLuint> programs_;  // cache_ entries never move
 };
 
-void prepare_framebuffer(const GlFunctions& gl, int width, int height) {
+void prepare_framebuffer(const GlFunctions& gl, int width, int height, const glm::vec4& background = glm::vec4(0.0f)) {
   gl.Viewport(0, 0, width, height);
-  gl.ClearColor(0, 0, 0, 0);
+  gl.ClearColor(background.r, background.g, background.b, background.a);
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
@@ -464,7 +464,7 @@ RenderResult render_capture_glsl(const Capture& capture, const GlslRenderOptions
   RenderResult out;
   std::vector<std::string> notes;
   const std::string error = in_glsl_context(o, out.renderer, [&](GlFunctions& gl, auto read_back) {
-    prepare_framebuffer(gl, o.width, o.height);
+    prepare_framebuffer(gl, o.width, o.height, o.background);
     GlslDrawer drawer(gl, o);
     const std::string e = drawer.draw(capture, notes);
     out.programs = drawer.programs();
@@ -485,7 +485,8 @@ RenderResult render_glsl(const Script& script, const GlslRenderOptions& o) {
   return drawn;
 }
 
-RenderResult render_capture_cpu(const Capture& capture, int width, int height, const std::string& file) {
+RenderResult render_capture_cpu(const Capture& capture, int width, int height, const std::string& file,
+                                const glm::vec4& background) {
   RenderResult out;
   OsmesaContext context(width, height);
   if (!context.ok()) {
@@ -497,7 +498,7 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
   lit.reserve(capture.vertices.size());
   for (const CapturedVertex& v : capture.vertices)
     lit.push_back(light_vertex(capture.states[v.state], VertexInput<float>{v.position, v.normal, v.color, v.modelview}));
-  context.begin_frame();
+  context.begin_frame(background);
   glEnable(GL_COLOR_SUM);  // lit colours are given; GL only sums primary and secondary
   glEnable(GL_CULL_FACE);
   for (const CapturedPrimitive& prim : capture.primitives) {

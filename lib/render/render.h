@@ -5,7 +5,8 @@
 //
 // The renderer owns the framebuffer: it clears colour to (0,0,0,0) and depth to 1, tests depth
 // with GL_LESS, and the viewport is the whole image. A script's glViewport, glClear and
-// glClearColor are ignored by both paths alike.
+// glClearColor are ignored by both paths alike; drawing a capture (the C API's fflDraw*) clears
+// to the background the program cleared to instead.
 #pragma once
 
 #include <cstddef>
@@ -38,6 +39,7 @@ struct GlslRenderOptions {
   // Every vertex is drawn as a point at the viewport's centre (the modelview-projection is
   // replaced, the lighting inputs are not): one fragment lit from that vertex alone.
   bool points_at_centre = false;
+  glm::vec4 background{0.0f};  // the clear colour
 };
 
 struct RenderResult {
@@ -56,7 +58,8 @@ RenderResult render_cpu(const Script& script, int width, int height);
 
 // The same from geometry captured already (the C API's fflDraw*); `file` names it in messages.
 RenderResult render_capture_glsl(const Capture& capture, const GlslRenderOptions& options, const std::string& file);
-RenderResult render_capture_cpu(const Capture& capture, int width, int height, const std::string& file);
+RenderResult render_capture_cpu(const Capture& capture, int width, int height, const std::string& file,
+                                const glm::vec4& background = glm::vec4(0.0f));
 // The generated per-vertex vertex shader's outputs for every glVertex, read back by transform
 // feedback: front and back colours (and secondaries where the program has them), clamped.
 ShadeRun shade_glsl(const Script& script, const GlslRenderOptions& options);

@@ -18,4 +18,8 @@ void CaptureListener::on_vertex(const Context& ctx, const glm::vec4& object_posi
   ++out_.primitives.back().count;
 }
 
+void CaptureListener::on_clear(const Context& ctx, GLbitfield mask) {
+  if (mask & gl::COLOR_BUFFER_BIT) out_.background = ctx.clear_color();
+}
+
 }  // namespace ffl

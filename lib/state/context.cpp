@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -24,6 +25,31 @@ GLint round_to_int(double v) {
 }
 GLint color_to_int(float f) { return round_to_int((4294967295.0 * f - 1.0) / 2.0); }
 
+// The capabilities of GL 2.1 table 6.x that ffl accepts without modelling them, each with its
+// bit in Context::other_capabilities_ (fewer than 64).
+constexpr GLenum kOtherCapabilities[] = {
+    0x0B10 /* POINT_SMOOTH */, 0x0B20 /* LINE_SMOOTH */, 0x0B24 /* LINE_STIPPLE */, 0x0B41 /* POLYGON_SMOOTH */,
+    0x0B42 /* POLYGON_STIPPLE */, 0x0B60 /* FOG */, 0x0B90 /* STENCIL_TEST */, 0x0BC0 /* ALPHA_TEST */,
+    0x0BD0 /* DITHER */, 0x0BE2 /* BLEND */, 0x0BF1 /* INDEX_LOGIC_OP */, 0x0BF2 /* COLOR_LOGIC_OP */,
+    0x0C11 /* SCISSOR_TEST */, 0x0C60 /* TEXTURE_GEN_S */, 0x0C61 /* TEXTURE_GEN_T */, 0x0C62 /* TEXTURE_GEN_R */,
+    0x0C63 /* TEXTURE_GEN_Q */, 0x0D80 /* AUTO_NORMAL */, 0x0D90 /* MAP1_COLOR_4 */, 0x0D92 /* MAP1_NORMAL */,
+    0x0D93 /* MAP1_TEXTURE_COORD_1 */, 0x0D94 /* MAP1_TEXTURE_COORD_2 */, 0x0D97 /* MAP1_VERTEX_3 */,
+    0x0D98 /* MAP1_VERTEX_4 */, 0x0DB0 /* MAP2_COLOR_4 */, 0x0DB2 /* MAP2_NORMAL */, 0x0DB3 /* MAP2_TEXTURE_COORD_1 */,
+    0x0DB4 /* MAP2_TEXTURE_COORD_2 */, 0x0DB7 /* MAP2_VERTEX_3 */, 0x0DB8 /* MAP2_VERTEX_4 */, 0x0DE0 /* TEXTURE_1D */,
+    0x0DE1 /* TEXTURE_2D */, 0x2A01 /* POLYGON_OFFSET_POINT */, 0x2A02 /* POLYGON_OFFSET_LINE */,
+    0x3000 /* CLIP_PLANE0 */, 0x3001, 0x3002, 0x3003, 0x3004, 0x3005, 0x8037 /* POLYGON_OFFSET_FILL */,
+    0x806F /* TEXTURE_3D */, 0x809D /* MULTISAMPLE */, 0x809E /* SAMPLE_ALPHA_TO_COVERAGE */,
+    0x809F /* SAMPLE_ALPHA_TO_ONE */, 0x80A0 /* SAMPLE_COVERAGE */, 0x8458 /* COLOR_SUM */, 0x8513 /* TEXTURE_CUBE_MAP */,
+    0x8642 /* VERTEX_PROGRAM_POINT_SIZE */, 0x8643 /* VERTEX_PROGRAM_TWO_SIDE */, 0x8861 /* POINT_SPRITE */};
+static_assert(std::size(kOtherCapabilities) <= 64);
+
+// The bit of an accepted, unmodelled capability; -1 for any other value.
+int other_capability_bit(GLenum cap) {
+  for (size_t i = 0; i < std::size(kOtherCapabilities); ++i)
+    if (kOtherCapabilities[i] == cap) return static_cast<int>(i);
+  return -1;
+}
+
 bool is_color_pname(GLenum pname) {
   return pname == gl::AMBIENT || pname == gl::DIFFUSE || pname == gl::SPECULAR ||
          pname == gl::EMISSION || pname == gl::AMBIENT_AND_DIFFUSE || pname == gl::LIGHT_MODEL_AMBIENT;
@@ -42,6 +68,8 @@ std::array<float, N> ints_to_floats(GLenum pname, const GLint* params, int count
 }
 
 }  // namespace
+
+bool is_unmodelled_capability(GLenum cap) { return other_capability_bit(cap) >= 0; }
 
 Context::Context(ContextLimits limits) : limits_(limits), state_(limits.max_lights) {
   for (auto& stack : stacks_) stack.assign(1, glm::mat4(1.0f));
@@ -81,8 +109,13 @@ bool Context::set_capability(GLenum cap, bool value) {
       return true;
     case gl::CULL_FACE: cull_face_ = value; return true;
     case gl::DEPTH_TEST: depth_test_ = value; return true;
-    default: return false;
+    default: break;
   }
+  const int bit = other_capability_bit(cap);
+  if (bit < 0) return false;
+  if (value) other_capabilities_ |= std::uint64_t(1) << bit;
+  else other_capabilities_ &= ~(std::uint64_t(1) << bit);
+  return true;
 }
 
 void Context::Enable(GLenum cap) {
@@ -108,8 +141,14 @@ GLboolean Context::IsEnabled(GLenum cap) {
     case gl::COLOR_MATERIAL: return state_.color_material.enabled;
     case gl::CULL_FACE: return cull_face_;
     case gl::DEPTH_TEST: return depth_test_;
-    default: record_error(gl::INVALID_ENUM); return 0;
+    default: break;
   }
+  const int bit = other_capability_bit(cap);
+  if (bit < 0) {
+    record_error(gl::INVALID_ENUM);
+    return 0;
+  }
+  return (other_capabilities_ >> bit) & 1;
 }
 
 // ---------------------------------------------------------------- lights
@@ -495,7 +534,7 @@ void Context::PushAttrib(GLbitfield mask) {
   if (reject_inside_begin_end()) return;
   if (static_cast<int>(attrib_stack_.size()) >= limits_.max_attrib_depth) return record_error(gl::STACK_OVERFLOW);
   attrib_stack_.push_back({mask, state_, current_normal_, current_color_, matrix_mode_index_, viewport_, clear_color_,
-                           cull_face_, depth_test_});
+                           cull_face_, depth_test_, other_capabilities_});
 }
 
 void Context::PopAttrib() {
@@ -527,6 +566,7 @@ void Context::PopAttrib() {
     state_.rescale_normal = s.rescale_normal;
     cull_face_ = f.cull_face;
     depth_test_ = f.depth_test;
+    other_capabilities_ = f.other_capabilities;
   }
   if (has(gl::TRANSFORM_BIT)) {
     matrix_mode_index_ = f.matrix_mode_index;
@@ -558,7 +598,8 @@ void Context::Clear(GLbitfield mask) {
   if (reject_inside_begin_end()) return;
   constexpr GLbitfield kAccumBufferBit = 0x0200;
   if (mask & ~(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT | kAccumBufferBit))
-    record_error(gl::INVALID_VALUE);
+    return record_error(gl::INVALID_VALUE);
+  if (listener_) listener_->on_clear(*this, mask);
 }
 
 // ---------------------------------------------------------------- glGet
@@ -598,6 +639,7 @@ void Context::GetFloatv(GLenum pname, GLfloat* params) {
     case gl::VIEWPORT:
       for (int i = 0; i < 4; ++i) params[i] = static_cast<float>(viewport_[i]);
       break;
+    case gl::COLOR_CLEAR_VALUE: put(glm::value_ptr(clear_color_), 4); break;
     default: record_error(gl::INVALID_ENUM); break;
   }
 }
@@ -606,11 +648,11 @@ void Context::GetIntegerv(GLenum pname, GLint* params) {
   int n = 1;
   switch (pname) {
     case gl::MODELVIEW_MATRIX: case gl::PROJECTION_MATRIX: case gl::TEXTURE_MATRIX: n = 16; break;
-    case gl::CURRENT_COLOR: case gl::LIGHT_MODEL_AMBIENT: case gl::VIEWPORT: n = 4; break;
+    case gl::CURRENT_COLOR: case gl::LIGHT_MODEL_AMBIENT: case gl::VIEWPORT: case gl::COLOR_CLEAR_VALUE: n = 4; break;
     case gl::CURRENT_NORMAL: n = 3; break;
     default: break;
   }
-  const bool color = pname == gl::CURRENT_COLOR || pname == gl::LIGHT_MODEL_AMBIENT;
+  const bool color = pname == gl::CURRENT_COLOR || pname == gl::LIGHT_MODEL_AMBIENT || pname == gl::COLOR_CLEAR_VALUE;
   get_as_ints([&](float* f) { GetFloatv(pname, f); }, params, n, color);
 }
 

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstdio>
 #include <string>
+#include <unordered_map>
 
 namespace ffl {
 
@@ -110,6 +111,7 @@ constexpr std::array kEnums{
     NamedEnum{"GL_MAX_PROJECTION_STACK_DEPTH", gl::MAX_PROJECTION_STACK_DEPTH},
     NamedEnum{"GL_MAX_TEXTURE_STACK_DEPTH", gl::MAX_TEXTURE_STACK_DEPTH},
     NamedEnum{"GL_VIEWPORT", gl::VIEWPORT},
+    NamedEnum{"GL_COLOR_CLEAR_VALUE", gl::COLOR_CLEAR_VALUE},
     NamedEnum{"GL_DEPTH_BUFFER_BIT", gl::DEPTH_BUFFER_BIT},
     NamedEnum{"GL_STENCIL_BUFFER_BIT", gl::STENCIL_BUFFER_BIT},
     NamedEnum{"GL_COLOR_BUFFER_BIT", gl::COLOR_BUFFER_BIT},
@@ -140,6 +142,9 @@ constexpr std::array kEnums{
     NamedEnum{"GL_4_BYTES", gl::FOUR_BYTES},
     NamedEnum{"GL_FALSE", 0},
     NamedEnum{"GL_TRUE", 1},
+    // Every other GL 1.x name, so that scripts and traces of whole programs parse; the names
+    // above come first, as the canonical names of values that several share.
+#include "gl_enum_table.inc"
 };
 
 constexpr std::string_view kLightPrefix = "GL_LIGHT";
@@ -177,8 +182,13 @@ int light_model_param_count(GLenum pname) {
 }
 
 std::optional<GLenum> enum_from_name(std::string_view name) {
-  for (const NamedEnum& e : kEnums)
-    if (e.name == name) return e.value;
+  // A trace names an enum in most calls: look names up in a table built once.
+  static const std::unordered_map<std::string_view, GLenum> by_name = [] {
+    std::unordered_map<std::string_view, GLenum> m;
+    for (const NamedEnum& e : kEnums) m.emplace(e.name, e.value);
+    return m;
+  }();
+  if (const auto it = by_name.find(name); it != by_name.end()) return it->second;
   if (name.substr(0, kLightPrefix.size()) == kLightPrefix) {
     std::string_view digits = name.substr(kLightPrefix.size());
     unsigned index = 0;
