@@ -84,7 +84,7 @@ if(FFL_BUILD_DRAW)
   target_compile_options(ffl_render PRIVATE -Wall -Wextra)
   set_target_properties(ffl_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
 
-  add_library(ffl_draw lib/draw/gl_draw.cpp)
+  add_library(ffl_draw lib/draw/gl_draw.cpp lib/draw/glut.cpp)
   add_library(ffl::draw ALIAS ffl_draw)
   target_link_libraries(ffl_draw PUBLIC ffl PRIVATE ffl_render)
   target_compile_options(ffl_draw PRIVATE -Wall -Wextra)
@@ -95,7 +95,7 @@ endif()
 # ffl's drop-in header (FFL_DROP_IN). Each writes PNGs into the directory it is given.
 option(FFL_BUILD_SAMPLES "Build the legacy sample programs both ways" ON)
 if(FFL_BUILD_SAMPLES AND FFL_BUILD_TOOLS)
-  set(FFL_SAMPLES directional_light materials color_material moving_light spotlights two_sided gear_lists)
+  set(FFL_SAMPLES directional_light materials color_material moving_light spotlights two_sided)
   foreach(sample ${FFL_SAMPLES})
     add_executable(sample_${sample}_osmesa samples/legacy/${sample}.c samples/legacy/geometry.c samples/legacy/main_osmesa.cpp)
     target_include_directories(sample_${sample}_osmesa PRIVATE samples/legacy)
@@ -106,6 +106,37 @@ if(FFL_BUILD_SAMPLES AND FFL_BUILD_TOOLS)
     target_link_libraries(sample_${sample}_ffl PRIVATE ffl_draw m)
     set_target_properties(sample_${sample}_osmesa sample_${sample}_ffl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/samples)
   endforeach()
+endif()
+
+# Ordinary GLUT programs (samples/glut), each built twice from one unedited source: against
+# Debian's freeglut and libGL (run in a real window on Xvfb by the corpus test), and against
+# ffl_draw with ffl's include/ffl/compat first on the include path.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(FFL_FREEGLUT QUIET glut gl glu)
+endif()
+option(FFL_BUILD_GLUT_CORPUS "Build the GLUT corpus against freeglut and against ffl" ON)
+if(FFL_BUILD_GLUT_CORPUS AND FFL_BUILD_TOOLS AND FFL_FREEGLUT_FOUND)
+  file(GLOB FFL_GLUT_PROGRAMS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/samples/glut/*.c)
+  foreach(source ${FFL_GLUT_PROGRAMS})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(glut_${name}_freeglut ${source})
+    target_include_directories(glut_${name}_freeglut PRIVATE ${FFL_FREEGLUT_INCLUDE_DIRS})
+    target_link_libraries(glut_${name}_freeglut PRIVATE ${FFL_FREEGLUT_LIBRARIES} m)
+    add_executable(glut_${name}_ffl ${source})
+    target_include_directories(glut_${name}_ffl BEFORE PRIVATE include/ffl/compat)
+    target_link_libraries(glut_${name}_ffl PRIVATE ffl_draw m)
+    set_target_properties(glut_${name}_ffl PROPERTIES LINKER_LANGUAGE CXX)  # ffl_draw is C++
+    set_target_properties(glut_${name}_freeglut glut_${name}_ffl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut)
+  endforeach()
+  # Preloaded into the freeglut builds: reads each frame back from the window before it is
+  # swapped. And the image diff that compares it with ffl's frame.
+  add_library(ffl_grab_frame SHARED compat_tests/glut/grab_frame.c)
+  target_link_libraries(ffl_grab_frame PRIVATE ${FFL_FREEGLUT_LIBRARIES} dl)
+  add_executable(ffl_image_diff compat_tests/glut/image_diff.cpp)
+  target_link_libraries(ffl_image_diff PRIVATE ffl_render)
+  set_target_properties(ffl_grab_frame ffl_image_diff PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut
+                        RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut)
 endif()
 
 if(FFL_BUILD_TOOLS)
@@ -210,6 +241,12 @@ if(FFL_BUILD_COMPAT_TESTS)
       add_test(NAME samples.both_builds_agree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/report/check_samples.sh
                ${CMAKE_BINARY_DIR})
     endif()
+    if(TARGET ffl_image_diff)
+      # Every GLUT program in a real freeglut window on Xvfb against ffl's build and ffl's replay
+      # of its apitrace dump, pixel for pixel.
+      add_test(NAME glut.corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/glut/check_glut_corpus.sh
+               ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/glut/corpus)
+    endif()
   endif()
 endif()
 
@@ -236,13 +273,14 @@ set(FFL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ffl)
 install(TARGETS ffl EXPORT fflTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT fflTargets NAMESPACE ffl:: DESTINATION ${FFL_CMAKE_DIR})
 install(DIRECTORY include/ffl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        PATTERN gl_draw.h EXCLUDE)
+        PATTERN gl_draw.h EXCLUDE PATTERN glut.h EXCLUDE PATTERN compat EXCLUDE)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/ffl/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffl)
 set(FFL_PC_FILES ffl)
 if(FFL_BUILD_DRAW)
   install(TARGETS ffl_render ffl_draw EXPORT fflDrawTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(EXPORT fflDrawTargets NAMESPACE ffl:: DESTINATION ${FFL_CMAKE_DIR})
-  install(FILES include/ffl/gl_draw.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffl)
+  install(FILES include/ffl/gl_draw.h include/ffl/glut.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffl)
+  install(DIRECTORY include/ffl/compat DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffl)
   list(APPEND FFL_PC_FILES ffl_draw)
 endif()
 if(FFL_BUILD_TOOLS)

@@ -309,3 +309,26 @@ TEST_CASE("glRotate: a zero axis leaves the matrix alone, a tiny axis still rota
   CHECK(ours.rows[0].front.x > 0.5);                  // unrotated light: n.VP = 0.707
   CHECK(ours.rows[1].front.x == Approx(0.04).margin(1e-6));  // rotated to (0, 1, 1): ambient only
 }
+
+TEST_CASE("Mesa starts colour-material tracking at the next glColor that changes the colour, not at glEnable", "[mesa]") {
+  // GL 2.1 section 2.14.3: while GL_COLOR_MATERIAL is enabled the tracked parameters always
+  // match the current colour, so enabling it applies the colour at once (ffl). Mesa 22.3 copies
+  // the colour only when a glColor call changes it while tracking is on.
+  auto red = [](const std::string& calls, bool mesa) {
+    const std::string text = "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);"
+                             "glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, {0.5, 0.5, 0.5, 1});" + calls +
+                             "glBegin(GL_POINTS); glNormal3f(0, 0, 1); glVertex3f(0, 0, -1); glEnd();";
+    const Script s = parse_script(text, "cm.glc").script;
+    return mesa ? shade_osmesa(s).rows.at(0).front : shade_ffl(s, Precision::Exact).rows.at(0).front;
+  };
+  // glColor, then tracking: GL applies (0.9, 0.3, 0.1) to ambient and diffuse; Mesa keeps 0.5.
+  const std::string before = "glColor3f(0.9, 0.3, 0.1); glEnable(GL_COLOR_MATERIAL);";
+  CHECK(red(before, false).y == Approx(0.36));  // 0.2 * 0.3 + 0.3
+  CHECK(red(before, true).y == Approx(0.6));    // 0.2 * 0.5 + 0.5
+  // The same colour again after enabling changes nothing in Mesa either...
+  CHECK(red(before + "glColor3f(0.9, 0.3, 0.1);", true).y == Approx(0.6));
+  // ...a different one is applied, and then both agree.
+  const std::string after = "glEnable(GL_COLOR_MATERIAL); glColor3f(0.9, 0.3, 0.1);";
+  CHECK(red(after, true).y == Approx(0.36));
+  CHECK(red(after, false).y == Approx(0.36));
+}

@@ -33,7 +33,7 @@ struct Capture {
   std::vector<CapturedVertex> vertices;
   std::vector<CapturedPrimitive> primitives;
   // The clear colour of the last glClear(GL_COLOR_BUFFER_BIT), the frame's background; none
-  // when the colour buffer was not cleared.
+  // when the colour buffer was not cleared. That clear also dropped every vertex before it.
   std::optional<glm::vec4> background;
 };
 

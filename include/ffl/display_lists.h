@@ -48,8 +48,8 @@ class DisplayListApi final : public GlApi {
   bool get_list_state(GLenum pname, GLint* value) const;
 
   bool compiling() const { return compiling_ != nullptr; }
-  // While off, glVertex reaches the target from no call and no list (glBegin and glEnd still
-  // do, so GL's errors stay): replay() draws only the frames a script asks for this way.
+  // While off, glVertex and glClear reach the target from no call and no list (glBegin and
+  // glEnd still do, so GL's errors stay): replay() draws only the frames a script asks for.
   void set_drawing(bool on) { drawing_ = on; }
   // Records a GL error of the front end's own (a null pointer, a bad count), merged with the
   // target's as one GL error flag: the first error stays until GetError.

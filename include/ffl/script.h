@@ -33,6 +33,9 @@ struct Diagnostic {
 struct ScriptArg {
   std::vector<double> values;  // one value for a scalar; the elements of a {...} array
   bool is_array = false;
+  // The bytes of an apitrace blob, blob("FILE") as `apitrace dump --blobs` writes it: raw
+  // memory, one value per byte (is_array is set too).
+  bool is_blob = false;
   SourceLocation where;
 };
 

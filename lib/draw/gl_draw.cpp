@@ -23,16 +23,14 @@ int draw(FflDrawPath path, int width, int height, ffl::Image& image) {
   if (!capture) return fail("no current ffl context (fflMakeCurrent)");
   if (width < 1 || height < 1 || width > 4096 || height > 4096) return fail("width and height must lie in [1, 4096]");
   ffl::RenderResult r;
-  const glm::vec4 background = capture->background.value_or(glm::vec4(0.0f));
   if (path == FFL_DRAW_CPU_PER_VERTEX) {
-    r = ffl::render_capture_cpu(*capture, width, height, "ffl capture", background);
+    r = ffl::render_capture_cpu(*capture, width, height, "ffl capture");
   } else if (path == FFL_DRAW_GLSL_PER_VERTEX || path == FFL_DRAW_GLSL_PER_FRAGMENT) {
     ffl::GlslRenderOptions o;
     o.width = width;
     o.height = height;
     o.context = ffl::GlslContext::EglCore;
     o.dialect = ffl::GlslDialect::Glsl330;
-    o.background = background;
     o.mode = path == FFL_DRAW_GLSL_PER_FRAGMENT ? ffl::LightingMode::PerFragment : ffl::LightingMode::PerVertex;
     r = ffl::render_capture_glsl(*capture, o, "ffl capture");
   } else {

@@ -262,6 +262,16 @@ void FixedFunctionDrawer::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   if (in_begin_) glVertex4f(x, y, z, w);
 }
 
+void FixedFunctionDrawer::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  if (reject_inside_begin_end()) return;
+  glClearColor(r, g, b, a);
+}
+
+void FixedFunctionDrawer::Clear(GLbitfield mask) {
+  if (reject_inside_begin_end()) return;
+  glClear(mask);  // the viewport is the whole image, so a clear covers it; GL checks the mask
+}
+
 void FixedFunctionDrawer::ShadeModel(GLenum mode) {
   if (reject_inside_begin_end()) return;
   glShadeModel(mode);

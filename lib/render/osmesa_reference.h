@@ -130,6 +130,9 @@ class FixedFunctionDrawer final : public FeedbackRecorder {
   void End() override;
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
   void ShadeModel(GLenum mode) override;
+  // A colour clear clears the picture to the script's clear colour, as in GL.
+  void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void Clear(GLbitfield mask) override;
 };
 
 }  // namespace ffl

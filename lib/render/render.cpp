@@ -464,7 +464,7 @@ RenderResult render_capture_glsl(const Capture& capture, const GlslRenderOptions
   RenderResult out;
   std::vector<std::string> notes;
   const std::string error = in_glsl_context(o, out.renderer, [&](GlFunctions& gl, auto read_back) {
-    prepare_framebuffer(gl, o.width, o.height, o.background);
+    prepare_framebuffer(gl, o.width, o.height, capture.background.value_or(glm::vec4(0.0f)));
     GlslDrawer drawer(gl, o);
     const std::string e = drawer.draw(capture, notes);
     out.programs = drawer.programs();
@@ -485,8 +485,7 @@ RenderResult render_glsl(const Script& script, const GlslRenderOptions& o) {
   return drawn;
 }
 
-RenderResult render_capture_cpu(const Capture& capture, int width, int height, const std::string& file,
-                                const glm::vec4& background) {
+RenderResult render_capture_cpu(const Capture& capture, int width, int height, const std::string& file) {
   RenderResult out;
   OsmesaContext context(width, height);
   if (!context.ok()) {
@@ -498,7 +497,7 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
   lit.reserve(capture.vertices.size());
   for (const CapturedVertex& v : capture.vertices)
     lit.push_back(light_vertex(capture.states[v.state], VertexInput<float>{v.position, v.normal, v.color, v.modelview}));
-  context.begin_frame(background);
+  context.begin_frame(capture.background.value_or(glm::vec4(0.0f)));
   glEnable(GL_COLOR_SUM);  // lit colours are given; GL only sums primary and secondary
   glEnable(GL_CULL_FACE);
   for (const CapturedPrimitive& prim : capture.primitives) {

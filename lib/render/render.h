@@ -3,10 +3,10 @@
 // EGL surfaceless core-profile context (llvmpipe here, any EGL driver elsewhere). Images are read
 // back as floats so that differences below one 8-bit level are visible.
 //
-// The renderer owns the framebuffer: it clears colour to (0,0,0,0) and depth to 1, tests depth
-// with GL_LESS, and the viewport is the whole image. A script's glViewport, glClear and
-// glClearColor are ignored by both paths alike; drawing a capture (the C API's fflDraw*) clears
-// to the background the program cleared to instead.
+// The renderer owns the framebuffer: the viewport is the whole image, depth is tested with
+// GL_LESS, and colour starts at (0,0,0,0). A glClear of the colour buffer clears it to the
+// script's clear colour and erases what was drawn before, on every path alike, as GL does; a
+// script's glViewport and the rest of glClear are ignored.
 #pragma once
 
 #include <cstddef>
@@ -39,7 +39,6 @@ struct GlslRenderOptions {
   // Every vertex is drawn as a point at the viewport's centre (the modelview-projection is
   // replaced, the lighting inputs are not): one fragment lit from that vertex alone.
   bool points_at_centre = false;
-  glm::vec4 background{0.0f};  // the clear colour
 };
 
 struct RenderResult {
@@ -58,8 +57,7 @@ RenderResult render_cpu(const Script& script, int width, int height);
 
 // The same from geometry captured already (the C API's fflDraw*); `file` names it in messages.
 RenderResult render_capture_glsl(const Capture& capture, const GlslRenderOptions& options, const std::string& file);
-RenderResult render_capture_cpu(const Capture& capture, int width, int height, const std::string& file,
-                                const glm::vec4& background = glm::vec4(0.0f));
+RenderResult render_capture_cpu(const Capture& capture, int width, int height, const std::string& file);
 // The generated per-vertex vertex shader's outputs for every glVertex, read back by transform
 // feedback: front and back colours (and secondaries where the program has them), clamped.
 ShadeRun shade_glsl(const Script& script, const GlslRenderOptions& options);

@@ -19,7 +19,11 @@ void CaptureListener::on_vertex(const Context& ctx, const glm::vec4& object_posi
 }
 
 void CaptureListener::on_clear(const Context& ctx, GLbitfield mask) {
-  if (mask & gl::COLOR_BUFFER_BIT) out_.background = ctx.clear_color();
+  if (!(mask & gl::COLOR_BUFFER_BIT)) return;
+  // A colour clear erases what was drawn before it: the frame is what follows.
+  out_.vertices.clear();
+  out_.primitives.clear();
+  out_.background = ctx.clear_color();
 }
 
 }  // namespace ffl

@@ -333,6 +333,7 @@ class Parser {
       if (!advance()) return false;
       arg.is_array = true;
     }
+    if (tok_.kind == Token::Kind::Ident && tok_.text == "blob") return parse_blob(arg);
     if (is_punct("{")) {
       arg.is_array = true;
       return parse_array(arg.values);
@@ -341,6 +342,35 @@ class Parser {
     if (!parse_scalar(v)) return false;
     arg.values.push_back(v);
     return true;
+  }
+
+  // apitrace's blob(N) carries a size only; `apitrace dump --blobs` writes blob("FILE") with the
+  // bytes in FILE, found beside the script or in the working directory.
+  bool parse_blob(ScriptArg& arg) {
+    const SourceLocation where = tok_.where;
+    if (!advance() || !expect("(")) return false;
+    if (tok_.kind != Token::Kind::String) {
+      error_at(where, "blob(...) without its bytes: dump the trace with `apitrace dump --blobs` to keep them");
+      return false;
+    }
+    std::string name = tok_.text;
+    if (name.size() >= 2 && name.front() == '"' && name.back() == '"') name = name.substr(1, name.size() - 2);
+    const std::filesystem::path beside = std::filesystem::path(file_).parent_path() / name;
+    std::error_code ec;
+    const std::filesystem::path path = std::filesystem::is_regular_file(beside, ec) ? beside : std::filesystem::path(name);
+    constexpr std::uintmax_t kMaxBlobBytes = std::uintmax_t(16) << 20;
+    const std::uintmax_t size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
+    std::ifstream in(path, std::ios::binary);
+    if (ec || !in || size > kMaxBlobBytes) {
+      error_at(tok_.where, size > kMaxBlobBytes ? "blob file " + name + " is larger than 16 MiB"
+                                                : "cannot read blob file " + name + " (beside the script or in the working directory)");
+      return false;
+    }
+    std::string bytes(static_cast<size_t>(size), '\0');
+    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    for (char c : bytes) arg.values.push_back(static_cast<unsigned char>(c));
+    arg.is_array = arg.is_blob = true;
+    return advance() && expect(")");
   }
 
   // Arrays nest and casts chain by recursion; a bound keeps hostile input off the stack's end.

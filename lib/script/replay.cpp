@@ -201,11 +201,18 @@ std::optional<CallError> call_lists(const ScriptCall& call, DisplayListApi& gl) 
     default: break;  // bytes, or a type GL rejects before reading
   }
   std::vector<double> values;
+  const bool blob = call.args[2].is_blob;  // raw memory from the trace, one value per byte
+  if (blob) {
+    values_per_name *= width;
+    width = 1;
+  }
   if (auto e = a.array(2, static_cast<size_t>(std::max(count, 0)) * values_per_name, values)) return e;
   std::vector<unsigned char> packed(values.size() * width);
   for (size_t i = 0; i < values.size(); ++i) {
     unsigned char* out = packed.data() + i * width;
-    if (type == gl::FLOAT) {
+    if (blob) {
+      out[0] = static_cast<unsigned char>(values[i]);
+    } else if (type == gl::FLOAT) {
       const float f = f32(values[i]);
       std::memcpy(out, &f, 4);
     } else {

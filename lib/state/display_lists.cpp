@@ -322,6 +322,10 @@ void DisplayListApi::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
 void DisplayListApi::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   issue([=](GlApi& gl) { gl.ClearColor(r, g, b, a); });
 }
-void DisplayListApi::Clear(GLbitfield mask) { issue([=](GlApi& gl) { gl.Clear(mask); }); }
+void DisplayListApi::Clear(GLbitfield mask) {
+  issue([=, this](GlApi& gl) {
+    if (drawing_) gl.Clear(mask);  // a frame that is not drawn does not clear either
+  });
+}
 
 }  // namespace ffl

@@ -1,12 +1,15 @@
 /* Three toothed gears, each built once into a display list with its own material and drawn
- * through glCallList under its own rotation, as the classic gears demo draws them: GL_FLAT
- * faces and a smooth bore, a directional (w = 0) light set under the view, GL_NORMALIZE for the lists' scaled normals, and
- * a fourth list that calls the other three. */
+ * through glCallList under its own rotation, as the classic GLUT gears demo draws them: GL_FLAT
+ * faces and a smooth bore, a directional (w = 0) light, GL_NORMALIZE for the lists' scaled
+ * normals, a list that calls the others, a clear colour, and an idle callback that turns them.
+ * An ordinary GLUT program: built against freeglut and against ffl from this one source. */
 #include <math.h>
+#include <stdlib.h>
 
-#include "sample.h"
+#include <GL/glut.h>
 
-const char* sample_name = "gear_lists";
+static GLuint gears, scene;
+static float angle = 0.0f;
 
 /* A gear of `teeth` teeth between radii inner and outer (teeth reach outer + depth), `width`
  * thick, centred on z = 0: front and back faces, the teeth's outward faces and the bore. */
@@ -89,25 +92,19 @@ static void gear(float inner, float outer, float width, int teeth, float depth) 
   glEnd();
 }
 
-void sample_display(void) {
+static void init(void) {
   static const GLfloat light_position[] = {5.0f, 5.0f, 10.0f, 0.0f};
   static const GLfloat red[] = {0.8f, 0.1f, 0.0f, 1.0f};
   static const GLfloat green[] = {0.0f, 0.8f, 0.2f, 1.0f};
   static const GLfloat blue[] = {0.2f, 0.2f, 1.0f, 1.0f};
   static const GLfloat shine[] = {0.6f, 0.6f, 0.6f, 1.0f};
-  GLuint gears, scene;
-
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glFrustum(-1.0, 1.0, -1.0, 1.0, 5.0, 60.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glTranslatef(0.0f, 0.0f, -40.0f);
 
   glLightfv(GL_LIGHT0, GL_POSITION, light_position);
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
+  glEnable(GL_DEPTH_TEST);
   glEnable(GL_NORMALIZE);
+  glClearColor(0.1f, 0.1f, 0.2f, 1.0f);
 
   gears = glGenLists(3);
   glNewList(gears, GL_COMPILE);
@@ -131,28 +128,63 @@ void sample_display(void) {
 
   scene = glGenLists(1);
   glNewList(scene, GL_COMPILE);
-  glRotatef(20.0f, 1.0f, 0.0f, 0.0f);
-  glRotatef(30.0f, 0.0f, 1.0f, 0.0f);
   glPushMatrix();
   glTranslatef(-3.0f, -2.0f, 0.0f);
-  glRotatef(15.0f, 0.0f, 0.0f, 1.0f);
   glCallList(gears);
   glPopMatrix();
   glPushMatrix();
   glTranslatef(3.1f, -2.0f, 0.0f);
-  glRotatef(-39.0f, 0.0f, 0.0f, 1.0f);
   glCallList(gears + 1);
   glPopMatrix();
   glPushMatrix();
   glTranslatef(-3.1f, 4.2f, 0.0f);
-  glRotatef(-15.0f, 0.0f, 0.0f, 1.0f);
   glCallList(gears + 2);
   glPopMatrix();
   glEndList();
+}
 
+static void display(void) {
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glPushMatrix();
+  glRotatef(20.0f, 1.0f, 0.0f, 0.0f);
+  glRotatef(30.0f + angle, 0.0f, 1.0f, 0.0f);
   glCallList(scene);
   glPopMatrix();
-  glDeleteLists(gears, 3);
-  glDeleteLists(scene, 1);
+  glutSwapBuffers();
+}
+
+static void reshape(int width, int height) {
+  const GLdouble aspect = (GLdouble)height / (GLdouble)width;
+  glViewport(0, 0, width, height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1.0, 1.0, -aspect, aspect, 5.0, 60.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(0.0f, 0.0f, -40.0f);
+}
+
+static void idle(void) {
+  angle += 2.0f;
+  glutPostRedisplay();
+}
+
+static void key(unsigned char k, int x, int y) {
+  (void)x;
+  (void)y;
+  if (k == 27) exit(0);
+}
+
+int main(int argc, char** argv) {
+  glutInit(&argc, argv);
+  glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
+  glutInitWindowSize(300, 300);
+  glutCreateWindow("gears");
+  init();
+  glutDisplayFunc(display);
+  glutReshapeFunc(reshape);
+  glutIdleFunc(idle);
+  glutKeyboardFunc(key);
+  glutMainLoop();
+  return 0;
 }

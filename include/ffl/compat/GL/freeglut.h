@@ -1,0 +1,2 @@
+/* <GL/freeglut.h> for a program ported to ffl without editing it (see compat/GL/gl.h). */
+#include "ffl/glut.h"
