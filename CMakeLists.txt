@@ -19,6 +19,7 @@ add_library(ffl
   lib/state/state.cpp
   lib/state/context.cpp
   lib/state/display_lists.cpp
+  lib/state/vertex_arrays.cpp
   lib/key/key.cpp
   lib/glsl/generator.cpp
   lib/glsl/uniforms.cpp
@@ -163,6 +164,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/unit/test_capi.cpp
     compat_tests/unit/test_display_lists.cpp
     compat_tests/unit/test_attrib.cpp
+    compat_tests/unit/test_vertex_arrays.cpp
     compat_tests/unit/test_stability.cpp
     compat_tests/glsl/test_glsl_generator.cpp
     compat_tests/glsl/test_glsl_mesa.cpp
@@ -241,9 +243,10 @@ if(FFL_BUILD_COMPAT_TESTS)
       add_test(NAME samples.both_builds_agree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/report/check_samples.sh
                ${CMAKE_BINARY_DIR})
     endif()
-    if(TARGET ffl_image_diff)
+    if(TARGET ffl_image_diff AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
       # Every GLUT program in a real freeglut window on Xvfb against ffl's build and ffl's replay
-      # of its apitrace dump, pixel for pixel.
+      # of its apitrace dump, pixel for pixel. Not in sanitizer builds: their runtime must come
+      # first in the process, before the frame grabber and apitrace that this test preloads.
       add_test(NAME glut.corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/glut/check_glut_corpus.sh
                ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/glut/corpus)
     endif()

@@ -8,12 +8,14 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "ffl/capture.h"
 #include "ffl/cpu.h"
+#include "ffl/display_lists.h"
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -357,4 +359,58 @@ TEST_CASE("GL_FLAT per fragment lights each primitive with its provoking vertex'
   CHECK(d.pixels > 3000);
   CHECK(d.pixels_over_1_level == 0);
   CHECK(diff_images(render_fixed_function(script, 96, 96).image, pf.image).pixels_over_1_level == 0);
+}
+
+TEST_CASE("Mesa's GL_BYTE normal arrays convert c / 127, where GL 2.1 and Mesa's glNormal3b give (2c + 1) / 255", "[mesa][arrays]") {
+  // A light along x and the normal (0, 0, 127): the lit red is the normal's x, the conversion of 0.
+  OsmesaContext context(8, 8);
+  REQUIRE(context.ok());
+  const float light[] = {1, 0, 0, 0}, white[] = {1, 1, 1, 1}, black[] = {0, 0, 0, 1};
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glLightfv(GL_LIGHT0, GL_POSITION, light);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, black);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
+  const GLbyte normals[] = {0, 0, 127, 0, 0, 127, 0, 0, 127};
+  const GLfloat positions[] = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0, 0.5f, 0};
+  std::vector<GLfloat> feedback(64);
+  auto first_red = [&](const std::function<void()>& draw) {
+    glFeedbackBuffer(static_cast<GLsizei>(feedback.size()), GL_3D_COLOR, feedback.data());
+    glRenderMode(GL_FEEDBACK);
+    draw();
+    const GLint n = glRenderMode(GL_RENDER);
+    REQUIRE(n >= 2 + 7);
+    REQUIRE(feedback[0] == GL_POLYGON_TOKEN);
+    return feedback[2 + 3];  // the first vertex: x, y, z, then r
+  };
+  const float mesa_array = first_red([&] {
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions);
+    glNormalPointer(GL_BYTE, 0, normals);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+  });
+  const float mesa_immediate = first_red([&] {
+    glBegin(GL_TRIANGLES);
+    glNormal3b(0, 0, 127);
+    for (int i = 0; i < 3; ++i) glVertex3fv(positions + 3 * i);
+    glEnd();
+  });
+  CHECK(mesa_array == 0.0f);
+  CHECK(mesa_immediate == Approx(1.0 / 255).epsilon(1e-4));
+  // ffl: GL 2.1's table 2.9 for both.
+  Context ctx;
+  Capture capture;
+  CaptureListener listener(capture);
+  ctx.set_vertex_listener(&listener);
+  DisplayListApi gl(ctx);
+  gl.arrays().EnableClientState(gl, GL_VERTEX_ARRAY, true);
+  gl.arrays().EnableClientState(gl, GL_NORMAL_ARRAY, true);
+  gl.arrays().VertexPointer(gl, 3, GL_FLOAT, 0, positions);
+  gl.arrays().NormalPointer(gl, GL_BYTE, 0, normals);
+  REQUIRE(gl.arrays().DrawArrays(gl, GL_TRIANGLES, 0, 3).empty());
+  CHECK(capture.vertices.at(0).normal.x == static_cast<float>(1.0 / 255));
 }

@@ -52,6 +52,12 @@ for reference in "$glut"/glut_*_freeglut; do
     diff_line "$name" "ffl GLUT, $path" "$out/$name.window.ppm" "$out/$name.$path.png" \
       "$([ "$path" = glsl-fragment ] && echo no || echo yes)"
   done
+  # apitrace cannot record everything (user arrays read by glArrayElement): it says so while
+  # tracing, and then the dump is incomplete and not compared.
+  if incomplete=$(grep -m 1 "not supported" "$work/$name.trace.log"); then
+    printf '  %-14s %-24s %s\n' "$name" "trace" "not compared: ${incomplete#apitrace: }"
+    continue
+  fi
   size=$(head -n 2 "$out/$name.window.ppm" | tail -n 1 | tr ' ' x)
   for backend in "--dialect 330" "--backend cpu"; do
     label="trace, ${backend#--}"

@@ -280,10 +280,10 @@ TEST_CASE("frames split at buffer swaps; later frames see earlier frames' state 
 }
 
 TEST_CASE("skipped calls: a note when they change nothing ffl models, a warning when vertices are lost", "[script]") {
-  const ParseResult parsed = parse_script("glBindTexture(GL_TEXTURE_2D, 1);\nglDrawArrays(GL_TRIANGLES, 0, 3);\n", "s.glc");
+  const ParseResult parsed = parse_script("glBindTexture(GL_TEXTURE_2D, 1);\nglRectf(0, 0, 1, 1);\n", "s.glc");
   REQUIRE_FALSE(parsed.error);
   REQUIRE(parsed.notes.size() == 2);
   CHECK(parsed.notes[0].format() == "s.glc:1: note: skipped glBindTexture: it does not affect lighting or geometry");
   CHECK(parsed.notes[1].format() ==
-        "s.glc:2: warning: not replayed: glDrawArrays draws or feeds geometry that call scripts do not model, so its vertices are missing");
+        "s.glc:2: warning: not replayed: glRectf draws or feeds geometry that call scripts do not model, so its vertices are missing");
 }

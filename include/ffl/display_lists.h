@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ffl/gl_api.h"
+#include "ffl/vertex_arrays.h"
 
 namespace ffl {
 
@@ -48,6 +49,9 @@ class DisplayListApi final : public GlApi {
   bool get_list_state(GLenum pname, GLint* value) const;
 
   bool compiling() const { return compiling_ != nullptr; }
+  // The client's vertex arrays: their draws issue through this layer (a draw inside a list is
+  // compiled with its data), their state is never compiled.
+  VertexArrays& arrays() { return arrays_; }
   // While off, glVertex and glClear reach the target from no call and no list (glBegin and
   // glEnd still do, so GL's errors stay): replay() draws only the frames a script asks for.
   void set_drawing(bool on) { drawing_ = on; }
@@ -114,6 +118,7 @@ class DisplayListApi final : public GlApi {
   void track_begin(GLenum mode);
 
   GlApi& target_;
+  VertexArrays arrays_;
   std::map<GLuint, List> lists_;    // every name in use; GenLists makes empty ones
   GLuint highest_name_ = 0;         // names are handed out above every name used so far
   std::unique_ptr<List> compiling_; // the list between NewList and EndList

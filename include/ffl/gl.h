@@ -135,6 +135,25 @@ void fflColor4fv(const GLfloat* v);
 void fflColor4dv(const GLdouble* v);
 void fflColor4ubv(const GLubyte* v);
 
+/* Client vertex arrays (GL 2.1 section 2.8): vertex, normal and colour arrays of every type GL
+ * takes, read when drawn (integer normals and colours normalised as GL does); a draw inside a
+ * display list is compiled with its data. The other arrays are accepted and not read.
+ * fflIsEnabled answers for GL_VERTEX_ARRAY, GL_NORMAL_ARRAY and GL_COLOR_ARRAY. */
+void fflEnableClientState(GLenum array);
+void fflDisableClientState(GLenum array);
+void fflVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
+void fflNormalPointer(GLenum type, GLsizei stride, const GLvoid* pointer);
+void fflColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
+void fflTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* pointer);
+void fflInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer);
+void fflArrayElement(GLint i);
+void fflDrawArrays(GLenum mode, GLint first, GLsizei count);
+void fflDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices);
+void fflDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid* indices);
+void fflMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount);
+void fflPushClientAttrib(GLbitfield mask);
+void fflPopClientAttrib(void);
+
 /* The attribute stack (16 deep): the groups ffl holds are listed in ffl/context.h. */
 void fflPushAttrib(GLbitfield mask);
 void fflPopAttrib(void);

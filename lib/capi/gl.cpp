@@ -129,7 +129,11 @@ size_t fflLightCaptured(GLfloat* front, GLfloat* back, GLfloat* front_secondary,
 
 void fflEnable(GLenum cap) { with_gl([&](ffl::DisplayListApi& c) { c.Enable(cap); }); }
 void fflDisable(GLenum cap) { with_gl([&](ffl::DisplayListApi& c) { c.Disable(cap); }); }
-GLboolean fflIsEnabled(GLenum cap) { return query([&](ffl::Context& c) { return c.IsEnabled(cap); }, GLboolean(0)); }
+GLboolean fflIsEnabled(GLenum cap) {
+  if (g_current && (cap == 0x8074 || cap == 0x8075 || cap == 0x8076))  // the client arrays
+    return g_current->gl.arrays().IsEnabled(cap);
+  return query([&](ffl::Context& c) { return c.IsEnabled(cap); }, GLboolean(0));
+}
 
 void fflLightf(GLenum l, GLenum p, GLfloat v) { with_gl([&](ffl::DisplayListApi& c) { c.Lightf(l, p, v); }); }
 void fflLighti(GLenum l, GLenum p, GLint v) { with_gl([&](ffl::DisplayListApi& c) { c.Lighti(l, p, v); }); }
@@ -216,6 +220,38 @@ void fflColor3dv(const GLdouble* v) { with_gl([&](ffl::DisplayListApi& c) { if (
 void fflColor4dv(const GLdouble* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflColor4d(v[0], v[1], v[2], v[3]); }); }
 void fflColor3ubv(const GLubyte* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflColor3ub(v[0], v[1], v[2]); }); }
 void fflColor4ubv(const GLubyte* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) fflColor4ub(v[0], v[1], v[2], v[3]); }); }
+
+void fflEnableClientState(GLenum a) { with_gl([&](ffl::DisplayListApi& c) { c.arrays().EnableClientState(c, a, true); }); }
+void fflDisableClientState(GLenum a) { with_gl([&](ffl::DisplayListApi& c) { c.arrays().EnableClientState(c, a, false); }); }
+void fflVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
+  with_gl([&](ffl::DisplayListApi& c) { c.arrays().VertexPointer(c, size, type, stride, p); });
+}
+void fflNormalPointer(GLenum type, GLsizei stride, const GLvoid* p) {
+  with_gl([&](ffl::DisplayListApi& c) { c.arrays().NormalPointer(c, type, stride, p); });
+}
+void fflColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
+  with_gl([&](ffl::DisplayListApi& c) { c.arrays().ColorPointer(c, size, type, stride, p); });
+}
+void fflTexCoordPointer(GLint, GLenum, GLsizei, const GLvoid*) { accepted("glTexCoordPointer"); }
+void fflInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* p) {
+  with_gl([&](ffl::DisplayListApi& c) { c.arrays().InterleavedArrays(c, format, stride, p); });
+}
+// The C API's arrays are the caller's memory: no extent to check, so the draws return no message.
+void fflArrayElement(GLint i) { with_gl([&](ffl::DisplayListApi& c) { (void)c.arrays().ArrayElement(c, i); }); }
+void fflDrawArrays(GLenum mode, GLint first, GLsizei count) {
+  with_gl([&](ffl::DisplayListApi& c) { (void)c.arrays().DrawArrays(c, mode, first, count); });
+}
+void fflDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+  with_gl([&](ffl::DisplayListApi& c) { (void)c.arrays().DrawElements(c, mode, count, type, indices); });
+}
+void fflDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid* indices) {
+  with_gl([&](ffl::DisplayListApi& c) { (void)c.arrays().DrawRangeElements(c, mode, start, end, count, type, indices); });
+}
+void fflMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
+  with_gl([&](ffl::DisplayListApi& c) { (void)c.arrays().MultiDrawArrays(c, mode, first, count, primcount); });
+}
+void fflPushClientAttrib(GLbitfield mask) { with_gl([&](ffl::DisplayListApi& c) { c.arrays().PushClientAttrib(c, mask); }); }
+void fflPopClientAttrib(void) { with_gl([&](ffl::DisplayListApi& c) { c.arrays().PopClientAttrib(c); }); }
 
 void fflPushAttrib(GLbitfield mask) { with_gl([&](ffl::DisplayListApi& c) { c.PushAttrib(mask); }); }
 void fflPopAttrib(void) { with_gl([&](ffl::DisplayListApi& c) { c.PopAttrib(); }); }

@@ -237,9 +237,8 @@ class Parser {
   // the others (textures, fog, blending, buffers, queries) change neither lighting nor geometry.
   Diagnostic skipped(const ScriptCall& call) const {
     static constexpr std::string_view kDrawing[] = {
-        "glDraw", "glMultiDraw", "glArrayElement", "glEval", "glMap1", "glMap2", "glMapGrid", "glRect",
-        "glVertexPointer", "glNormalPointer", "glColorPointer", "glInterleavedArrays", "glEnableClientState",
-        "glDisableClientState", "glVertexAttrib", "glutSolid", "glutWire", "glu"};
+        "glMultiDrawElements", "glEval", "glMap1", "glMap2", "glMapGrid", "glRect", "glVertexAttrib",
+        "glBindBuffer", "glBufferData", "glBufferSubData", "glutSolid", "glutWire", "glu"};
     for (std::string_view prefix : kDrawing)
       if (call.name.compare(0, prefix.size(), prefix) == 0)
         return Diagnostic{Diagnostic::Severity::Warning, file_, call.where, false,

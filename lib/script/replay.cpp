@@ -228,6 +228,134 @@ std::optional<CallError> call_lists(const ScriptCall& call, DisplayListApi& gl) 
   return std::nullopt;
 }
 
+// ---------------------------------------------------------------- vertex arrays
+
+// A pointer argument's bytes: a blob as it is, or a {...} array packed as `type` (as a C array
+// of that type would be); none for NULL or a buffer offset, which scripts do not model.
+VertexArrays::Bytes pointer_bytes(const ScriptArg& arg, GLenum type) {
+  if (!arg.is_array) return nullptr;
+  auto bytes = std::make_shared<std::vector<unsigned char>>();
+  if (arg.is_blob) {
+    bytes->assign(arg.values.begin(), arg.values.end());
+    return bytes;
+  }
+  auto put = [&]<class T>(T v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    bytes->insert(bytes->end(), p, p + sizeof v);
+  };
+  for (double v : arg.values) {
+    const double c = std::isnan(v) ? 0.0 : std::clamp(v, -2147483648.0, 4294967295.0);
+    switch (type) {
+      case gl::BYTE: put(static_cast<std::int8_t>(static_cast<std::int64_t>(c))); break;
+      case gl::UNSIGNED_BYTE: put(static_cast<std::uint8_t>(static_cast<std::int64_t>(c))); break;
+      case gl::SHORT: put(static_cast<std::int16_t>(static_cast<std::int64_t>(c))); break;
+      case gl::UNSIGNED_SHORT: put(static_cast<std::uint16_t>(static_cast<std::int64_t>(c))); break;
+      case gl::INT: put(static_cast<std::int32_t>(static_cast<std::int64_t>(c))); break;
+      case gl::UNSIGNED_INT: put(static_cast<std::uint32_t>(static_cast<std::int64_t>(c))); break;
+      case 0x140A /* GL_DOUBLE */: put(v); break;
+      default: put(static_cast<float>(v)); break;  // GL_FLOAT, and a type GL will reject
+    }
+  }
+  return bytes;
+}
+
+// A draw's message (a read past a script's bytes) as a located error.
+std::optional<CallError> draw_error(const ScriptCall& call, const std::string& message) {
+  if (message.empty()) return std::nullopt;
+  return CallError{call.where, call.name + " " + message};
+}
+
+// Pointer calls: `lead` scalar arguments, then the pointer; `type_at` is the type's index.
+template <size_t N, class F>
+Handler pointer_call(size_t type_at, F f) {
+  return [=](const ScriptCall& call, DisplayListApi& gl) -> std::optional<CallError> {
+    Args a(call);
+    if (auto e = a.expect_count(N + 1)) return e;
+    std::array<double, N> v{};
+    for (size_t i = 0; i < N; ++i)
+      if (auto e = a.scalar(i, v[i])) return e;
+    VertexArrays::Bytes bytes = pointer_bytes(call.args[N], as_enum(v[type_at]));
+    if (!bytes && call.args[N].values != std::vector<double>{0})
+      return CallError{call.args[N].where, call.name + ": a buffer offset (vertex buffer objects are not modelled)"};
+    f(gl, v, bytes);
+    return std::nullopt;
+  };
+}
+
+void add_vertex_array_calls(std::map<std::string, Handler, std::less<>>& t) {
+  using B = VertexArrays::Bytes;
+  auto data = [](const B& b) -> const void* { return b ? b->data() : nullptr; };
+  t["glEnableClientState"] = scalars<1>([](DisplayListApi& gl, const A1& v) { gl.arrays().EnableClientState(gl, as_enum(v[0]), true); });
+  t["glDisableClientState"] = scalars<1>([](DisplayListApi& gl, const A1& v) { gl.arrays().EnableClientState(gl, as_enum(v[0]), false); });
+  t["glVertexPointer"] = pointer_call<3>(1, [=](DisplayListApi& gl, const A3& v, const B& b) {
+    gl.arrays().VertexPointer(gl, as_int(v[0]), as_enum(v[1]), as_int(v[2]), data(b), b);
+  });
+  t["glNormalPointer"] = pointer_call<2>(0, [=](DisplayListApi& gl, const A2& v, const B& b) {
+    gl.arrays().NormalPointer(gl, as_enum(v[0]), as_int(v[1]), data(b), b);
+  });
+  t["glColorPointer"] = pointer_call<3>(1, [=](DisplayListApi& gl, const A3& v, const B& b) {
+    gl.arrays().ColorPointer(gl, as_int(v[0]), as_enum(v[1]), as_int(v[2]), data(b), b);
+  });
+  t["glInterleavedArrays"] = pointer_call<2>(1, [=](DisplayListApi& gl, const A2& v, const B& b) {
+    gl.arrays().InterleavedArrays(gl, as_enum(v[0]), as_int(v[1]), data(b), b);  // a {...} array packs as floats
+  });
+  t["glPushClientAttrib"] = scalars<1>([](DisplayListApi& gl, const A1& v) { gl.arrays().PushClientAttrib(gl, as_enum(v[0])); });
+  t["glPopClientAttrib"] = scalars<0>([](DisplayListApi& gl, const std::array<double, 0>&) { gl.arrays().PopClientAttrib(gl); });
+  t["glArrayElement"] = [](const ScriptCall& call, DisplayListApi& gl) -> std::optional<CallError> {
+    Args a(call);
+    double i = 0;
+    if (auto e = a.expect_count(1)) return e;
+    if (auto e = a.scalar(0, i)) return e;
+    return draw_error(call, gl.arrays().ArrayElement(gl, as_int(i)));
+  };
+  t["glDrawArrays"] = [](const ScriptCall& call, DisplayListApi& gl) -> std::optional<CallError> {
+    Args a(call);
+    std::array<double, 3> v{};
+    if (auto e = a.expect_count(3)) return e;
+    for (size_t i = 0; i < 3; ++i)
+      if (auto e = a.scalar(i, v[i])) return e;
+    return draw_error(call, gl.arrays().DrawArrays(gl, as_enum(v[0]), as_int(v[1]), as_int(v[2])));
+  };
+  // glDrawElements(mode, count, type, indices) and glDrawRangeElements(mode, start, end, count,
+  // type, indices): the indices are a blob or a {...} array.
+  auto elements = [](bool range) {
+    return [range](const ScriptCall& call, DisplayListApi& gl) -> std::optional<CallError> {
+      Args a(call);
+      const size_t n = range ? 5 : 3;
+      if (auto e = a.expect_count(n + 1)) return e;
+      std::array<double, 5> v{};
+      for (size_t i = 0; i < n; ++i)
+        if (auto e = a.scalar(i, v[i])) return e;
+      const GLenum type = as_enum(v[n - 1]);
+      const B indices = pointer_bytes(call.args[n], type);
+      if (!indices) return CallError{call.args[n].where, call.name + ": the indices must be an array {...} or a blob"};
+      const std::string m = range ? gl.arrays().DrawRangeElements(gl, as_enum(v[0]), as_enum(v[1]), as_enum(v[2]), as_int(v[3]),
+                                                                   type, indices->data(), indices->size())
+                                  : gl.arrays().DrawElements(gl, as_enum(v[0]), as_int(v[1]), type, indices->data(), indices->size());
+      return draw_error(call, m);
+    };
+  };
+  t["glDrawElements"] = elements(false);
+  t["glDrawRangeElements"] = elements(true);
+  t["glMultiDrawArrays"] = [](const ScriptCall& call, DisplayListApi& gl) -> std::optional<CallError> {
+    Args a(call);
+    double mode = 0, primcount = 0;
+    if (auto e = a.expect_count(4)) return e;
+    if (auto e = a.scalar(0, mode)) return e;
+    if (auto e = a.scalar(3, primcount)) return e;
+    const size_t n = static_cast<size_t>(std::max(0, as_int(primcount)));
+    std::vector<double> first, count;
+    if (auto e = a.array(1, n, first)) return e;
+    if (auto e = a.array(2, n, count)) return e;
+    const std::vector<GLint> f = to_ints(first), c = to_ints(count);
+    return draw_error(call, gl.arrays().MultiDrawArrays(gl, as_enum(mode), f.data(), c.data(), as_int(primcount)));
+  };
+  // Arrays that ffl does not read: accepted with any arguments.
+  for (const char* name : {"glTexCoordPointer", "glIndexPointer", "glEdgeFlagPointer", "glFogCoordPointer",
+                           "glSecondaryColorPointer", "glClientActiveTexture"})
+    t[name] = [](const ScriptCall&, DisplayListApi&) -> std::optional<CallError> { return std::nullopt; };
+}
+
 const std::map<std::string, Handler, std::less<>>& handlers() {
   static const std::map<std::string, Handler, std::less<>> table = [] {
     std::map<std::string, Handler, std::less<>> t;
@@ -348,6 +476,7 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     t["glDeleteLists"] = scalars<2>([](DisplayListApi& gl, const A2& v) { gl.DeleteLists(as_enum(v[0]), as_int(v[1])); });
     t["glIsList"] = scalars<1>([](DisplayListApi& gl, const A1& v) { gl.IsList(as_enum(v[0])); });
     t["glCallLists"] = call_lists;
+    add_vertex_array_calls(t);
 
     t["glutSolidSphere"] = tessellated<3>(1, [](GlApi& api, const A3& v) {
       glut_solid_sphere(api, v[0], as_int(v[1]), as_int(v[2]));
