@@ -3,7 +3,8 @@
 #   check_consumers.sh SOURCE_DIR PREFIX WORK_DIR
 # the C++ one through an out-of-tree CMake project (find_package(ffl) only), the C one with cc and
 # pkg-config --static ffl_draw and through the same CMake project (ffl::draw), the call script with PREFIX/bin/ffl. The three must light the
-# vertex alike (1e-6) and as OSMesa does (1e-4); the installed .pc files must name PREFIX.
+# vertex alike (1e-6) and as OSMesa does (1e-4); the installed .pc files must name PREFIX. Then a
+# GLUT program (samples/glut/gears.c) builds unedited against the installed compat headers and draws.
 set -euo pipefail
 src=$(realpath "$1") prefix=$(realpath -m "$2") work=$(realpath -m "$3")
 rm -rf "$work" && mkdir -p "$work"
@@ -55,3 +56,11 @@ for pair in "C++:$(cat "$work/cpp.txt"):1e-6" "C:$(cat "$work/c.txt"):1e-6" "C/c
   awk -v d="$d" -v t="$tolerance" 'BEGIN { exit !(d <= t) }' || fail "$who differs from ffl shade by $d"
 done
 echo "consumers: all three examples built and agree"
+
+# A GLUT program ported without an edit: the installed compat headers first on the include path.
+echo "==> GLUT: samples/glut/gears.c with -I$prefix/include/ffl/compat"
+cc -o "$work/gears" -I"$prefix/include/ffl/compat" $(pkg-config --cflags ffl_draw) "$src/samples/glut/gears.c" \
+  $(pkg-config --libs --static ffl_draw) -lm || fail "the GLUT program did not build against ffl"
+FFL_GLUT_OUT="$work/gears.png" FFL_GLUT_PATH=cpu "$work/gears" || fail "the GLUT program did not draw"
+[ -s "$work/gears.png" ] || fail "the GLUT program wrote no frame"
+echo "consumers: the GLUT program built unedited and drew $(wc -c <"$work/gears.png") bytes of PNG"
