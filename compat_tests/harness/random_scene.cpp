@@ -142,6 +142,123 @@ std::string random_scene(std::uint64_t seed, const RandomSceneOptions& options) 
   return w.text();
 }
 
+namespace {
+
+const char* const kLightParams[] = {"GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_POSITION", "GL_SPOT_DIRECTION"};
+const char* const kMaterialParams[] = {"GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION", "GL_AMBIENT_AND_DIFFUSE"};
+const char* const kAttribMasks[] = {"GL_LIGHTING_BIT", "GL_CURRENT_BIT", "GL_ENABLE_BIT", "GL_TRANSFORM_BIT",
+                                    "GL_LIGHTING_BIT | GL_CURRENT_BIT", "GL_ALL_ATTRIB_BITS"};
+
+class Sequence {
+ public:
+  explicit Sequence(std::uint64_t seed) : w_(seed) {}
+
+  std::string colour() { return "glColor4f(" + w_.num(w_.uniform(0, 1)) + ", " + w_.num(w_.uniform(0, 1)) + ", " +
+                                w_.num(w_.uniform(0, 1)) + ", " + w_.num(w_.uniform(0.2, 1)) + ");"; }
+
+  // One call (or a short group) that changes state; `in_list` leaves out what lists must not hold
+  // here (see random_call_sequence).
+  void state_call(bool in_list) {
+    const std::string L = "GL_LIGHT" + std::to_string(w_.integer(0, 3));
+    switch (w_.integer(0, in_list ? 8 : 11)) {
+      case 0: case 1: {
+        const char* p = kLightParams[w_.integer(0, 4)];
+        const std::string v = std::string(p) == "GL_POSITION"
+                                  ? w_.vec({w_.uniform(-3, 3), w_.uniform(-3, 3), w_.uniform(-3, 3), w_.chance(0.5) ? 1.0 : 0.0})
+                                  : std::string(p) == "GL_SPOT_DIRECTION" ? w_.vec({w_.uniform(-1, 1), w_.uniform(-1, 1), -1})
+                                                                          : w_.color(0, 1);
+        w_.line("glLightfv(" + L + ", " + p + ", " + v + ");");
+        if (std::string(p) == "GL_SPOT_DIRECTION") w_.line("glLightf(" + L + ", GL_SPOT_CUTOFF, " + w_.num(w_.uniform(20, 90)) + ");");
+        break;
+      }
+      case 2: w_.line(std::string(w_.chance(0.7) ? "glEnable(" : "glDisable(") + L + ");"); break;
+      case 3: {
+        const char* face = kFaces[w_.integer(0, 2)];
+        w_.line(std::string("glMaterialfv(") + face + ", " + kMaterialParams[w_.integer(0, 4)] + ", " + w_.color(0, 1) + ");");
+        if (w_.chance(0.3)) w_.line(std::string("glMaterialf(") + face + ", GL_SHININESS, " + w_.num(w_.uniform(1, 100)) + ");");
+        break;
+      }
+      case 4: w_.line(colour()); break;
+      case 5: case 6: {  // the modelview, which the next glLight and the vertices see
+        const int kind = w_.integer(0, 2);
+        if (kind == 0) w_.line("glTranslatef(" + w_.num(w_.uniform(-0.5, 0.5)) + ", " + w_.num(w_.uniform(-0.5, 0.5)) + ", " + w_.num(w_.uniform(-0.5, 0.5)) + ");");
+        if (kind == 1) w_.line("glRotatef(" + w_.num(w_.uniform(-90, 90)) + ", " + w_.num(w_.uniform(-1, 1)) + ", " + w_.num(w_.uniform(-1, 1)) + ", 1);");
+        if (kind == 2) w_.line("glScalef(" + w_.num(w_.uniform(0.8, 1.25)) + ", " + w_.num(w_.uniform(0.8, 1.25)) + ", " + w_.num(w_.uniform(0.8, 1.25)) + ");");
+        break;
+      }
+      case 7: w_.line(w_.chance(0.5) ? "glEnable(GL_NORMALIZE);" : "glDisable(GL_NORMALIZE);"); break;
+      case 8: w_.line(std::string("glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, ") + (w_.chance(0.5) ? "1" : "0") + ");"); break;
+      case 9: case 10:  // colour material: the mode is chosen while off, then a colour changes it
+        w_.line("glDisable(GL_COLOR_MATERIAL);");
+        if (w_.chance(0.7)) {
+          w_.line(std::string("glColorMaterial(") + kFaces[w_.integer(0, 2)] + ", " + kColorModes[w_.integer(0, 4)] + ");");
+          w_.line("glEnable(GL_COLOR_MATERIAL);");
+          w_.line(colour());
+        }
+        break;
+      case 11:
+        if (pushes_ < 4 && w_.chance(0.6)) {
+          w_.line(std::string("glPushAttrib(") + kAttribMasks[w_.integer(0, 5)] + ");");
+          ++pushes_;
+        } else if (pushes_ > 0) {
+          w_.line("glPopAttrib();");
+          w_.line(colour());  // a pop can turn colour material back on: case 6 again
+          --pushes_;
+        }
+        break;
+    }
+  }
+
+  void triangle() {
+    w_.line("glBegin(GL_TRIANGLES);");
+    for (int v = 0; v < 3; ++v) {
+      if (w_.chance(0.4)) w_.line("  " + colour());
+      if (w_.chance(0.2))  // glMaterial between glBegin and glEnd, as GL allows
+        w_.line(std::string("  glMaterialfv(") + kFaces[w_.integer(0, 2)] + ", " + kMaterialParams[w_.integer(0, 4)] + ", " +
+                w_.color(0, 1) + ");");
+      const glm::dvec3 n = glm::dvec3(w_.uniform(-1, 1), w_.uniform(-1, 1), 1);
+      w_.line("  glNormal3f(" + w_.num(n.x) + ", " + w_.num(n.y) + ", " + w_.num(n.z) + ");");
+      w_.line("  glVertex3f(" + w_.num(w_.uniform(-1, 1)) + ", " + w_.num(w_.uniform(-1, 1)) + ", " + w_.num(w_.uniform(-1, 1)) + ");");
+    }
+    w_.line("glEnd();");
+  }
+
+  std::string run(int steps) {
+    w_.line("glMatrixMode(GL_MODELVIEW); glTranslatef(0, 0, -3);");
+    w_.line("glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);");
+    w_.line("glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20);");
+    int lists = 0;
+    for (int step = 0; step < steps; ++step) {
+      const int kind = w_.integer(0, 9);
+      if (kind < 5) {
+        state_call(false);
+      } else if (kind < 7) {
+        triangle();
+      } else if (kind == 7 && lists < 4) {  // a list of state calls and a triangle, compiled now
+        ++lists;
+        w_.line("glNewList(" + std::to_string(lists) + (w_.chance(0.5) ? ", GL_COMPILE);" : ", GL_COMPILE_AND_EXECUTE);"));
+        for (int i = w_.integer(1, 4); i > 0; --i) state_call(true);
+        triangle();
+        w_.line("glEndList();");
+      } else if (kind == 8 && lists > 0) {
+        w_.line("glCallList(" + std::to_string(w_.integer(1, lists)) + ");");
+      } else if (kind == 9) {
+        w_.line(w_.chance(0.5) && depth_ < 3 ? (++depth_, "glPushMatrix();") : depth_ > 0 ? (--depth_, "glPopMatrix();") : "glPushMatrix(); glPopMatrix();");
+      }
+    }
+    triangle();
+    return w_.text();
+  }
+
+ private:
+  Writer w_;
+  int pushes_ = 0, depth_ = 0;
+};
+
+}  // namespace
+
+std::string random_call_sequence(std::uint64_t seed, int steps) { return Sequence(seed).run(steps); }
+
 void report_measurement(const std::string& name, double value, const std::string& detail) {
   std::printf("measured: %s = %.3g %s\n", name.c_str(), value, detail.c_str());
 #ifdef FFL_REPORT_PATH
