@@ -296,11 +296,12 @@ TEST_CASE("GL_FLAT: every primitive type takes its provoking vertex's colour, as
   constexpr int kSize = 128;
   const RenderResult reference = render_fixed_function(parsed.script, kSize, kSize);
   REQUIRE_FALSE(reference.error);
-  GlslRenderOptions o330, egl;
+  GlslRenderOptions o120, o330, egl;
   o330.dialect = egl.dialect = GlslDialect::Glsl330;
   egl.context = GlslContext::EglCore;
   const std::pair<const char*, RenderResult> drawn[] = {
       {"CPU", render_cpu(parsed.script, kSize, kSize)},
+      {"OSMesa GLSL 1.20", render_glsl(parsed.script, [&] { GlslRenderOptions o = o120; o.width = o.height = kSize; return o; }())},
       {"OSMesa GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = o330; o.width = o.height = kSize; return o; }())},
       {"EGL core GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = egl; o.width = o.height = kSize; return o; }())}};
   for (const auto& [name, ours] : drawn) {
@@ -318,13 +319,59 @@ TEST_CASE("GL_FLAT: every primitive type takes its provoking vertex's colour, as
   std::erase_if(smooth.calls, [](const ScriptCall& c) { return c.name == "glShadeModel"; });
   CHECK(diff_images(reference.image, render_fixed_function(smooth, kSize, kSize).image).pixels_over_1_level > 1000);
 
-  // GLSL 1.20 has no flat varyings: it draws smooth and says so.
-  GlslRenderOptions o120;
-  o120.width = o120.height = kSize;
-  const RenderResult legacy = render_glsl(parsed.script, o120);
+  // Per fragment, GLSL 1.20 has no flat varyings: it draws smooth and says so.
+  GlslRenderOptions fragment120;
+  fragment120.width = fragment120.height = kSize;
+  fragment120.mode = LightingMode::PerFragment;
+  const RenderResult legacy = render_glsl(parsed.script, fragment120);
   REQUIRE_FALSE(legacy.error);
   CHECK(std::any_of(legacy.warnings.begin(), legacy.warnings.end(),
                     [](const Diagnostic& d) { return d.message.find("GL_FLAT is drawn smooth") != std::string::npos; }));
+}
+
+TEST_CASE("glMaterial between glBegin and glEnd: each vertex lit with its own material, on every GLSL path", "[glsl][mesa][flat]") {
+  const std::string text = R"(
+    glMatrixMode(GL_PROJECTION); glOrtho(-1, 1, -1, 1, -1, 1);
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0); glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+    glLightfv(GL_LIGHT0, GL_POSITION, {0.3, 0.5, 1, 1});
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, {0.6, 0.6, 0.6, 1}); glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20);
+    glBegin(GL_TRIANGLE_STRIP);
+      glMaterialfv(GL_FRONT, GL_DIFFUSE, {1, 0, 0, 1}); glNormal3f(-0.3, 0, 1); glVertex2f(-0.9, -0.9);
+      glMaterialfv(GL_FRONT, GL_DIFFUSE, {0, 1, 0, 1}); glNormal3f(-0.3, 0.3, 1); glVertex2f(-0.9, 0.9);
+      glMaterialfv(GL_FRONT, GL_EMISSION, {0, 0, 0.4, 1}); glNormal3f(0, 0, 1); glVertex2f(0, -0.9);
+      glMaterialf(GL_FRONT, GL_SHININESS, 80); glNormal3f(0.2, 0.3, 1); glVertex2f(0, 0.9);
+      glMaterialfv(GL_BACK, GL_DIFFUSE, {1, 1, 0, 1}); glNormal3f(0.3, 0, 1); glVertex2f(0.9, -0.9);
+      glVertex2f(0.9, 0.9);
+    glEnd();
+    glShadeModel(GL_FLAT);
+    glBegin(GL_TRIANGLES);
+      glMaterialfv(GL_FRONT, GL_DIFFUSE, {0, 0, 1, 1}); glVertex3f(-0.5, -0.5, 0.5);
+      glMaterialfv(GL_FRONT, GL_DIFFUSE, {1, 0, 1, 1}); glVertex3f(0.5, -0.5, 0.5);
+      glMaterialfv(GL_FRONT, GL_DIFFUSE, {0, 1, 1, 1}); glVertex3f(0, 0.2, 0.5);
+    glEnd();
+  )";
+  const Script script = parse_script(text, "material_in_begin.glc").script;
+  constexpr int kSize = 96;
+  const RenderResult reference = render_fixed_function(script, kSize, kSize);
+  REQUIRE_FALSE(reference.error);
+  GlslRenderOptions o120, o330, egl;
+  o330.dialect = egl.dialect = GlslDialect::Glsl330;
+  egl.context = GlslContext::EglCore;
+  for (auto [name, o] : {std::pair{"OSMesa GLSL 1.20", o120}, {"OSMesa GLSL 3.30", o330}, {"EGL core GLSL 3.30", egl}}) {
+    INFO(name);
+    o.width = o.height = kSize;
+    const RenderResult ours = render_glsl(script, o);
+    REQUIRE_FALSE(ours.error);
+    for (const Diagnostic& w : ours.warnings) CHECK(w.message.find("first vertex") == std::string::npos);
+    const ImageDiff d = diff_images(reference.image, ours.image);
+    CHECK(d.pixels > 4000);
+    CHECK(d.pixels_over_1_level == 0);
+  }
+  // The shader's own outputs, vertex by vertex, against Mesa's feedback.
+  const ShadeRun glsl = shade_glsl(script, o330), mesa = shade_osmesa(script);
+  REQUIRE(glsl.rows.size() == mesa.rows.size());
+  CHECK(diff_rows(glsl.rows, mesa.rows).max_primary <= 1e-4);
 }
 
 TEST_CASE("GL_FLAT per fragment lights each primitive with its provoking vertex's normal and colour", "[glsl][flat]") {

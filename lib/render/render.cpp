@@ -79,11 +79,14 @@ struct GlFunctions {
   PFNGLBEGINTRANSFORMFEEDBACKPROC BeginTransformFeedback;
   PFNGLENDTRANSFORMFEEDBACKPROC EndTransformFeedback;
   PFNGLBINDBUFFERBASEPROC BindBufferBase;
+  PFNGLBINDBUFFERRANGEPROC BindBufferRange;
   PFNGLGETBUFFERSUBDATAPROC GetBufferSubData;
+  PFNGLDISABLEVERTEXATTRIBARRAYPROC DisableVertexAttribArray;
   void (*Enable)(GLenum);
   void (*Disable)(GLenum);
   void (*DepthFunc)(GLenum);
   void (*FrontFace)(GLenum);
+  void (*ShadeModel)(GLenum);  // compatibility contexts only
   void (*Viewport)(GLint, GLint, GLsizei, GLsizei);
   void (*ClearColor)(GLfloat, GLfloat, GLfloat, GLfloat);
   void (*Clear)(GLbitfield);
@@ -113,7 +116,8 @@ struct GlFunctions {
     FFL_GL(CheckFramebufferStatus); FFL_GL(GetUniformLocation); FFL_GL(Uniform1iv); FFL_GL(Uniform1fv);
     FFL_GL(Uniform3fv); FFL_GL(Uniform4fv); FFL_GL(UniformMatrix3fv); FFL_GL(UniformMatrix4fv); FFL_GL(Enable); FFL_GL(Disable);
     FFL_GL(TransformFeedbackVaryings); FFL_GL(BeginTransformFeedback); FFL_GL(EndTransformFeedback);
-    FFL_GL(BindBufferBase); FFL_GL(GetBufferSubData);
+    FFL_GL(BindBufferBase); FFL_GL(BindBufferRange); FFL_GL(GetBufferSubData); FFL_GL(DisableVertexAttribArray);
+    FFL_GL(ShadeModel);
     FFL_GL(DepthFunc); FFL_GL(FrontFace); FFL_GL(Viewport); FFL_GL(ClearColor); FFL_GL(Clear); FFL_GL(DrawArrays);
     FFL_GL(DrawElements); FFL_GL(ReadPixels); FFL_GL(Finish); FFL_GL(GetError); FFL_GL(GetString);
 #undef FFL_GL
@@ -263,7 +267,10 @@ class GlslDrawer {
   GlslDrawer(GlFunctions& gl, const GlslRenderOptions& o, std::vector<ShadeRow>* outputs = nullptr)
       : gl_(gl), o_(o), outputs_(outputs) {}
   ~GlslDrawer() {
-    for (auto& [id, program] : programs_) gl_.DeleteProgram(program);
+    for (auto* programs : {&programs_, &feedback_programs_})
+      for (auto& [id, program] : *programs) gl_.DeleteProgram(program);
+    for (GLuint program : pass_through_)
+      if (program) gl_.DeleteProgram(program);
   }
 
   // Draws every captured primitive; returns an error, or empty.
@@ -295,24 +302,33 @@ class GlslDrawer {
       if (prim.count == 0) continue;
       const CapturedVertex& first = capture.vertices[prim.first];
       const LightingState& state = capture.states[first.state];
-      for (GLuint k = 1; k < prim.count && !warned_mid_primitive; ++k)
-        if (capture.vertices[prim.first + k].state != first.state) {
-          notes.push_back("the lighting state changes inside a glBegin/glEnd; the GLSL path draws each primitive with its first vertex's state");
-          warned_mid_primitive = true;
-        }
-      if (state.shade_model == gl::FLAT && o_.dialect == GlslDialect::Glsl120 && !warned_flat) {
-        notes.push_back("GLSL 1.20 has no flat varyings: GL_FLAT is drawn smooth (GLSL 3.30 and ES 3.00 draw it)");
+      const std::vector<Run> runs = runs_of(capture, prim);
+      const bool flat_unmodelled = state.shade_model == gl::FLAT && o_.dialect == GlslDialect::Glsl120;
+      if (o_.mode == LightingMode::PerVertex && !o_.points_at_centre && (outputs_ || runs.size() > 1 || flat_unmodelled)) {
+        // Each vertex lit by the program of its own state, read back by transform feedback;
+        // then, when drawing, the primitive rasterised with those colours.
+        std::vector<ShadeRow> lit;
+        for (const Run& run : runs)
+          if (!light_run(capture, prim, run, lit, error)) break;
+        if (!error.empty()) break;
+        if (outputs_) outputs_->insert(outputs_->end(), lit.begin(), lit.end());
+        else draw_lit(capture, prim, lit, attribs, error);
+        if (!error.empty()) break;
+        gl_.BindVertexArray(vao);
+        continue;
+      }
+      if (runs.size() > 1 && !warned_mid_primitive) {
+        notes.push_back("the lighting state changes inside a glBegin/glEnd; per fragment, each primitive is lit with its first vertex's state");
+        warned_mid_primitive = true;
+      }
+      if (flat_unmodelled && !warned_flat) {
+        notes.push_back("GLSL 1.20 has no flat varyings: per fragment, GL_FLAT is drawn smooth (GLSL 3.30 and ES 3.00 draw it)");
         warned_flat = true;
       }
-      GlslOptions go;
-      go.dialect = o_.dialect;
-      go.mode = o_.mode;
-      go.debug = o_.debug;
-      go.uber = o_.uber;
-      go.max_lights = static_cast<int>(state.lights.size());
+      const GlslOptions go = options_for(state);
       const ShadingKey key = make_key(state);
       const GlslProgram& generated = cache_.get(key, go);
-      const GLuint program = program_for(generated, error);
+      const GLuint program = program_for(generated, false, error);
       if (!error.empty()) break;
       gl_.UseProgram(program);
       GlslUniforms uniforms = make_uniforms(state, key, first.modelview, prim.projection, go);
@@ -321,9 +337,7 @@ class GlslDrawer {
       gl_.FrontFace(state.front_face);
       const std::vector<GLuint> tris = o_.context == GlslContext::EglCore ? triangles_for(prim.mode, prim.first, prim.count)
                                                                           : std::vector<GLuint>{};
-      if (outputs_) {
-        capture_outputs(generated, prim);
-      } else if (!tris.empty()) {
+      if (!tris.empty()) {
         gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(GLuint)), tris.data(), GL_STREAM_DRAW);
         gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
       } else {
@@ -342,48 +356,194 @@ class GlslDrawer {
     return error;
   }
 
-  int programs() const { return static_cast<int>(programs_.size()); }
+  int programs() const { return static_cast<int>(programs_.size() + feedback_programs_.size()); }
 
  private:
-  void capture_outputs(const GlslProgram& generated, const CapturedPrimitive& prim) {
+  // Consecutive vertices of a primitive that one program and its uniforms light alike.
+  struct Run {
+    std::uint32_t first, count;  // within the capture's vertices
+  };
+
+  GlslOptions options_for(const LightingState& state) const {
+    GlslOptions go;
+    go.dialect = o_.dialect;
+    go.mode = o_.mode;
+    go.debug = o_.debug;
+    go.uber = o_.uber;
+    go.max_lights = static_cast<int>(state.lights.size());
+    return go;
+  }
+
+  // Two states light a vertex alike in one program when they differ at most in the material
+  // parameters that colour material tracks: the shader takes those from the vertex colour.
+  static bool lit_alike(const LightingState& a, LightingState b) {
+    if (!(a.color_material == b.color_material)) return false;
+    for (bool back : {false, true}) {
+      const ColorMaterialTargets t = color_material_targets(a.color_material, back);
+      Material& m = back ? b.back : b.front;
+      const Material& n = a.material(back);
+      if (t.ambient) m.ambient = n.ambient;
+      if (t.diffuse) m.diffuse = n.diffuse;
+      if (t.specular) m.specular = n.specular;
+      if (t.emission) m.emission = n.emission;
+    }
+    return a == b;
+  }
+
+  // glMaterial between glBegin and glEnd gives a primitive's vertices different states.
+  std::vector<Run> runs_of(const Capture& capture, const CapturedPrimitive& prim) const {
+    std::vector<Run> runs{{prim.first, 1}};
+    for (std::uint32_t i = prim.first + 1; i < prim.first + prim.count; ++i) {
+      const std::uint32_t s = capture.vertices[i].state, r = capture.vertices[runs.back().first].state;
+      if (s == r || lit_alike(capture.states[r], capture.states[s])) ++runs.back().count;
+      else runs.push_back({i, 1});
+    }
+    return runs;
+  }
+
+  // Lights the run's vertices with their state's program and appends their colours (front,
+  // back, and the secondaries where the program has them), read back by transform feedback.
+  bool light_run(const Capture& capture, const CapturedPrimitive& prim, const Run& run, std::vector<ShadeRow>& out,
+                 std::string& error) {
+    const CapturedVertex& v = capture.vertices[run.first];
+    const LightingState& state = capture.states[v.state];
+    const GlslOptions go = options_for(state);
+    const ShadingKey key = make_key(state);
+    const GlslProgram& generated = cache_.get(key, go);
+    const GLuint program = program_for(generated, true, error);
+    if (!error.empty()) return false;
+    gl_.UseProgram(program);
+    upload_uniforms(gl_.uniform_table(), program, generated, make_uniforms(state, key, v.modelview, prim.projection, go));
     const bool secondary = has_secondary(generated);
     const size_t floats = secondary ? 14 : 8;  // vec4 front, vec4 back [, vec3, vec3]
     GLuint tfb = 0;
     gl_.GenBuffers(1, &tfb);
     gl_.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, tfb);
-    const GLsizeiptr bytes = static_cast<GLsizeiptr>(prim.count * floats * sizeof(float));
+    const GLsizeiptr bytes = static_cast<GLsizeiptr>(run.count * floats * sizeof(float));
     gl_.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
     gl_.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, tfb);
     gl_.Enable(GL_RASTERIZER_DISCARD);
     gl_.BeginTransformFeedback(GL_POINTS);
-    gl_.DrawArrays(GL_POINTS, static_cast<GLint>(prim.first), static_cast<GLsizei>(prim.count));
+    gl_.DrawArrays(GL_POINTS, static_cast<GLint>(run.first), static_cast<GLsizei>(run.count));
     gl_.EndTransformFeedback();
     gl_.Disable(GL_RASTERIZER_DISCARD);
-    std::vector<float> data(prim.count * floats);
+    std::vector<float> data(run.count * floats);
     gl_.GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, bytes, data.data());
-    for (size_t v = 0; v < prim.count; ++v) {
-      const float* d = &data[v * floats];
+    for (size_t i = 0; i < run.count; ++i) {
+      const float* d = &data[i * floats];
       ShadeRow row{glm::dvec4(d[0], d[1], d[2], d[3]), glm::dvec4(d[4], d[5], d[6], d[7]), glm::dvec3(0), glm::dvec3(0), true};
       if (secondary) {
         row.front_secondary = glm::dvec3(d[8], d[9], d[10]);
         row.back_secondary = glm::dvec3(d[11], d[12], d[13]);
       }
-      outputs_->push_back(row);
+      out.push_back(row);
     }
     gl_.DeleteBuffers(1, &tfb);
+    return true;
   }
 
-  GLuint program_for(const GlslProgram& generated, std::string& error) {
-    auto it = programs_.find(&generated);
-    if (it != programs_.end()) return it->second;
-    return programs_[&generated] = build_program(gl_, generated, outputs_ != nullptr, error);
+  // Rasterises the primitive with colours lit already: a program that passes them through,
+  // chooses the face's colours and sums primary and secondary. GL_FLAT: `flat` varyings in GLSL
+  // 3.30; in GLSL 1.20, GL's own colour varyings under glShadeModel, selected per face by
+  // GL_VERTEX_PROGRAM_TWO_SIDE (a compatibility context).
+  void draw_lit(const Capture& capture, const CapturedPrimitive& prim, const std::vector<ShadeRow>& lit,
+                const std::vector<float>& attribs, std::string& error) {
+    const LightingState& state = capture.states[capture.vertices[prim.first].state];
+    const bool legacy = o_.dialect == GlslDialect::Glsl120, flat = state.shade_model == gl::FLAT;
+    const GLuint program = pass_through(legacy, flat && !legacy, error);
+    if (!error.empty()) return;
+    std::vector<float> data;
+    data.reserve(prim.count * 18);
+    for (std::uint32_t i = 0; i < prim.count; ++i) {
+      const float* p = &attribs[(prim.first + i) * 11];
+      const ShadeRow& c = lit[i];
+      data.insert(data.end(), {p[0], p[1], p[2], p[3], float(c.front.r), float(c.front.g), float(c.front.b), float(c.front.a),
+                               float(c.back.r), float(c.back.g), float(c.back.b), float(c.back.a), float(c.front_secondary.r),
+                               float(c.front_secondary.g), float(c.front_secondary.b), float(c.back_secondary.r),
+                               float(c.back_secondary.g), float(c.back_secondary.b)});
+    }
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    gl_.GenVertexArrays(1, &vao);
+    gl_.BindVertexArray(vao);
+    gl_.GenBuffers(1, &vbo);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
+    const GLsizei stride = 18 * sizeof(float);
+    const std::pair<int, int> layout[] = {{0, 4}, {4, 4}, {8, 4}, {12, 3}, {15, 3}};  // offset, size
+    for (GLuint a = 0; a < 5; ++a) {
+      gl_.VertexAttribPointer(a, layout[a].second, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(static_cast<std::uintptr_t>(layout[a].first * sizeof(float))));
+      gl_.EnableVertexAttribArray(a);
+    }
+    gl_.UseProgram(program);
+    const glm::mat4 mvp = prim.projection * capture.vertices[prim.first].modelview;
+    gl_.UniformMatrix4fv(gl_.GetUniformLocation(program, "ffl_modelview_projection"), 1, GL_FALSE, &mvp[0][0]);
+    gl_.FrontFace(state.front_face);
+    if (legacy) {
+      gl_.Enable(GL_VERTEX_PROGRAM_TWO_SIDE);
+      gl_.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
+    }
+    const std::vector<GLuint> tris = o_.context == GlslContext::EglCore ? triangles_for(prim.mode, 0, prim.count) : std::vector<GLuint>{};
+    if (!tris.empty()) {
+      gl_.GenBuffers(1, &ibo);
+      gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+      gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(GLuint)), tris.data(), GL_STREAM_DRAW);
+      gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
+      gl_.DeleteBuffers(1, &ibo);
+    } else {
+      gl_.DrawArrays(prim.mode, 0, static_cast<GLsizei>(prim.count));
+    }
+    if (legacy) {
+      gl_.ShadeModel(GL_SMOOTH);
+      gl_.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
+    }
+    gl_.DeleteBuffers(1, &vbo);
+    gl_.DeleteVertexArrays(1, &vao);
+  }
+
+  // The pass-through programs of draw_lit, built once each.
+  GLuint pass_through(bool legacy, bool flat, std::string& error) {
+    GLuint& program = pass_through_[legacy ? 2 : flat ? 1 : 0];
+    if (program) return program;
+    const std::string q = flat ? "flat " : "";
+    const std::string vertex =
+        legacy ? "#version 120\nattribute vec4 ffl_position; attribute vec4 ffl_lit_front, ffl_lit_back;\n"
+                 "attribute vec3 ffl_lit_front_secondary, ffl_lit_back_secondary;\nuniform mat4 ffl_modelview_projection;\n"
+                 "void main() {\n  gl_Position = ffl_modelview_projection * ffl_position;\n"
+                 "  gl_FrontColor = ffl_lit_front; gl_BackColor = ffl_lit_back;\n"
+                 "  gl_FrontSecondaryColor = vec4(ffl_lit_front_secondary, 0.0); gl_BackSecondaryColor = vec4(ffl_lit_back_secondary, 0.0);\n}\n"
+               : "#version 330 core\nlayout(location = 0) in vec4 ffl_position;\nlayout(location = 1) in vec4 ffl_lit_front;\n"
+                 "layout(location = 2) in vec4 ffl_lit_back;\nlayout(location = 3) in vec3 ffl_lit_front_secondary;\n"
+                 "layout(location = 4) in vec3 ffl_lit_back_secondary;\nuniform mat4 ffl_modelview_projection;\n" +
+                     q + "out vec4 f; " + q + "out vec4 b; " + q + "out vec3 fs; " + q + "out vec3 bs;\n"
+                 "void main() {\n  gl_Position = ffl_modelview_projection * ffl_position;\n"
+                 "  f = ffl_lit_front; b = ffl_lit_back; fs = ffl_lit_front_secondary; bs = ffl_lit_back_secondary;\n}\n";
+    const std::string fragment =
+        legacy ? "#version 120\nvoid main() { gl_FragColor = clamp(vec4(gl_Color.rgb + gl_SecondaryColor.rgb, gl_Color.a), 0.0, 1.0); }\n"
+               : "#version 330 core\n" + q + "in vec4 f; " + q + "in vec4 b; " + q + "in vec3 fs; " + q + "in vec3 bs;\n"
+                 "layout(location = 0) out vec4 color;\nvoid main() {\n  vec4 p = gl_FrontFacing ? f : b;\n"
+                 "  color = clamp(vec4(p.rgb + (gl_FrontFacing ? fs : bs), p.a), 0.0, 1.0);\n}\n";
+    const GlslProgram source{vertex, fragment, {}};
+    program = build_program(gl_, source, false, error);
+    const char* names[] = {"ffl_position", "ffl_lit_front", "ffl_lit_back", "ffl_lit_front_secondary", "ffl_lit_back_secondary"};
+    for (GLuint a = 0; a < 5; ++a) gl_.BindAttribLocation(program, a, names[a]);
+    gl_.LinkProgram(program);  // again, with the locations bound
+    return program;
+  }
+
+  GLuint program_for(const GlslProgram& generated, bool feedback, std::string& error) {
+    auto& programs = feedback ? feedback_programs_ : programs_;
+    auto it = programs.find(&generated);
+    if (it != programs.end()) return it->second;
+    return programs[&generated] = build_program(gl_, generated, feedback, error);
   }
 
   GlFunctions& gl_;
   GlslRenderOptions o_;
   std::vector<ShadeRow>* outputs_;
   GlslCache cache_;
-  std::map<const GlslProgram*, GLuint> programs_;  // cache_ entries never move
+  std::map<const GlslProgram*, GLuint> programs_, feedback_programs_;  // cache_ entries never move
+  GLuint pass_through_[3] = {0, 0, 0};
 };
 
 void prepare_framebuffer(const GlFunctions& gl, int width, int height, const glm::vec4& background = glm::vec4(0.0f)) {
