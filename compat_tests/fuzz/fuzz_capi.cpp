@@ -1,7 +1,8 @@
 // Fuzz target: random sequences of the C drop-in API's calls (ffl/gl.h): every argument type
 // conversion, null pointers, GLUT helpers with any counts, capture clearing and CPU lighting,
-// contexts made current, released and destroyed. Checks GL's rule through the API's own
-// queries: a call that raised an error leaves every queryable value as it was.
+// contexts made current, released and destroyed, display lists, the attribute stacks and vertex
+// arrays. Checks GL's rule through the API's own queries: a call that raised an error leaves
+// every queryable value as it was (a list or a draw runs many calls, so those are not checked).
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -75,7 +76,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // Queries are themselves errors between glBegin and glEnd; the rule is checked outside.
     const std::vector<float> before = snapshot();
     const bool queries_ok = fflGetError() == GL_NO_ERROR;
-    switch (op % 36) {
+    bool compound = false;  // the call runs other calls: its error may follow their changes
+    // The arrays point into this buffer, and draws read at most 64 elements of at most 64
+    // bytes' stride from it: the C API reads the caller's memory unchecked, as GL does.
+    static double arrays[4096 / sizeof(double) + 8];
+    const GLsizei stride = in.byte() % 65;
+    switch (op % 46) {
       case 0: fflLightfv(a, b, null ? nullptr : v); break;
       case 1: fflLightiv(a, b, null ? nullptr : iv); break;
       case 2: fflMaterialfv(a, b, null ? nullptr : v); break;
@@ -115,6 +121,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       case 33: fflGetLightiv(a, b, null ? nullptr : iv); break;
       case 34: fflGetFloatv(a, null ? nullptr : v); break;
+      case 36: fflNewList(static_cast<GLuint>(iv[0] & 15), a); break;
+      case 37: fflEndList(); break;
+      case 38: fflCallList(static_cast<GLuint>(iv[1] & 15)); compound = true; break;
+      case 39: fflCallLists(count & 7, a, uv); compound = true; break;
+      case 40: fflGenLists(count & 63); break;
+      case 41: fflDeleteLists(static_cast<GLuint>(iv[2] & 15), count); break;
+      case 42: if (null) fflPopAttrib(); else fflPushAttrib(a); break;
+      case 43: if (null) fflPopClientAttrib(); else fflPushClientAttrib(a); break;
+      case 44:
+        fflEnableClientState(a);
+        if (uv[0] % 3 == 0) fflVertexPointer(2 + uv[1] % 3, b, stride, arrays);
+        if (uv[0] % 3 == 1) fflNormalPointer(b, stride, arrays);
+        if (uv[0] % 3 == 2) fflColorPointer(3 + uv[1] % 2, b, stride, arrays);
+        break;
+      case 45: {
+        const GLubyte indices[8] = {GLubyte(uv[0] % 64), GLubyte(uv[1] % 64), GLubyte(uv[2] % 64), GLubyte(uv[3] % 64), 0, 1, 2, 3};
+        if (uv[0] % 2) fflDrawArrays(a, count & 31, count & 31);
+        else fflDrawElements(a, 8, GL_UNSIGNED_BYTE, indices);
+        compound = true;
+        break;
+      }
       case 35:  // no current context: every call is a no-op, queries give 0
         fflMakeCurrent(nullptr);
         fflLightfv(GL_LIGHT0, GL_AMBIENT, v);
@@ -124,8 +151,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
     }
     const GLenum error = fflGetError();
-    if (queries_ok && error != GL_NO_ERROR && !same_bits(before, snapshot())) {
-      std::fprintf(stderr, "call %d (case %d, args 0x%X 0x%X) raised 0x%X and changed the state\n", step, op % 36, a, b, error);
+    if (queries_ok && !compound && error != GL_NO_ERROR && !same_bits(before, snapshot())) {
+      std::fprintf(stderr, "call %d (case %d, args 0x%X 0x%X) raised 0x%X and changed the state\n", step, op % 46, a, b, error);
       __builtin_trap();
     }
     if (fflCapturedVertexCount() > 200'000) fflClearCapture();  // keep one input's memory and time bounded
