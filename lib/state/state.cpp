@@ -38,7 +38,7 @@ struct NamedEnum {
 
 // Enums a lighting script may name. Order matters only for enum_name(): the first entry with a
 // value is its canonical name (GL_COLOR_BUFFER_BIT shares 0x4000 with GL_LIGHT0).
-constexpr std::array kEnums{
+constexpr NamedEnum kEnums[] = {
     NamedEnum{"GL_NO_ERROR", gl::NO_ERROR},
     NamedEnum{"GL_INVALID_ENUM", gl::INVALID_ENUM},
     NamedEnum{"GL_INVALID_VALUE", gl::INVALID_VALUE},
