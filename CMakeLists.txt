@@ -133,7 +133,7 @@ if(FFL_BUILD_GLUT_CORPUS AND FFL_BUILD_TOOLS AND FFL_FREEGLUT_FOUND)
   # Preloaded into the freeglut builds: reads each frame back from the window before it is
   # swapped. And the image diff that compares it with ffl's frame.
   add_library(ffl_grab_frame SHARED compat_tests/glut/grab_frame.c)
-  target_link_libraries(ffl_grab_frame PRIVATE ${FFL_FREEGLUT_LIBRARIES} dl)
+  target_link_libraries(ffl_grab_frame PRIVATE ${FFL_FREEGLUT_LIBRARIES} PNG::PNG dl)
   add_executable(ffl_image_diff compat_tests/glut/image_diff.cpp)
   target_link_libraries(ffl_image_diff PRIVATE ffl_render)
   set_target_properties(ffl_grab_frame ffl_image_diff PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut

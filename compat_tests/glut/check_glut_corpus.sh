@@ -39,7 +39,7 @@ for reference in "$glut"/glut_*_freeglut; do
   name=${reference##*/glut_}
   name=${name%_freeglut}
   programs=$((programs + 1))
-  if ! FFL_GRAB_OUT="$out/$name.window.ppm" LD_PRELOAD="$glut/libffl_grab_frame.so" \
+  if ! FFL_GRAB_OUT="$out/$name.window.png" LD_PRELOAD="$glut/libffl_grab_frame.so" \
        timeout 60 apitrace trace --output "$work/$name.trace" "$reference" >"$work/$name.trace.log" 2>&1; then
     echo "FAIL $name: the freeglut build did not draw a frame"; cat "$work/$name.trace.log"; failures=$((failures + 1)); continue
   fi
@@ -49,7 +49,7 @@ for reference in "$glut"/glut_*_freeglut; do
   for path in glsl-vertex cpu glsl-fragment; do
     FFL_GLUT_OUT="$out/$name.$path.png" FFL_GLUT_PATH=$path "${reference%_freeglut}_ffl" 2>"$work/$name.$path.log" ||
       { echo "FAIL $name: the ffl build ($path) failed"; cat "$work/$name.$path.log"; failures=$((failures + 1)); continue; }
-    diff_line "$name" "ffl GLUT, $path" "$out/$name.window.ppm" "$out/$name.$path.png" \
+    diff_line "$name" "ffl GLUT, $path" "$out/$name.window.png" "$out/$name.$path.png" \
       "$([ "$path" = glsl-fragment ] && echo no || echo yes)"
   done
   # apitrace cannot record everything (user arrays read by glArrayElement): it says so while
@@ -58,14 +58,14 @@ for reference in "$glut"/glut_*_freeglut; do
     printf '  %-14s %-24s %s\n' "$name" "trace" "not compared: ${incomplete#apitrace: }"
     continue
   fi
-  size=$(head -n 2 "$out/$name.window.ppm" | tail -n 1 | tr ' ' x)
+  size=$("$glut/ffl_image_diff" --size "$out/$name.window.png")
   for backend in "--dialect 330" "--backend cpu"; do
     label="trace, ${backend#--}"
     png="$out/$name.trace-${backend##* }.png"
     # shellcheck disable=SC2086
     "$ffl" render "$out/$name.trace/$name.dump" --frame 0 --size "$size" $backend --out "$png" 2>"$work/$name.render.log" ||
       { echo "FAIL $name: ffl render of the trace"; cat "$work/$name.render.log"; failures=$((failures + 1)); continue; }
-    diff_line "$name" "$label" "$out/$name.window.ppm" "$png" yes
+    diff_line "$name" "$label" "$out/$name.window.png" "$png" yes
   done
 done
 echo "GLUT corpus: $programs programs, $failures failures (images in $out)"

@@ -1,7 +1,7 @@
 /* Preloaded (LD_PRELOAD) into a GLUT program built against freeglut and libGL: each
  * glutSwapBuffers first reads the back buffer back from the program's window, as the program
- * drew it, and writes it to FFL_GRAB_OUT as a binary PPM (top row first); after
- * FFL_GRAB_FRAMES frames (default 1) the program exits with status 0. */
+ * drew it, and writes it to FFL_GRAB_OUT as an RGB PNG; after FFL_GRAB_FRAMES frames (default
+ * 1) the program exits with status 0. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <stdio.h>
@@ -9,25 +9,28 @@
 
 #include <GL/gl.h>
 #include <GL/glut.h>
+#include <png.h>
 
 static int frames_written;
 
 static int write_frame(const char* path) {
   const int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
   unsigned char* pixels = malloc((size_t)w * (size_t)h * 3);
-  FILE* f = fopen(path, "wb");
-  if (!pixels || !f) {
-    fprintf(stderr, "grab_frame: cannot write %s\n", path);
-    return 0;
-  }
+  png_image image = {0};
+  int ok;
+  if (!pixels) return 0;
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_BACK);
   glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels);
-  fprintf(f, "P6\n%d %d\n255\n", w, h);
-  for (int row = h - 1; row >= 0; --row) fwrite(pixels + (size_t)row * (size_t)w * 3, 1, (size_t)w * 3, f);
-  fclose(f);
+  image.version = PNG_IMAGE_VERSION;
+  image.width = (png_uint_32)w;
+  image.height = (png_uint_32)h;
+  image.format = PNG_FORMAT_RGB;
+  /* A negative stride: GL's rows run bottom to top. */
+  ok = png_image_write_to_file(&image, path, 0, pixels, -(png_int_32)(w * 3), NULL);
+  if (!ok) fprintf(stderr, "grab_frame: cannot write %s: %s\n", path, image.message);
   free(pixels);
-  return 1;
+  return ok;
 }
 
 void glutSwapBuffers(void) {

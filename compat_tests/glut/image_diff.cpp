@@ -1,5 +1,6 @@
 // Compares two frames as 8-bit RGB, every pixel (alpha is not compared: a window has none):
 // usage: ffl_image_diff REFERENCE TEST [--heatmap OUT.png]. Each is a PNG or a binary PPM.
+// `ffl_image_diff --size IMAGE` prints its WxH.
 // Prints the largest difference in 8-bit levels and the pixels more than one level apart;
 // exits 0 when none is, 1 otherwise, 2 for unreadable input or different sizes.
 #include <cmath>
@@ -40,6 +41,15 @@ int level(float v) { return static_cast<int>(std::lround(std::fmin(std::fmax(v, 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--size") {
+    ffl::Image image;
+    if (const std::string e = read_image(argv[2], image); !e.empty()) {
+      std::cerr << argv[2] << ": " << e << "\n";
+      return 2;
+    }
+    std::printf("%dx%d\n", image.width, image.height);
+    return 0;
+  }
   if (argc != 3 && !(argc == 5 && std::string(argv[3]) == "--heatmap")) {
     std::cerr << "usage: ffl_image_diff REFERENCE TEST [--heatmap OUT.png]\n";
     return 2;

@@ -69,12 +69,14 @@ commands:
         Draw it both ways and compare pixel by pixel (float read-back). Prints max and mean
         |difference|, and the count of pixels more than one 8-bit level apart (exit 1 if any).
         --out DIR writes SCRIPT.reference.png, SCRIPT.ffl.png and SCRIPT.diff.png (white = 4/255).
-  report [--out DIR] [--scripts DIR] [--samples DIR] [--bench DIR] [--size N]
+  report [--out DIR] [--scripts DIR] [--samples DIR] [--glut DIR] [--bench DIR] [--size N]
         Every scene script (samples/scripts) and every sample's PNGs (--samples: the
         directory the sample programs wrote) through OSMesa fixed function, ffl CPU
         per-vertex, ffl GLSL per-vertex and per-fragment, into DIR/report.html (default out)
         with heat maps and numbers, and ffl bench's table and plot from --bench (default DIR).
-        Exit 1 if a per-vertex path is more than one 8-bit level from OSMesa anywhere.
+        --glut DIR: the GLUT corpus's frames (compat_tests/glut/check_glut_corpus.sh BUILD DIR),
+        each program's freeglut window beside ffl's three paths.
+        Exit 1 if a per-vertex path is more than one 8-bit level from its reference anywhere.
   stability [--markdown]
         The numerical edge-case catalogue: each case lit by every path (long double,
         float and double reference, batch tiers, GLSL per-vertex and per-fragment, OSMesa),

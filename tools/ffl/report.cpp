@@ -99,13 +99,17 @@ SceneResult script_scene(const fs::path& path, const fs::path& dir, int size) {
   return r;
 }
 
-SceneResult sample_scene(const std::string& name, const fs::path& from, const fs::path& dir) {
+// A sample's PNGs: NAME.osmesa.png, or for a GLUT program (`glut`) NAME.window.png, the frame
+// read back from its freeglut window, then NAME.cpu.png and the two GLSL paths'.
+SceneResult sample_scene(const std::string& name, const fs::path& from, const fs::path& dir, bool glut = false) {
   SceneResult r;
   r.name = name;
-  r.kind = "sample";
+  r.kind = glut ? "glut" : "sample";
+  if (glut) r.note = "Reference: Mesa's fixed function in a freeglut window on Xvfb, read back from the window. ";
   Image images[4];
   for (int p = 0; p < 4; ++p) {
-    const std::string e = read_png((from / (name + "." + kPaths[p].suffix + ".png")).string(), images[p]);
+    const std::string suffix = glut && p == 0 ? "window" : kPaths[p].suffix;
+    const std::string e = read_png((from / (name + "." + suffix + ".png")).string(), images[p]);
     r.ok[p] = e.empty();
     if (!e.empty() && r.error.empty()) r.error = e;
   }
@@ -185,7 +189,7 @@ void write_html(const fs::path& path, const std::vector<SceneResult>& scenes, co
 }  // namespace
 
 int run_report(const std::vector<std::string_view>& args) {
-  fs::path out = "out", scripts = "samples/scripts", samples, bench;
+  fs::path out = "out", scripts = "samples/scripts", samples, glut, bench;
   int size = 256;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
@@ -193,6 +197,7 @@ int run_report(const std::vector<std::string_view>& args) {
     if (a == "--out") out = value();
     else if (a == "--scripts") scripts = value();
     else if (a == "--samples") samples = value();
+    else if (a == "--glut") glut = value();
     else if (a == "--bench") bench = value();
     else if (a == "--size") size = std::atoi(value().c_str());
     else {
@@ -216,17 +221,21 @@ int run_report(const std::vector<std::string_view>& args) {
     for (const auto& e : fs::directory_iterator(scripts))
       if (e.path().extension() == ".glc") script_files.push_back(e.path());
   std::sort(script_files.begin(), script_files.end());
-  std::vector<std::string> sample_names;
-  if (!samples.empty() && fs::is_directory(samples))
-    for (const auto& e : fs::directory_iterator(samples)) {
-      const std::string f = e.path().filename().string();
-      const std::string tail = ".osmesa.png";
-      if (f.size() > tail.size() && f.ends_with(tail)) sample_names.push_back(f.substr(0, f.size() - tail.size()));
-    }
-  std::sort(sample_names.begin(), sample_names.end());
+  // The programs whose reference image is in `dir`, by its suffix.
+  auto names_in = [](const fs::path& dir, const std::string& tail) {
+    std::vector<std::string> names;
+    if (!dir.empty() && fs::is_directory(dir))
+      for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string f = e.path().filename().string();
+        if (f.size() > tail.size() && f.ends_with(tail)) names.push_back(f.substr(0, f.size() - tail.size()));
+      }
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> sample_names = names_in(samples, ".osmesa.png"), glut_names = names_in(glut, ".window.png");
 
   std::vector<SceneResult> scenes;
-  const size_t total = sample_names.size() + script_files.size();
+  const size_t total = sample_names.size() + glut_names.size() + script_files.size();
   size_t done = 0;
   auto progress = [&](const std::string& name) {
     std::cerr << "  [" << ++done << "/" << total << "] " << name << "\n";
@@ -234,6 +243,10 @@ int run_report(const std::vector<std::string_view>& args) {
   for (const std::string& name : sample_names) {
     progress("sample " + name);
     scenes.push_back(sample_scene(name, samples, out / "images"));
+  }
+  for (const std::string& name : glut_names) {
+    progress("GLUT program " + name);
+    scenes.push_back(sample_scene(name, glut, out / "images", true));
   }
   for (const fs::path& f : script_files) {
     progress("script " + f.filename().string());
@@ -250,7 +263,7 @@ int run_report(const std::vector<std::string_view>& args) {
                 s.diff[1].pixels_over_1_level + s.diff[2].pixels_over_1_level, s.error.empty() ? "" : "  (error)");
     all_ok = all_ok && s.error.empty();
   }
-  std::printf("(over 1/255: pixels of the two per-vertex paths more than one 8-bit level from OSMesa)\n");
+  std::printf("(over 1/255: pixels of the two per-vertex paths more than one 8-bit level from the reference: OSMesa, or a GLUT program's window)\n");
   std::printf("report: %s\n", (out / "report.html").string().c_str());
   if (!all_ok) return kExitUsage;
   return within ? kExitOk : kExitOutside;
