@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "ffl/context.h"
 #include "ffl/cpu.h"
 #include "ffl/gl.h"
@@ -290,4 +292,19 @@ TEST_CASE("call scripts and traces name every GL 1.x enum", "[script]") {
   CHECK(ffl::enum_name(GL_FOG) == "GL_FOG");
   CHECK(ffl::enum_name(GL_LIGHT0) == "GL_LIGHT0");  // the canonical name of a shared value stays
   CHECK(*ffl::enum_from_name("GL_ONE_MINUS_SRC_ALPHA") == 0x0303u);
+}
+
+TEST_CASE("gluOrtho2D is glOrtho with depth [-1, 1], in the C API and in scripts", "[capi][script]") {
+  FflContext* context = fflCreateContext(8);
+  fflMakeCurrent(context);
+  fflMatrixMode(GL_PROJECTION);
+  fflgluOrtho2D(0, 4, -2, 2);
+  GLfloat m[16];
+  fflGetFloatv(GL_PROJECTION_MATRIX, m);
+  const glm::mat4 expected = glm::ortho(0.0f, 4.0f, -2.0f, 2.0f, -1.0f, 1.0f);
+  for (int i = 0; i < 16; ++i) CHECK(m[i] == Approx((&expected[0][0])[i]).margin(1e-7));
+  fflDestroyContext(context);
+  ffl::Context ctx;
+  REQUIRE_FALSE(ffl::replay(ffl::parse_script("glMatrixMode(GL_PROJECTION); gluOrtho2D(0, 4, -2, 2);", "o.glc").script, ctx).error);
+  CHECK(ctx.projection() == expected);
 }

@@ -259,6 +259,7 @@ const char* fflAcceptedCalls(void);
 
 /* GLU and GLUT helpers, issued as the GL calls they make. */
 void fflgluPerspective(GLdouble fovy, GLdouble aspect, GLdouble z_near, GLdouble z_far);
+void fflgluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top); /* glOrtho, depth [-1, 1] */
 void fflgluLookAt(GLdouble eye_x, GLdouble eye_y, GLdouble eye_z, GLdouble center_x, GLdouble center_y,
                   GLdouble center_z, GLdouble up_x, GLdouble up_y, GLdouble up_z);
 void fflglutSolidSphere(GLdouble radius, GLint slices, GLint stacks);

@@ -184,6 +184,7 @@
 #define glIsTexture fflIsTexture
 #define glRenderMode fflRenderMode
 #define gluPerspective fflgluPerspective
+#define gluOrtho2D fflgluOrtho2D
 #define gluLookAt fflgluLookAt
 #define glutSolidSphere fflglutSolidSphere
 #define glutSolidCube fflglutSolidCube

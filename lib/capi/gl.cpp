@@ -371,6 +371,9 @@ GLint fflRenderMode(GLenum) {
 }
 const char* fflAcceptedCalls(void) { return g_current ? g_current->accepted_text.c_str() : ""; }
 
+void fflgluOrtho2D(GLdouble l, GLdouble r, GLdouble b, GLdouble t) {
+  with_gl([&](ffl::DisplayListApi& c) { c.Ortho(l, r, b, t, -1, 1); });
+}
 void fflgluPerspective(GLdouble fovy, GLdouble aspect, GLdouble n, GLdouble f) {
   with_gl([&](ffl::DisplayListApi& c) { ffl::glu_perspective(c, fovy, aspect, n, f); });
 }

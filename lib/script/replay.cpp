@@ -419,6 +419,8 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     t["glFrustum"] = scalars<6>([](GlApi& api, const A6& v) { api.Frustum(v[0], v[1], v[2], v[3], v[4], v[5]); });
     t["glOrtho"] = scalars<6>([](GlApi& api, const A6& v) { api.Ortho(v[0], v[1], v[2], v[3], v[4], v[5]); });
     t["gluPerspective"] = scalars<4>(glu_perspective_call);
+    // gluOrtho2D is glOrtho with the depth range [-1, 1], as GLU defines it.
+    t["gluOrtho2D"] = scalars<4>([](GlApi& api, const A4& v) { api.Ortho(v[0], v[1], v[2], v[3], -1, 1); });
     t["gluLookAt"] = scalars<9>(glu_look_at_call);
 
     t["glBegin"] = scalars<1>([](GlApi& api, const A1& v) { api.Begin(as_enum(v[0])); });
