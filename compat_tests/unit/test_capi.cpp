@@ -308,3 +308,15 @@ TEST_CASE("gluOrtho2D is glOrtho with depth [-1, 1], in the C API and in scripts
   REQUIRE_FALSE(ffl::replay(ffl::parse_script("glMatrixMode(GL_PROJECTION); gluOrtho2D(0, 4, -2, 2);", "o.glc").script, ctx).error);
   CHECK(ctx.projection() == expected);
 }
+
+TEST_CASE("freeglut's other shapes compile and are named as not drawn", "[capi]") {
+  FflContext* context = fflCreateContext(8);
+  fflMakeCurrent(context);
+  fflglutWireCube(1.0);
+  fflglutSolidIcosahedron();
+  GLdouble offset[3] = {0, 0, 0};
+  fflglutSolidSierpinskiSponge(2, offset, 1.0);
+  CHECK(fflCapturedVertexCount() == 0);
+  CHECK(std::string(fflAcceptedCalls()) == "glutSolidIcosahedron glutSolidSierpinskiSponge glutWireCube");
+  fflDestroyContext(context);
+}

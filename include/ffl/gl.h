@@ -267,6 +267,31 @@ void fflglutSolidCube(GLdouble size);
 void fflglutSolidTorus(GLdouble inner_radius, GLdouble outer_radius, GLint sides, GLint rings);
 void fflglutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks);
 void fflglutSolidTeapot(GLdouble size);
+/* freeglut's other shapes and the wire forms: declared so that programs compile, not drawn yet
+ * (each is named by fflAcceptedCalls). */
+void fflglutWireSphere(GLdouble radius, GLint slices, GLint stacks);
+void fflglutWireCube(GLdouble size);
+void fflglutWireTorus(GLdouble inner_radius, GLdouble outer_radius, GLint sides, GLint rings);
+void fflglutWireCone(GLdouble base, GLdouble height, GLint slices, GLint stacks);
+void fflglutWireTeapot(GLdouble size);
+void fflglutSolidTetrahedron(void);
+void fflglutWireTetrahedron(void);
+void fflglutSolidOctahedron(void);
+void fflglutWireOctahedron(void);
+void fflglutSolidDodecahedron(void);
+void fflglutWireDodecahedron(void);
+void fflglutSolidIcosahedron(void);
+void fflglutWireIcosahedron(void);
+void fflglutSolidRhombicDodecahedron(void);
+void fflglutWireRhombicDodecahedron(void);
+void fflglutSolidTeacup(GLdouble size);
+void fflglutWireTeacup(GLdouble size);
+void fflglutSolidTeaspoon(GLdouble size);
+void fflglutWireTeaspoon(GLdouble size);
+void fflglutSolidCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks);
+void fflglutWireCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks);
+void fflglutSolidSierpinskiSponge(int levels, GLdouble offset[3], GLdouble scale);
+void fflglutWireSierpinskiSponge(int levels, GLdouble offset[3], GLdouble scale);
 
 #ifdef __cplusplus
 }  /* extern "C" */

@@ -191,5 +191,28 @@
 #define glutSolidTorus fflglutSolidTorus
 #define glutSolidCone fflglutSolidCone
 #define glutSolidTeapot fflglutSolidTeapot
+#define glutWireSphere fflglutWireSphere
+#define glutWireCube fflglutWireCube
+#define glutWireTorus fflglutWireTorus
+#define glutWireCone fflglutWireCone
+#define glutWireTeapot fflglutWireTeapot
+#define glutSolidTetrahedron fflglutSolidTetrahedron
+#define glutWireTetrahedron fflglutWireTetrahedron
+#define glutSolidOctahedron fflglutSolidOctahedron
+#define glutWireOctahedron fflglutWireOctahedron
+#define glutSolidDodecahedron fflglutSolidDodecahedron
+#define glutWireDodecahedron fflglutWireDodecahedron
+#define glutSolidIcosahedron fflglutSolidIcosahedron
+#define glutWireIcosahedron fflglutWireIcosahedron
+#define glutSolidRhombicDodecahedron fflglutSolidRhombicDodecahedron
+#define glutWireRhombicDodecahedron fflglutWireRhombicDodecahedron
+#define glutSolidTeacup fflglutSolidTeacup
+#define glutWireTeacup fflglutWireTeacup
+#define glutSolidTeaspoon fflglutSolidTeaspoon
+#define glutWireTeaspoon fflglutWireTeaspoon
+#define glutSolidCylinder fflglutSolidCylinder
+#define glutWireCylinder fflglutWireCylinder
+#define glutSolidSierpinskiSponge fflglutSolidSierpinskiSponge
+#define glutWireSierpinskiSponge fflglutWireSierpinskiSponge
 
 #endif /* FFL_GL_NAMES_H */

@@ -391,6 +391,29 @@ void fflglutSolidTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings)
 void fflglutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks) {
   with_gl([&](ffl::DisplayListApi& c) { if (tessellation_ok(c, slices, stacks)) ffl::glut_solid_cone(c, base, height, slices, stacks); });
 }
+void fflglutWireSphere(GLdouble, GLint, GLint) { accepted("glutWireSphere"); }
+void fflglutWireCube(GLdouble) { accepted("glutWireCube"); }
+void fflglutWireTorus(GLdouble, GLdouble, GLint, GLint) { accepted("glutWireTorus"); }
+void fflglutWireCone(GLdouble, GLdouble, GLint, GLint) { accepted("glutWireCone"); }
+void fflglutWireTeapot(GLdouble) { accepted("glutWireTeapot"); }
+void fflglutSolidTetrahedron(void) { accepted("glutSolidTetrahedron"); }
+void fflglutWireTetrahedron(void) { accepted("glutWireTetrahedron"); }
+void fflglutSolidOctahedron(void) { accepted("glutSolidOctahedron"); }
+void fflglutWireOctahedron(void) { accepted("glutWireOctahedron"); }
+void fflglutSolidDodecahedron(void) { accepted("glutSolidDodecahedron"); }
+void fflglutWireDodecahedron(void) { accepted("glutWireDodecahedron"); }
+void fflglutSolidIcosahedron(void) { accepted("glutSolidIcosahedron"); }
+void fflglutWireIcosahedron(void) { accepted("glutWireIcosahedron"); }
+void fflglutSolidRhombicDodecahedron(void) { accepted("glutSolidRhombicDodecahedron"); }
+void fflglutWireRhombicDodecahedron(void) { accepted("glutWireRhombicDodecahedron"); }
+void fflglutSolidTeacup(GLdouble) { accepted("glutSolidTeacup"); }
+void fflglutWireTeacup(GLdouble) { accepted("glutWireTeacup"); }
+void fflglutSolidTeaspoon(GLdouble) { accepted("glutSolidTeaspoon"); }
+void fflglutWireTeaspoon(GLdouble) { accepted("glutWireTeaspoon"); }
+void fflglutSolidCylinder(GLdouble, GLdouble, GLint, GLint) { accepted("glutSolidCylinder"); }
+void fflglutWireCylinder(GLdouble, GLdouble, GLint, GLint) { accepted("glutWireCylinder"); }
+void fflglutSolidSierpinskiSponge(int, GLdouble*, GLdouble) { accepted("glutSolidSierpinskiSponge"); }
+void fflglutWireSierpinskiSponge(int, GLdouble*, GLdouble) { accepted("glutWireSierpinskiSponge"); }
 void fflglutSolidTeapot(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_solid_teapot(c, size); }); }
 
 }  // extern "C"
