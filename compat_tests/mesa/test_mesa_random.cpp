@@ -16,20 +16,23 @@ namespace {
 constexpr int kShardSize = 500;  // 4 shards: 2,000 states
 constexpr double kTolerance = 1e-4;
 
-void run_shard(int shard) {
+// Diffs the scripts of seeds [first, first + count) against OSMesa per vertex, with Mesa's
+// departures (docs/MESA_DIFFERENCES.md) reproduced so that every other difference shows, and
+// reports the largest. A failing seed's script is written to NAME_failure_SEED.glc.
+void diff_seeds(const std::string& name, std::string (*script_of)(std::uint64_t), std::uint64_t first,
+                std::uint64_t count, const std::string& label, const std::string& what) {
   double worst = 0;
   std::uint64_t worst_seed = 0;
   size_t vertices = 0;
-  const std::uint64_t first = 1 + static_cast<std::uint64_t>(shard) * kShardSize;
-  for (std::uint64_t seed = first; seed < first + kShardSize; ++seed) {
-    const std::string text = test::random_scene(seed);
-    const ParseResult parsed = parse_script(text, "random_" + std::to_string(seed) + ".glc");
+  for (std::uint64_t seed = first; seed < first + count; ++seed) {
+    const std::string text = script_of(seed);
+    const ParseResult parsed = parse_script(text, name + "_" + std::to_string(seed) + ".glc");
     REQUIRE_FALSE(parsed.error);
-    // Mesa's departures from the spec (docs/MESA_DIFFERENCES.md) are reproduced, so that every
-    // other difference shows.
     const ShadeRun ours = shade_ffl(parsed.script, Precision::Exact, {.match_mesa = true});
     const ShadeRun mesa = shade_osmesa(parsed.script);
+    REQUIRE_FALSE(ours.error);
     REQUIRE_FALSE(mesa.error);
+    REQUIRE(ours.warnings.size() == mesa.warnings.size());
     REQUIRE(ours.rows.size() == mesa.rows.size());
     const ShadeDiff d = diff_rows(ours.rows, mesa.rows);
     vertices += ours.rows.size();
@@ -38,14 +41,22 @@ void run_shard(int shard) {
       worst_seed = seed;
     }
     if (d.max_primary > kTolerance) {
-      std::ofstream("random_failure_" + std::to_string(seed) + ".glc") << text;
+      std::ofstream(name + "_failure_" + std::to_string(seed) + ".glc") << text;
       CAPTURE(seed, d.worst_row, text);
       CHECK(d.max_primary <= kTolerance);
     }
   }
-  test::report_measurement("random states vs OSMesa, shard " + std::to_string(shard + 1) + "/4, max abs", worst,
-                           std::to_string(kShardSize) + " states, " + std::to_string(vertices) +
-                               " vertices, worst seed " + std::to_string(worst_seed));
+  test::report_measurement(label + ", max abs", worst, std::to_string(count) + " " + what + ", " +
+                                                           std::to_string(vertices) + " vertices, worst seed " +
+                                                           std::to_string(worst_seed));
+}
+
+std::string scene_of(std::uint64_t seed) { return test::random_scene(seed); }
+std::string sequence_of(std::uint64_t seed) { return test::random_call_sequence(seed); }
+
+void run_shard(int shard) {
+  diff_seeds("random", scene_of, 1 + static_cast<std::uint64_t>(shard) * kShardSize, kShardSize,
+             "random states vs OSMesa, shard " + std::to_string(shard + 1) + "/4", "states");
 }
 
 }  // namespace
@@ -56,29 +67,5 @@ TEST_CASE("random states 1001-1500 match OSMesa per vertex within 1e-4", "[mesa]
 TEST_CASE("random states 1501-2000 match OSMesa per vertex within 1e-4", "[mesa][random]") { run_shard(3); }
 
 TEST_CASE("random call sequences 1-300 match OSMesa per vertex within 1e-4", "[mesa][random][sequences]") {
-  double worst = 0;
-  std::uint64_t worst_seed = 0;
-  size_t vertices = 0;
-  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
-    const std::string text = test::random_call_sequence(seed);
-    const ParseResult parsed = parse_script(text, "sequence_" + std::to_string(seed) + ".glc");
-    REQUIRE_FALSE(parsed.error);
-    const ShadeRun ours = shade_ffl(parsed.script, Precision::Exact, {.match_mesa = true});
-    const ShadeRun mesa = shade_osmesa(parsed.script);
-    REQUIRE_FALSE(ours.error);
-    REQUIRE_FALSE(mesa.error);
-    REQUIRE(ours.warnings.size() == mesa.warnings.size());
-    REQUIRE(ours.rows.size() == mesa.rows.size());
-    const ShadeDiff d = diff_rows(ours.rows, mesa.rows);
-    vertices += ours.rows.size();
-    if (d.max_primary > worst) worst = d.max_primary, worst_seed = seed;
-    if (d.max_primary > kTolerance) {
-      std::ofstream("sequence_failure_" + std::to_string(seed) + ".glc") << text;
-      CAPTURE(seed, d.worst_row, text);
-      CHECK(d.max_primary <= kTolerance);
-    }
-  }
-  test::report_measurement("random call sequences vs OSMesa, max abs", worst,
-                           "300 sequences of 40 steps, " + std::to_string(vertices) + " vertices, worst seed " +
-                               std::to_string(worst_seed));
+  diff_seeds("sequence", sequence_of, 1, 300, "random call sequences vs OSMesa", "sequences of 40 steps");
 }
