@@ -3,7 +3,6 @@
 // normals and colours); GLU and GLUT helpers expand into matrices and immediate-mode geometry.
 #include <algorithm>
 #include <array>
-#include <cstring>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -183,51 +182,6 @@ void vertex(GlApi& api, double x, double y, double z, double w) { api.Vertex4f(f
 void glu_perspective_call(GlApi& api, const A4& v) { glu_perspective(api, v[0], v[1], v[2], v[3]); }
 void glu_look_at_call(GlApi& api, const A9& v) { glu_look_at(api, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]); }
 
-// glCallLists(n, type, {names}): the array holds n names of `type`, or for GL_2_BYTES,
-// GL_3_BYTES and GL_4_BYTES n groups of that many bytes, and is packed as GL would read it.
-std::optional<CallError> call_lists(const ScriptCall& call, DisplayListApi& gl) {
-  Args a(call);
-  if (auto e = a.expect_count(3)) return e;
-  double n = 0, type_value = 0;
-  if (auto e = a.scalar(0, n)) return e;
-  if (auto e = a.scalar(1, type_value)) return e;
-  const GLenum type = as_enum(type_value);
-  const GLsizei count = as_int(n);
-  size_t values_per_name = 1, width = 1;
-  switch (type) {
-    case gl::SHORT: case gl::UNSIGNED_SHORT: width = 2; break;
-    case gl::INT: case gl::UNSIGNED_INT: case gl::FLOAT: width = 4; break;
-    case gl::TWO_BYTES: case gl::THREE_BYTES: case gl::FOUR_BYTES: values_per_name = 2 + (type - gl::TWO_BYTES); break;
-    default: break;  // bytes, or a type GL rejects before reading
-  }
-  std::vector<double> values;
-  const bool blob = call.args[2].is_blob;  // raw memory from the trace, one value per byte
-  if (blob) {
-    values_per_name *= width;
-    width = 1;
-  }
-  if (auto e = a.array(2, static_cast<size_t>(std::max(count, 0)) * values_per_name, values)) return e;
-  std::vector<unsigned char> packed(values.size() * width);
-  for (size_t i = 0; i < values.size(); ++i) {
-    unsigned char* out = packed.data() + i * width;
-    if (blob) {
-      out[0] = static_cast<unsigned char>(values[i]);
-    } else if (type == gl::FLOAT) {
-      const float f = f32(values[i]);
-      std::memcpy(out, &f, 4);
-    } else {
-      // Two's complement, cut to the type's width and stored in the machine's order.
-      const auto bits = static_cast<std::uint32_t>(static_cast<std::int64_t>(std::clamp(values[i], -2147483648.0, 4294967295.0)));
-      const auto half = static_cast<std::uint16_t>(bits);
-      if (width == 4) std::memcpy(out, &bits, 4);
-      else if (width == 2) std::memcpy(out, &half, 2);
-      else out[0] = static_cast<unsigned char>(bits);
-    }
-  }
-  gl.CallLists(count, type, packed.data());
-  return std::nullopt;
-}
-
 // ---------------------------------------------------------------- vertex arrays
 
 // A pointer argument's bytes: a blob as it is, or a {...} array packed as `type` (as a C array
@@ -257,6 +211,30 @@ VertexArrays::Bytes pointer_bytes(const ScriptArg& arg, GLenum type) {
     }
   }
   return bytes;
+}
+
+// glCallLists(n, type, {names}): the array holds n names of `type`, or for GL_2_BYTES,
+// GL_3_BYTES and GL_4_BYTES n groups of that many bytes (a blob: the raw bytes), packed as GL
+// would read them.
+std::optional<CallError> call_lists(const ScriptCall& call, DisplayListApi& gl) {
+  Args a(call);
+  if (auto e = a.expect_count(3)) return e;
+  double n = 0, type_value = 0;
+  if (auto e = a.scalar(0, n)) return e;
+  if (auto e = a.scalar(1, type_value)) return e;
+  const GLenum type = as_enum(type_value);
+  const GLsizei count = as_int(n);
+  const bool grouped = type >= gl::TWO_BYTES && type <= gl::FOUR_BYTES;
+  size_t values_per_name = grouped ? 2 + (type - gl::TWO_BYTES) : 1;
+  if (call.args[2].is_blob) {  // a blob's values are bytes: a wider name takes several
+    if (type == gl::SHORT || type == gl::UNSIGNED_SHORT) values_per_name = 2;
+    if (type == gl::INT || type == gl::UNSIGNED_INT || type == gl::FLOAT) values_per_name = 4;
+  }
+  std::vector<double> values;
+  if (auto e = a.array(2, static_cast<size_t>(std::max(count, 0)) * values_per_name, values)) return e;
+  const VertexArrays::Bytes packed = pointer_bytes(call.args[2], grouped ? gl::UNSIGNED_BYTE : type);
+  gl.CallLists(count, type, packed->data());
+  return std::nullopt;
 }
 
 // A draw's message (a read past a script's bytes) as a located error.
