@@ -28,6 +28,7 @@ add_library(ffl
   lib/script/parser.cpp
   lib/script/replay.cpp
   lib/script/glu.cpp
+  lib/script/glu_quadrics.cpp
   lib/script/capture.cpp
 )
 add_library(ffl::ffl ALIAS ffl)
@@ -135,8 +136,12 @@ if(FFL_BUILD_GLUT_CORPUS AND FFL_BUILD_TOOLS AND FFL_FREEGLUT_FOUND)
   add_library(ffl_grab_frame SHARED compat_tests/glut/grab_frame.c)
   target_link_libraries(ffl_grab_frame PRIVATE ${FFL_FREEGLUT_LIBRARIES} PNG::PNG dl)
   add_executable(ffl_image_diff compat_tests/glut/image_diff.cpp)
+  # Every GLU quadric and freeglut shape against libGLU's and freeglut's own calls.
+  add_executable(ffl_shape_check compat_tests/glut/check_shapes.cpp)
+  target_include_directories(ffl_shape_check PRIVATE ${FFL_FREEGLUT_INCLUDE_DIRS})
+  target_link_libraries(ffl_shape_check PRIVATE ffl ${FFL_FREEGLUT_LIBRARIES})
   target_link_libraries(ffl_image_diff PRIVATE ffl_render)
-  set_target_properties(ffl_grab_frame ffl_image_diff PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut
+  set_target_properties(ffl_grab_frame ffl_image_diff ffl_shape_check PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut)
 endif()
 

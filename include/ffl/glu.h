@@ -1,7 +1,6 @@
-// Script stage: the GLU matrix helpers and the GLUT solids, issued as plain GL calls to any
-// GlApi (ffl's Context, the OSMesa back ends). The call-script replayer and the C drop-in API
-// both use them. Shapes and parameters follow GLU's and GLUT's documentation; the tessellation
-// is ffl's own.
+// Script stage: the GLU matrix helpers and quadrics and the GLUT shapes, issued as plain GL calls
+// to any GlApi (ffl's Context, the OSMesa back ends). The call-script replayer and the C drop-in
+// API both use them. The quadrics are vertex for vertex what Debian's libGLU draws.
 #pragma once
 
 #include "ffl/gl_api.h"
@@ -13,6 +12,33 @@ namespace ffl {
 void glu_perspective(GlApi& api, double fovy_degrees, double aspect, double z_near, double z_far);
 void glu_look_at(GlApi& api, double eye_x, double eye_y, double eye_z, double center_x, double center_y,
                  double center_z, double up_x, double up_y, double up_z);
+
+// GLU's quadric enums, with glu.h's values.
+namespace glu {
+inline constexpr GLenum SMOOTH = 100000, FLAT = 100001, NONE = 100002;
+inline constexpr GLenum POINT = 100010, LINE = 100011, FILL = 100012, SILHOUETTE = 100013;
+inline constexpr GLenum OUTSIDE = 100020, INSIDE = 100021;
+inline constexpr GLenum INVALID_ENUM = 100900, INVALID_VALUE = 100901;
+}  // namespace glu
+
+// A GLU quadric's drawing settings (gluQuadricNormals, gluQuadricOrientation,
+// gluQuadricDrawStyle). Texture coordinates are not modelled.
+struct Quadric {
+  GLenum normals = glu::SMOOTH;
+  GLenum orientation = glu::OUTSIDE;
+  GLenum draw_style = glu::FILL;
+};
+
+// gluSphere, gluCylinder, gluDisk and gluPartialDisk. Each returns 0, or the GLU error that
+// libGLU reports to the quadric's error callback (then nothing is drawn): GLU_INVALID_VALUE for
+// fewer than 2 slices, fewer than 1 stack or loop, or a negative radius or height (a disk's
+// inner radius above its outer too). Counts above 239 are clamped to 239, as in libGLU.
+// Under GLU_FLAT, lines and points (which have no faces) take the smooth normal.
+GLenum glu_sphere(GlApi& api, const Quadric& q, double radius, int slices, int stacks);
+GLenum glu_cylinder(GlApi& api, const Quadric& q, double base, double top, double height, int slices, int stacks);
+GLenum glu_disk(GlApi& api, const Quadric& q, double inner, double outer, int slices, int loops);
+GLenum glu_partial_disk(GlApi& api, const Quadric& q, double inner, double outer, int slices, int loops,
+                        double start_degrees, double sweep_degrees);
 
 void glut_solid_sphere(GlApi& api, double radius, int slices, int stacks);
 void glut_solid_cube(GlApi& api, double size);
