@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "ffl/context.h"
+#include "ffl/glu.h"
 #include "ffl/cpu.h"
 #include "ffl/gl.h"
 #include "ffl/script.h"
@@ -319,4 +320,56 @@ TEST_CASE("freeglut's other shapes compile and are named as not drawn", "[capi]"
   CHECK(fflCapturedVertexCount() == 0);
   CHECK(std::string(fflAcceptedCalls()) == "glutSolidIcosahedron glutSolidSierpinskiSponge glutWireCube");
   fflDestroyContext(context);
+}
+
+namespace {
+GLenum g_glu_error = 0;
+void record_glu_error(GLenum error) { g_glu_error = error; }
+}  // namespace
+
+TEST_CASE("C API: GLU quadrics draw what ffl::glu_* draws, compile into lists and report errors to their callback",
+          "[capi][glu]") {
+  Current current;
+  GLUquadric* q = fflgluNewQuadric();
+  REQUIRE(q);
+  fflgluQuadricCallback(q, GLU_ERROR, reinterpret_cast<FflGluCallback>(record_glu_error));
+  fflgluQuadricNormals(q, GLU_FLAT);
+  fflgluQuadricOrientation(q, GLU_INSIDE);
+  fflgluSphere(q, 2.0, 9, 5);
+
+  ffl::Context ctx;
+  ffl::Capture capture;
+  ffl::CaptureListener listener(capture);
+  ctx.set_vertex_listener(&listener);
+  REQUIRE(ffl::glu_sphere(ctx, ffl::Quadric{ffl::glu::FLAT, ffl::glu::INSIDE, ffl::glu::FILL}, 2.0, 9, 5) == 0);
+  REQUIRE(fflCapturedVertexCount() == capture.vertices.size());
+  REQUIRE(capture.vertices.size() == 2 * 11 + 3 * 20);  // two fans of 11, three strips of 20
+  GLfloat normal[3];
+  fflGetFloatv(GL_CURRENT_NORMAL, normal);
+  CHECK(glm::vec3(normal[0], normal[1], normal[2]) == ctx.current_normal());  // the normal GLU leaves behind
+  CHECK(g_glu_error == 0);
+
+  // Errors go to the callback and draw nothing.
+  const size_t before = fflCapturedVertexCount();
+  fflgluSphere(q, 1.0, 1, 4);
+  CHECK(g_glu_error == GLU_INVALID_VALUE);
+  g_glu_error = 0;
+  fflgluCylinder(q, -1.0, 1.0, 1.0, 8, 2);
+  CHECK(g_glu_error == GLU_INVALID_VALUE);
+  g_glu_error = 0;
+  fflgluQuadricDrawStyle(q, GL_LINE);  // a GL enum, not GLU's
+  CHECK(g_glu_error == GLU_INVALID_ENUM);
+  CHECK(fflCapturedVertexCount() == before);
+  CHECK(fflGetError() == GL_NO_ERROR);
+
+  // A quadric in a display list is compiled as its GL calls.
+  const GLuint list = fflGenLists(1);
+  fflNewList(list, GL_COMPILE);
+  fflgluDisk(q, 0.0, 1.0, 6, 2);
+  fflEndList();
+  CHECK(fflCapturedVertexCount() == before);
+  fflCallList(list);
+  fflCallList(list);
+  CHECK(fflCapturedVertexCount() == before + 2 * (8 + 14));  // a fan and a strip, twice
+  fflgluDeleteQuadric(q);
 }

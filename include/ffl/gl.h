@@ -257,6 +257,40 @@ GLint fflRenderMode(GLenum mode);
  * none, or without a context). */
 const char* fflAcceptedCalls(void);
 
+/* GLU's quadrics, vertex for vertex as Debian's libGLU draws them (see ffl/glu.h). Texture
+ * coordinates are not modelled: gluQuadricTexture is accepted. An error (too few slices, a
+ * negative radius, an unknown enum) goes to the quadric's GLU_ERROR callback, as in GLU. */
+#ifndef GLU_SMOOTH
+#define GLU_SMOOTH 100000
+#define GLU_FLAT 100001
+#define GLU_NONE 100002
+#define GLU_POINT 100010
+#define GLU_LINE 100011
+#define GLU_FILL 100012
+#define GLU_SILHOUETTE 100013
+#define GLU_OUTSIDE 100020
+#define GLU_INSIDE 100021
+#define GLU_ERROR 100103
+#define GLU_INVALID_ENUM 100900
+#define GLU_INVALID_VALUE 100901
+#define GLU_OUT_OF_MEMORY 100902
+#endif
+typedef struct GLUquadric GLUquadric;
+typedef GLUquadric GLUquadricObj;
+typedef void (*FflGluCallback)(void); /* GLU's _GLUfuncptr; a GLU_ERROR callback takes a GLenum */
+GLUquadric* fflgluNewQuadric(void);
+void fflgluDeleteQuadric(GLUquadric* quadric);
+void fflgluQuadricNormals(GLUquadric* quadric, GLenum normals);
+void fflgluQuadricOrientation(GLUquadric* quadric, GLenum orientation);
+void fflgluQuadricDrawStyle(GLUquadric* quadric, GLenum draw_style);
+void fflgluQuadricTexture(GLUquadric* quadric, GLboolean texture_coords);
+void fflgluQuadricCallback(GLUquadric* quadric, GLenum which, FflGluCallback callback);
+void fflgluSphere(GLUquadric* quadric, GLdouble radius, GLint slices, GLint stacks);
+void fflgluCylinder(GLUquadric* quadric, GLdouble base, GLdouble top, GLdouble height, GLint slices, GLint stacks);
+void fflgluDisk(GLUquadric* quadric, GLdouble inner, GLdouble outer, GLint slices, GLint loops);
+void fflgluPartialDisk(GLUquadric* quadric, GLdouble inner, GLdouble outer, GLint slices, GLint loops,
+                       GLdouble start_degrees, GLdouble sweep_degrees);
+
 /* GLU and GLUT helpers, issued as the GL calls they make. */
 void fflgluPerspective(GLdouble fovy, GLdouble aspect, GLdouble z_near, GLdouble z_far);
 void fflgluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top); /* glOrtho, depth [-1, 1] */

@@ -4,6 +4,8 @@
 #include "ffl/gl.h"
 
 #include <algorithm>
+#include <initializer_list>
+#include <new>
 #include <set>
 #include <string>
 
@@ -370,6 +372,59 @@ GLint fflRenderMode(GLenum) {
   return 0;
 }
 const char* fflAcceptedCalls(void) { return g_current ? g_current->accepted_text.c_str() : ""; }
+
+}  // extern "C"
+
+struct GLUquadric {
+  ffl::Quadric settings;
+  void (*error)(GLenum) = nullptr;
+};
+
+namespace {
+void quadric_error(GLUquadric* q, GLenum error) {
+  if (q && q->error && error) q->error(error);
+}
+// A quadric setting: one of `allowed`, or GLU_INVALID_ENUM to the quadric's callback.
+void set_quadric(GLUquadric* q, GLenum& setting, GLenum value, std::initializer_list<GLenum> allowed) {
+  if (!q) return;
+  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) return quadric_error(q, GLU_INVALID_ENUM);
+  setting = value;
+}
+template <class Draw>
+void draw_quadric(GLUquadric* q, Draw draw) {
+  if (!q) return;
+  with_gl([&](ffl::DisplayListApi& c) { quadric_error(q, draw(c, q->settings)); });
+}
+}  // namespace
+
+extern "C" {
+
+GLUquadric* fflgluNewQuadric(void) { return new (std::nothrow) GLUquadric; }
+void fflgluDeleteQuadric(GLUquadric* q) { delete q; }
+void fflgluQuadricNormals(GLUquadric* q, GLenum v) { set_quadric(q, q->settings.normals, v, {GLU_SMOOTH, GLU_FLAT, GLU_NONE}); }
+void fflgluQuadricOrientation(GLUquadric* q, GLenum v) { set_quadric(q, q->settings.orientation, v, {GLU_OUTSIDE, GLU_INSIDE}); }
+void fflgluQuadricDrawStyle(GLUquadric* q, GLenum v) {
+  set_quadric(q, q->settings.draw_style, v, {GLU_FILL, GLU_LINE, GLU_SILHOUETTE, GLU_POINT});
+}
+void fflgluQuadricTexture(GLUquadric*, GLboolean) { accepted("gluQuadricTexture"); }
+void fflgluQuadricCallback(GLUquadric* q, GLenum which, FflGluCallback callback) {
+  if (q && which == GLU_ERROR) q->error = reinterpret_cast<void (*)(GLenum)>(callback);
+}
+void fflgluSphere(GLUquadric* q, GLdouble radius, GLint slices, GLint stacks) {
+  draw_quadric(q, [&](ffl::GlApi& c, const ffl::Quadric& s) { return ffl::glu_sphere(c, s, radius, slices, stacks); });
+}
+void fflgluCylinder(GLUquadric* q, GLdouble base, GLdouble top, GLdouble height, GLint slices, GLint stacks) {
+  draw_quadric(q, [&](ffl::GlApi& c, const ffl::Quadric& s) { return ffl::glu_cylinder(c, s, base, top, height, slices, stacks); });
+}
+void fflgluDisk(GLUquadric* q, GLdouble inner, GLdouble outer, GLint slices, GLint loops) {
+  draw_quadric(q, [&](ffl::GlApi& c, const ffl::Quadric& s) { return ffl::glu_disk(c, s, inner, outer, slices, loops); });
+}
+void fflgluPartialDisk(GLUquadric* q, GLdouble inner, GLdouble outer, GLint slices, GLint loops, GLdouble start,
+                       GLdouble sweep) {
+  draw_quadric(q, [&](ffl::GlApi& c, const ffl::Quadric& s) {
+    return ffl::glu_partial_disk(c, s, inner, outer, slices, loops, start, sweep);
+  });
+}
 
 void fflgluOrtho2D(GLdouble l, GLdouble r, GLdouble b, GLdouble t) {
   with_gl([&](ffl::DisplayListApi& c) { c.Ortho(l, r, b, t, -1, 1); });
