@@ -29,6 +29,7 @@ add_library(ffl
   lib/script/replay.cpp
   lib/script/glu.cpp
   lib/script/glu_quadrics.cpp
+  lib/script/glut_shapes.cpp
   lib/script/capture.cpp
 )
 add_library(ffl::ffl ALIAS ffl)
@@ -254,6 +255,10 @@ if(FFL_BUILD_COMPAT_TESTS)
       # first in the process, before the frame grabber and apitrace that this test preloads.
       add_test(NAME glut.corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/glut/check_glut_corpus.sh
                ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/glut/corpus)
+    endif()
+    if(TARGET ffl_shape_check)
+      # Every GLU quadric and freeglut shape, vertex for vertex against libGLU's and freeglut's calls.
+      add_test(NAME glut.shapes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/glut/check_shapes.sh ${CMAKE_BINARY_DIR})
     endif()
   endif()
 endif()

@@ -14,17 +14,10 @@ mkdir -p "$out"
 work=$(mktemp -d)
 glut=$build/glut
 ffl=$build/ffl
-for tool in Xvfb apitrace; do
-  command -v "$tool" >/dev/null || { echo "check_glut_corpus: $tool is not installed (./run installs it)"; exit 1; }
-done
-
-# Xvfb on a display number it picks itself (-displayfd), stopped by its own pid at the end.
-Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3>"$work/display" 2>"$work/xvfb.log" &
-xvfb=$!
-trap 'kill "$xvfb" 2>/dev/null; wait "$xvfb" 2>/dev/null; rm -rf "$work"' EXIT
-for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.1; done
-[ -s "$work/display" ] || { echo "Xvfb did not start:"; cat "$work/xvfb.log"; exit 1; }
-export DISPLAY=:$(cat "$work/display")
+command -v apitrace >/dev/null || { echo "check_glut_corpus: apitrace is not installed (./run installs it)"; exit 1; }
+# shellcheck source=compat_tests/glut/xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
+start_xvfb "$work" || exit 1
 
 failures=0 programs=0
 diff_line() {  # NAME LABEL REFERENCE TEST MUST_MATCH

@@ -249,6 +249,60 @@ std::vector<Case> quadric_cases() {
   return cases;
 }
 
+std::vector<Case> glut_cases() {
+  std::vector<Case> cases;
+  struct Tessellation { int a, b; };
+  const Tessellation tessellations[] = {{1, 1}, {2, 1}, {3, 2}, {4, 3}, {7, 4}, {16, 9}, {0, 5}};
+  for (const bool wire : {false, true}) {
+    const std::string form = wire ? "glutWire" : "glutSolid";
+    for (Tessellation t : tessellations) {
+      const std::string n = " " + std::to_string(t.a) + "x" + std::to_string(t.b);
+      const int a = t.a, b = t.b;
+      cases.push_back({form + "Sphere" + n, [=] { (wire ? glutWireSphere : glutSolidSphere)(1.25, a, b); },
+                       [=](ffl::GlApi& api) { ffl::glut_sphere(api, wire, 1.25, a, b); }});
+      cases.push_back({form + "Cone" + n, [=] { (wire ? glutWireCone : glutSolidCone)(0.75, 1.5, a, b); },
+                       [=](ffl::GlApi& api) { ffl::glut_cone(api, wire, 0.75, 1.5, a, b); }});
+      cases.push_back({form + "Cylinder" + n, [=] { (wire ? glutWireCylinder : glutSolidCylinder)(0.5, 2.0, a, b); },
+                       [=](ffl::GlApi& api) { ffl::glut_cylinder(api, wire, 0.5, 2.0, a, b); }});
+      cases.push_back({form + "Torus" + n, [=] { (wire ? glutWireTorus : glutSolidTorus)(0.3, 1.1, a, b); },
+                       [=](ffl::GlApi& api) { ffl::glut_torus(api, wire, 0.3, 1.1, a, b); }});
+    }
+    cases.push_back({form + "Cube", [=] { (wire ? glutWireCube : glutSolidCube)(1.5); },
+                     [=](ffl::GlApi& api) { ffl::glut_cube(api, wire, 1.5); }});
+    cases.push_back({form + "Tetrahedron", [=] { (wire ? glutWireTetrahedron : glutSolidTetrahedron)(); },
+                     [=](ffl::GlApi& api) { ffl::glut_tetrahedron(api, wire); }});
+    cases.push_back({form + "Octahedron", [=] { (wire ? glutWireOctahedron : glutSolidOctahedron)(); },
+                     [=](ffl::GlApi& api) { ffl::glut_octahedron(api, wire); }});
+    cases.push_back({form + "Dodecahedron", [=] { (wire ? glutWireDodecahedron : glutSolidDodecahedron)(); },
+                     [=](ffl::GlApi& api) { ffl::glut_dodecahedron(api, wire); }});
+    cases.push_back({form + "Icosahedron", [=] { (wire ? glutWireIcosahedron : glutSolidIcosahedron)(); },
+                     [=](ffl::GlApi& api) { ffl::glut_icosahedron(api, wire); }});
+    cases.push_back({form + "RhombicDodecahedron", [=] { (wire ? glutWireRhombicDodecahedron : glutSolidRhombicDodecahedron)(); },
+                     [=](ffl::GlApi& api) { ffl::glut_rhombic_dodecahedron(api, wire); }});
+    for (double size : {1.0, 0.4}) {
+      const std::string n = " " + std::to_string(size).substr(0, 3);
+      cases.push_back({form + "Teapot" + n, [=] { (wire ? glutWireTeapot : glutSolidTeapot)(size); },
+                       [=](ffl::GlApi& api) { ffl::glut_teapot(api, wire, size); }});
+      cases.push_back({form + "Teacup" + n, [=] { (wire ? glutWireTeacup : glutSolidTeacup)(size); },
+                       [=](ffl::GlApi& api) { ffl::glut_teacup(api, wire, size); }});
+      cases.push_back({form + "Teaspoon" + n, [=] { (wire ? glutWireTeaspoon : glutSolidTeaspoon)(size); },
+                       [=](ffl::GlApi& api) { ffl::glut_teaspoon(api, wire, size); }});
+    }
+    for (int levels : {0, 1, 2, 3}) {
+      cases.push_back({form + "SierpinskiSponge " + std::to_string(levels),
+                       [=] {
+                         GLdouble offset[3] = {0.25, -0.5, 0.125};
+                         (wire ? glutWireSierpinskiSponge : glutSolidSierpinskiSponge)(levels, offset, 1.5);
+                       },
+                       [=](ffl::GlApi& api) {
+                         const double offset[3] = {0.25, -0.5, 0.125};
+                         ffl::glut_sierpinski_sponge(api, wire, levels, offset, 1.5);
+                       }});
+    }
+  }
+  return cases;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -262,7 +316,14 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<Case> cases = quadric_cases();
-  (void)glu_only;
+  if (!glu_only) {
+    // freeglut draws only into a window of its own.
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_RGB | GLUT_DEPTH);
+    glutInitWindowSize(16, 16);
+    glutCreateWindow("ffl_shape_check");
+    for (Case& c : glut_cases()) cases.push_back(std::move(c));
+  }
   int failures = 0;
   float worst_all = 0;
   std::size_t vertices = 0;

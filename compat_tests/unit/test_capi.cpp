@@ -310,16 +310,32 @@ TEST_CASE("gluOrtho2D is glOrtho with depth [-1, 1], in the C API and in scripts
   CHECK(ctx.projection() == expected);
 }
 
-TEST_CASE("freeglut's other shapes compile and are named as not drawn", "[capi]") {
-  FflContext* context = fflCreateContext(8);
-  fflMakeCurrent(context);
+TEST_CASE("C API: every freeglut shape draws what ffl::glut_* draws; an over-deep sponge is an error", "[capi][glu]") {
+  Current current;
+  GLdouble offset[3] = {0, 0, 0};
   fflglutWireCube(1.0);
   fflglutSolidIcosahedron();
-  GLdouble offset[3] = {0, 0, 0};
   fflglutSolidSierpinskiSponge(2, offset, 1.0);
-  CHECK(fflCapturedVertexCount() == 0);
-  CHECK(std::string(fflAcceptedCalls()) == "glutSolidIcosahedron glutSolidSierpinskiSponge glutWireCube");
-  fflDestroyContext(context);
+  fflglutWireTeacup(1.0);
+  CHECK(std::string(fflAcceptedCalls()).empty());
+
+  ffl::Context ctx;
+  ffl::Capture capture;
+  ffl::CaptureListener listener(capture);
+  ctx.set_vertex_listener(&listener);
+  ffl::glut_cube(ctx, true, 1.0);
+  ffl::glut_icosahedron(ctx, false);
+  ffl::glut_sierpinski_sponge(ctx, false, 2, offset, 1.0);
+  ffl::glut_teacup(ctx, true, 1.0);
+  CHECK(fflCapturedVertexCount() == capture.vertices.size());
+  CHECK(capture.vertices.size() == 6 * 4 + 20 * 3 + 16 * 12 + 26 * 2 * 10 * 10);
+
+  const size_t before = fflCapturedVertexCount();
+  fflglutSolidSierpinskiSponge(9, offset, 1.0);  // 262,144 tetrahedra
+  CHECK(fflGetError() == GL_INVALID_VALUE);
+  fflglutSolidSierpinskiSponge(1, nullptr, 1.0);
+  CHECK(fflGetError() == GL_INVALID_VALUE);
+  CHECK(fflCapturedVertexCount() == before);
 }
 
 namespace {

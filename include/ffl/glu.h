@@ -40,11 +40,24 @@ GLenum glu_disk(GlApi& api, const Quadric& q, double inner, double outer, int sl
 GLenum glu_partial_disk(GlApi& api, const Quadric& q, double inner, double outer, int slices, int loops,
                         double start_degrees, double sweep_degrees);
 
-void glut_solid_sphere(GlApi& api, double radius, int slices, int stacks);
-void glut_solid_cube(GlApi& api, double size);
-void glut_solid_torus(GlApi& api, double inner_radius, double outer_radius, int sides, int rings);
-void glut_solid_cone(GlApi& api, double base, double height, int slices, int stacks);
-void glut_solid_teapot(GlApi& api, double size);
+// freeglut's shapes, vertex for vertex as Debian's freeglut 3 draws them (glutSolid* and, with
+// `wire`, glutWire*). Counts below 1 draw nothing.
+void glut_sphere(GlApi& api, bool wire, double radius, int slices, int stacks);
+void glut_cone(GlApi& api, bool wire, double base, double height, int slices, int stacks);
+void glut_cylinder(GlApi& api, bool wire, double radius, double height, int slices, int stacks);
+void glut_torus(GlApi& api, bool wire, double inner_radius, double outer_radius, int sides, int rings);
+void glut_cube(GlApi& api, bool wire, double size);
+void glut_tetrahedron(GlApi& api, bool wire);
+void glut_octahedron(GlApi& api, bool wire);
+void glut_dodecahedron(GlApi& api, bool wire);
+void glut_icosahedron(GlApi& api, bool wire);
+void glut_rhombic_dodecahedron(GlApi& api, bool wire);
+// 4^levels tetrahedra; a negative level draws nothing.
+void glut_sierpinski_sponge(GlApi& api, bool wire, int levels, const double offset[3], double scale);
+// The Newell teaset: bicubic patches on an 8 x 8 grid (10 x 10 for the wire forms).
+void glut_teapot(GlApi& api, bool wire, double size);
+void glut_teacup(GlApi& api, bool wire, double size);
+void glut_teaspoon(GlApi& api, bool wire, double size);
 
 // A signed integer component of `bits` bits as GL converts it to float (GL 2.1 table 2.9):
 // (2c + 1) / (2^bits - 1), so that the range maps onto [-1, 1].

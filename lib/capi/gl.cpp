@@ -65,6 +65,18 @@ bool tessellation_ok(ffl::DisplayListApi& c, GLint a, GLint b) {
   if (!ok) c.record_error(ffl::gl::INVALID_VALUE);
   return ok;
 }
+template <class Draw>
+void glut_round(GLint a, GLint b, Draw draw) {
+  with_gl([&](ffl::DisplayListApi& c) { if (tessellation_ok(c, a, b)) draw(c); });
+}
+// The sponge holds 4^levels tetrahedra: levels past 8 (65,536 of them) are GL_INVALID_VALUE here.
+void glut_sponge(int levels, const GLdouble* offset, GLdouble scale, bool wire) {
+  with_gl([&](ffl::DisplayListApi& c) {
+    if (!readable(c, offset)) return;
+    if (levels > 8) return c.record_error(ffl::gl::INVALID_VALUE);
+    ffl::glut_sierpinski_sponge(c, wire, levels, offset, scale);
+  });
+}
 
 template <class T>
 void load_transposed(ffl::DisplayListApi& c, const T* m, bool multiply) {
@@ -436,39 +448,45 @@ void fflgluLookAt(GLdouble ex, GLdouble ey, GLdouble ez, GLdouble cx, GLdouble c
                   GLdouble uz) {
   with_gl([&](ffl::DisplayListApi& c) { ffl::glu_look_at(c, ex, ey, ez, cx, cy, cz, ux, uy, uz); });
 }
-void fflglutSolidSphere(GLdouble r, GLint slices, GLint stacks) {
-  with_gl([&](ffl::DisplayListApi& c) { if (tessellation_ok(c, slices, stacks)) ffl::glut_solid_sphere(c, r, slices, stacks); });
-}
-void fflglutSolidCube(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_solid_cube(c, size); }); }
-void fflglutSolidTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
-  with_gl([&](ffl::DisplayListApi& c) { if (tessellation_ok(c, sides, rings)) ffl::glut_solid_torus(c, inner, outer, sides, rings); });
-}
+void fflglutSolidSphere(GLdouble r, GLint slices, GLint stacks) { glut_round(slices, stacks, [&](auto& c) { ffl::glut_sphere(c, false, r, slices, stacks); }); }
+void fflglutWireSphere(GLdouble r, GLint slices, GLint stacks) { glut_round(slices, stacks, [&](auto& c) { ffl::glut_sphere(c, true, r, slices, stacks); }); }
 void fflglutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks) {
-  with_gl([&](ffl::DisplayListApi& c) { if (tessellation_ok(c, slices, stacks)) ffl::glut_solid_cone(c, base, height, slices, stacks); });
+  glut_round(slices, stacks, [&](auto& c) { ffl::glut_cone(c, false, base, height, slices, stacks); });
 }
-void fflglutWireSphere(GLdouble, GLint, GLint) { accepted("glutWireSphere"); }
-void fflglutWireCube(GLdouble) { accepted("glutWireCube"); }
-void fflglutWireTorus(GLdouble, GLdouble, GLint, GLint) { accepted("glutWireTorus"); }
-void fflglutWireCone(GLdouble, GLdouble, GLint, GLint) { accepted("glutWireCone"); }
-void fflglutWireTeapot(GLdouble) { accepted("glutWireTeapot"); }
-void fflglutSolidTetrahedron(void) { accepted("glutSolidTetrahedron"); }
-void fflglutWireTetrahedron(void) { accepted("glutWireTetrahedron"); }
-void fflglutSolidOctahedron(void) { accepted("glutSolidOctahedron"); }
-void fflglutWireOctahedron(void) { accepted("glutWireOctahedron"); }
-void fflglutSolidDodecahedron(void) { accepted("glutSolidDodecahedron"); }
-void fflglutWireDodecahedron(void) { accepted("glutWireDodecahedron"); }
-void fflglutSolidIcosahedron(void) { accepted("glutSolidIcosahedron"); }
-void fflglutWireIcosahedron(void) { accepted("glutWireIcosahedron"); }
-void fflglutSolidRhombicDodecahedron(void) { accepted("glutSolidRhombicDodecahedron"); }
-void fflglutWireRhombicDodecahedron(void) { accepted("glutWireRhombicDodecahedron"); }
-void fflglutSolidTeacup(GLdouble) { accepted("glutSolidTeacup"); }
-void fflglutWireTeacup(GLdouble) { accepted("glutWireTeacup"); }
-void fflglutSolidTeaspoon(GLdouble) { accepted("glutSolidTeaspoon"); }
-void fflglutWireTeaspoon(GLdouble) { accepted("glutWireTeaspoon"); }
-void fflglutSolidCylinder(GLdouble, GLdouble, GLint, GLint) { accepted("glutSolidCylinder"); }
-void fflglutWireCylinder(GLdouble, GLdouble, GLint, GLint) { accepted("glutWireCylinder"); }
-void fflglutSolidSierpinskiSponge(int, GLdouble*, GLdouble) { accepted("glutSolidSierpinskiSponge"); }
-void fflglutWireSierpinskiSponge(int, GLdouble*, GLdouble) { accepted("glutWireSierpinskiSponge"); }
-void fflglutSolidTeapot(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_solid_teapot(c, size); }); }
+void fflglutWireCone(GLdouble base, GLdouble height, GLint slices, GLint stacks) {
+  glut_round(slices, stacks, [&](auto& c) { ffl::glut_cone(c, true, base, height, slices, stacks); });
+}
+void fflglutSolidCylinder(GLdouble r, GLdouble height, GLint slices, GLint stacks) {
+  glut_round(slices, stacks, [&](auto& c) { ffl::glut_cylinder(c, false, r, height, slices, stacks); });
+}
+void fflglutWireCylinder(GLdouble r, GLdouble height, GLint slices, GLint stacks) {
+  glut_round(slices, stacks, [&](auto& c) { ffl::glut_cylinder(c, true, r, height, slices, stacks); });
+}
+void fflglutSolidTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
+  glut_round(sides, rings, [&](auto& c) { ffl::glut_torus(c, false, inner, outer, sides, rings); });
+}
+void fflglutWireTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
+  glut_round(sides, rings, [&](auto& c) { ffl::glut_torus(c, true, inner, outer, sides, rings); });
+}
+void fflglutSolidCube(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_cube(c, false, size); }); }
+void fflglutWireCube(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_cube(c, true, size); }); }
+void fflglutSolidTetrahedron(void) { with_gl([](ffl::DisplayListApi& c) { ffl::glut_tetrahedron(c, false); }); }
+void fflglutWireTetrahedron(void) { with_gl([](ffl::DisplayListApi& c) { ffl::glut_tetrahedron(c, true); }); }
+void fflglutSolidOctahedron(void) { with_gl([](ffl::DisplayListApi& c) { ffl::glut_octahedron(c, false); }); }
+void fflglutWireOctahedron(void) { with_gl([](ffl::DisplayListApi& c) { ffl::glut_octahedron(c, true); }); }
+void fflglutSolidDodecahedron(void) { with_gl([](ffl::DisplayListApi& c) { ffl::glut_dodecahedron(c, false); }); }
+void fflglutWireDodecahedron(void) { with_gl([](ffl::DisplayListApi& c) { ffl::glut_dodecahedron(c, true); }); }
+void fflglutSolidIcosahedron(void) { with_gl([](ffl::DisplayListApi& c) { ffl::glut_icosahedron(c, false); }); }
+void fflglutWireIcosahedron(void) { with_gl([](ffl::DisplayListApi& c) { ffl::glut_icosahedron(c, true); }); }
+void fflglutSolidRhombicDodecahedron(void) { with_gl([](ffl::DisplayListApi& c) { ffl::glut_rhombic_dodecahedron(c, false); }); }
+void fflglutWireRhombicDodecahedron(void) { with_gl([](ffl::DisplayListApi& c) { ffl::glut_rhombic_dodecahedron(c, true); }); }
+void fflglutSolidSierpinskiSponge(int levels, GLdouble offset[3], GLdouble scale) { glut_sponge(levels, offset, scale, false); }
+void fflglutWireSierpinskiSponge(int levels, GLdouble offset[3], GLdouble scale) { glut_sponge(levels, offset, scale, true); }
+void fflglutSolidTeapot(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_teapot(c, false, size); }); }
+void fflglutWireTeapot(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_teapot(c, true, size); }); }
+void fflglutSolidTeacup(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_teacup(c, false, size); }); }
+void fflglutWireTeacup(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_teacup(c, true, size); }); }
+void fflglutSolidTeaspoon(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_teaspoon(c, false, size); }); }
+void fflglutWireTeaspoon(GLdouble size) { with_gl([&](ffl::DisplayListApi& c) { ffl::glut_teaspoon(c, true, size); }); }
 
 }  // extern "C"

@@ -458,17 +458,30 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     t["glCallLists"] = call_lists;
     add_vertex_array_calls(t);
 
-    t["glutSolidSphere"] = tessellated<3>(1, [](GlApi& api, const A3& v) {
-      glut_solid_sphere(api, v[0], as_int(v[1]), as_int(v[2]));
-    });
-    t["glutSolidCube"] = scalars<1>([](GlApi& api, const A1& v) { glut_solid_cube(api, v[0]); });
-    t["glutSolidTorus"] = tessellated<4>(2, [](GlApi& api, const A4& v) {
-      glut_solid_torus(api, v[0], v[1], as_int(v[2]), as_int(v[3]));
-    });
-    t["glutSolidCone"] = tessellated<4>(2, [](GlApi& api, const A4& v) {
-      glut_solid_cone(api, v[0], v[1], as_int(v[2]), as_int(v[3]));
-    });
-    t["glutSolidTeapot"] = scalars<1>([](GlApi& api, const A1& v) { glut_solid_teapot(api, v[0]); });
+    for (const bool wire : {false, true}) {
+      const std::string form = wire ? "glutWire" : "glutSolid";
+      t[form + "Sphere"] = tessellated<3>(1, [wire](GlApi& api, const A3& v) { glut_sphere(api, wire, v[0], as_int(v[1]), as_int(v[2])); });
+      t[form + "Cone"] = tessellated<4>(2, [wire](GlApi& api, const A4& v) {
+        glut_cone(api, wire, v[0], v[1], as_int(v[2]), as_int(v[3]));
+      });
+      t[form + "Cylinder"] = tessellated<4>(2, [wire](GlApi& api, const A4& v) {
+        glut_cylinder(api, wire, v[0], v[1], as_int(v[2]), as_int(v[3]));
+      });
+      t[form + "Torus"] = tessellated<4>(2, [wire](GlApi& api, const A4& v) {
+        glut_torus(api, wire, v[0], v[1], as_int(v[2]), as_int(v[3]));
+      });
+      t[form + "Cube"] = scalars<1>([wire](GlApi& api, const A1& v) { glut_cube(api, wire, v[0]); });
+      t[form + "Tetrahedron"] = scalars<0>([wire](GlApi& api, const std::array<double, 0>&) { glut_tetrahedron(api, wire); });
+      t[form + "Octahedron"] = scalars<0>([wire](GlApi& api, const std::array<double, 0>&) { glut_octahedron(api, wire); });
+      t[form + "Dodecahedron"] = scalars<0>([wire](GlApi& api, const std::array<double, 0>&) { glut_dodecahedron(api, wire); });
+      t[form + "Icosahedron"] = scalars<0>([wire](GlApi& api, const std::array<double, 0>&) { glut_icosahedron(api, wire); });
+      t[form + "Teapot"] = scalars<1>([wire](GlApi& api, const A1& v) { glut_teapot(api, wire, v[0]); });
+      t[form + "Teacup"] = scalars<1>([wire](GlApi& api, const A1& v) { glut_teacup(api, wire, v[0]); });
+      t[form + "Teaspoon"] = scalars<1>([wire](GlApi& api, const A1& v) { glut_teaspoon(api, wire, v[0]); });
+      t[form + "RhombicDodecahedron"] = scalars<0>([wire](GlApi& api, const std::array<double, 0>&) {
+        glut_rhombic_dodecahedron(api, wire);
+      });
+    }
     return t;
   }();
   return table;
