@@ -461,3 +461,40 @@ TEST_CASE("Mesa's GL_BYTE normal arrays convert c / 127, where GL 2.1 and Mesa's
   REQUIRE(gl.arrays().DrawArrays(gl, GL_TRIANGLES, 0, 3).empty());
   CHECK(capture.vertices.at(0).normal.x == static_cast<float>(1.0 / 255));
 }
+
+TEST_CASE("rasterisation state: depth, culling, polygon modes, viewport, scissor and sizes, as Mesa's fixed function",
+          "[glsl][mesa][raster]") {
+  const ParseResult parsed = load_script(FFL_SOURCE_DIR "/samples/scripts/raster_state.glc");
+  REQUIRE_FALSE(parsed.error);
+  constexpr int kSize = 128;
+  const RenderResult reference = render_fixed_function(parsed.script, kSize, kSize);
+  REQUIRE_FALSE(reference.error);
+  CHECK(reference.warnings.empty());
+  GlslRenderOptions o120, o330, egl;
+  o330.dialect = egl.dialect = GlslDialect::Glsl330;
+  egl.context = GlslContext::EglCore;
+  const std::pair<const char*, RenderResult> drawn[] = {
+      {"CPU", render_cpu(parsed.script, kSize, kSize)},
+      {"OSMesa GLSL 1.20", render_glsl(parsed.script, [&] { GlslRenderOptions o = o120; o.width = o.height = kSize; return o; }())},
+      {"OSMesa GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = o330; o.width = o.height = kSize; return o; }())},
+      {"EGL core GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = egl; o.width = o.height = kSize; return o; }())}};
+  for (const auto& [name, ours] : drawn) {
+    INFO(name);
+    REQUIRE_FALSE(ours.error);
+    CHECK(ours.warnings.empty());
+    const ImageDiff d = diff_images(reference.image, ours.image);
+    CHECK(d.pixels > 2000);
+    CHECK(d.pixels_over_1_level == 0);
+    CHECK(d.coverage_mismatch == 0);
+    test::report_measurement(std::string("raster state image vs OSMesa, ") + name + ", max abs", d.max_abs,
+                             std::to_string(d.pixels) + " pixels");
+  }
+  // Each group of calls changes the picture, so the comparison above sees it honoured.
+  for (const char* group : {"glDepthFunc", "glDepthMask", "glCullFace", "glPolygonMode", "glScissor", "glPointSize", "glViewport"}) {
+    INFO(group);
+    Script without = parsed.script;
+    std::erase_if(without.calls, [&](const ScriptCall& c) { return c.name == group; });
+    const ImageDiff d = diff_images(reference.image, render_cpu(without, kSize, kSize).image);
+    CHECK(d.pixels_over_1_level + d.coverage_mismatch > 20);
+  }
+}

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -141,11 +142,27 @@ Geometry ffl_geometry(const std::function<void(ffl::GlApi&)>& draw) {
   return out;
 }
 
-float largest(glm::vec3 d) { return std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)}); }
+// The largest component difference; a NaN matches only a NaN (freeglut's teaspoon has NaN
+// normals at its tip, where the patch's tangents vanish; ffl issues the same).
+float largest(glm::vec3 a, glm::vec3 b) {
+  float d = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (std::isnan(a[k]) || std::isnan(b[k])) {
+      if (std::isnan(a[k]) != std::isnan(b[k])) return INFINITY;
+      continue;
+    }
+    d = std::max(d, std::fabs(a[k] - b[k]));
+  }
+  return d;
+}
+bool same(glm::vec3 a, glm::vec3 b) { return largest(a, b) == 0.0f; }
 
 // The first difference, or "" when the two agree; `worst` gets the largest value difference.
+std::size_t g_inexact = 0;  // vertices not bit for bit the reference's (printed with --verbose)
+
 std::string compare(const Geometry& want, const Geometry& got, bool normals, float& worst) {
   worst = 0;
+  g_inexact = 0;
   if (want.size() != got.size())
     return std::to_string(want.size()) + " primitives in the reference, " + std::to_string(got.size()) + " in ffl";
   for (std::size_t p = 0; p < want.size(); ++p) {
@@ -158,8 +175,14 @@ std::string compare(const Geometry& want, const Geometry& got, bool normals, flo
     for (std::size_t v = 0; v < want[p].vertices.size(); ++v) {
       const Vertex& a = want[p].vertices[v];
       const Vertex& b = got[p].vertices[v];
-      const float d = std::max(largest(a.position - b.position), normals ? largest(a.normal - b.normal) : 0.0f);
+      const float d = std::max(largest(a.position, b.position), normals ? largest(a.normal, b.normal) : 0.0f);
       worst = std::max(worst, d);
+      if (!same(a.position, b.position) || (normals && !same(a.normal, b.normal))) {
+        if (g_inexact++ == 0 && std::getenv("FFL_SHAPES_FIRST_INEXACT"))
+          std::printf("  first inexact: reference (%.9g %.9g %.9g) n (%.9g %.9g %.9g), ffl (%.9g %.9g %.9g) n (%.9g %.9g %.9g)\n",
+                      a.position.x, a.position.y, a.position.z, a.normal.x, a.normal.y, a.normal.z, b.position.x,
+                      b.position.y, b.position.z, b.normal.x, b.normal.y, b.normal.z);
+      }
       if (!(d <= kTolerance)) {
         char text[320];
         std::snprintf(text, sizeof text, "%s vertex %zu: reference (%.7g %.7g %.7g) n (%.7g %.7g %.7g), ffl (%.7g %.7g %.7g) n (%.7g %.7g %.7g)",
@@ -252,7 +275,7 @@ std::vector<Case> quadric_cases() {
 std::vector<Case> glut_cases() {
   std::vector<Case> cases;
   struct Tessellation { int a, b; };
-  const Tessellation tessellations[] = {{1, 1}, {2, 1}, {3, 2}, {4, 3}, {7, 4}, {16, 9}, {0, 5}};
+  const Tessellation tessellations[] = {{1, 1}, {2, 1}, {3, 2}, {4, 3}, {7, 4}, {12, 4}, {16, 9}, {0, 5}};
   for (const bool wire : {false, true}) {
     const std::string form = wire ? "glutWire" : "glutSolid";
     for (Tessellation t : tessellations) {
@@ -326,7 +349,7 @@ int main(int argc, char** argv) {
   }
   int failures = 0;
   float worst_all = 0;
-  std::size_t vertices = 0;
+  std::size_t vertices = 0, glu_inexact = 0, glut_inexact = 0;
   for (const Case& c : cases) {
     const Geometry want = reference_geometry(c.reference);
     const Geometry got = ffl_geometry(c.ffl);
@@ -334,15 +357,18 @@ int main(int argc, char** argv) {
     std::string diff = g_recorded.unexpected ? "the reference made a call this recorder does not model" : compare(want, got, c.normals, worst);
     g_recorded.unexpected = false;
     for (const Primitive& p : want) vertices += p.vertices.size();
+    (c.name.rfind("glut", 0) == 0 ? glut_inexact : glu_inexact) += g_inexact;
     worst_all = std::max(worst_all, worst);
     if (!diff.empty()) {
       ++failures;
       std::printf("FAIL %s: %s\n", c.name.c_str(), diff.c_str());
     } else if (verbose) {
-      std::printf("ok   %s: %zu primitives, largest difference %.3g\n", c.name.c_str(), want.size(), worst);
+      std::printf("ok   %s: %zu primitives, largest difference %.3g, %zu vertices not bit for bit\n", c.name.c_str(), want.size(),
+                  worst, g_inexact);
     }
   }
   std::printf("shapes: %zu cases, %zu reference vertices, %d failures, largest difference %.3g (tolerance %.3g)\n",
               cases.size(), vertices, failures, worst_all, kTolerance);
+  std::printf("not bit for bit: %zu libGLU vertices, %zu freeglut vertices\n", glu_inexact, glut_inexact);
   return failures == 0 ? 0 : 1;
 }

@@ -249,9 +249,9 @@ TEST_CASE("the GL 1.x calls ffl does not model compile, do nothing and are named
   fflEnable(0x1234);
   CHECK(fflGetError() == GL_INVALID_ENUM);  // still an error for a value GL does not name
 
-  fflDepthFunc(GL_LEQUAL);
+  fflDepthRange(0.0, 1.0);
   fflBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  fflDepthFunc(GL_LESS);
+  fflDepthRange(0.0, 0.5);
   fflHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
   GLuint textures[2] = {};
   fflGenTextures(2, textures);
@@ -259,7 +259,7 @@ TEST_CASE("the GL 1.x calls ffl does not model compile, do nothing and are named
   CHECK(textures[1] == 2);
   CHECK(fflIsTexture(2));
   CHECK(fflRenderMode(GL_RENDER) == 0);
-  CHECK(std::string(fflAcceptedCalls()) == "glBlendFunc glDepthFunc glGenTextures glHint glIsTexture glRenderMode");
+  CHECK(std::string(fflAcceptedCalls()) == "glBlendFunc glDepthRange glGenTextures glHint glIsTexture glRenderMode");
   CHECK(fflGetError() == GL_NO_ERROR);
 
   CHECK(std::string(reinterpret_cast<const char*>(fflGetString(GL_VENDOR))) == "ffl");

@@ -190,22 +190,29 @@ TEST_CASE("transpose matrix calls load the transpose", "[script]") {
   CHECK(r->ctx.modelview() == glm::translate(glm::mat4(1), glm::vec3(5, 6, 7)));
 }
 
-TEST_CASE("GLUT solids produce closed geometry with unit outward normals, wound CCW outside", "[script]") {
-  for (const char* call : {"glutSolidSphere(1.5, 16, 8)", "glutSolidCube(2)", "glutSolidTorus(0.3, 1, 8, 16)",
-                           "glutSolidCone(1, 2, 12, 3)", "glutSolidTeapot(1)"}) {
+TEST_CASE("GLUT solids in scripts have unit outward normals, wound CCW outside but for freeglut's teaset", "[script]") {
+  // freeglut's teapot and teacup wind their triangles clockwise seen from outside (and do not
+  // set glFrontFace): ffl draws what freeglut draws.
+  const std::pair<const char*, bool> shapes[] = {
+      {"glutSolidSphere(1.5, 16, 8)", true}, {"glutSolidCube(2)", true}, {"glutSolidTorus(0.3, 1, 8, 16)", true},
+      {"glutSolidCone(1, 2, 12, 3)", true}, {"glutSolidCylinder(1, 2, 12, 3)", true}, {"glutSolidOctahedron()", true},
+      {"glutSolidDodecahedron()", true}, {"glutSolidTeapot(1)", false}, {"glutSolidTeacup(1)", false}};
+  for (const auto& [call, ccw_outside] : shapes) {
     CAPTURE(call);
     const auto r = run(std::string("glBegin(GL_POINTS) glEnd() ") + call);
     const Capture& c = r->capture;
     REQUIRE(c.vertices.size() > 20);
     size_t checked = 0, outward = 0;
     for (const CapturedPrimitive& p : c.primitives) {
-      if (p.mode != gl::TRIANGLE_STRIP) continue;
+      if (p.mode != gl::TRIANGLE_STRIP && p.mode != gl::TRIANGLES) continue;
       for (uint32_t i = p.first; i < p.first + p.count; ++i)
         CHECK(glm::length(c.vertices[i].normal) == Approx(1.0f).margin(1e-5));
-      // Triangle k of a strip is (k, k+1, k+2) for even k and (k+1, k, k+2) for odd k.
-      for (uint32_t k = 0; k + 2 < p.count; ++k) {
-        const auto& a = c.vertices[p.first + k + (k % 2)];
-        const auto& b = c.vertices[p.first + k + 1 - (k % 2)];
+      // Triangle k of a strip is (k, k+1, k+2) for even k and (k+1, k, k+2) for odd k; the
+      // triangles of GL_TRIANGLES are (3k, 3k+1, 3k+2).
+      const bool strip = p.mode == gl::TRIANGLE_STRIP;
+      for (uint32_t k = 0; k + 2 < p.count; k += strip ? 1 : 3) {
+        const auto& a = c.vertices[p.first + k + (strip ? k % 2 : 0)];
+        const auto& b = c.vertices[p.first + k + 1 - (strip ? k % 2 : 0)];
         const auto& d = c.vertices[p.first + k + 2];
         const glm::vec3 n = glm::cross(glm::vec3(b.position - a.position), glm::vec3(d.position - a.position));
         if (glm::length(n) < 1e-6f) continue;  // degenerate at poles and apexes
@@ -213,9 +220,10 @@ TEST_CASE("GLUT solids produce closed geometry with unit outward normals, wound 
         if (glm::dot(n, a.normal + b.normal + d.normal) > 0) ++outward;
       }
     }
-    REQUIRE(checked > 10);
+    REQUIRE(checked >= 8);  // the octahedron's eight faces
     // The teapot's patches meet at creases where a few triangles' normals disagree with their winding.
-    CHECK(static_cast<double>(outward) / static_cast<double>(checked) > 0.97);
+    const double share = static_cast<double>(outward) / static_cast<double>(checked);
+    CHECK((ccw_outside ? share : 1.0 - share) > 0.97);
   }
 }
 

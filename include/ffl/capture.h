@@ -26,6 +26,7 @@ struct CapturedPrimitive {
   std::uint32_t first;
   std::uint32_t count;
   glm::mat4 projection;  // current at glBegin (GL forbids changing it before glEnd)
+  RasterState raster;    // likewise
 };
 
 struct Capture {

@@ -36,6 +36,24 @@ struct ContextLimits {
   int max_attrib_depth = 16;           // GL_MAX_ATTRIB_STACK_DEPTH
 };
 
+// What GL draws a primitive with besides its lighting: the rasterisation settings and
+// per-fragment tests that ffl's drawing paths reproduce (GL's initial values).
+struct RasterState {
+  bool depth_test = false;
+  GLenum depth_func = gl::LESS;
+  bool depth_mask = true;
+  bool cull_face = false;
+  GLenum cull_face_mode = gl::BACK;
+  std::array<GLenum, 2> polygon_mode{gl::FILL, gl::FILL};  // front, back
+  // In window pixels; a width of 0 (never set) is the whole frame.
+  std::array<GLint, 4> viewport{0, 0, 0, 0};
+  bool scissor_test = false;
+  std::array<GLint, 4> scissor{0, 0, 0, 0};
+  float point_size = 1.0f;
+  float line_width = 1.0f;
+  friend bool operator==(const RasterState&, const RasterState&) = default;
+};
+
 // The GL 2.1 capabilities that Context accepts and reports without modelling them (blending,
 // fog, textures, stencil, ...): nothing ffl draws depends on them.
 bool is_unmodelled_capability(GLenum cap);
@@ -81,11 +99,19 @@ class Context final : public GlApi {
   void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
   void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   // The groups ffl holds: CURRENT (colour, normal), LIGHTING, ENABLE, TRANSFORM (matrix mode,
-  // normalize, rescale), POLYGON (cull enable, front face), COLOR_BUFFER (clear colour),
-  // DEPTH_BUFFER (depth test), VIEWPORT; other bits are accepted and hold nothing here.
+  // normalize, rescale), POLYGON (culling, front face, polygon mode), COLOR_BUFFER (clear
+  // colour), DEPTH_BUFFER (depth test, function and mask), VIEWPORT, SCISSOR, POINT (size) and
+  // LINE (width); other bits are accepted and hold nothing here.
   void PushAttrib(GLbitfield mask) override;
   void PopAttrib() override;
   void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
+  void DepthFunc(GLenum func) override;
+  void DepthMask(GLboolean flag) override;
+  void CullFace(GLenum mode) override;
+  void PolygonMode(GLenum face, GLenum mode) override;
+  void Scissor(GLint x, GLint y, GLsizei width, GLsizei height) override;
+  void PointSize(GLfloat size) override;
+  void LineWidth(GLfloat width) override;
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void Clear(GLbitfield mask) override;
   GLenum GetError() override;  // returns and clears the first recorded error
@@ -110,7 +136,8 @@ class Context final : public GlApi {
   const glm::mat4& projection() const { return stacks_[1].back(); }
   const glm::vec3& current_normal() const { return current_normal_; }
   const glm::vec4& current_color() const { return current_color_; }
-  const std::array<GLint, 4>& viewport() const { return viewport_; }
+  const std::array<GLint, 4>& viewport() const { return raster_.viewport; }
+  const RasterState& raster() const { return raster_; }
   const glm::vec4& clear_color() const { return clear_color_; }
   // Depths of the modelview, projection and texture stacks.
   std::array<int, 3> stack_depths() const {
@@ -149,9 +176,8 @@ class Context final : public GlApi {
     glm::vec3 normal;
     glm::vec4 color;
     int matrix_mode_index;
-    std::array<GLint, 4> viewport;
+    RasterState raster;
     glm::vec4 clear_color;
-    bool cull_face, depth_test;
     std::uint64_t other_capabilities;
   };
   void mult_current(const glm::mat4& m);
@@ -162,10 +188,8 @@ class Context final : public GlApi {
   int matrix_mode_index_ = 0;
   glm::vec3 current_normal_{0.0f, 0.0f, 1.0f};         // table 6.5
   glm::vec4 current_color_{1.0f, 1.0f, 1.0f, 1.0f};    // table 6.5
-  std::array<GLint, 4> viewport_{0, 0, 0, 0};
+  RasterState raster_;
   glm::vec4 clear_color_{0.0f, 0.0f, 0.0f, 0.0f};
-  bool cull_face_ = false;
-  bool depth_test_ = false;
   // GL 2.1's other capabilities (blending, fog, textures, ...): accepted and reported by
   // glIsEnabled as GL would, though nothing ffl draws depends on them.
   std::uint64_t other_capabilities_ = 0;

@@ -98,6 +98,13 @@ class DisplayListApi final : public GlApi {
   void PushAttrib(GLbitfield mask) override;
   void PopAttrib() override;
   void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
+  void DepthFunc(GLenum func) override;
+  void DepthMask(GLboolean flag) override;
+  void CullFace(GLenum mode) override;
+  void PolygonMode(GLenum face, GLenum mode) override;
+  void Scissor(GLint x, GLint y, GLsizei width, GLsizei height) override;
+  void PointSize(GLfloat size) override;
+  void LineWidth(GLfloat width) override;
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void Clear(GLbitfield mask) override;
   GLenum GetError() override;  // never compiled

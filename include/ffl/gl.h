@@ -181,20 +181,25 @@ GLboolean fflIsList(GLuint list);
 const GLubyte* fflGetString(GLenum name);
 /* GL_COLOR_CLEAR_VALUE and the other queries above also answer through fflGetFloatv. */
 
-/* Accepted and not modelled: GL 1.x calls that change neither lighting nor the geometry ffl
- * captures (depth, culling and raster state, blending, fog, textures, pixels, selection), so
- * that old programs compile and run. Each does nothing; fflAcceptedCalls() names those that were
- * called (ffl/glut.h prints them when a program ends). fflGenTextures hands out names,
- * fflRenderMode returns 0. */
+/* Rasterisation and per-fragment state, recorded with each primitive and honoured by every
+ * drawing path (ffl/gl_draw.h): the depth test (glEnable(GL_DEPTH_TEST)), function and mask,
+ * culling (GL_CULL_FACE), polygon modes, the viewport, the scissor test (GL_SCISSOR_TEST) and
+ * box, and point and line sizes. Queried with fflGetFloatv/fflGetIntegerv and fflIsEnabled. */
 void fflDepthFunc(GLenum func);
 void fflDepthMask(GLboolean flag);
-void fflDepthRange(GLclampd z_near, GLclampd z_far);
-void fflClearDepth(GLclampd depth);
 void fflCullFace(GLenum mode);
 void fflPolygonMode(GLenum face, GLenum mode);
 void fflScissor(GLint x, GLint y, GLsizei width, GLsizei height);
 void fflPointSize(GLfloat size);
 void fflLineWidth(GLfloat width);
+
+/* Accepted and not modelled: GL 1.x calls that change neither lighting nor the geometry ffl
+ * captures (depth range, stencil, blending, fog, textures, pixels, selection), so that old
+ * programs compile and run. Each does nothing; fflAcceptedCalls() names those that were called
+ * (ffl/glut.h prints them when a program ends). fflGenTextures hands out names, fflRenderMode
+ * returns 0. */
+void fflDepthRange(GLclampd z_near, GLclampd z_far);
+void fflClearDepth(GLclampd depth);
 void fflLineStipple(GLint factor, GLushort pattern);
 void fflPolygonStipple(const GLubyte* mask);
 void fflPolygonOffset(GLfloat factor, GLfloat units);

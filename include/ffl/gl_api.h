@@ -53,6 +53,13 @@ class GlApi {
   virtual void PopAttrib() = 0;
 
   virtual void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) = 0;
+  virtual void DepthFunc(GLenum func) = 0;
+  virtual void DepthMask(GLboolean flag) = 0;
+  virtual void CullFace(GLenum mode) = 0;
+  virtual void PolygonMode(GLenum face, GLenum mode) = 0;
+  virtual void Scissor(GLint x, GLint y, GLsizei width, GLsizei height) = 0;
+  virtual void PointSize(GLfloat size) = 0;
+  virtual void LineWidth(GLfloat width) = 0;
   virtual void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) = 0;
   virtual void Clear(GLbitfield mask) = 0;
 

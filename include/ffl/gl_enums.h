@@ -46,6 +46,22 @@ inline constexpr GLenum RESCALE_NORMAL = 0x803A;
 inline constexpr GLenum COLOR_MATERIAL = 0x0B57;
 inline constexpr GLenum CULL_FACE = 0x0B44;
 inline constexpr GLenum DEPTH_TEST = 0x0B71;
+inline constexpr GLenum SCISSOR_TEST = 0x0C11;
+
+// Rasterisation and per-fragment state (GL 2.1 tables 6.13, 6.14 and 6.17-6.19)
+inline constexpr GLenum NEVER = 0x0200;  // glDepthFunc: NEVER .. ALWAYS are 0x0200 .. 0x0207
+inline constexpr GLenum LESS = 0x0201;
+inline constexpr GLenum ALWAYS = 0x0207;
+inline constexpr GLenum POINT = 0x1B00;
+inline constexpr GLenum LINE = 0x1B01;
+inline constexpr GLenum FILL = 0x1B02;
+inline constexpr GLenum POINT_SIZE = 0x0B11;
+inline constexpr GLenum LINE_WIDTH = 0x0B21;
+inline constexpr GLenum POLYGON_MODE = 0x0B40;
+inline constexpr GLenum CULL_FACE_MODE = 0x0B45;
+inline constexpr GLenum DEPTH_WRITEMASK = 0x0B72;
+inline constexpr GLenum DEPTH_FUNC = 0x0B74;
+inline constexpr GLenum SCISSOR_BOX = 0x0C10;
 
 // glLight parameters
 inline constexpr GLenum AMBIENT = 0x1200;
@@ -140,9 +156,12 @@ inline constexpr GLenum FOUR_BYTES = 0x1409;   // GL_4_BYTES
 
 // glPushAttrib groups (GL 2.1 table 6.x "attribute" column) and their stack
 inline constexpr GLbitfield CURRENT_BIT = 0x0001;
+inline constexpr GLbitfield POINT_BIT = 0x0002;
+inline constexpr GLbitfield LINE_BIT = 0x0004;
 inline constexpr GLbitfield POLYGON_BIT = 0x0008;
 inline constexpr GLbitfield LIGHTING_BIT = 0x0040;
 inline constexpr GLbitfield VIEWPORT_BIT = 0x0800;
+inline constexpr GLbitfield SCISSOR_BIT = 0x00080000;
 inline constexpr GLbitfield TRANSFORM_BIT = 0x1000;
 inline constexpr GLbitfield ENABLE_BIT = 0x2000;
 inline constexpr GLbitfield ALL_ATTRIB_BITS = 0xFFFFFFFF;

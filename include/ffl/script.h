@@ -59,6 +59,9 @@ struct Script {
   // The frames whose vertices are drawn; every state call of every frame is still replayed, so
   // a later frame sees the state (and the display lists) that earlier ones left.
   FrameRange frames;
+  // An apitrace dump (its calls are numbered): a real program's calls, replayed from GL's
+  // initial state. A hand-written script starts with GL_DEPTH_TEST enabled instead.
+  bool from_trace = false;
 };
 
 struct ParseResult {

@@ -306,15 +306,15 @@ const GLubyte* fflGetString(GLenum name) {
   return reinterpret_cast<const GLubyte*>(text);
 }
 
-void fflDepthFunc(GLenum) { accepted("glDepthFunc"); }
-void fflDepthMask(GLboolean) { accepted("glDepthMask"); }
+void fflDepthFunc(GLenum func) { with_gl([&](ffl::DisplayListApi& c) { c.DepthFunc(func); }); }
+void fflDepthMask(GLboolean flag) { with_gl([&](ffl::DisplayListApi& c) { c.DepthMask(flag); }); }
 void fflDepthRange(GLclampd, GLclampd) { accepted("glDepthRange"); }
 void fflClearDepth(GLclampd) { accepted("glClearDepth"); }
-void fflCullFace(GLenum) { accepted("glCullFace"); }
-void fflPolygonMode(GLenum, GLenum) { accepted("glPolygonMode"); }
-void fflScissor(GLint, GLint, GLsizei, GLsizei) { accepted("glScissor"); }
-void fflPointSize(GLfloat) { accepted("glPointSize"); }
-void fflLineWidth(GLfloat) { accepted("glLineWidth"); }
+void fflCullFace(GLenum mode) { with_gl([&](ffl::DisplayListApi& c) { c.CullFace(mode); }); }
+void fflPolygonMode(GLenum face, GLenum mode) { with_gl([&](ffl::DisplayListApi& c) { c.PolygonMode(face, mode); }); }
+void fflScissor(GLint x, GLint y, GLsizei w, GLsizei h) { with_gl([&](ffl::DisplayListApi& c) { c.Scissor(x, y, w, h); }); }
+void fflPointSize(GLfloat size) { with_gl([&](ffl::DisplayListApi& c) { c.PointSize(size); }); }
+void fflLineWidth(GLfloat width) { with_gl([&](ffl::DisplayListApi& c) { c.LineWidth(width); }); }
 void fflLineStipple(GLint, GLushort) { accepted("glLineStipple"); }
 void fflPolygonStipple(const GLubyte*) { accepted("glPolygonStipple"); }
 void fflPolygonOffset(GLfloat, GLfloat) { accepted("glPolygonOffset"); }

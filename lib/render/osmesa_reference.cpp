@@ -39,8 +39,6 @@ void OsmesaContext::begin_frame(const glm::vec4& background) {
   glClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE);
   glClearColor(background.r, background.g, background.b, background.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
 }
 
 std::vector<float> OsmesaContext::clamped_pixels() const {
@@ -133,6 +131,19 @@ void FeedbackRecorder::Viewport(GLint, GLint, GLsizei w, GLsizei h) {
   if (reject_inside_begin_end()) return;
   if (w < 0 || h < 0) glViewport(0, 0, w, h);  // let GL raise its GL_INVALID_VALUE
 }
+// Per-fragment state and sizes do not change what feedback returns; GL keeps them (and raises its
+// errors). A polygon mode would (lines instead of triangles), so GL sees only invalid ones.
+void FeedbackRecorder::DepthFunc(GLenum func) { if (reject_inside_begin_end()) return; glDepthFunc(func); }
+void FeedbackRecorder::DepthMask(GLboolean flag) { if (reject_inside_begin_end()) return; glDepthMask(flag); }
+void FeedbackRecorder::CullFace(GLenum mode) { if (reject_inside_begin_end()) return; glCullFace(mode); }
+void FeedbackRecorder::PolygonMode(GLenum face, GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  const bool valid_face = face == GL_FRONT || face == GL_BACK || face == GL_FRONT_AND_BACK;
+  if (!valid_face || (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)) glPolygonMode(face, mode);
+}
+void FeedbackRecorder::Scissor(GLint x, GLint y, GLsizei w, GLsizei h) { if (reject_inside_begin_end()) return; glScissor(x, y, w, h); }
+void FeedbackRecorder::PointSize(GLfloat size) { if (reject_inside_begin_end()) return; glPointSize(size); }
+void FeedbackRecorder::LineWidth(GLfloat width) { if (reject_inside_begin_end()) return; glLineWidth(width); }
 void FeedbackRecorder::ClearColor(GLfloat, GLfloat, GLfloat, GLfloat) { reject_inside_begin_end(); }
 void FeedbackRecorder::Clear(GLbitfield mask) { if (reject_inside_begin_end()) return; if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) glClear(mask); }
 
@@ -260,6 +271,32 @@ void FixedFunctionDrawer::End() {
 
 void FixedFunctionDrawer::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   if (in_begin_) glVertex4f(x, y, z, w);
+}
+
+void FixedFunctionDrawer::Enable(GLenum cap) {
+  if (cap == GL_CULL_FACE || cap == GL_SCISSOR_TEST) {
+    if (!reject_inside_begin_end()) glEnable(cap);
+    return;
+  }
+  FeedbackRecorder::Enable(cap);
+}
+
+void FixedFunctionDrawer::Disable(GLenum cap) {
+  if (cap == GL_CULL_FACE || cap == GL_SCISSOR_TEST) {
+    if (!reject_inside_begin_end()) glDisable(cap);
+    return;
+  }
+  FeedbackRecorder::Disable(cap);
+}
+
+void FixedFunctionDrawer::PolygonMode(GLenum face, GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  glPolygonMode(face, mode);
+}
+
+void FixedFunctionDrawer::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  if (reject_inside_begin_end()) return;
+  glViewport(x, y, width, height);
 }
 
 void FixedFunctionDrawer::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {

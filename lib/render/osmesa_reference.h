@@ -35,7 +35,8 @@ class OsmesaContext {
   const std::vector<float>& pixels() const { return buffer_; }
 
   // For drawing a picture with GL's fixed-function stages: the whole buffer as viewport,
-  // colour cleared to `background` and depth to 1, depth test GL_LESS, fragment colours clamped.
+  // colour cleared to `background` and depth to 1, fragment colours clamped. The depth test
+  // stays as GL starts it (off): the drawing sets its own.
   void begin_frame(const glm::vec4& background = glm::vec4(0.0f));
   // After glFinish, the buffer clamped to [0, 1] as a fixed-point framebuffer stores it.
   std::vector<float> clamped_pixels() const;
@@ -103,6 +104,13 @@ class FeedbackRecorder : public GlApi {
   void PushAttrib(GLbitfield mask) override;
   void PopAttrib() override;
   void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
+  void DepthFunc(GLenum func) override;
+  void DepthMask(GLboolean flag) override;
+  void CullFace(GLenum mode) override;
+  void PolygonMode(GLenum face, GLenum mode) override;
+  void Scissor(GLint x, GLint y, GLsizei width, GLsizei height) override;
+  void PointSize(GLfloat size) override;
+  void LineWidth(GLfloat width) override;
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void Clear(GLbitfield mask) override;
   GLenum GetError() override;
@@ -122,10 +130,17 @@ class FeedbackRecorder : public GlApi {
 };
 
 // The same calls drawn for real by Mesa's fixed-function pipeline into the current context's
-// framebuffer: the reference image. Viewport and clears stay the renderer's (see render.h).
+// framebuffer: the reference image, with the program's viewport, culling, polygon modes, depth
+// and scissor state, as the program set them.
 class FixedFunctionDrawer final : public FeedbackRecorder {
  public:
   FixedFunctionDrawer(int width, int height);
+  // Culling, the scissor test, polygon modes and the viewport reach GL here: they change the
+  // picture (feedback keeps them off).
+  void Enable(GLenum cap) override;
+  void Disable(GLenum cap) override;
+  void PolygonMode(GLenum face, GLenum mode) override;
+  void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
   void Begin(GLenum mode) override;
   void End() override;
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;

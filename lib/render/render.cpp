@@ -85,6 +85,12 @@ struct GlFunctions {
   void (*Enable)(GLenum);
   void (*Disable)(GLenum);
   void (*DepthFunc)(GLenum);
+  void (*DepthMask)(GLboolean);
+  void (*CullFace)(GLenum);
+  void (*PolygonMode)(GLenum, GLenum);
+  void (*Scissor)(GLint, GLint, GLsizei, GLsizei);
+  void (*PointSize)(GLfloat);
+  void (*LineWidth)(GLfloat);
   void (*FrontFace)(GLenum);
   void (*ShadeModel)(GLenum);  // compatibility contexts only
   void (*Viewport)(GLint, GLint, GLsizei, GLsizei);
@@ -118,7 +124,8 @@ struct GlFunctions {
     FFL_GL(TransformFeedbackVaryings); FFL_GL(BeginTransformFeedback); FFL_GL(EndTransformFeedback);
     FFL_GL(BindBufferBase); FFL_GL(BindBufferRange); FFL_GL(GetBufferSubData); FFL_GL(DisableVertexAttribArray);
     FFL_GL(ShadeModel);
-    FFL_GL(DepthFunc); FFL_GL(FrontFace); FFL_GL(Viewport); FFL_GL(ClearColor); FFL_GL(Clear); FFL_GL(DrawArrays);
+    FFL_GL(DepthFunc); FFL_GL(DepthMask); FFL_GL(CullFace); FFL_GL(PolygonMode); FFL_GL(Scissor); FFL_GL(PointSize);
+    FFL_GL(LineWidth); FFL_GL(FrontFace); FFL_GL(Viewport); FFL_GL(ClearColor); FFL_GL(Clear); FFL_GL(DrawArrays);
     FFL_GL(DrawElements); FFL_GL(ReadPixels); FFL_GL(Finish); FFL_GL(GetError); FFL_GL(GetString);
 #undef FFL_GL
     return missing;
@@ -219,6 +226,27 @@ std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count) {
   return idx;
 }
 
+// The polygons of a quad or polygon primitive, each as its vertices in order (offsets from the
+// primitive's first) and its provoking vertex: what GL's GL_LINE and GL_POINT polygon modes
+// outline. Triangles are left to the core profile's own polygon modes.
+struct PolygonOutline {
+  std::vector<GLuint> corners;
+  GLuint provoking;
+};
+std::vector<PolygonOutline> polygons_of(GLenum mode, GLuint count) {
+  std::vector<PolygonOutline> out;
+  if (mode == GL_QUADS) {
+    for (GLuint q = 0; q + 4 <= count; q += 4) out.push_back({{q, q + 1, q + 2, q + 3}, q + 3});
+  } else if (mode == GL_QUAD_STRIP) {
+    for (GLuint q = 0; q + 4 <= count; q += 2) out.push_back({{q, q + 1, q + 3, q + 2}, q + 3});
+  } else if (mode == GL_POLYGON && count >= 3) {
+    PolygonOutline p{{}, 0};
+    for (GLuint k = 0; k < count; ++k) p.corners.push_back(k);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 bool has_secondary(const GlslProgram& p) { return p.vertex.find("ffl_v_front_secondary") != std::string::npos; }
 
 // Compiles and links `generated` with the attribute locations GlslAttributes names, and with
@@ -260,6 +288,32 @@ GLuint build_program(GlFunctions& gl, const GlslProgram& generated, bool feedbac
   return program;
 }
 
+// True when the raster state culls front (or, with `back`, back) faces.
+bool culls(const RasterState& r, bool back) {
+  return r.cull_face && (r.cull_face_mode == GL_FRONT_AND_BACK || r.cull_face_mode == (back ? GL_BACK : GL_FRONT));
+}
+
+// The per-fragment tests, viewport and sizes of a primitive, on any GL (the function table, or
+// OSMesa's own through GlFunctions::of_current). Culling stays the caller's: its passes decide.
+// A viewport never set (width 0) is the whole frame. Line widths the context refuses (wide
+// lines in a core profile) leave GL's width and its error is dropped.
+template <class Gl>
+void apply_raster(const Gl& gl, const RasterState& r, int width, int height) {
+  auto set = [&](GLenum cap, bool on) { on ? gl.Enable(cap) : gl.Disable(cap); };
+  set(GL_DEPTH_TEST, r.depth_test);
+  gl.DepthFunc(r.depth_func);
+  gl.DepthMask(r.depth_mask ? GL_TRUE : GL_FALSE);
+  set(GL_SCISSOR_TEST, r.scissor_test);
+  gl.Scissor(r.scissor[0], r.scissor[1], r.scissor[2], r.scissor[3]);
+  if (r.viewport[2] > 0 || r.viewport[3] > 0) gl.Viewport(r.viewport[0], r.viewport[1], r.viewport[2], r.viewport[3]);
+  else gl.Viewport(0, 0, width, height);
+  set(GL_CULL_FACE, r.cull_face);
+  gl.CullFace(r.cull_face_mode);
+  gl.PointSize(r.point_size);
+  gl.LineWidth(r.line_width);
+  (void)gl.GetError();
+}
+
 class GlslDrawer {
  public:
   // With `outputs`, nothing is rasterised: every vertex's front and back colours are captured
@@ -297,22 +351,37 @@ class GlslDrawer {
     gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
 
     std::string error;
-    bool warned_mid_primitive = false, warned_flat = false;
+    bool warned_mid_primitive = false, warned_flat = false, warned_outline = false;
     for (const CapturedPrimitive& prim : capture.primitives) {
       if (prim.count == 0) continue;
       const CapturedVertex& first = capture.vertices[prim.first];
       const LightingState& state = capture.states[first.state];
       const std::vector<Run> runs = runs_of(capture, prim);
       const bool flat_unmodelled = state.shade_model == gl::FLAT && o_.dialect == GlslDialect::Glsl120;
-      if (o_.mode == LightingMode::PerVertex && !o_.points_at_centre && (outputs_ || runs.size() > 1 || flat_unmodelled)) {
+      // A core profile has no quads: a quad or polygon in GL_LINE or GL_POINT mode is outlined
+      // from its lit vertices (its triangles would show their diagonals).
+      const bool outlined = o_.context == GlslContext::EglCore && !outputs_ && !polygons_of(prim.mode, prim.count).empty() &&
+                            (prim.raster.polygon_mode[0] != GL_FILL || prim.raster.polygon_mode[1] != GL_FILL);
+      if (outlined && o_.mode == LightingMode::PerFragment && !warned_outline) {
+        notes.push_back("per fragment in a core profile, quads and polygons in GL_LINE or GL_POINT mode are drawn as their triangles' edges");
+        warned_outline = true;
+      }
+      if (o_.mode == LightingMode::PerVertex && !o_.points_at_centre &&
+          (outputs_ || runs.size() > 1 || flat_unmodelled || outlined)) {
         // Each vertex lit by the program of its own state, read back by transform feedback;
         // then, when drawing, the primitive rasterised with those colours.
         std::vector<ShadeRow> lit;
         for (const Run& run : runs)
           if (!light_run(capture, prim, run, lit, error)) break;
         if (!error.empty()) break;
-        if (outputs_) outputs_->insert(outputs_->end(), lit.begin(), lit.end());
-        else draw_lit(capture, prim, lit, attribs, error);
+        if (outputs_) {
+          outputs_->insert(outputs_->end(), lit.begin(), lit.end());
+        } else if (outlined) {
+          draw_lit(capture, prim, lit, attribs, error, /*fill_only=*/true);
+          if (error.empty()) draw_outline(capture, prim, lit, attribs, error);
+        } else {
+          draw_lit(capture, prim, lit, attribs, error);
+        }
         if (!error.empty()) break;
         gl_.BindVertexArray(vao);
         continue;
@@ -337,12 +406,12 @@ class GlslDrawer {
       gl_.FrontFace(state.front_face);
       const std::vector<GLuint> tris = o_.context == GlslContext::EglCore ? triangles_for(prim.mode, prim.first, prim.count)
                                                                           : std::vector<GLuint>{};
-      if (!tris.empty()) {
+      if (!tris.empty())
         gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(GLuint)), tris.data(), GL_STREAM_DRAW);
-        gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
-      } else {
-        gl_.DrawArrays(o_.points_at_centre ? GL_POINTS : prim.mode, static_cast<GLint>(prim.first), static_cast<GLsizei>(prim.count));
-      }
+      rasterise(prim, [&] {
+        if (!tris.empty()) gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
+        else gl_.DrawArrays(o_.points_at_centre ? GL_POINTS : prim.mode, static_cast<GLint>(prim.first), static_cast<GLsizei>(prim.count));
+      });
       if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR && error.empty()) {
         char text[64];
         std::snprintf(text, sizeof text, "GL error 0x%04x drawing a primitive of mode %u", e, prim.mode);
@@ -359,6 +428,39 @@ class GlslDrawer {
   int programs() const { return static_cast<int>(programs_.size() + feedback_programs_.size()); }
 
  private:
+  // Draws (with `draw`) under the primitive's raster state. Polygons whose two faces differ in
+  // polygon mode are drawn twice, once per face, each with the other culled.
+  // With `fill_only`, faces in GL_LINE or GL_POINT mode are left out (draw_outline draws them).
+  template <class Draw>
+  void rasterise(const CapturedPrimitive& prim, Draw draw, bool fill_only = false) {
+    apply_raster(gl_, prim.raster, o_.width, o_.height);
+    const RasterState& r = prim.raster;
+    const bool polygon = prim.mode >= GL_TRIANGLES;
+    if (fill_only) {
+      for (int face = 0; face < 2; ++face) {
+        if (culls(r, face == 1) || r.polygon_mode[face] != GL_FILL) continue;
+        gl_.Enable(GL_CULL_FACE);
+        gl_.CullFace(face == 0 ? GL_BACK : GL_FRONT);
+        draw();
+      }
+      return;
+    }
+    if (!polygon || r.polygon_mode[0] == r.polygon_mode[1]) {
+      if (polygon) gl_.PolygonMode(GL_FRONT_AND_BACK, r.polygon_mode[0]);
+      draw();
+      gl_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+      return;
+    }
+    for (int face = 0; face < 2; ++face) {
+      if (culls(r, face == 1)) continue;
+      gl_.Enable(GL_CULL_FACE);
+      gl_.CullFace(face == 0 ? GL_BACK : GL_FRONT);
+      gl_.PolygonMode(GL_FRONT_AND_BACK, r.polygon_mode[face]);
+      draw();
+    }
+    gl_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+
   // Consecutive vertices of a primitive that one program and its uniforms light alike.
   struct Run {
     std::uint32_t first, count;  // within the capture's vertices
@@ -447,7 +549,7 @@ class GlslDrawer {
   // 3.30; in GLSL 1.20, GL's own colour varyings under glShadeModel, selected per face by
   // GL_VERTEX_PROGRAM_TWO_SIDE (a compatibility context).
   void draw_lit(const Capture& capture, const CapturedPrimitive& prim, const std::vector<ShadeRow>& lit,
-                const std::vector<float>& attribs, std::string& error) {
+                const std::vector<float>& attribs, std::string& error, bool fill_only = false) {
     const LightingState& state = capture.states[capture.vertices[prim.first].state];
     const bool legacy = o_.dialect == GlslDialect::Glsl120, flat = state.shade_model == gl::FLAT;
     const GLuint program = pass_through(legacy, flat && !legacy, error);
@@ -488,17 +590,89 @@ class GlslDrawer {
       gl_.GenBuffers(1, &ibo);
       gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
       gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(GLuint)), tris.data(), GL_STREAM_DRAW);
-      gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
-      gl_.DeleteBuffers(1, &ibo);
-    } else {
-      gl_.DrawArrays(prim.mode, 0, static_cast<GLsizei>(prim.count));
     }
+    rasterise(prim, [&] {
+      if (!tris.empty()) gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
+      else gl_.DrawArrays(prim.mode, 0, static_cast<GLsizei>(prim.count));
+    }, fill_only);
+    if (!tris.empty()) gl_.DeleteBuffers(1, &ibo);
     if (legacy) {
       gl_.ShadeModel(GL_SMOOTH);
       gl_.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
     }
     gl_.DeleteBuffers(1, &vbo);
     gl_.DeleteVertexArrays(1, &vao);
+  }
+
+  // The faces of a quad or polygon primitive that are in GL_LINE or GL_POINT mode, drawn as GL
+  // draws them: each polygon's edges as lines, or its corners as points, in its face's colours
+  // (the provoking vertex's for GL_FLAT). A polygon's face is the sign of its area in window
+  // space (GL 2.1 section 3.5.1) under the primitive's first vertex's transform.
+  void draw_outline(const Capture& capture, const CapturedPrimitive& prim, const std::vector<ShadeRow>& lit,
+                    const std::vector<float>& attribs, std::string& error) {
+    const LightingState& state = capture.states[capture.vertices[prim.first].state];
+    const bool flat = state.shade_model == gl::FLAT;
+    const glm::mat4 mvp = prim.projection * capture.vertices[prim.first].modelview;
+    std::vector<float> lines, points;
+    for (const PolygonOutline& polygon : polygons_of(prim.mode, prim.count)) {
+      double area = 0;
+      std::vector<glm::vec2> window;
+      for (GLuint k : polygon.corners) {
+        const glm::vec4 clip = mvp * capture.vertices[prim.first + k].position;
+        window.push_back(glm::vec2(clip) / clip.w);
+      }
+      for (std::size_t k = 0; k < window.size(); ++k) {
+        const glm::vec2 a = window[k], b = window[(k + 1) % window.size()];
+        area += static_cast<double>(a.x) * b.y - static_cast<double>(b.x) * a.y;
+      }
+      const bool front = (area > 0) == (state.front_face == gl::CCW);
+      const int face = front ? 0 : 1;
+      const GLenum mode = prim.raster.polygon_mode[face];
+      if (mode == GL_FILL || culls(prim.raster, !front)) continue;
+      auto put = [&](std::vector<float>& out, GLuint k) {
+        const float* p = &attribs[(prim.first + k) * 11];
+        const ShadeRow& c = lit[flat ? polygon.provoking : k];
+        const glm::dvec4 colour = front ? c.front : c.back;
+        const glm::dvec3 secondary = front ? c.front_secondary : c.back_secondary;
+        // Lines and points are always front facing: the face's colours go in the front slots.
+        out.insert(out.end(), {p[0], p[1], p[2], p[3], float(colour.r), float(colour.g), float(colour.b), float(colour.a),
+                               float(colour.r), float(colour.g), float(colour.b), float(colour.a), float(secondary.r),
+                               float(secondary.g), float(secondary.b), float(secondary.r), float(secondary.g), float(secondary.b)});
+      };
+      for (std::size_t k = 0; k < polygon.corners.size(); ++k) {
+        if (mode == GL_POINT) {
+          put(points, polygon.corners[k]);
+        } else {
+          put(lines, polygon.corners[k]);
+          put(lines, polygon.corners[(k + 1) % polygon.corners.size()]);
+        }
+      }
+    }
+    const GLuint program = pass_through(false, false, error);
+    if (!error.empty()) return;
+    gl_.UseProgram(program);
+    gl_.UniformMatrix4fv(gl_.GetUniformLocation(program, "ffl_modelview_projection"), 1, GL_FALSE, &mvp[0][0]);
+    apply_raster(gl_, prim.raster, o_.width, o_.height);
+    gl_.Disable(GL_CULL_FACE);
+    for (const auto& [data, mode] : {std::pair{&lines, GLenum(GL_LINES)}, std::pair{&points, GLenum(GL_POINTS)}}) {
+      if (data->empty()) continue;
+      GLuint vao = 0, vbo = 0;
+      gl_.GenVertexArrays(1, &vao);
+      gl_.BindVertexArray(vao);
+      gl_.GenBuffers(1, &vbo);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, vbo);
+      gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data->size() * sizeof(float)), data->data(), GL_STREAM_DRAW);
+      const GLsizei stride = 18 * sizeof(float);
+      const std::pair<int, int> layout[] = {{0, 4}, {4, 4}, {8, 4}, {12, 3}, {15, 3}};  // offset, size
+      for (GLuint a = 0; a < 5; ++a) {
+        gl_.VertexAttribPointer(a, layout[a].second, GL_FLOAT, GL_FALSE, stride,
+                                reinterpret_cast<void*>(static_cast<std::uintptr_t>(layout[a].first * sizeof(float))));
+        gl_.EnableVertexAttribArray(a);
+      }
+      gl_.DrawArrays(mode, 0, static_cast<GLsizei>(data->size() / 18));
+      gl_.DeleteBuffers(1, &vbo);
+      gl_.DeleteVertexArrays(1, &vao);
+    }
   }
 
   // The pass-through programs of draw_lit, built once each.
@@ -550,8 +724,6 @@ void prepare_framebuffer(const GlFunctions& gl, int width, int height, const glm
   gl.Viewport(0, 0, width, height);
   gl.ClearColor(background.r, background.g, background.b, background.a);
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(GL_LESS);
 }
 
 std::string renderer_of(const GlFunctions& gl) {
@@ -659,7 +831,19 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
     lit.push_back(light_vertex(capture.states[v.state], VertexInput<float>{v.position, v.normal, v.color, v.modelview}));
   context.begin_frame(capture.background.value_or(glm::vec4(0.0f)));
   glEnable(GL_COLOR_SUM);  // lit colours are given; GL only sums primary and secondary
-  glEnable(GL_CULL_FACE);
+  // OSMesa's own entry points, under the names apply_raster calls.
+  struct {
+    decltype(&glEnable) Enable = glEnable;
+    decltype(&glDisable) Disable = glDisable;
+    decltype(&glDepthFunc) DepthFunc = glDepthFunc;
+    decltype(&glDepthMask) DepthMask = glDepthMask;
+    decltype(&glScissor) Scissor = glScissor;
+    decltype(&glViewport) Viewport = glViewport;
+    decltype(&glCullFace) CullFace = glCullFace;
+    decltype(&glPointSize) PointSize = glPointSize;
+    decltype(&glLineWidth) LineWidth = glLineWidth;
+    decltype(&glGetError) GetError = glGetError;
+  } const osmesa;
   for (const CapturedPrimitive& prim : capture.primitives) {
     if (prim.count == 0) continue;
     const CapturedVertex& first = capture.vertices[prim.first];
@@ -669,12 +853,17 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
     glLoadMatrixf(glm::value_ptr(first.modelview));
     glFrontFace(capture.states[first.state].front_face);
     glShadeModel(capture.states[first.state].shade_model);  // GL picks the provoking vertex's colours
-    // Front faces get the front colours, back faces the back colours: one pass each.
+    apply_raster(osmesa, prim.raster, width, height);
+    // Front faces get the front colours, back faces the back colours: one pass each, each with
+    // its face's polygon mode, and none for a face the program culls.
+    const bool polygon = prim.mode >= GL_TRIANGLES;
     for (bool back : {false, true}) {
-      glCullFace(back ? GL_FRONT : GL_BACK);
-      if (prim.mode <= GL_LINE_STRIP) {  // points and lines have no face: front colours, once
-        if (back) break;
-        glDisable(GL_CULL_FACE);
+      if (!polygon && back) break;  // points and lines have no face: front colours, once
+      if (polygon) {
+        if (culls(prim.raster, back)) continue;
+        glEnable(GL_CULL_FACE);
+        glCullFace(back ? GL_FRONT : GL_BACK);
+        glPolygonMode(GL_FRONT_AND_BACK, prim.raster.polygon_mode[back ? 1 : 0]);
       }
       glBegin(prim.mode);
       for (std::uint32_t k = 0; k < prim.count; ++k) {
@@ -686,8 +875,8 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
         glVertex4fv(glm::value_ptr(capture.vertices[prim.first + k].position));
       }
       glEnd();
-      glEnable(GL_CULL_FACE);
     }
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
   out.image = {width, height, context.clamped_pixels()};
   return out;

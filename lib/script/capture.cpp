@@ -4,7 +4,7 @@
 namespace ffl {
 
 void CaptureListener::on_begin(const Context& ctx, GLenum mode) {
-  out_.primitives.push_back({mode, static_cast<std::uint32_t>(out_.vertices.size()), 0, ctx.projection()});
+  out_.primitives.push_back({mode, static_cast<std::uint32_t>(out_.vertices.size()), 0, ctx.projection(), ctx.raster()});
 }
 
 void CaptureListener::on_vertex(const Context& ctx, const glm::vec4& object_position) {

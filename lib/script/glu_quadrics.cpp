@@ -30,9 +30,9 @@ struct Circle {
   std::vector<float> sin, cos;
   Circle(int count, double start, double sweep, bool closed) : sin(count + 1), cos(count + 1) {
     for (int i = 0; i <= count; ++i) {
-      const double a = start + sweep * i / count;
-      sin[i] = static_cast<float>(std::sin(a));
-      cos[i] = static_cast<float>(std::cos(a));
+      const auto a = static_cast<float>(start + sweep * i / count);  // the angle in float, then sinf and cosf
+      sin[i] = std::sin(a);
+      cos[i] = std::cos(a);
     }
     if (closed) {  // the seam: the last entry is the first, exactly
       sin[count] = sin[0];

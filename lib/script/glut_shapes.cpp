@@ -40,10 +40,12 @@ void primitive(GlApi& api, GLenum mode, const std::vector<Point>& points) {
 struct Circle {
   std::vector<float> sin, cos;
   Circle(int n, bool half, bool clockwise) : sin(n + 1), cos(n + 1) {
-    const double step = (half ? kPi : 2 * kPi) / n * (clockwise ? -1 : 1);
+    // The step and each angle in float, their sine and cosine in double: freeglut's rounding.
+    const float step = (half ? 1.0f : 2.0f) * static_cast<float>(kPi) / static_cast<float>(clockwise ? -n : n);
     for (int i = 0; i <= n; ++i) {
-      sin[i] = static_cast<float>(std::sin(step * i));
-      cos[i] = static_cast<float>(std::cos(step * i));
+      const float a = step * static_cast<float>(i);
+      sin[i] = static_cast<float>(std::sin(static_cast<double>(a)));
+      cos[i] = static_cast<float>(std::cos(static_cast<double>(a)));
     }
     if (!half) {
       sin[n] = sin[0];
@@ -124,10 +126,13 @@ std::vector<Face> tetrahedron_faces() {
 }
 
 // The sponge's tetrahedra, each as (offset, scale): four half-size sponges, one at each vertex.
-void sponge(int levels, glm::vec3 offset, float scale, const std::vector<glm::vec3>& vertices,
-            std::vector<std::pair<glm::vec3, float>>& out) {
+// Each offset is its parent's (double) plus a float step, and the corners are placed in float,
+// as freeglut does.
+void sponge(int levels, glm::dvec3 offset, float scale, const std::vector<glm::vec3>& vertices,
+            std::vector<std::pair<glm::dvec3, float>>& out) {
   if (levels == 0) return out.push_back({offset, scale});
-  for (const glm::vec3& v : vertices) sponge(levels - 1, offset + 0.5f * scale * v, 0.5f * scale, vertices, out);
+  const float half = 0.5f * scale;
+  for (const glm::vec3& v : vertices) sponge(levels - 1, offset + glm::dvec3(half * v), half, vertices, out);
 }
 
 // The teaset: each model's patches, how they are copied, and where it sits (freeglut's values).
@@ -267,7 +272,9 @@ void glut_sphere(GlApi& api, bool wire, double radius, int slices, int stacks) {
       rings.emplace_back(slices + 1, Point{glm::vec3(0, 0, z * r), glm::vec3(0, 0, z)});
     } else {
       const float s = down.sin[j], c = down.cos[j];
-      rings.push_back(ring(around, s * r, c * r, s, c));
+      std::vector<Point> points = ring(around, 1.0f, c, s, c);  // the unit sphere's ring, then scaled
+      for (Point& p : points) p.position = p.normal * r;
+      rings.push_back(std::move(points));
     }
   }
   if (!wire) {
@@ -284,9 +291,11 @@ void glut_cone(GlApi& api, bool wire, double base, double height, int slices, in
   const double slant = std::hypot(base, height);
   const auto xy = static_cast<float>(slant > 0 ? height / slant : 0), nz = static_cast<float>(slant > 0 ? base / slant : 0);
   std::vector<std::vector<Point>> rings;  // from the base (j = 0) to the apex (j = stacks)
-  for (int j = 0; j <= stacks; ++j)
-    rings.push_back(ring(around, static_cast<float>(base * (1.0 - static_cast<double>(j) / stacks)),
-                         static_cast<float>(height * j / stacks), xy, nz));
+  // Radius and height stepped in float from ring to ring, as freeglut steps them.
+  const float z_step = static_cast<float>(height) / static_cast<float>(stacks);
+  const float r_step = static_cast<float>(base) / static_cast<float>(stacks);
+  float z = 0.0f, r = static_cast<float>(base);
+  for (int j = 0; j <= stacks; ++j, z += z_step, r -= r_step) rings.push_back(ring(around, r, z, xy, nz));
   if (!wire) {
     std::vector<Point> bottom = ring(around, static_cast<float>(base), 0, 0, -1);
     for (Point& p : bottom) p.normal = glm::vec3(0, 0, -1);
@@ -394,22 +403,28 @@ void glut_dodecahedron(GlApi& api, bool wire) {
 }
 
 void glut_icosahedron(GlApi& api, bool wire) {
-  // Two poles on the x axis and two pentagons of latitude +-atan(1/2).
-  const auto c = static_cast<float>(1 / std::sqrt(5.0)), s = static_cast<float>(2 / std::sqrt(5.0));
-  std::vector<glm::vec3> v = {{1, 0, 0}};
-  for (int k = 0; k < 5; ++k)
-    v.push_back({c, s * static_cast<float>(std::cos(2 * kPi * k / 5)), s * static_cast<float>(std::sin(2 * kPi * k / 5))});
-  for (int k = 0; k < 5; ++k)
-    v.push_back({-c, s * static_cast<float>(std::cos(2 * kPi * (k + 0.5) / 5)), s * static_cast<float>(std::sin(2 * kPi * (k + 0.5) / 5))});
-  v.push_back({-1, 0, 0});
+  // Two poles on the x axis and two pentagons of latitude +-atan(1/2), in double.
+  const double c = 1 / std::sqrt(5.0), s = 2 / std::sqrt(5.0);
+  std::vector<glm::dvec3> exact = {{1, 0, 0}};
+  for (int k = 0; k < 5; ++k) exact.push_back({c, s * std::cos(2 * kPi * k / 5), s * std::sin(2 * kPi * k / 5)});
+  for (int k = 0; k < 5; ++k) exact.push_back({-c, s * std::cos(2 * kPi * (k + 0.5) / 5), s * std::sin(2 * kPi * (k + 0.5) / 5)});
+  exact.push_back({-1, 0, 0});
+  auto snapped = [](glm::dvec3 p) {  // cos(pi / 2) is 6e-17, freeglut's tables hold 0
+    for (int k = 0; k < 3; ++k)
+      if (std::fabs(p[k]) < 1e-12) p[k] = 0;
+    return p;
+  };
+  for (glm::dvec3& p : exact) p = snapped(p);
   const int triangles[20][3] = {{0, 1, 2},  {0, 2, 3},  {0, 3, 4},  {0, 4, 5},  {0, 5, 1},  {1, 6, 2},   {2, 7, 3},
                                 {3, 8, 4},  {4, 9, 5},  {5, 10, 1}, {1, 10, 6}, {2, 6, 7},  {3, 7, 8},   {4, 8, 9},
                                 {5, 9, 10}, {11, 10, 9}, {11, 6, 10}, {11, 7, 6}, {11, 8, 7}, {11, 9, 8}};
-  std::vector<Face> faces;
   // freeglut's normals here are the edges' cross product, not normalised (length 0.96).
-  for (const auto& t : triangles)
-    faces.push_back({{t[0], t[1], t[2]}, glm::cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]])});
-  polyhedron(api, wire, v, faces);
+  std::vector<Face> faces;
+  for (const auto& t : triangles) {
+    const glm::dvec3 &a = exact[t[0]], &b = exact[t[1]], &d = exact[t[2]];
+    faces.push_back({{t[0], t[1], t[2]}, glm::vec3(snapped(glm::cross(b - a, d - a)))});
+  }
+  polyhedron(api, wire, std::vector<glm::vec3>(exact.begin(), exact.end()), faces);
 }
 
 void glut_rhombic_dodecahedron(GlApi& api, bool wire) {
@@ -429,14 +444,14 @@ void glut_sierpinski_sponge(GlApi& api, bool wire, int levels, const double offs
   if (levels < 0 || !offset) return;
   const std::vector<glm::vec3> v = tetrahedron_vertices();
   const std::vector<Face> faces = tetrahedron_faces();
-  std::vector<std::pair<glm::vec3, float>> tetrahedra;
-  sponge(levels, glm::vec3(glm::dvec3(offset[0], offset[1], offset[2])), static_cast<float>(scale), v, tetrahedra);
+  std::vector<std::pair<glm::dvec3, float>> tetrahedra;
+  sponge(levels, glm::dvec3(offset[0], offset[1], offset[2]), static_cast<float>(scale), v, tetrahedra);
   // freeglut draws the whole solid sponge as one GL_TRIANGLES primitive: one mesh of all faces.
   std::vector<glm::vec3> all;
   std::vector<Face> all_faces;
   for (const auto& [at, size] : tetrahedra) {
     const int first = static_cast<int>(all.size());
-    for (const glm::vec3& p : v) all.push_back(at + size * p);
+    for (const glm::vec3& p : v) all.push_back(glm::vec3(at) + size * p);  // the corners in float
     for (Face f : faces) {
       for (int& k : f.corners) k += first;
       all_faces.push_back(f);

@@ -199,6 +199,7 @@ class Parser {
       }
       // apitrace dump: "123 glLightfv(...)": a leading call number.
       if (tok_.kind == Token::Kind::Number && tok_.starts_line && call_follows_on_line()) {
+        result.script.from_trace = true;
         if (!advance()) return fail(result);
         continue;
       }

@@ -445,6 +445,13 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     t["glViewport"] = scalars<4>([](GlApi& api, const A4& v) {
       api.Viewport(as_int(v[0]), as_int(v[1]), as_int(v[2]), as_int(v[3]));
     });
+    t["glDepthFunc"] = scalars<1>([](GlApi& api, const A1& v) { api.DepthFunc(as_enum(v[0])); });
+    t["glDepthMask"] = scalars<1>([](GlApi& api, const A1& v) { api.DepthMask(v[0] != 0); });
+    t["glCullFace"] = scalars<1>([](GlApi& api, const A1& v) { api.CullFace(as_enum(v[0])); });
+    t["glPolygonMode"] = scalars<2>([](GlApi& api, const A2& v) { api.PolygonMode(as_enum(v[0]), as_enum(v[1])); });
+    t["glScissor"] = scalars<4>([](GlApi& api, const A4& v) { api.Scissor(as_int(v[0]), as_int(v[1]), as_int(v[2]), as_int(v[3])); });
+    t["glPointSize"] = scalars<1>([](GlApi& api, const A1& v) { api.PointSize(f32(v[0])); });
+    t["glLineWidth"] = scalars<1>([](GlApi& api, const A1& v) { api.LineWidth(f32(v[0])); });
     t["glClearColor"] = scalars<4>([](GlApi& api, const A4& v) { api.ClearColor(f32(v[0]), f32(v[1]), f32(v[2]), f32(v[3])); });
     t["glClear"] = scalars<1>([](GlApi& api, const A1& v) { api.Clear(as_enum(v[0])); });
 
@@ -535,6 +542,9 @@ std::optional<FrameRange> parse_frame_range(std::string_view text) {
 ReplayResult replay(const Script& script, GlApi& target) {
   ReplayResult result;
   DisplayListApi api(target);
+  // Hand-written scripts have always been drawn depth-tested (GL_LESS); a traced program sets
+  // its own depth state.
+  if (!script.from_trace) api.Enable(gl::DEPTH_TEST);
   api.GetError();  // start from a clean error flag
   int frame = 0;
   api.set_drawing(script.frames.contains(frame));

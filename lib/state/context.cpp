@@ -31,7 +31,7 @@ constexpr GLenum kOtherCapabilities[] = {
     0x0B10 /* POINT_SMOOTH */, 0x0B20 /* LINE_SMOOTH */, 0x0B24 /* LINE_STIPPLE */, 0x0B41 /* POLYGON_SMOOTH */,
     0x0B42 /* POLYGON_STIPPLE */, 0x0B60 /* FOG */, 0x0B90 /* STENCIL_TEST */, 0x0BC0 /* ALPHA_TEST */,
     0x0BD0 /* DITHER */, 0x0BE2 /* BLEND */, 0x0BF1 /* INDEX_LOGIC_OP */, 0x0BF2 /* COLOR_LOGIC_OP */,
-    0x0C11 /* SCISSOR_TEST */, 0x0C60 /* TEXTURE_GEN_S */, 0x0C61 /* TEXTURE_GEN_T */, 0x0C62 /* TEXTURE_GEN_R */,
+    0x0C60 /* TEXTURE_GEN_S */, 0x0C61 /* TEXTURE_GEN_T */, 0x0C62 /* TEXTURE_GEN_R */,
     0x0C63 /* TEXTURE_GEN_Q */, 0x0D80 /* AUTO_NORMAL */, 0x0D90 /* MAP1_COLOR_4 */, 0x0D92 /* MAP1_NORMAL */,
     0x0D93 /* MAP1_TEXTURE_COORD_1 */, 0x0D94 /* MAP1_TEXTURE_COORD_2 */, 0x0D97 /* MAP1_VERTEX_3 */,
     0x0D98 /* MAP1_VERTEX_4 */, 0x0DB0 /* MAP2_COLOR_4 */, 0x0DB2 /* MAP2_NORMAL */, 0x0DB3 /* MAP2_TEXTURE_COORD_1 */,
@@ -107,8 +107,9 @@ bool Context::set_capability(GLenum cap, bool value) {
       // Section 2.14.3: while enabled, the tracked material follows the current colour, starting now.
       if (value) apply_color_material();
       return true;
-    case gl::CULL_FACE: cull_face_ = value; return true;
-    case gl::DEPTH_TEST: depth_test_ = value; return true;
+    case gl::CULL_FACE: raster_.cull_face = value; return true;
+    case gl::DEPTH_TEST: raster_.depth_test = value; return true;
+    case gl::SCISSOR_TEST: raster_.scissor_test = value; return true;
     default: break;
   }
   const int bit = other_capability_bit(cap);
@@ -139,8 +140,9 @@ GLboolean Context::IsEnabled(GLenum cap) {
     case gl::NORMALIZE: return state_.normalize;
     case gl::RESCALE_NORMAL: return state_.rescale_normal;
     case gl::COLOR_MATERIAL: return state_.color_material.enabled;
-    case gl::CULL_FACE: return cull_face_;
-    case gl::DEPTH_TEST: return depth_test_;
+    case gl::CULL_FACE: return raster_.cull_face;
+    case gl::DEPTH_TEST: return raster_.depth_test;
+    case gl::SCISSOR_TEST: return raster_.scissor_test;
     default: break;
   }
   const int bit = other_capability_bit(cap);
@@ -533,8 +535,8 @@ void Context::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
 void Context::PushAttrib(GLbitfield mask) {
   if (reject_inside_begin_end()) return;
   if (static_cast<int>(attrib_stack_.size()) >= limits_.max_attrib_depth) return record_error(gl::STACK_OVERFLOW);
-  attrib_stack_.push_back({mask, state_, current_normal_, current_color_, matrix_mode_index_, viewport_, clear_color_,
-                           cull_face_, depth_test_, other_capabilities_});
+  attrib_stack_.push_back({mask, state_, current_normal_, current_color_, matrix_mode_index_, raster_, clear_color_,
+                           other_capabilities_});
 }
 
 void Context::PopAttrib() {
@@ -564,8 +566,9 @@ void Context::PopAttrib() {
     state_.color_material.enabled = s.color_material.enabled;
     state_.normalize = s.normalize;
     state_.rescale_normal = s.rescale_normal;
-    cull_face_ = f.cull_face;
-    depth_test_ = f.depth_test;
+    raster_.cull_face = f.raster.cull_face;
+    raster_.depth_test = f.raster.depth_test;
+    raster_.scissor_test = f.raster.scissor_test;
     other_capabilities_ = f.other_capabilities;
   }
   if (has(gl::TRANSFORM_BIT)) {
@@ -574,19 +577,76 @@ void Context::PopAttrib() {
     state_.rescale_normal = s.rescale_normal;
   }
   if (has(gl::POLYGON_BIT)) {
-    cull_face_ = f.cull_face;
+    raster_.cull_face = f.raster.cull_face;
+    raster_.cull_face_mode = f.raster.cull_face_mode;
+    raster_.polygon_mode = f.raster.polygon_mode;
     state_.front_face = s.front_face;
   }
   if (has(gl::COLOR_BUFFER_BIT)) clear_color_ = f.clear_color;
-  if (has(gl::DEPTH_BUFFER_BIT)) depth_test_ = f.depth_test;
-  if (has(gl::VIEWPORT_BIT)) viewport_ = f.viewport;
+  if (has(gl::DEPTH_BUFFER_BIT)) {
+    raster_.depth_test = f.raster.depth_test;
+    raster_.depth_func = f.raster.depth_func;
+    raster_.depth_mask = f.raster.depth_mask;
+  }
+  if (has(gl::VIEWPORT_BIT)) raster_.viewport = f.raster.viewport;
+  if (has(gl::SCISSOR_BIT)) {
+    raster_.scissor_test = f.raster.scissor_test;
+    raster_.scissor = f.raster.scissor;
+  }
+  if (has(gl::POINT_BIT)) raster_.point_size = f.raster.point_size;
+  if (has(gl::LINE_BIT)) raster_.line_width = f.raster.line_width;
   ++state_version_;
 }
 
 void Context::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   if (reject_inside_begin_end()) return;
   if (width < 0 || height < 0) return record_error(gl::INVALID_VALUE);
-  viewport_ = {x, y, width, height};
+  raster_.viewport = {x, y, width, height};
+}
+
+// ---------------------------------------------------------------- rasterisation (sections 3.4-3.5, 4.1)
+
+void Context::DepthFunc(GLenum func) {
+  if (reject_inside_begin_end()) return;
+  if (func < gl::NEVER || func > gl::ALWAYS) return record_error(gl::INVALID_ENUM);
+  raster_.depth_func = func;
+}
+
+void Context::DepthMask(GLboolean flag) {
+  if (reject_inside_begin_end()) return;
+  raster_.depth_mask = flag != 0;
+}
+
+void Context::CullFace(GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  if (mode != gl::FRONT && mode != gl::BACK && mode != gl::FRONT_AND_BACK) return record_error(gl::INVALID_ENUM);
+  raster_.cull_face_mode = mode;
+}
+
+void Context::PolygonMode(GLenum face, GLenum mode) {
+  if (reject_inside_begin_end()) return;
+  if ((face != gl::FRONT && face != gl::BACK && face != gl::FRONT_AND_BACK) || (mode != gl::POINT && mode != gl::LINE && mode != gl::FILL))
+    return record_error(gl::INVALID_ENUM);
+  if (face != gl::BACK) raster_.polygon_mode[0] = mode;
+  if (face != gl::FRONT) raster_.polygon_mode[1] = mode;
+}
+
+void Context::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+  if (reject_inside_begin_end()) return;
+  if (width < 0 || height < 0) return record_error(gl::INVALID_VALUE);
+  raster_.scissor = {x, y, width, height};
+}
+
+void Context::PointSize(GLfloat size) {
+  if (reject_inside_begin_end()) return;
+  if (!(size > 0.0f)) return record_error(gl::INVALID_VALUE);
+  raster_.point_size = size;
+}
+
+void Context::LineWidth(GLfloat width) {
+  if (reject_inside_begin_end()) return;
+  if (!(width > 0.0f)) return record_error(gl::INVALID_VALUE);
+  raster_.line_width = width;
 }
 
 void Context::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
@@ -637,8 +697,20 @@ void Context::GetFloatv(GLenum pname, GLfloat* params) {
     case gl::COLOR_MATERIAL_FACE: params[0] = static_cast<float>(state_.color_material.face); break;
     case gl::COLOR_MATERIAL_PARAMETER: params[0] = static_cast<float>(state_.color_material.mode); break;
     case gl::VIEWPORT:
-      for (int i = 0; i < 4; ++i) params[i] = static_cast<float>(viewport_[i]);
+      for (int i = 0; i < 4; ++i) params[i] = static_cast<float>(raster_.viewport[i]);
       break;
+    case gl::SCISSOR_BOX:
+      for (int i = 0; i < 4; ++i) params[i] = static_cast<float>(raster_.scissor[i]);
+      break;
+    case gl::DEPTH_FUNC: params[0] = static_cast<float>(raster_.depth_func); break;
+    case gl::DEPTH_WRITEMASK: params[0] = raster_.depth_mask; break;
+    case gl::CULL_FACE_MODE: params[0] = static_cast<float>(raster_.cull_face_mode); break;
+    case gl::POLYGON_MODE:
+      params[0] = static_cast<float>(raster_.polygon_mode[0]);
+      params[1] = static_cast<float>(raster_.polygon_mode[1]);
+      break;
+    case gl::POINT_SIZE: params[0] = raster_.point_size; break;
+    case gl::LINE_WIDTH: params[0] = raster_.line_width; break;
     case gl::COLOR_CLEAR_VALUE: put(glm::value_ptr(clear_color_), 4); break;
     default: record_error(gl::INVALID_ENUM); break;
   }
@@ -648,8 +720,11 @@ void Context::GetIntegerv(GLenum pname, GLint* params) {
   int n = 1;
   switch (pname) {
     case gl::MODELVIEW_MATRIX: case gl::PROJECTION_MATRIX: case gl::TEXTURE_MATRIX: n = 16; break;
-    case gl::CURRENT_COLOR: case gl::LIGHT_MODEL_AMBIENT: case gl::VIEWPORT: case gl::COLOR_CLEAR_VALUE: n = 4; break;
+    case gl::CURRENT_COLOR: case gl::LIGHT_MODEL_AMBIENT: case gl::VIEWPORT: case gl::COLOR_CLEAR_VALUE: case gl::SCISSOR_BOX:
+      n = 4;
+      break;
     case gl::CURRENT_NORMAL: n = 3; break;
+    case gl::POLYGON_MODE: n = 2; break;
     default: break;
   }
   const bool color = pname == gl::CURRENT_COLOR || pname == gl::LIGHT_MODEL_AMBIENT || pname == gl::COLOR_CLEAR_VALUE;

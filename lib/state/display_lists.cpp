@@ -319,6 +319,15 @@ void DisplayListApi::PopAttrib() { issue([](GlApi& gl) { gl.PopAttrib(); }); }
 void DisplayListApi::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   issue([=](GlApi& gl) { gl.Viewport(x, y, width, height); });
 }
+void DisplayListApi::DepthFunc(GLenum func) { issue([=](GlApi& gl) { gl.DepthFunc(func); }); }
+void DisplayListApi::DepthMask(GLboolean flag) { issue([=](GlApi& gl) { gl.DepthMask(flag); }); }
+void DisplayListApi::CullFace(GLenum mode) { issue([=](GlApi& gl) { gl.CullFace(mode); }); }
+void DisplayListApi::PolygonMode(GLenum face, GLenum mode) { issue([=](GlApi& gl) { gl.PolygonMode(face, mode); }); }
+void DisplayListApi::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+  issue([=](GlApi& gl) { gl.Scissor(x, y, width, height); });
+}
+void DisplayListApi::PointSize(GLfloat size) { issue([=](GlApi& gl) { gl.PointSize(size); }); }
+void DisplayListApi::LineWidth(GLfloat width) { issue([=](GlApi& gl) { gl.LineWidth(width); }); }
 void DisplayListApi::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   issue([=](GlApi& gl) { gl.ClearColor(r, g, b, a); });
 }

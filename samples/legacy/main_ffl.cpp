@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : ".";
   FflContext* context = fflCreateContext(8);
   fflMakeCurrent(context);
+  fflEnable(GL_DEPTH_TEST);  // what the samples' window would have set up
   sample_display();
   int status = 0;
   if (const GLenum e = fflGetError(); e != GL_NO_ERROR) std::fprintf(stderr, "%s: GL error 0x%04x\n", sample_name, e);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   context.begin_frame();  // as render_fixed_function draws its reference
+  glEnable(GL_DEPTH_TEST);  // what the samples' window would have set up
   sample_display();
   const ffl::Image image{kSize, kSize, context.clamped_pixels()};
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) std::fprintf(stderr, "%s: GL error 0x%04x\n", sample_name, e);
