@@ -20,6 +20,7 @@ add_library(ffl
   lib/state/context.cpp
   lib/state/display_lists.cpp
   lib/state/vertex_arrays.cpp
+  lib/state/evaluators.cpp
   lib/key/key.cpp
   lib/glsl/generator.cpp
   lib/glsl/uniforms.cpp
@@ -171,6 +172,7 @@ if(FFL_BUILD_COMPAT_TESTS)
     compat_tests/unit/test_display_lists.cpp
     compat_tests/unit/test_attrib.cpp
     compat_tests/unit/test_vertex_arrays.cpp
+    compat_tests/unit/test_evaluators.cpp
     compat_tests/unit/test_stability.cpp
     compat_tests/glsl/test_glsl_generator.cpp
     compat_tests/glsl/test_glsl_mesa.cpp

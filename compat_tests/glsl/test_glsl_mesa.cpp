@@ -498,3 +498,50 @@ TEST_CASE("rasterisation state: depth, culling, polygon modes, viewport, scissor
     CHECK(d.pixels_over_1_level + d.coverage_mismatch > 20);
   }
 }
+
+TEST_CASE("evaluators: glEvalMesh, glEvalCoord and GL_AUTO_NORMAL draw what Mesa's evaluators draw", "[glsl][mesa][eval]") {
+  const ParseResult parsed = load_script(FFL_SOURCE_DIR "/samples/scripts/evaluators.glc");
+  REQUIRE_FALSE(parsed.error);
+  constexpr int kSize = 128;
+  const RenderResult reference = render_fixed_function(parsed.script, kSize, kSize);
+  REQUIRE_FALSE(reference.error);
+  GlslRenderOptions o120, o330, egl;
+  o330.dialect = egl.dialect = GlslDialect::Glsl330;
+  egl.context = GlslContext::EglCore;
+  const std::pair<const char*, RenderResult> drawn[] = {
+      {"CPU", render_cpu(parsed.script, kSize, kSize)},
+      {"OSMesa GLSL 1.20", render_glsl(parsed.script, [&] { GlslRenderOptions o = o120; o.width = o.height = kSize; return o; }())},
+      {"OSMesa GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = o330; o.width = o.height = kSize; return o; }())},
+      {"EGL core GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = egl; o.width = o.height = kSize; return o; }())}};
+  for (const auto& [name, ours] : drawn) {
+    INFO(name);
+    REQUIRE_FALSE(ours.error);
+    const ImageDiff d = diff_images(reference.image, ours.image);
+    CHECK(d.pixels > 4000);
+    CHECK(d.pixels_over_1_level == 0);
+    CHECK(d.coverage_mismatch == 0);
+    test::report_measurement(std::string("evaluators image vs OSMesa, ") + name + ", max abs", d.max_abs,
+                             std::to_string(d.pixels) + " pixels");
+  }
+  // The analytic normals light the patches: without them the picture changes.
+  Script without = parsed.script;
+  std::erase_if(without.calls, [](const ScriptCall& c) { return c.name == "glEnable" && c.args[0].values[0] == 0x0D80; });
+  const ImageDiff d = diff_images(reference.image, render_cpu(without, kSize, kSize).image);
+  CHECK(d.pixels_over_1_level > 1000);
+
+  // GL_FLAT: GL 2.1's glEvalMesh2 strip is a GL_QUAD_STRIP (one colour per quad); Mesa draws a
+  // GL_TRIANGLE_STRIP (two per quad). --match-mesa draws Mesa's.
+  Script flat = parsed.script;
+  flat.calls.insert(flat.calls.begin(), parse_script("glShadeModel(GL_FLAT);", "flat").script.calls[0]);
+  const RenderResult mesa_flat = render_fixed_function(flat, kSize, kSize);
+  CHECK(diff_images(mesa_flat.image, render_cpu(flat, kSize, kSize).image).pixels_over_1_level > 100);
+  Context matching;
+  matching.set_match_mesa(true);
+  Capture capture;
+  CaptureListener listener(capture);
+  matching.set_vertex_listener(&listener);
+  REQUIRE_FALSE(replay(flat, matching).error);
+  const ImageDiff matched = diff_images(mesa_flat.image, render_capture_cpu(capture, kSize, kSize, "flat").image);
+  CHECK(matched.pixels_over_1_level == 0);
+  CHECK(matched.coverage_mismatch == 0);
+}

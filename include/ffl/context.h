@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "ffl/evaluators.h"
 #include "ffl/gl_api.h"
 #include "ffl/state.h"
 
@@ -98,10 +99,21 @@ class Context final : public GlApi {
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
   void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
   void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) override;
+  void Map2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride,
+             GLint vorder, const GLfloat* points) override;
+  void MapGrid1f(GLint n, GLfloat u1, GLfloat u2) override;
+  void MapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) override;
+  void EvalCoord1f(GLfloat u) override;
+  void EvalCoord2f(GLfloat u, GLfloat v) override;
+  void EvalPoint1(GLint i) override;
+  void EvalPoint2(GLint i, GLint j) override;
+  void EvalMesh1(GLenum mode, GLint i1, GLint i2) override;
+  void EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) override;
   // The groups ffl holds: CURRENT (colour, normal), LIGHTING, ENABLE, TRANSFORM (matrix mode,
   // normalize, rescale), POLYGON (culling, front face, polygon mode), COLOR_BUFFER (clear
   // colour), DEPTH_BUFFER (depth test, function and mask), VIEWPORT, SCISSOR, POINT (size) and
-  // LINE (width); other bits are accepted and hold nothing here.
+  // LINE (width), EVAL (maps, grids, their enables); other bits are accepted and hold nothing here.
   void PushAttrib(GLbitfield mask) override;
   void PopAttrib() override;
   void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
@@ -177,10 +189,13 @@ class Context final : public GlApi {
     glm::vec4 color;
     int matrix_mode_index;
     RasterState raster;
+    Evaluators evaluators;
     glm::vec4 clear_color;
     std::uint64_t other_capabilities;
   };
   void mult_current(const glm::mat4& m);
+  // A vertex from an evaluator: its normal and colour for it alone (section 5.1).
+  void emit_evaluated(const EvaluatedPoint& p);
 
   ContextLimits limits_;
   LightingState state_;
@@ -189,6 +204,7 @@ class Context final : public GlApi {
   glm::vec3 current_normal_{0.0f, 0.0f, 1.0f};         // table 6.5
   glm::vec4 current_color_{1.0f, 1.0f, 1.0f, 1.0f};    // table 6.5
   RasterState raster_;
+  Evaluators evaluators_;
   glm::vec4 clear_color_{0.0f, 0.0f, 0.0f, 0.0f};
   // GL 2.1's other capabilities (blending, fog, textures, ...): accepted and reported by
   // glIsEnabled as GL would, though nothing ffl draws depends on them.

@@ -97,6 +97,17 @@ class DisplayListApi final : public GlApi {
   void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void PushAttrib(GLbitfield mask) override;
   void PopAttrib() override;
+  void Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) override;
+  void Map2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride,
+             GLint vorder, const GLfloat* points) override;
+  void MapGrid1f(GLint n, GLfloat u1, GLfloat u2) override;
+  void MapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) override;
+  void EvalCoord1f(GLfloat u) override;
+  void EvalCoord2f(GLfloat u, GLfloat v) override;
+  void EvalPoint1(GLint i) override;
+  void EvalPoint2(GLint i, GLint j) override;
+  void EvalMesh1(GLenum mode, GLint i1, GLint i2) override;
+  void EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) override;
   void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
   void DepthFunc(GLenum func) override;
   void DepthMask(GLboolean flag) override;

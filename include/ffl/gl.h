@@ -193,6 +193,34 @@ void fflScissor(GLint x, GLint y, GLsizei width, GLsizei height);
 void fflPointSize(GLfloat size);
 void fflLineWidth(GLfloat width);
 
+/* Evaluators (GL 2.1 section 5.1): Bezier maps of vertices (GL_MAPn_VERTEX_3/4), normals
+ * (GL_MAPn_NORMAL, or GL_AUTO_NORMAL's analytic normals) and colours (GL_MAPn_COLOR_4), their
+ * grids, and glEvalCoord/glEvalPoint/glEvalMesh drawing them as vertices ffl lights. The
+ * texture-coordinate and index maps are accepted and not evaluated. Double forms are converted
+ * to float; a stride counts values. */
+void fflMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points);
+void fflMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble* points);
+void fflMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride,
+              GLint vorder, const GLfloat* points);
+void fflMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1, GLdouble v2,
+              GLint vstride, GLint vorder, const GLdouble* points);
+void fflMapGrid1f(GLint n, GLfloat u1, GLfloat u2);
+void fflMapGrid1d(GLint n, GLdouble u1, GLdouble u2);
+void fflMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2);
+void fflMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2);
+void fflEvalCoord1f(GLfloat u);
+void fflEvalCoord1d(GLdouble u);
+void fflEvalCoord1fv(const GLfloat* u);
+void fflEvalCoord1dv(const GLdouble* u);
+void fflEvalCoord2f(GLfloat u, GLfloat v);
+void fflEvalCoord2d(GLdouble u, GLdouble v);
+void fflEvalCoord2fv(const GLfloat* uv);
+void fflEvalCoord2dv(const GLdouble* uv);
+void fflEvalPoint1(GLint i);
+void fflEvalPoint2(GLint i, GLint j);
+void fflEvalMesh1(GLenum mode, GLint i1, GLint i2);
+void fflEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+
 /* Accepted and not modelled: GL 1.x calls that change neither lighting nor the geometry ffl
  * captures (depth range, stencil, blending, fog, textures, pixels, selection), so that old
  * programs compile and run. Each does nothing; fflAcceptedCalls() names those that were called

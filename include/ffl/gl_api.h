@@ -49,6 +49,19 @@ class GlApi {
   virtual void Normal3f(GLfloat x, GLfloat y, GLfloat z) = 0;
   virtual void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) = 0;
 
+  // Evaluators (GL 2.1 section 5.1); stride counts floats.
+  virtual void Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) = 0;
+  virtual void Map2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
+                     GLint vstride, GLint vorder, const GLfloat* points) = 0;
+  virtual void MapGrid1f(GLint n, GLfloat u1, GLfloat u2) = 0;
+  virtual void MapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) = 0;
+  virtual void EvalCoord1f(GLfloat u) = 0;
+  virtual void EvalCoord2f(GLfloat u, GLfloat v) = 0;
+  virtual void EvalPoint1(GLint i) = 0;
+  virtual void EvalPoint2(GLint i, GLint j) = 0;
+  virtual void EvalMesh1(GLenum mode, GLint i1, GLint i2) = 0;
+  virtual void EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) = 0;
+
   virtual void PushAttrib(GLbitfield mask) = 0;
   virtual void PopAttrib() = 0;
 

@@ -15,6 +15,7 @@
 #include "ffl/context.h"
 #include "ffl/cpu.h"
 #include "ffl/display_lists.h"
+#include "ffl/evaluators.h"
 #include "ffl/glu.h"
 #include "ffl/version.h"
 
@@ -76,6 +77,24 @@ void glut_sponge(int levels, const GLdouble* offset, GLdouble scale, bool wire) 
     if (levels > 8) return c.record_error(ffl::gl::INVALID_VALUE);
     ffl::glut_sierpinski_sponge(c, wire, levels, offset, scale);
   });
+}
+
+// A glMap*d's control points as floats, in their own layout; empty where GL rejects the layout
+// (the float call then raises its error) or for null points.
+std::vector<GLfloat> map_floats(GLenum target, int dimensions, GLint ustride, GLint uorder, GLint vstride, GLint vorder,
+                                const GLdouble* points) {
+  const int k = ffl::Evaluators::components_of(target, dimensions);
+  if (!points || k == 0 || uorder < 1 || uorder > ffl::Evaluators::kMaxOrder || vorder < 1 ||
+      vorder > ffl::Evaluators::kMaxOrder || ustride < k || (dimensions == 2 && vstride < k))
+    return {};
+  std::vector<GLfloat> out(static_cast<size_t>(ffl::Evaluators::floats_read(target, ustride, uorder, vstride, vorder)), 0.0f);
+  for (GLint i = 0; i < uorder; ++i)
+    for (GLint j = 0; j < vorder; ++j)
+      for (int c = 0; c < k; ++c) {
+        const size_t at = static_cast<size_t>(i) * ustride + static_cast<size_t>(j) * vstride + c;
+        out[at] = static_cast<GLfloat>(points[at]);
+      }
+  return out;
 }
 
 template <class T>
@@ -304,6 +323,52 @@ const GLubyte* fflGetString(GLenum name) {
     default: if (g_current) g_current->gl.record_error(ffl::gl::INVALID_ENUM); break;
   }
   return reinterpret_cast<const GLubyte*>(text);
+}
+
+void fflMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) {
+  with_gl([&](ffl::DisplayListApi& c) { c.Map1f(target, u1, u2, stride, order, points); });
+}
+void fflMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride,
+              GLint vorder, const GLfloat* points) {
+  with_gl([&](ffl::DisplayListApi& c) { c.Map2f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points); });
+}
+void fflMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble* points) {
+  const std::vector<GLfloat> f = map_floats(target, 1, stride, order, 0, 1, points);
+  fflMap1f(target, static_cast<GLfloat>(u1), static_cast<GLfloat>(u2), stride, order, f.empty() ? nullptr : f.data());
+}
+void fflMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1, GLdouble v2,
+              GLint vstride, GLint vorder, const GLdouble* points) {
+  const std::vector<GLfloat> f = map_floats(target, 2, ustride, uorder, vstride, vorder, points);
+  fflMap2f(target, static_cast<GLfloat>(u1), static_cast<GLfloat>(u2), ustride, uorder, static_cast<GLfloat>(v1),
+           static_cast<GLfloat>(v2), vstride, vorder, f.empty() ? nullptr : f.data());
+}
+void fflMapGrid1f(GLint n, GLfloat u1, GLfloat u2) { with_gl([&](ffl::DisplayListApi& c) { c.MapGrid1f(n, u1, u2); }); }
+void fflMapGrid1d(GLint n, GLdouble u1, GLdouble u2) { fflMapGrid1f(n, static_cast<GLfloat>(u1), static_cast<GLfloat>(u2)); }
+void fflMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) {
+  with_gl([&](ffl::DisplayListApi& c) { c.MapGrid2f(un, u1, u2, vn, v1, v2); });
+}
+void fflMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2) {
+  fflMapGrid2f(un, static_cast<GLfloat>(u1), static_cast<GLfloat>(u2), vn, static_cast<GLfloat>(v1), static_cast<GLfloat>(v2));
+}
+void fflEvalCoord1f(GLfloat u) { with_gl([&](ffl::DisplayListApi& c) { c.EvalCoord1f(u); }); }
+void fflEvalCoord1d(GLdouble u) { fflEvalCoord1f(static_cast<GLfloat>(u)); }
+void fflEvalCoord1fv(const GLfloat* u) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, u)) c.EvalCoord1f(u[0]); }); }
+void fflEvalCoord1dv(const GLdouble* u) {
+  with_gl([&](ffl::DisplayListApi& c) { if (readable(c, u)) c.EvalCoord1f(static_cast<GLfloat>(u[0])); });
+}
+void fflEvalCoord2f(GLfloat u, GLfloat v) { with_gl([&](ffl::DisplayListApi& c) { c.EvalCoord2f(u, v); }); }
+void fflEvalCoord2d(GLdouble u, GLdouble v) { fflEvalCoord2f(static_cast<GLfloat>(u), static_cast<GLfloat>(v)); }
+void fflEvalCoord2fv(const GLfloat* uv) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, uv)) c.EvalCoord2f(uv[0], uv[1]); }); }
+void fflEvalCoord2dv(const GLdouble* uv) {
+  with_gl([&](ffl::DisplayListApi& c) {
+    if (readable(c, uv)) c.EvalCoord2f(static_cast<GLfloat>(uv[0]), static_cast<GLfloat>(uv[1]));
+  });
+}
+void fflEvalPoint1(GLint i) { with_gl([&](ffl::DisplayListApi& c) { c.EvalPoint1(i); }); }
+void fflEvalPoint2(GLint i, GLint j) { with_gl([&](ffl::DisplayListApi& c) { c.EvalPoint2(i, j); }); }
+void fflEvalMesh1(GLenum mode, GLint i1, GLint i2) { with_gl([&](ffl::DisplayListApi& c) { c.EvalMesh1(mode, i1, i2); }); }
+void fflEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
+  with_gl([&](ffl::DisplayListApi& c) { c.EvalMesh2(mode, i1, i2, j1, j2); });
 }
 
 void fflDepthFunc(GLenum func) { with_gl([&](ffl::DisplayListApi& c) { c.DepthFunc(func); }); }

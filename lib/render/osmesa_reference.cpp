@@ -145,6 +145,31 @@ void FeedbackRecorder::Scissor(GLint x, GLint y, GLsizei w, GLsizei h) { if (rej
 void FeedbackRecorder::PointSize(GLfloat size) { if (reject_inside_begin_end()) return; glPointSize(size); }
 void FeedbackRecorder::LineWidth(GLfloat width) { if (reject_inside_begin_end()) return; glLineWidth(width); }
 void FeedbackRecorder::ClearColor(GLfloat, GLfloat, GLfloat, GLfloat) { reject_inside_begin_end(); }
+// The maps reach GL; what GL evaluates from them is drawn inside GL, where feedback of single
+// vertices cannot follow: a script that evaluates is compared by its image instead.
+void FeedbackRecorder::Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) {
+  if (reject_inside_begin_end()) return;
+  glMap1f(target, u1, u2, stride, order, points);
+}
+void FeedbackRecorder::Map2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
+                             GLint vstride, GLint vorder, const GLfloat* points) {
+  if (reject_inside_begin_end()) return;
+  glMap2f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
+}
+void FeedbackRecorder::MapGrid1f(GLint n, GLfloat u1, GLfloat u2) { if (reject_inside_begin_end()) return; glMapGrid1f(n, u1, u2); }
+void FeedbackRecorder::MapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) {
+  if (reject_inside_begin_end()) return;
+  glMapGrid2f(un, u1, u2, vn, v1, v2);
+}
+void FeedbackRecorder::EvalCoord1f(GLfloat) { evaluated(); }
+void FeedbackRecorder::EvalCoord2f(GLfloat, GLfloat) { evaluated(); }
+void FeedbackRecorder::EvalPoint1(GLint) { evaluated(); }
+void FeedbackRecorder::EvalPoint2(GLint, GLint) { evaluated(); }
+void FeedbackRecorder::EvalMesh1(GLenum, GLint, GLint) { evaluated(); }
+void FeedbackRecorder::EvalMesh2(GLenum, GLint, GLint, GLint, GLint) { evaluated(); }
+void FeedbackRecorder::evaluated() {
+  if (sink_ && failure_.empty()) failure_ = "evaluated vertices (glEvalCoord, glEvalPoint, glEvalMesh) are drawn inside GL, out of feedback's reach: compare this script's image";
+}
 void FeedbackRecorder::Clear(GLbitfield mask) { if (reject_inside_begin_end()) return; if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) glClear(mask); }
 
 GLenum FeedbackRecorder::GetError() {
@@ -297,6 +322,19 @@ void FixedFunctionDrawer::PolygonMode(GLenum face, GLenum mode) {
 void FixedFunctionDrawer::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   if (reject_inside_begin_end()) return;
   glViewport(x, y, width, height);
+}
+
+void FixedFunctionDrawer::EvalCoord1f(GLfloat u) { glEvalCoord1f(u); }
+void FixedFunctionDrawer::EvalCoord2f(GLfloat u, GLfloat v) { glEvalCoord2f(u, v); }
+void FixedFunctionDrawer::EvalPoint1(GLint i) { glEvalPoint1(i); }
+void FixedFunctionDrawer::EvalPoint2(GLint i, GLint j) { glEvalPoint2(i, j); }
+void FixedFunctionDrawer::EvalMesh1(GLenum mode, GLint i1, GLint i2) {
+  if (reject_inside_begin_end()) return;
+  glEvalMesh1(mode, i1, i2);
+}
+void FixedFunctionDrawer::EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
+  if (reject_inside_begin_end()) return;
+  glEvalMesh2(mode, i1, i2, j1, j2);
 }
 
 void FixedFunctionDrawer::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {

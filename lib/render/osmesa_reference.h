@@ -101,6 +101,17 @@ class FeedbackRecorder : public GlApi {
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
   void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
   void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) override;
+  void Map2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride,
+             GLint vorder, const GLfloat* points) override;
+  void MapGrid1f(GLint n, GLfloat u1, GLfloat u2) override;
+  void MapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) override;
+  void EvalCoord1f(GLfloat u) override;
+  void EvalCoord2f(GLfloat u, GLfloat v) override;
+  void EvalPoint1(GLint i) override;
+  void EvalPoint2(GLint i, GLint j) override;
+  void EvalMesh1(GLenum mode, GLint i1, GLint i2) override;
+  void EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) override;
   void PushAttrib(GLbitfield mask) override;
   void PopAttrib() override;
   void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
@@ -117,6 +128,7 @@ class FeedbackRecorder : public GlApi {
 
  protected:
   bool reject_inside_begin_end();
+  void evaluated();
 
   bool in_begin_ = false;
   GLenum begin_error_ = 0;    // errors the recorder raises for GL (calls inside glBegin/glEnd)
@@ -141,6 +153,13 @@ class FixedFunctionDrawer final : public FeedbackRecorder {
   void Disable(GLenum cap) override;
   void PolygonMode(GLenum face, GLenum mode) override;
   void Viewport(GLint x, GLint y, GLsizei width, GLsizei height) override;
+  // Mesa's own evaluators draw here.
+  void EvalCoord1f(GLfloat u) override;
+  void EvalCoord2f(GLfloat u, GLfloat v) override;
+  void EvalPoint1(GLint i) override;
+  void EvalPoint2(GLint i, GLint j) override;
+  void EvalMesh1(GLenum mode, GLint i1, GLint i2) override;
+  void EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) override;
   void Begin(GLenum mode) override;
   void End() override;
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;

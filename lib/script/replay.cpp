@@ -13,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "ffl/display_lists.h"
+#include "ffl/evaluators.h"
 #include "ffl/glu.h"
 #include "ffl/script.h"
 
@@ -151,6 +152,37 @@ Handler vector_of(F f) {
   };
 }
 
+float f32(double v) { return static_cast<float>(v); }
+
+// glMap1/glMap2 (f or d: values are converted to float either way): the scalars, then the
+// control points, an array at least as long as the layout reads. An order or stride GL rejects
+// reads nothing: the call goes on with no points and GL's error.
+Handler map_call(int dimensions) {
+  return [=](const ScriptCall& call, DisplayListApi& api) -> std::optional<CallError> {
+    Args a(call);
+    const size_t scalars = dimensions == 1 ? 5 : 9;
+    if (auto e = a.expect_count(scalars + 1)) return e;
+    std::array<double, 9> v{};
+    for (size_t i = 0; i < scalars; ++i)
+      if (auto e = a.scalar(i, v[i])) return e;
+    const GLenum target = as_enum(v[0]);
+    const GLint ustride = as_int(v[3]), uorder = as_int(v[4]);
+    const GLint vstride = dimensions == 1 ? 0 : as_int(v[7]), vorder = dimensions == 1 ? 1 : as_int(v[8]);
+    const int k = Evaluators::components_of(target, dimensions);
+    const bool valid = k > 0 && uorder >= 1 && uorder <= Evaluators::kMaxOrder && vorder >= 1 &&
+                       vorder <= Evaluators::kMaxOrder && ustride >= k && (dimensions == 1 || vstride >= k) &&
+                       ustride <= (1 << 20) && vstride <= (1 << 20);
+    std::vector<double> points;
+    if (auto e = a.array(scalars, valid ? Evaluators::floats_read(target, ustride, uorder, vstride, vorder) : 0, points))
+      return e;
+    const std::vector<float> f = to_floats(points);
+    const float* data = valid ? f.data() : nullptr;
+    if (dimensions == 1) api.Map1f(target, f32(v[1]), f32(v[2]), ustride, uorder, data);
+    else api.Map2f(target, f32(v[1]), f32(v[2]), ustride, uorder, f32(v[5]), f32(v[6]), vstride, vorder, data);
+    return std::nullopt;
+  };
+}
+
 // A 4x4 matrix argument (column-major as GL; `transpose` for the *TransposeMatrix calls).
 template <class F>
 Handler matrix_call(bool transpose, F f) {
@@ -175,7 +207,6 @@ using A4 = std::array<double, 4>;
 using A6 = std::array<double, 6>;
 using A9 = std::array<double, 9>;
 
-float f32(double v) { return static_cast<float>(v); }
 
 void vertex(GlApi& api, double x, double y, double z, double w) { api.Vertex4f(f32(x), f32(y), f32(z), f32(w)); }
 
@@ -444,6 +475,25 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     t["glPopAttrib"] = scalars<0>([](GlApi& api, const std::array<double, 0>&) { api.PopAttrib(); });
     t["glViewport"] = scalars<4>([](GlApi& api, const A4& v) {
       api.Viewport(as_int(v[0]), as_int(v[1]), as_int(v[2]), as_int(v[3]));
+    });
+    for (const char* suffix : {"f", "d"}) {
+      const std::string s = suffix;
+      t["glMap1" + s] = map_call(1);
+      t["glMap2" + s] = map_call(2);
+      t["glMapGrid1" + s] = scalars<3>([](GlApi& api, const A3& v) { api.MapGrid1f(as_int(v[0]), f32(v[1]), f32(v[2])); });
+      t["glMapGrid2" + s] = scalars<6>([](GlApi& api, const std::array<double, 6>& v) {
+        api.MapGrid2f(as_int(v[0]), f32(v[1]), f32(v[2]), as_int(v[3]), f32(v[4]), f32(v[5]));
+      });
+      t["glEvalCoord1" + s] = scalars<1>([](GlApi& api, const A1& v) { api.EvalCoord1f(f32(v[0])); });
+      t["glEvalCoord2" + s] = scalars<2>([](GlApi& api, const A2& v) { api.EvalCoord2f(f32(v[0]), f32(v[1])); });
+      t["glEvalCoord1" + s + "v"] = vector_of<1>([](GlApi& api, const A1& v) { api.EvalCoord1f(f32(v[0])); });
+      t["glEvalCoord2" + s + "v"] = vector_of<2>([](GlApi& api, const A2& v) { api.EvalCoord2f(f32(v[0]), f32(v[1])); });
+    }
+    t["glEvalPoint1"] = scalars<1>([](GlApi& api, const A1& v) { api.EvalPoint1(as_int(v[0])); });
+    t["glEvalPoint2"] = scalars<2>([](GlApi& api, const A2& v) { api.EvalPoint2(as_int(v[0]), as_int(v[1])); });
+    t["glEvalMesh1"] = scalars<3>([](GlApi& api, const A3& v) { api.EvalMesh1(as_enum(v[0]), as_int(v[1]), as_int(v[2])); });
+    t["glEvalMesh2"] = scalars<5>([](GlApi& api, const std::array<double, 5>& v) {
+      api.EvalMesh2(as_enum(v[0]), as_int(v[1]), as_int(v[2]), as_int(v[3]), as_int(v[4]));
     });
     t["glDepthFunc"] = scalars<1>([](GlApi& api, const A1& v) { api.DepthFunc(as_enum(v[0])); });
     t["glDepthMask"] = scalars<1>([](GlApi& api, const A1& v) { api.DepthMask(v[0] != 0); });

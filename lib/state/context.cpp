@@ -32,10 +32,10 @@ constexpr GLenum kOtherCapabilities[] = {
     0x0B42 /* POLYGON_STIPPLE */, 0x0B60 /* FOG */, 0x0B90 /* STENCIL_TEST */, 0x0BC0 /* ALPHA_TEST */,
     0x0BD0 /* DITHER */, 0x0BE2 /* BLEND */, 0x0BF1 /* INDEX_LOGIC_OP */, 0x0BF2 /* COLOR_LOGIC_OP */,
     0x0C60 /* TEXTURE_GEN_S */, 0x0C61 /* TEXTURE_GEN_T */, 0x0C62 /* TEXTURE_GEN_R */,
-    0x0C63 /* TEXTURE_GEN_Q */, 0x0D80 /* AUTO_NORMAL */, 0x0D90 /* MAP1_COLOR_4 */, 0x0D92 /* MAP1_NORMAL */,
-    0x0D93 /* MAP1_TEXTURE_COORD_1 */, 0x0D94 /* MAP1_TEXTURE_COORD_2 */, 0x0D97 /* MAP1_VERTEX_3 */,
-    0x0D98 /* MAP1_VERTEX_4 */, 0x0DB0 /* MAP2_COLOR_4 */, 0x0DB2 /* MAP2_NORMAL */, 0x0DB3 /* MAP2_TEXTURE_COORD_1 */,
-    0x0DB4 /* MAP2_TEXTURE_COORD_2 */, 0x0DB7 /* MAP2_VERTEX_3 */, 0x0DB8 /* MAP2_VERTEX_4 */, 0x0DE0 /* TEXTURE_1D */,
+    0x0C63 /* TEXTURE_GEN_Q */, 0x0D91 /* MAP1_INDEX */,
+    0x0D93 /* MAP1_TEXTURE_COORD_1 */, 0x0D94 /* MAP1_TEXTURE_COORD_2 */, 0x0D95 /* MAP1_TEXTURE_COORD_3 */,
+    0x0D96 /* MAP1_TEXTURE_COORD_4 */, 0x0DB1 /* MAP2_INDEX */, 0x0DB3 /* MAP2_TEXTURE_COORD_1 */,
+    0x0DB4 /* MAP2_TEXTURE_COORD_2 */, 0x0DB5 /* MAP2_TEXTURE_COORD_3 */, 0x0DB6 /* MAP2_TEXTURE_COORD_4 */, 0x0DE0 /* TEXTURE_1D */,
     0x0DE1 /* TEXTURE_2D */, 0x2A01 /* POLYGON_OFFSET_POINT */, 0x2A02 /* POLYGON_OFFSET_LINE */,
     0x3000 /* CLIP_PLANE0 */, 0x3001, 0x3002, 0x3003, 0x3004, 0x3005, 0x8037 /* POLYGON_OFFSET_FILL */,
     0x806F /* TEXTURE_3D */, 0x809D /* MULTISAMPLE */, 0x809E /* SAMPLE_ALPHA_TO_COVERAGE */,
@@ -98,6 +98,7 @@ bool Context::set_capability(GLenum cap, bool value) {
     state_.lights[cap - gl::LIGHT0].enabled = value;
     return true;
   }
+  if (evaluators_.set_enabled(cap, value)) return true;
   switch (cap) {
     case gl::LIGHTING: state_.lighting = value; return true;
     case gl::NORMALIZE: state_.normalize = value; return true;
@@ -135,6 +136,7 @@ GLboolean Context::IsEnabled(GLenum cap) {
   if (reject_inside_begin_end()) return 0;
   if (cap >= gl::LIGHT0 && cap < gl::LIGHT0 + state_.lights.size())
     return state_.lights[cap - gl::LIGHT0].enabled;
+  if (const std::optional<bool> e = evaluators_.enabled(cap)) return *e;
   switch (cap) {
     case gl::LIGHTING: return state_.lighting;
     case gl::NORMALIZE: return state_.normalize;
@@ -535,8 +537,8 @@ void Context::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
 void Context::PushAttrib(GLbitfield mask) {
   if (reject_inside_begin_end()) return;
   if (static_cast<int>(attrib_stack_.size()) >= limits_.max_attrib_depth) return record_error(gl::STACK_OVERFLOW);
-  attrib_stack_.push_back({mask, state_, current_normal_, current_color_, matrix_mode_index_, raster_, clear_color_,
-                           other_capabilities_});
+  attrib_stack_.push_back({mask, state_, current_normal_, current_color_, matrix_mode_index_, raster_, evaluators_,
+                           clear_color_, other_capabilities_});
 }
 
 void Context::PopAttrib() {
@@ -569,6 +571,7 @@ void Context::PopAttrib() {
     raster_.cull_face = f.raster.cull_face;
     raster_.depth_test = f.raster.depth_test;
     raster_.scissor_test = f.raster.scissor_test;
+    evaluators_.restore_enables(f.evaluators);
     other_capabilities_ = f.other_capabilities;
   }
   if (has(gl::TRANSFORM_BIT)) {
@@ -593,6 +596,7 @@ void Context::PopAttrib() {
     raster_.scissor_test = f.raster.scissor_test;
     raster_.scissor = f.raster.scissor;
   }
+  if (has(gl::EVAL_BIT)) evaluators_ = f.evaluators;
   if (has(gl::POINT_BIT)) raster_.point_size = f.raster.point_size;
   if (has(gl::LINE_BIT)) raster_.line_width = f.raster.line_width;
   ++state_version_;
@@ -602,6 +606,104 @@ void Context::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   if (reject_inside_begin_end()) return;
   if (width < 0 || height < 0) return record_error(gl::INVALID_VALUE);
   raster_.viewport = {x, y, width, height};
+}
+
+// ---------------------------------------------------------------- evaluators (section 5.1)
+
+void Context::Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) {
+  if (reject_inside_begin_end()) return;
+  if (const GLenum e = evaluators_.map1(target, u1, u2, stride, order, points)) record_error(e);
+}
+
+void Context::Map2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
+                    GLint vstride, GLint vorder, const GLfloat* points) {
+  if (reject_inside_begin_end()) return;
+  if (const GLenum e = evaluators_.map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points)) record_error(e);
+}
+
+void Context::MapGrid1f(GLint n, GLfloat u1, GLfloat u2) {
+  if (reject_inside_begin_end()) return;
+  if (const GLenum e = evaluators_.grid1(n, u1, u2)) record_error(e);
+}
+
+void Context::MapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) {
+  if (reject_inside_begin_end()) return;
+  if (const GLenum e = evaluators_.grid2(un, u1, u2, vn, v1, v2)) record_error(e);
+}
+
+// Evaluated normals and colours are used for their vertex and do not become current
+// (section 5.1). A colour lights its vertex through GL_COLOR_MATERIAL as a glColor would; the
+// tracked material then follows the current colour again, which did not change (as in Mesa).
+void Context::emit_evaluated(const EvaluatedPoint& p) {
+  const glm::vec3 normal = current_normal_;
+  const glm::vec4 color = current_color_;
+  if (p.color) Color4f(p.color->r, p.color->g, p.color->b, p.color->a);
+  if (p.normal) current_normal_ = *p.normal;
+  Vertex4f(p.position.x, p.position.y, p.position.z, p.position.w);
+  current_normal_ = normal;
+  if (p.color) {
+    current_color_ = color;
+    if (state_.color_material.enabled) {
+      apply_color_material();
+      ++state_version_;
+    }
+  }
+}
+
+void Context::EvalCoord1f(GLfloat u) {
+  if (const std::optional<EvaluatedPoint> p = evaluators_.eval1(u)) emit_evaluated(*p);
+}
+
+void Context::EvalCoord2f(GLfloat u, GLfloat v) {
+  if (const std::optional<EvaluatedPoint> p = evaluators_.eval2(u, v)) emit_evaluated(*p);
+}
+
+void Context::EvalPoint1(GLint i) { EvalCoord1f(evaluators_.grid1_u(i)); }
+void Context::EvalPoint2(GLint i, GLint j) { EvalCoord2f(evaluators_.grid_u(i), evaluators_.grid_v(j)); }
+
+void Context::EvalMesh1(GLenum mode, GLint i1, GLint i2) {
+  if (reject_inside_begin_end()) return;
+  if (mode != gl::POINT && mode != gl::LINE) return record_error(gl::INVALID_ENUM);
+  Begin(mode == gl::POINT ? gl::POINTS : gl::LINE_STRIP);
+  for (GLint i = i1; i <= i2; ++i) EvalPoint1(i);
+  End();
+}
+
+// GL 2.1's equivalents: GL_FILL one strip per row of the grid, GL_LINE its rows then its columns
+// as line strips, GL_POINT every grid point. The spec's strip is a GL_QUAD_STRIP; smooth-shaded,
+// it is drawn as the GL_TRIANGLE_STRIP of the same vertices, which splits each quad along the
+// diagonal Mesa's evaluators split it (GL leaves the split to the implementation). GL_FLAT keeps
+// the quad strip, whose quads take one colour each as the spec says.
+void Context::EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
+  if (reject_inside_begin_end()) return;
+  if (mode != gl::POINT && mode != gl::LINE && mode != gl::FILL) return record_error(gl::INVALID_ENUM);
+  if (mode == gl::FILL) {
+    const GLenum strip = state_.shade_model == gl::FLAT && !match_mesa_ ? gl::QUAD_STRIP : gl::TRIANGLE_STRIP;
+    for (GLint j = j1; j < j2; ++j) {
+      Begin(strip);
+      for (GLint i = i1; i <= i2; ++i) {
+        EvalPoint2(i, j);
+        EvalPoint2(i, j + 1);
+      }
+      End();
+    }
+  } else if (mode == gl::LINE) {
+    for (GLint j = j1; j <= j2; ++j) {
+      Begin(gl::LINE_STRIP);
+      for (GLint i = i1; i <= i2; ++i) EvalPoint2(i, j);
+      End();
+    }
+    for (GLint i = i1; i <= i2; ++i) {
+      Begin(gl::LINE_STRIP);
+      for (GLint j = j1; j <= j2; ++j) EvalPoint2(i, j);
+      End();
+    }
+  } else {
+    Begin(gl::POINTS);
+    for (GLint j = j1; j <= j2; ++j)
+      for (GLint i = i1; i <= i2; ++i) EvalPoint2(i, j);
+    End();
+  }
 }
 
 // ---------------------------------------------------------------- rasterisation (sections 3.4-3.5, 4.1)
@@ -710,6 +812,7 @@ void Context::GetFloatv(GLenum pname, GLfloat* params) {
       params[1] = static_cast<float>(raster_.polygon_mode[1]);
       break;
     case gl::POINT_SIZE: params[0] = raster_.point_size; break;
+    case gl::MAX_EVAL_ORDER: params[0] = static_cast<float>(Evaluators::kMaxOrder); break;
     case gl::LINE_WIDTH: params[0] = raster_.line_width; break;
     case gl::COLOR_CLEAR_VALUE: put(glm::value_ptr(clear_color_), 4); break;
     default: record_error(gl::INVALID_ENUM); break;

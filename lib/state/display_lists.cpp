@@ -7,6 +7,9 @@
 #include <array>
 #include <cstring>
 #include <optional>
+#include <vector>
+
+#include "ffl/evaluators.h"
 
 namespace ffl {
 namespace {
@@ -318,6 +321,47 @@ void DisplayListApi::PopAttrib() { issue([](GlApi& gl) { gl.PopAttrib(); }); }
 
 void DisplayListApi::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   issue([=](GlApi& gl) { gl.Viewport(x, y, width, height); });
+}
+// A map's control points are copied packed (GL compiles them into the list); arguments GL
+// rejects pass on with no points, for the target to raise GL's error when the list runs.
+void DisplayListApi::Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) {
+  const int k = Evaluators::components_of(target, 1);
+  if (k == 0 || !points || order < 1 || order > Evaluators::kMaxOrder || stride < k) {
+    issue([=](GlApi& gl) { gl.Map1f(target, u1, u2, stride, order, nullptr); });
+    return;
+  }
+  std::vector<GLfloat> packed;
+  for (GLint i = 0; i < order; ++i) packed.insert(packed.end(), points + i * stride, points + i * stride + k);
+  issue([=, packed = std::move(packed)](GlApi& gl) { gl.Map1f(target, u1, u2, k, order, packed.data()); });
+}
+void DisplayListApi::Map2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
+                           GLint vstride, GLint vorder, const GLfloat* points) {
+  const int k = Evaluators::components_of(target, 2);
+  if (k == 0 || !points || uorder < 1 || uorder > Evaluators::kMaxOrder || vorder < 1 || vorder > Evaluators::kMaxOrder ||
+      ustride < k || vstride < k) {
+    issue([=](GlApi& gl) { gl.Map2f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, nullptr); });
+    return;
+  }
+  std::vector<GLfloat> packed;
+  for (GLint i = 0; i < uorder; ++i)
+    for (GLint j = 0; j < vorder; ++j) {
+      const GLfloat* p = points + i * ustride + j * vstride;
+      packed.insert(packed.end(), p, p + k);
+    }
+  issue([=, packed = std::move(packed)](GlApi& gl) { gl.Map2f(target, u1, u2, vorder * k, uorder, v1, v2, k, vorder, packed.data()); });
+}
+void DisplayListApi::MapGrid1f(GLint n, GLfloat u1, GLfloat u2) { issue([=](GlApi& gl) { gl.MapGrid1f(n, u1, u2); }); }
+void DisplayListApi::MapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) {
+  issue([=](GlApi& gl) { gl.MapGrid2f(un, u1, u2, vn, v1, v2); });
+}
+void DisplayListApi::EvalCoord1f(GLfloat u) { issue([=, this](GlApi& gl) { if (drawing_) gl.EvalCoord1f(u); }); }
+void DisplayListApi::EvalCoord2f(GLfloat u, GLfloat v) { issue([=, this](GlApi& gl) { if (drawing_) gl.EvalCoord2f(u, v); }); }
+void DisplayListApi::EvalPoint1(GLint i) { issue([=, this](GlApi& gl) { if (drawing_) gl.EvalPoint1(i); }); }
+void DisplayListApi::EvalPoint2(GLint i, GLint j) { issue([=, this](GlApi& gl) { if (drawing_) gl.EvalPoint2(i, j); }); }
+// Evaluated vertices are drawn only in drawn frames, like glVertex.
+void DisplayListApi::EvalMesh1(GLenum mode, GLint i1, GLint i2) { issue([=, this](GlApi& gl) { if (drawing_) gl.EvalMesh1(mode, i1, i2); }); }
+void DisplayListApi::EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
+  issue([=, this](GlApi& gl) { if (drawing_) gl.EvalMesh2(mode, i1, i2, j1, j2); });
 }
 void DisplayListApi::DepthFunc(GLenum func) { issue([=](GlApi& gl) { gl.DepthFunc(func); }); }
 void DisplayListApi::DepthMask(GLboolean flag) { issue([=](GlApi& gl) { gl.DepthMask(flag); }); }
