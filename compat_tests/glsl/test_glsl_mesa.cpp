@@ -545,3 +545,30 @@ TEST_CASE("evaluators: glEvalMesh, glEvalCoord and GL_AUTO_NORMAL draw what Mesa
   CHECK(matched.pixels_over_1_level == 0);
   CHECK(matched.coverage_mismatch == 0);
 }
+
+TEST_CASE("a core profile splits quads as Mesa does, so smooth colours interpolate alike", "[glsl][mesa]") {
+  // Strongly different corner colours show the diagonal a quad is split along: Mesa's differs
+  // for a quad that needs clipping (a corner past the right side, or past the near plane).
+  for (const char* corner : {"0.8, -0.9, 0", "1.3, -0.9, 0", "0.8, -0.9, 1.5"})
+  for (const char* lighting : {"", "glEnable(GL_LIGHTING); glEnable(GL_LIGHT0); glEnable(GL_COLOR_MATERIAL);"}) {
+    const std::string text = std::string(lighting) + R"(
+      glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(-1, 1, -1, 1, -1, 1);
+      glBegin(GL_QUADS);
+        glColor3f(1, 0, 0); glVertex3f(-0.9, -0.7, 0); glColor3f(0, 1, 0); glVertex3f()" + corner + R"();
+        glColor3f(0, 0, 1); glVertex3f(0.7, 0.8, 0);   glColor3f(1, 1, 1); glVertex3f(-0.8, 0.6, 0);
+      glEnd();)";
+    const ParseResult parsed = parse_script(text, "quad.glc");
+    REQUIRE_FALSE(parsed.error);
+    INFO(text);
+    GlslRenderOptions egl;
+    egl.context = GlslContext::EglCore;
+    egl.dialect = GlslDialect::Glsl330;
+    egl.width = egl.height = 64;
+    const RenderResult ours = render_glsl(parsed.script, egl);
+    REQUIRE_FALSE(ours.error);
+    const ImageDiff d = diff_images(render_fixed_function(parsed.script, 64, 64).image, ours.image);
+    CHECK(d.pixels > 2000);
+    CHECK(d.pixels_over_1_level == 0);
+    CHECK(d.coverage_mismatch == 0);
+  }
+}

@@ -98,15 +98,21 @@ void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* pointer) {
   g_recorded.normals = static_cast<const char*>(pointer);
 }
 void glTexCoordPointer(GLint, GLenum, GLsizei, const GLvoid*) {}
+// After an array draw GL keeps the current normal from before it (Mesa does; GL 2.1 leaves it
+// indeterminate), so the normal a shape leaves behind is that one.
 void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   if (!g_recorded.vertex_array) { g_recorded.unexpected = true; return; }
+  const glm::vec3 kept = g_recorded.normal;
   glBegin(mode);
   for (GLint i = first; i < first + count; ++i) record_element(i);
+  g_recorded.normal = kept;
 }
 void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
   if (!g_recorded.vertex_array || type != GL_UNSIGNED_SHORT) { g_recorded.unexpected = true; return; }
+  const glm::vec3 kept = g_recorded.normal;
   glBegin(mode);
   for (GLsizei i = 0; i < count; ++i) record_element(static_cast<const GLushort*>(indices)[i]);
+  g_recorded.normal = kept;
 }
 }
 

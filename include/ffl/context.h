@@ -52,6 +52,9 @@ struct RasterState {
   std::array<GLint, 4> scissor{0, 0, 0, 0};
   float point_size = 1.0f;
   float line_width = 1.0f;
+  // glPolygonOffset, and its enables for filled, line and point polygons.
+  float offset_factor = 0.0f, offset_units = 0.0f;
+  bool offset_fill = false, offset_line = false, offset_point = false;
   friend bool operator==(const RasterState&, const RasterState&) = default;
 };
 
@@ -124,6 +127,7 @@ class Context final : public GlApi {
   void Scissor(GLint x, GLint y, GLsizei width, GLsizei height) override;
   void PointSize(GLfloat size) override;
   void LineWidth(GLfloat width) override;
+  void PolygonOffset(GLfloat factor, GLfloat units) override;
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void Clear(GLbitfield mask) override;
   GLenum GetError() override;  // returns and clears the first recorded error
@@ -134,7 +138,7 @@ class Context final : public GlApi {
   void GetLightiv(GLenum light, GLenum pname, GLint* params);
   void GetMaterialfv(GLenum face, GLenum pname, GLfloat* params);
   void GetMaterialiv(GLenum face, GLenum pname, GLint* params);
-  void GetFloatv(GLenum pname, GLfloat* params);
+  void GetFloatv(GLenum pname, GLfloat* params) override;
   void GetIntegerv(GLenum pname, GLint* params);
   void Translated(GLdouble x, GLdouble y, GLdouble z);
   void Rotated(GLdouble angle_degrees, GLdouble x, GLdouble y, GLdouble z);

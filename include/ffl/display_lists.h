@@ -116,7 +116,9 @@ class DisplayListApi final : public GlApi {
   void Scissor(GLint x, GLint y, GLsizei width, GLsizei height) override;
   void PointSize(GLfloat size) override;
   void LineWidth(GLfloat width) override;
+  void PolygonOffset(GLfloat factor, GLfloat units) override;
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void GetFloatv(GLenum pname, GLfloat* params) override { target_.GetFloatv(pname, params); }
   void Clear(GLbitfield mask) override;
   GLenum GetError() override;  // never compiled
 

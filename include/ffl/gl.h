@@ -184,7 +184,8 @@ const GLubyte* fflGetString(GLenum name);
 /* Rasterisation and per-fragment state, recorded with each primitive and honoured by every
  * drawing path (ffl/gl_draw.h): the depth test (glEnable(GL_DEPTH_TEST)), function and mask,
  * culling (GL_CULL_FACE), polygon modes, the viewport, the scissor test (GL_SCISSOR_TEST) and
- * box, and point and line sizes. Queried with fflGetFloatv/fflGetIntegerv and fflIsEnabled. */
+ * box, polygon offset (GL_POLYGON_OFFSET_FILL, _LINE, _POINT), and point and line sizes.
+ * Queried with fflGetFloatv/fflGetIntegerv and fflIsEnabled. */
 void fflDepthFunc(GLenum func);
 void fflDepthMask(GLboolean flag);
 void fflCullFace(GLenum mode);
@@ -192,6 +193,7 @@ void fflPolygonMode(GLenum face, GLenum mode);
 void fflScissor(GLint x, GLint y, GLsizei width, GLsizei height);
 void fflPointSize(GLfloat size);
 void fflLineWidth(GLfloat width);
+void fflPolygonOffset(GLfloat factor, GLfloat units);
 
 /* Evaluators (GL 2.1 section 5.1): Bezier maps of vertices (GL_MAPn_VERTEX_3/4), normals
  * (GL_MAPn_NORMAL, or GL_AUTO_NORMAL's analytic normals) and colours (GL_MAPn_COLOR_4), their
@@ -230,7 +232,6 @@ void fflDepthRange(GLclampd z_near, GLclampd z_far);
 void fflClearDepth(GLclampd depth);
 void fflLineStipple(GLint factor, GLushort pattern);
 void fflPolygonStipple(const GLubyte* mask);
-void fflPolygonOffset(GLfloat factor, GLfloat units);
 void fflHint(GLenum target, GLenum mode);
 void fflFlush(void);
 void fflFinish(void);

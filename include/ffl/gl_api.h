@@ -73,10 +73,13 @@ class GlApi {
   virtual void Scissor(GLint x, GLint y, GLsizei width, GLsizei height) = 0;
   virtual void PointSize(GLfloat size) = 0;
   virtual void LineWidth(GLfloat width) = 0;
+  virtual void PolygonOffset(GLfloat factor, GLfloat units) = 0;
   virtual void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) = 0;
   virtual void Clear(GLbitfield mask) = 0;
 
   virtual GLenum GetError() = 0;
+  // State queries; display lists do not compile them.
+  virtual void GetFloatv(GLenum pname, GLfloat* params) = 0;
 };
 
 }  // namespace ffl

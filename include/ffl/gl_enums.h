@@ -47,6 +47,9 @@ inline constexpr GLenum COLOR_MATERIAL = 0x0B57;
 inline constexpr GLenum CULL_FACE = 0x0B44;
 inline constexpr GLenum DEPTH_TEST = 0x0B71;
 inline constexpr GLenum SCISSOR_TEST = 0x0C11;
+inline constexpr GLenum POLYGON_OFFSET_POINT = 0x2A01;
+inline constexpr GLenum POLYGON_OFFSET_LINE = 0x2A02;
+inline constexpr GLenum POLYGON_OFFSET_FILL = 0x8037;
 
 // Rasterisation and per-fragment state (GL 2.1 tables 6.13, 6.14 and 6.17-6.19)
 inline constexpr GLenum NEVER = 0x0200;  // glDepthFunc: NEVER .. ALWAYS are 0x0200 .. 0x0207
@@ -62,6 +65,8 @@ inline constexpr GLenum CULL_FACE_MODE = 0x0B45;
 inline constexpr GLenum DEPTH_WRITEMASK = 0x0B72;
 inline constexpr GLenum DEPTH_FUNC = 0x0B74;
 inline constexpr GLenum SCISSOR_BOX = 0x0C10;
+inline constexpr GLenum POLYGON_OFFSET_FACTOR = 0x8038;
+inline constexpr GLenum POLYGON_OFFSET_UNITS = 0x2A00;
 
 // glLight parameters
 inline constexpr GLenum AMBIENT = 0x1200;

@@ -63,6 +63,7 @@ class VertexArrays {
   std::string MultiDrawArrays(DisplayListApi& gl, GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount);
 
  private:
+  class KeepCurrent;
   // Checks that elements [lowest, highest] of every enabled array lie in the bytes a script
   // gave; empty when they do or when the extent is the caller's.
   std::string check_extent(std::int64_t lowest, std::int64_t highest) const;

@@ -382,7 +382,7 @@ void fflPointSize(GLfloat size) { with_gl([&](ffl::DisplayListApi& c) { c.PointS
 void fflLineWidth(GLfloat width) { with_gl([&](ffl::DisplayListApi& c) { c.LineWidth(width); }); }
 void fflLineStipple(GLint, GLushort) { accepted("glLineStipple"); }
 void fflPolygonStipple(const GLubyte*) { accepted("glPolygonStipple"); }
-void fflPolygonOffset(GLfloat, GLfloat) { accepted("glPolygonOffset"); }
+void fflPolygonOffset(GLfloat factor, GLfloat units) { with_gl([&](ffl::DisplayListApi& c) { c.PolygonOffset(factor, units); }); }
 void fflHint(GLenum, GLenum) { accepted("glHint"); }
 void fflFlush(void) { accepted("glFlush"); }
 void fflFinish(void) { accepted("glFinish"); }

@@ -144,6 +144,7 @@ void FeedbackRecorder::PolygonMode(GLenum face, GLenum mode) {
 void FeedbackRecorder::Scissor(GLint x, GLint y, GLsizei w, GLsizei h) { if (reject_inside_begin_end()) return; glScissor(x, y, w, h); }
 void FeedbackRecorder::PointSize(GLfloat size) { if (reject_inside_begin_end()) return; glPointSize(size); }
 void FeedbackRecorder::LineWidth(GLfloat width) { if (reject_inside_begin_end()) return; glLineWidth(width); }
+void FeedbackRecorder::PolygonOffset(GLfloat factor, GLfloat units) { if (reject_inside_begin_end()) return; glPolygonOffset(factor, units); }
 void FeedbackRecorder::ClearColor(GLfloat, GLfloat, GLfloat, GLfloat) { reject_inside_begin_end(); }
 // The maps reach GL; what GL evaluates from them is drawn inside GL, where feedback of single
 // vertices cannot follow: a script that evaluates is compared by its image instead.
@@ -171,6 +172,11 @@ void FeedbackRecorder::evaluated() {
   if (sink_ && failure_.empty()) failure_ = "evaluated vertices (glEvalCoord, glEvalPoint, glEvalMesh) are drawn inside GL, out of feedback's reach: compare this script's image";
 }
 void FeedbackRecorder::Clear(GLbitfield mask) { if (reject_inside_begin_end()) return; if (mask & ~GLbitfield(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) glClear(mask); }
+
+void FeedbackRecorder::GetFloatv(GLenum pname, GLfloat* params) {
+  if (reject_inside_begin_end()) return;
+  glGetFloatv(pname, params);
+}
 
 GLenum FeedbackRecorder::GetError() {
   if (in_begin_) return GL_NO_ERROR;  // glGetError is itself an error inside glBegin/glEnd; ask after glEnd

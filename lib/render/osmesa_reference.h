@@ -122,9 +122,11 @@ class FeedbackRecorder : public GlApi {
   void Scissor(GLint x, GLint y, GLsizei width, GLsizei height) override;
   void PointSize(GLfloat size) override;
   void LineWidth(GLfloat width) override;
+  void PolygonOffset(GLfloat factor, GLfloat units) override;
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void Clear(GLbitfield mask) override;
   GLenum GetError() override;
+  void GetFloatv(GLenum pname, GLfloat* params) override;
 
  protected:
   bool reject_inside_begin_end();

@@ -91,6 +91,7 @@ struct GlFunctions {
   void (*Scissor)(GLint, GLint, GLsizei, GLsizei);
   void (*PointSize)(GLfloat);
   void (*LineWidth)(GLfloat);
+  void (*PolygonOffset)(GLfloat, GLfloat);
   void (*FrontFace)(GLenum);
   void (*ShadeModel)(GLenum);  // compatibility contexts only
   void (*Viewport)(GLint, GLint, GLsizei, GLsizei);
@@ -125,7 +126,7 @@ struct GlFunctions {
     FFL_GL(BindBufferBase); FFL_GL(BindBufferRange); FFL_GL(GetBufferSubData); FFL_GL(DisableVertexAttribArray);
     FFL_GL(ShadeModel);
     FFL_GL(DepthFunc); FFL_GL(DepthMask); FFL_GL(CullFace); FFL_GL(PolygonMode); FFL_GL(Scissor); FFL_GL(PointSize);
-    FFL_GL(LineWidth); FFL_GL(FrontFace); FFL_GL(Viewport); FFL_GL(ClearColor); FFL_GL(Clear); FFL_GL(DrawArrays);
+    FFL_GL(LineWidth); FFL_GL(PolygonOffset); FFL_GL(FrontFace); FFL_GL(Viewport); FFL_GL(ClearColor); FFL_GL(Clear); FFL_GL(DrawArrays);
     FFL_GL(DrawElements); FFL_GL(ReadPixels); FFL_GL(Finish); FFL_GL(GetError); FFL_GL(GetString);
 #undef FFL_GL
     return missing;
@@ -206,16 +207,19 @@ class EglTarget {
   std::string error_;
 };
 
-// GL has no quads or polygons in the core profile: the same vertices as triangles. Quads are
-// split along the diagonal from their second to fourth vertex, as Mesa splits them, so that
-// colours interpolate the same way. Each triangle ends with the quad's or polygon's provoking
-// vertex (GL 2.1 table 2.12: a quad's last, a polygon's first), which the core profile's
-// last-vertex convention then uses for GL_FLAT.
-std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count) {
+// GL has no quads or polygons in the core profile: the same vertices as triangles, split as Mesa
+// splits them, so that colours interpolate the same way. Each triangle ends with the quad's or
+// polygon's provoking vertex (GL 2.1 table 2.12: a quad's last, a polygon's first), which the
+// core profile's last-vertex convention then uses for GL_FLAT.
+std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count, bool flat, bool clipped) {
   std::vector<GLuint> idx;
   if (mode == GL_QUADS) {
+    // Mesa splits a quad along 0 to 2, and along 1 to 3 when the draw needs clipping (its
+    // clipper takes the quads apart itself). GL_FLAT: along 1 to 3, so that both triangles end
+    // with the quad's provoking vertex; one colour fills the quad either way.
+    static constexpr GLuint kInside[] = {0, 1, 2, 0, 2, 3}, kClipped[] = {0, 1, 3, 1, 2, 3};
     for (GLuint q = 0; q + 4 <= count; q += 4)
-      for (GLuint k : {0u, 1u, 3u, 1u, 2u, 3u}) idx.push_back(first + q + k);
+      for (GLuint k : flat || clipped ? kClipped : kInside) idx.push_back(first + q + k);
   } else if (mode == GL_QUAD_STRIP) {
     // Quad i is (2i, 2i+1, 2i+3, 2i+2); split along 2i to 2i+3, as Mesa splits it.
     for (GLuint q = 0; q + 4 <= count; q += 2)
@@ -224,6 +228,15 @@ std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count) {
     for (GLuint k = 1; k + 1 < count; ++k) idx.insert(idx.end(), {first + k, first + k + 1, first});
   }
   return idx;
+}
+
+// True when some vertex of the primitive lies outside the clip volume (Mesa then clips the draw).
+bool needs_clipping(const Capture& capture, const CapturedPrimitive& prim) {
+  for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
+    const glm::vec4 c = prim.projection * capture.vertices[i].modelview * capture.vertices[i].position;
+    if (std::abs(c.x) > c.w || std::abs(c.y) > c.w || std::abs(c.z) > c.w) return true;
+  }
+  return false;
 }
 
 // The polygons of a quad or polygon primitive, each as its vertices in order (offsets from the
@@ -309,6 +322,10 @@ void apply_raster(const Gl& gl, const RasterState& r, int width, int height) {
   else gl.Viewport(0, 0, width, height);
   set(GL_CULL_FACE, r.cull_face);
   gl.CullFace(r.cull_face_mode);
+  set(GL_POLYGON_OFFSET_FILL, r.offset_fill);
+  set(GL_POLYGON_OFFSET_LINE, r.offset_line);
+  set(GL_POLYGON_OFFSET_POINT, r.offset_point);
+  gl.PolygonOffset(r.offset_factor, r.offset_units);
   gl.PointSize(r.point_size);
   gl.LineWidth(r.line_width);
   (void)gl.GetError();
@@ -404,7 +421,8 @@ class GlslDrawer {
       if (o_.points_at_centre) uniforms.modelview_projection = glm::mat4(glm::vec4(0), glm::vec4(0), glm::vec4(0), glm::vec4(0, 0, 0, 1));
       upload_uniforms(gl_.uniform_table(), program, generated, uniforms);
       gl_.FrontFace(state.front_face);
-      const std::vector<GLuint> tris = o_.context == GlslContext::EglCore ? triangles_for(prim.mode, prim.first, prim.count)
+      const std::vector<GLuint> tris = o_.context == GlslContext::EglCore ? triangles_for(prim.mode, prim.first, prim.count, state.shade_model == gl::FLAT,
+                                                                                        needs_clipping(capture, prim))
                                                                           : std::vector<GLuint>{};
       if (!tris.empty())
         gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(GLuint)), tris.data(), GL_STREAM_DRAW);
@@ -585,7 +603,8 @@ class GlslDrawer {
       gl_.Enable(GL_VERTEX_PROGRAM_TWO_SIDE);
       gl_.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
     }
-    const std::vector<GLuint> tris = o_.context == GlslContext::EglCore ? triangles_for(prim.mode, 0, prim.count) : std::vector<GLuint>{};
+    const std::vector<GLuint> tris = o_.context == GlslContext::EglCore ? triangles_for(prim.mode, 0, prim.count, flat, needs_clipping(capture, prim))
+                                                                    : std::vector<GLuint>{};
     if (!tris.empty()) {
       gl_.GenBuffers(1, &ibo);
       gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
@@ -842,6 +861,7 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
     decltype(&glCullFace) CullFace = glCullFace;
     decltype(&glPointSize) PointSize = glPointSize;
     decltype(&glLineWidth) LineWidth = glLineWidth;
+    decltype(&glPolygonOffset) PolygonOffset = glPolygonOffset;
     decltype(&glGetError) GetError = glGetError;
   } const osmesa;
   for (const CapturedPrimitive& prim : capture.primitives) {

@@ -29,6 +29,19 @@ void emit(GlApi& api, const Point& p) {
   api.Vertex4f(p.position.x, p.position.y, p.position.z, 1.0f);
 }
 
+// freeglut draws every shape from vertex arrays, after which GL keeps the current normal from
+// before (Mesa does; GL 2.1 leaves it indeterminate): a shape leaves the current normal as it
+// found it.
+class KeepNormal {
+ public:
+  explicit KeepNormal(GlApi& api) : api_(api) { api_.GetFloatv(gl::CURRENT_NORMAL, n_); }
+  ~KeepNormal() { api_.Normal3f(n_[0], n_[1], n_[2]); }
+
+ private:
+  GlApi& api_;
+  GLfloat n_[4] = {0, 0, 1, 0};
+};
+
 void primitive(GlApi& api, GLenum mode, const std::vector<Point>& points) {
   api.Begin(mode);
   for (const Point& p : points) emit(api, p);
@@ -235,6 +248,7 @@ std::vector<std::vector<Point>> teaset_patches(const TeasetModel& model, double 
 // Solid: every patch as triangles in one GL_TRIANGLES, on an 8 x 8 grid. Wire: line strips on a
 // 10 x 10 grid, first along each patch's rows' columns, then along its rows.
 void draw_teaset(GlApi& api, bool wire, const TeasetModel& model, double size) {
+  const KeepNormal keep(api);
   const int n = wire ? 10 : 8;
   const std::vector<std::vector<Point>> patches = teaset_patches(model, size, n);
   if (!wire) {
@@ -261,6 +275,7 @@ void draw_teaset(GlApi& api, bool wire, const TeasetModel& model, double size) {
 }  // namespace
 
 void glut_sphere(GlApi& api, bool wire, double radius, int slices, int stacks) {
+  const KeepNormal keep(api);
   if (slices < 1 || stacks < 2) return;  // freeglut's limits
   const auto r = static_cast<float>(radius);
   const Circle around(slices, false, true), down(stacks, true, false);
@@ -286,6 +301,7 @@ void glut_sphere(GlApi& api, bool wire, double radius, int slices, int stacks) {
 }
 
 void glut_cone(GlApi& api, bool wire, double base, double height, int slices, int stacks) {
+  const KeepNormal keep(api);
   if (slices < 1 || stacks < 1) return;
   const Circle around(slices, false, true);
   const double slant = std::hypot(base, height);
@@ -313,6 +329,7 @@ void glut_cone(GlApi& api, bool wire, double base, double height, int slices, in
 }
 
 void glut_cylinder(GlApi& api, bool wire, double radius, double height, int slices, int stacks) {
+  const KeepNormal keep(api);
   if (slices < 1 || stacks < 1) return;
   const Circle around(slices, false, true);
   const auto r = static_cast<float>(radius), h = static_cast<float>(height);
@@ -340,6 +357,7 @@ void glut_cylinder(GlApi& api, bool wire, double radius, double height, int slic
 }
 
 void glut_torus(GlApi& api, bool wire, double inner_radius, double outer_radius, int sides, int rings_count) {
+  const KeepNormal keep(api);
   if (sides < 2 || rings_count < 2) return;  // freeglut's limits
   const Circle around(rings_count, false, false), tube(sides, false, true);
   const auto r = static_cast<float>(inner_radius), big = static_cast<float>(outer_radius);
@@ -364,6 +382,7 @@ void glut_torus(GlApi& api, bool wire, double inner_radius, double outer_radius,
 }
 
 void glut_cube(GlApi& api, bool wire, double size) {
+  const KeepNormal keep(api);
   const auto h = static_cast<float>(size / 2);
   const std::vector<glm::vec3> v = {{h, h, h},   {-h, h, h},  {-h, -h, h}, {h, -h, h},
                                     {h, -h, -h}, {h, h, -h},  {-h, h, -h}, {-h, -h, -h}};
@@ -372,9 +391,13 @@ void glut_cube(GlApi& api, bool wire, double size) {
               {{1, 6, 7, 2}, {-1, 0, 0}}, {{7, 4, 3, 2}, {0, -1, 0}}, {{4, 7, 6, 5}, {0, 0, -1}}});
 }
 
-void glut_tetrahedron(GlApi& api, bool wire) { polyhedron(api, wire, tetrahedron_vertices(), tetrahedron_faces()); }
+void glut_tetrahedron(GlApi& api, bool wire) {
+  const KeepNormal keep(api);
+  polyhedron(api, wire, tetrahedron_vertices(), tetrahedron_faces());
+}
 
 void glut_octahedron(GlApi& api, bool wire) {
+  const KeepNormal keep(api);
   const float k = static_cast<float>(1.0 / std::sqrt(3.0));
   const std::vector<glm::vec3> v = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
   std::vector<Face> faces;
@@ -384,6 +407,7 @@ void glut_octahedron(GlApi& api, bool wire) {
 }
 
 void glut_dodecahedron(GlApi& api, bool wire) {
+  const KeepNormal keep(api);
   // The cube's corners and three golden rectangles: (0, +-phi, +-1/phi) and its rotations.
   const auto p = static_cast<float>((1 + std::sqrt(5.0)) / 2), q = static_cast<float>((std::sqrt(5.0) - 1) / 2);
   const std::vector<glm::vec3> v = {
@@ -403,6 +427,7 @@ void glut_dodecahedron(GlApi& api, bool wire) {
 }
 
 void glut_icosahedron(GlApi& api, bool wire) {
+  const KeepNormal keep(api);
   // Two poles on the x axis and two pentagons of latitude +-atan(1/2), in double.
   const double c = 1 / std::sqrt(5.0), s = 2 / std::sqrt(5.0);
   std::vector<glm::dvec3> exact = {{1, 0, 0}};
@@ -428,6 +453,7 @@ void glut_icosahedron(GlApi& api, bool wire) {
 }
 
 void glut_rhombic_dodecahedron(GlApi& api, bool wire) {
+  const KeepNormal keep(api);
   const auto r = static_cast<float>(std::sqrt(0.5)), n = static_cast<float>(std::sqrt(2.0) / 4);
   const std::vector<glm::vec3> v = {{0, 0, 1},  {r, 0, 0.5f},  {0, r, 0.5f},   {-r, 0, 0.5f}, {0, -r, 0.5f},
                                     {r, r, 0},  {-r, r, 0},    {-r, -r, 0},    {r, -r, 0},    {r, 0, -0.5f},
@@ -441,6 +467,7 @@ void glut_rhombic_dodecahedron(GlApi& api, bool wire) {
 }
 
 void glut_sierpinski_sponge(GlApi& api, bool wire, int levels, const double offset[3], double scale) {
+  const KeepNormal keep(api);
   if (levels < 0 || !offset) return;
   const std::vector<glm::vec3> v = tetrahedron_vertices();
   const std::vector<Face> faces = tetrahedron_faces();

@@ -501,6 +501,7 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     t["glPolygonMode"] = scalars<2>([](GlApi& api, const A2& v) { api.PolygonMode(as_enum(v[0]), as_enum(v[1])); });
     t["glScissor"] = scalars<4>([](GlApi& api, const A4& v) { api.Scissor(as_int(v[0]), as_int(v[1]), as_int(v[2]), as_int(v[3])); });
     t["glPointSize"] = scalars<1>([](GlApi& api, const A1& v) { api.PointSize(f32(v[0])); });
+    t["glPolygonOffset"] = scalars<2>([](GlApi& api, const A2& v) { api.PolygonOffset(f32(v[0]), f32(v[1])); });
     t["glLineWidth"] = scalars<1>([](GlApi& api, const A1& v) { api.LineWidth(f32(v[0])); });
     t["glClearColor"] = scalars<4>([](GlApi& api, const A4& v) { api.ClearColor(f32(v[0]), f32(v[1]), f32(v[2]), f32(v[3])); });
     t["glClear"] = scalars<1>([](GlApi& api, const A1& v) { api.Clear(as_enum(v[0])); });

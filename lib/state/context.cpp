@@ -36,8 +36,7 @@ constexpr GLenum kOtherCapabilities[] = {
     0x0D93 /* MAP1_TEXTURE_COORD_1 */, 0x0D94 /* MAP1_TEXTURE_COORD_2 */, 0x0D95 /* MAP1_TEXTURE_COORD_3 */,
     0x0D96 /* MAP1_TEXTURE_COORD_4 */, 0x0DB1 /* MAP2_INDEX */, 0x0DB3 /* MAP2_TEXTURE_COORD_1 */,
     0x0DB4 /* MAP2_TEXTURE_COORD_2 */, 0x0DB5 /* MAP2_TEXTURE_COORD_3 */, 0x0DB6 /* MAP2_TEXTURE_COORD_4 */, 0x0DE0 /* TEXTURE_1D */,
-    0x0DE1 /* TEXTURE_2D */, 0x2A01 /* POLYGON_OFFSET_POINT */, 0x2A02 /* POLYGON_OFFSET_LINE */,
-    0x3000 /* CLIP_PLANE0 */, 0x3001, 0x3002, 0x3003, 0x3004, 0x3005, 0x8037 /* POLYGON_OFFSET_FILL */,
+    0x0DE1 /* TEXTURE_2D */, 0x3000 /* CLIP_PLANE0 */, 0x3001, 0x3002, 0x3003, 0x3004, 0x3005,
     0x806F /* TEXTURE_3D */, 0x809D /* MULTISAMPLE */, 0x809E /* SAMPLE_ALPHA_TO_COVERAGE */,
     0x809F /* SAMPLE_ALPHA_TO_ONE */, 0x80A0 /* SAMPLE_COVERAGE */, 0x8458 /* COLOR_SUM */, 0x8513 /* TEXTURE_CUBE_MAP */,
     0x8642 /* VERTEX_PROGRAM_POINT_SIZE */, 0x8643 /* VERTEX_PROGRAM_TWO_SIDE */, 0x8861 /* POINT_SPRITE */};
@@ -111,6 +110,9 @@ bool Context::set_capability(GLenum cap, bool value) {
     case gl::CULL_FACE: raster_.cull_face = value; return true;
     case gl::DEPTH_TEST: raster_.depth_test = value; return true;
     case gl::SCISSOR_TEST: raster_.scissor_test = value; return true;
+    case gl::POLYGON_OFFSET_FILL: raster_.offset_fill = value; return true;
+    case gl::POLYGON_OFFSET_LINE: raster_.offset_line = value; return true;
+    case gl::POLYGON_OFFSET_POINT: raster_.offset_point = value; return true;
     default: break;
   }
   const int bit = other_capability_bit(cap);
@@ -145,6 +147,9 @@ GLboolean Context::IsEnabled(GLenum cap) {
     case gl::CULL_FACE: return raster_.cull_face;
     case gl::DEPTH_TEST: return raster_.depth_test;
     case gl::SCISSOR_TEST: return raster_.scissor_test;
+    case gl::POLYGON_OFFSET_FILL: return raster_.offset_fill;
+    case gl::POLYGON_OFFSET_LINE: return raster_.offset_line;
+    case gl::POLYGON_OFFSET_POINT: return raster_.offset_point;
     default: break;
   }
   const int bit = other_capability_bit(cap);
@@ -571,6 +576,9 @@ void Context::PopAttrib() {
     raster_.cull_face = f.raster.cull_face;
     raster_.depth_test = f.raster.depth_test;
     raster_.scissor_test = f.raster.scissor_test;
+    raster_.offset_fill = f.raster.offset_fill;
+    raster_.offset_line = f.raster.offset_line;
+    raster_.offset_point = f.raster.offset_point;
     evaluators_.restore_enables(f.evaluators);
     other_capabilities_ = f.other_capabilities;
   }
@@ -583,6 +591,11 @@ void Context::PopAttrib() {
     raster_.cull_face = f.raster.cull_face;
     raster_.cull_face_mode = f.raster.cull_face_mode;
     raster_.polygon_mode = f.raster.polygon_mode;
+    raster_.offset_factor = f.raster.offset_factor;
+    raster_.offset_units = f.raster.offset_units;
+    raster_.offset_fill = f.raster.offset_fill;
+    raster_.offset_line = f.raster.offset_line;
+    raster_.offset_point = f.raster.offset_point;
     state_.front_face = s.front_face;
   }
   if (has(gl::COLOR_BUFFER_BIT)) clear_color_ = f.clear_color;
@@ -745,6 +758,12 @@ void Context::PointSize(GLfloat size) {
   raster_.point_size = size;
 }
 
+void Context::PolygonOffset(GLfloat factor, GLfloat units) {
+  if (reject_inside_begin_end()) return;
+  raster_.offset_factor = factor;
+  raster_.offset_units = units;
+}
+
 void Context::LineWidth(GLfloat width) {
   if (reject_inside_begin_end()) return;
   if (!(width > 0.0f)) return record_error(gl::INVALID_VALUE);
@@ -814,6 +833,8 @@ void Context::GetFloatv(GLenum pname, GLfloat* params) {
     case gl::POINT_SIZE: params[0] = raster_.point_size; break;
     case gl::MAX_EVAL_ORDER: params[0] = static_cast<float>(Evaluators::kMaxOrder); break;
     case gl::LINE_WIDTH: params[0] = raster_.line_width; break;
+    case gl::POLYGON_OFFSET_FACTOR: params[0] = raster_.offset_factor; break;
+    case gl::POLYGON_OFFSET_UNITS: params[0] = raster_.offset_units; break;
     case gl::COLOR_CLEAR_VALUE: put(glm::value_ptr(clear_color_), 4); break;
     default: record_error(gl::INVALID_ENUM); break;
   }

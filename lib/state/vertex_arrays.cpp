@@ -209,11 +209,33 @@ std::string VertexArrays::ArrayElement(DisplayListApi& gl, GLint index) {
   return {};
 }
 
+// After glDrawArrays and glDrawElements, the current normal and colour that an enabled array
+// fed are indeterminate (GL 2.1 section 2.8); Mesa keeps the ones from before the draw, and so
+// does ffl. (glArrayElement sets them, as glNormal and glColor would.)
+class VertexArrays::KeepCurrent {
+ public:
+  KeepCurrent(const VertexArrays& arrays, DisplayListApi& gl)
+      : gl_(gl), normal_(arrays.normal_.enabled), color_(arrays.color_.enabled) {
+    if (normal_) gl_.GetFloatv(gl::CURRENT_NORMAL, &n_[0]);
+    if (color_) gl_.GetFloatv(gl::CURRENT_COLOR, &c_[0]);
+  }
+  ~KeepCurrent() {
+    if (normal_) gl_.Normal3f(n_[0], n_[1], n_[2]);
+    if (color_) gl_.Color4f(c_[0], c_[1], c_[2], c_[3]);
+  }
+
+ private:
+  DisplayListApi& gl_;
+  bool normal_, color_;
+  std::array<GLfloat, 4> n_{0, 0, 1, 0}, c_{1, 1, 1, 1};
+};
+
 std::string VertexArrays::DrawArrays(DisplayListApi& gl, GLenum mode, GLint first, GLsizei count) {
   if (!valid_draw(gl, mode, count)) return {};
   if (first < 0) return gl.record_error(gl::INVALID_VALUE), std::string();
   if (count == 0) return {};
   if (std::string e = check_extent(first, std::int64_t(first) + count - 1); !e.empty()) return e;
+  const KeepCurrent keep(*this, gl);
   gl.Begin(mode);
   for (std::int64_t i = first; i < std::int64_t(first) + count; ++i) element(gl, i);
   gl.End();
@@ -237,6 +259,7 @@ std::string VertexArrays::DrawElements(DisplayListApi& gl, GLenum mode, GLsizei 
                                                                      : load<std::uint32_t>(bytes + 4 * i));
   const auto [lowest, highest] = std::minmax_element(list.begin(), list.end());
   if (std::string e = check_extent(*lowest, *highest); !e.empty()) return e;
+  const KeepCurrent keep(*this, gl);
   gl.Begin(mode);
   for (std::int64_t i : list) element(gl, i);
   gl.End();
