@@ -260,6 +260,18 @@ std::string VertexArrays::DrawElements(DisplayListApi& gl, GLenum mode, GLsizei 
   const auto [lowest, highest] = std::minmax_element(list.begin(), list.end());
   if (std::string e = check_extent(*lowest, *highest); !e.empty()) return e;
   const KeepCurrent keep(*this, gl);
+  // Mesa draws indexed quads as the triangles (0 1 3)(1 2 3) of each, where it splits other
+  // quads along 0 to 2: so does ffl, while the quads are filled (lines and points outline the
+  // quads themselves). Both triangles end with the quad's provoking vertex.
+  GLfloat polygon_mode[2] = {GLfloat(gl::FILL), GLfloat(gl::FILL)};
+  if (mode == gl::QUADS) gl.GetFloatv(gl::POLYGON_MODE, polygon_mode);
+  if (mode == gl::QUADS && polygon_mode[0] == GLfloat(gl::FILL) && polygon_mode[1] == GLfloat(gl::FILL)) {
+    gl.Begin(gl::TRIANGLES);
+    for (std::size_t q = 0; q + 4 <= list.size(); q += 4)
+      for (std::size_t k : {0, 1, 3, 1, 2, 3}) element(gl, list[q + k]);
+    gl.End();
+    return {};
+  }
   gl.Begin(mode);
   for (std::int64_t i : list) element(gl, i);
   gl.End();
