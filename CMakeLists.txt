@@ -195,6 +195,9 @@ if(FFL_BUILD_COMPAT_TESTS)
       add_test(NAME "cli.shade_fast.${name}" COMMAND ffl_cli shade ${scene} --precision fast --strict)
       add_test(NAME "cli.shade_osmesa.${name}" COMMAND ffl_cli shade ${scene} --reference osmesa --strict)
     endforeach()
+    # Evaluated vertices are drawn inside GL, where feedback cannot read them one by one: the
+    # OSMesa reference says so (the scene's image is compared in the [eval] test instead).
+    set_tests_properties(cli.shade_osmesa.evaluators PROPERTIES PASS_REGULAR_EXPRESSION "drawn inside GL, out of feedback's reach")
     add_test(NAME cli.help COMMAND ffl_cli help)
     # Bad input gets a located error and exit 2; --version names the Mesa found.
     add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/cli/check_errors.sh $<TARGET_FILE:ffl_cli>)

@@ -114,6 +114,8 @@ TEST_CASE("per-vertex shader outputs match OSMesa's feedback colours within 1e-4
       const ShadeRun mesa = shade_osmesa(scene.script);
       INFO(path.name << ", " << scene.name << (ours.error ? ": " + ours.error->format() : ""));
       REQUIRE_FALSE(ours.error);
+      // Evaluated vertices are out of feedback's reach; the [eval] image test compares them.
+      if (mesa.error && mesa.error->message.find("drawn inside GL") != std::string::npos) continue;
       REQUIRE(ours.rows.size() == mesa.rows.size());
       const ShadeDiff d = diff_rows(ours.rows, mesa.rows);
       CAPTURE(d.worst_row);

@@ -160,6 +160,9 @@ TEST_CASE("bundled scene scripts match OSMesa per vertex within 1e-4", "[mesa]")
     REQUIRE_FALSE(parsed.error);
     const ShadeRun ours = shade_ffl(parsed.script, Precision::Exact);  // the spec, exactly as `ffl shade`
     const ShadeRun mesa = shade_osmesa(parsed.script);
+    // Evaluated vertices are drawn inside GL, out of feedback's reach: the [eval] image test
+    // compares that scene.
+    if (mesa.error && mesa.error->message.find("drawn inside GL") != std::string::npos) continue;
     REQUIRE(ours.rows.size() == mesa.rows.size());
     const ShadeDiff d = diff_rows(ours.rows, mesa.rows);
     CAPTURE(entry.path().string(), d.worst_row);
