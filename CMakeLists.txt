@@ -214,19 +214,19 @@ if(FFL_BUILD_COMPAT_TESTS)
     add_test(NAME cli.bench_json COMMAND bash -c
              "set -e; out=$('$<TARGET_FILE:ffl_cli>' bench --json --vertices 4096 --repetitions 1 --rounds 2 --out '${CMAKE_BINARY_DIR}/bench_smoke');
               for f in config tier threads mvertices_per_s osmesa_mvertices_per_s max_abs_error unit; do
-                test $(grep -c \"\\\"$f\\\": \" <<<\"$out\") -eq 55 || { echo \"field $f: not in 55 rows\"; exit 1; }; done;
+                test $(grep -c \"\\\"$f\\\": \" <<<\"$out\") -eq 60 || { echo \"field $f: not in 55 rows\"; exit 1; }; done;
               test $(grep -c '\"unit\": \"fragments\"' <<<\"$out\") -eq 4;
-              test $(grep -Ec '\"round_mvertices_per_s\": \\[[0-9.e+-]+, [0-9.e+-]+\\]' <<<\"$out\") -eq 55;
+              test $(grep -Ec '\"round_mvertices_per_s\": \\[[0-9.e+-]+, [0-9.e+-]+\\]' <<<\"$out\") -eq 60;
               ! grep -Eq 'nan|inf|\"max_abs_error\": -' <<<\"$out\";
-              test $(grep -o \"stroke='#999'\" '${CMAKE_BINARY_DIR}/bench_smoke/bench.svg' | wc -l) -eq 43;
-              test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 56")
+              test $(grep -o \"stroke='#999'\" '${CMAKE_BINARY_DIR}/bench_smoke/bench.svg' | wc -l) -eq 48;
+              test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 61")
     # The draw-by-draw configurations: their five rows each, every path within 1e-4 of long double
     # on the sampled draws (OSMesa's and the GLSL's read back per vertex under each draw's state).
     add_test(NAME cli.bench_draws COMMAND bash -c
-             "set -e; out=$('$<TARGET_FILE:ffl_cli>' bench --json --config draws100,draws24,keys64 --vertices 6400 --repetitions 1 --rounds 1 --out '${CMAKE_BINARY_DIR}/bench_draws');
+             "set -e; out=$('$<TARGET_FILE:ffl_cli>' bench --json --config draws100,draws24,keys64,gears3 --vertices 6400 --repetitions 1 --rounds 1 --out '${CMAKE_BINARY_DIR}/bench_draws');
               for t in osmesa osmesa-immediate exact capi glsl-vertex; do
-                test $(grep -c \"\\\"tier\\\": \\\"$t\\\"\" <<<\"$out\") -eq 3 || { echo \"tier $t: not in 3 rows\"; exit 1; }; done;
-              test $(grep -c '\"config\": ' <<<\"$out\") -eq 15;
+                test $(grep -c \"\\\"tier\\\": \\\"$t\\\"\" <<<\"$out\") -eq 4 || { echo \"tier $t: not in 4 rows\"; exit 1; }; done;
+              test $(grep -c '\"config\": ' <<<\"$out\") -eq 20;
               grep -o '\"max_abs_error\": [^,]*' <<<\"$out\" | awk '{ if (!($2 >= 0 && $2 <= 1e-4)) { print \"error \" $2; exit 1 } }';
               text=$('$<TARGET_FILE:ffl_cli>' bench --config draws100 --vertices 6400 --repetitions 1 --rounds 1 --out '${CMAKE_BINARY_DIR}/bench_draws');
               grep -Eq 'prepare\\(\\) after a material change <= 200 ns: +[0-9]+ ns' <<<\"$text\";

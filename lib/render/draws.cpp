@@ -44,8 +44,8 @@ std::string to_script(const StateChange& c) {
 }
 
 DrawsTiming osmesa_draws_throughput(const Script& setup, const std::vector<Draw>& draws, std::size_t count,
-                                    const float* positions, const float* normals, const float* colors, bool immediate,
-                                    int repetitions) {
+                                    const float* positions, const float* normals, const float* colors,
+                                    Submission submission, int repetitions) {
   DrawsTiming result;
   setenv("LP_NUM_THREADS", "1", 0);  // as every OSMesa figure of the bench: one core
   OsmesaContext context;
@@ -58,22 +58,34 @@ DrawsTiming osmesa_draws_throughput(const Script& setup, const std::vector<Draw>
     result.error = replayed.error->format();
     return result;
   }
-  const GLuint vbo = immediate ? 0 : vertex_array_buffer(count, positions, normals, colors);
+  const GLuint vbo = submission == Submission::Vbo ? vertex_array_buffer(count, positions, normals, colors) : 0;
   glEnable(GL_RASTERIZER_DISCARD);
+  auto immediate = [&](const Draw& d) {
+    glBegin(GL_POINTS);
+    for (std::size_t i = d.first; i < d.first + d.count; ++i) {
+      if (colors) glColor4fv(colors + 4 * i);
+      glNormal3fv(normals + 3 * i);
+      glVertex3fv(positions + 3 * i);
+    }
+    glEnd();
+  };
+  const GLuint lists = submission == Submission::Lists ? glGenLists(static_cast<GLsizei>(draws.size())) : 0;
+  for (std::size_t k = 0; lists && k < draws.size(); ++k) {
+    glNewList(lists + static_cast<GLuint>(k), GL_COMPILE);
+    for (const StateChange& c : draws[k].changes) apply(c, state_calls);
+    immediate(draws[k]);
+    glEndList();
+  }
   auto frame = [&] {
-    for (const Draw& d : draws) {
-      for (const StateChange& c : d.changes) apply(c, state_calls);
-      if (immediate) {
-        glBegin(GL_POINTS);
-        for (std::size_t i = d.first; i < d.first + d.count; ++i) {
-          if (colors) glColor4fv(colors + 4 * i);
-          glNormal3fv(normals + 3 * i);
-          glVertex3fv(positions + 3 * i);
-        }
-        glEnd();
-      } else {
-        glDrawArrays(GL_POINTS, static_cast<GLint>(d.first), static_cast<GLsizei>(d.count));
+    for (std::size_t k = 0; k < draws.size(); ++k) {
+      const Draw& d = draws[k];
+      if (submission == Submission::Lists) {
+        glCallList(lists + static_cast<GLuint>(k));
+        continue;
       }
+      for (const StateChange& c : d.changes) apply(c, state_calls);
+      if (submission == Submission::Immediate) immediate(d);
+      else glDrawArrays(GL_POINTS, static_cast<GLint>(d.first), static_cast<GLsizei>(d.count));
     }
     glFinish();
   };
@@ -81,6 +93,7 @@ DrawsTiming osmesa_draws_throughput(const Script& setup, const std::vector<Draw>
   result.best_seconds = best_seconds_of(repetitions, frame);
   if (glGetError() != GL_NO_ERROR) result.error = "GL error while drawing";
   if (vbo) glDeleteBuffers(1, &vbo);
+  if (lists) glDeleteLists(lists, static_cast<GLsizei>(draws.size()));
   return result;
 }
 

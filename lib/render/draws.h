@@ -41,12 +41,16 @@ struct DrawsTiming {
   std::string error;
 };
 
+// How OSMesa is handed the draws: glBegin/glNormal3fv/glColor4fv/glVertex3fv/glEnd per draw;
+// glDrawArrays from one VBO of all vertices; or one display list per draw, its changes and its
+// immediate-mode vertices compiled into it once, then glCallList per draw.
+enum class Submission { Immediate, Vbo, Lists };
+
 // OSMesa's fixed function: the setup script's state, then each draw's changes and vertices,
-// with GL_RASTERIZER_DISCARD and a glFinish at the end. `immediate`: glBegin/glNormal3fv/
-// glColor4fv/glVertex3fv/glEnd per draw; otherwise glDrawArrays from one VBO of all vertices.
+// with GL_RASTERIZER_DISCARD and a glFinish at the end.
 DrawsTiming osmesa_draws_throughput(const Script& setup, const std::vector<Draw>& draws, std::size_t count,
-                                    const float* positions, const float* normals, const float* colors, bool immediate,
-                                    int repetitions);
+                                    const float* positions, const float* normals, const float* colors,
+                                    Submission submission, int repetitions);
 
 // ffl's per-vertex GLSL in OSMesa's context: for each draw, the program for its state's key
 // (generated and compiled once per key, before the timing: compile_seconds), its uniforms made

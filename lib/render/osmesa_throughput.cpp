@@ -14,7 +14,7 @@ ThroughputResult osmesa_vertex_throughput(const Script& state_script, std::size_
                                           const float* normals, const float* colors, int repetitions) {
   // One draw of every vertex from a VBO, with no state change before it.
   const DrawsTiming t = osmesa_draws_throughput(state_script, {Draw{{}, 0, count}}, count, positions, normals, colors,
-                                                false, repetitions);
+                                                Submission::Vbo, repetitions);
   return {t.best_seconds, t.error};
 }
 

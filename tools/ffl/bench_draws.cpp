@@ -45,6 +45,9 @@ struct DrawConfig {
   std::vector<StateChange> setup;  // after the modelview glTranslatef(0, 0, -4)
   std::vector<Draw> draws;
   std::vector<float> positions, normals;  // every draw's vertices, one draw after another
+  // Each draw compiled once into a display list with its changes, then called per frame: OSMesa's
+  // own lists are the ratio's base, and ffl's C API draws through its lists.
+  bool lists = false;
 };
 
 // Points in [-1, 1]^3 with unit normals, as the single-state configurations light.
@@ -145,7 +148,32 @@ DrawConfig keys64(std::size_t vertices) {
   return c;
 }
 
+// gears3: the GLUT gears demo's frame, three display lists of a gear's worth of vertices (a
+// torus's, each gear its own size), each list with its own material, called under one light.
+DrawConfig gears3(std::size_t vertices) {
+  DrawConfig c{"gears3", "3 display lists of a gear's worth of vertices each, a material in each, called per frame, 1 light", {}, {}, {}, {}, true};
+  c.setup = {enable(gl::LIGHTING), enable(gl::LIGHT0), lightfv(0, gl::POSITION, 5, 5, 10, 0)};
+  const std::size_t per_draw = std::clamp<std::size_t>(vertices / 3, 1, 20000);
+  const float colours[3][3] = {{0.8f, 0.1f, 0.0f}, {0.0f, 0.8f, 0.2f}, {0.2f, 0.2f, 1.0f}};
+  for (std::size_t d = 0; d < 3; ++d) {
+    const ParseResult gear = parse_script("glutSolidTorus(" + std::to_string(0.2 + 0.1 * d) + ", 1.0, 24, 64);", "gear");
+    Context ctx;
+    Capture capture;
+    CaptureListener listener(capture);
+    ctx.set_vertex_listener(&listener);
+    replay(gear.script, ctx);
+    c.draws.push_back({{materialfv(gl::AMBIENT_AND_DIFFUSE, colours[d][0], colours[d][1], colours[d][2])}, per_draw * d, per_draw});
+    for (std::size_t i = 0; i < per_draw; ++i) {
+      const CapturedVertex& v = capture.vertices[i % capture.vertices.size()];
+      c.positions.insert(c.positions.end(), {v.position.x, v.position.y, v.position.z});
+      c.normals.insert(c.normals.end(), {v.normal.x, v.normal.y, v.normal.z});
+    }
+  }
+  return c;
+}
+
 DrawConfig make_config(const std::string& name, std::size_t vertices) {
+  if (name == "gears3") return gears3(vertices);
   if (name == "draws24") return draws24(vertices);
   if (name == "keys64") return keys64(vertices);
   return draws100(vertices);
@@ -227,7 +255,7 @@ std::function<const float*(std::size_t, std::size_t)> rows_of(const ShadeRun& ru
 }  // namespace
 
 const std::vector<std::string>& draw_config_names() {
-  static const std::vector<std::string> names = {"draws100", "draws24", "keys64"};
+  static const std::vector<std::string> names = {"draws100", "draws24", "keys64", "gears3"};
   return names;
 }
 
@@ -252,17 +280,19 @@ bool run_draw_config(const std::string& name, std::size_t vertices, int repetiti
 
   std::vector<Timed> timed;
   std::string failure;
-  auto osmesa = [&](bool immediate) {
+  auto osmesa = [&](Submission submission) {
     const DrawsTiming t = osmesa_draws_throughput(setup, c.draws, count, c.positions.data(), c.normals.data(), nullptr,
-                                                  immediate, repetitions);
+                                                  submission, repetitions);
     if (!t.error.empty()) failure = "OSMesa: " + t.error;
     return t.error.empty() ? t.best_seconds : 1e30;
   };
   std::vector<float> osmesa_rows, glsl_rows;
   auto osmesa_error = [&] { return sample_error(states, mv, c, rows_of(shade_osmesa(sample), c, osmesa_rows)); };
   if (with_osmesa) {
-    timed.push_back({{c.name, "osmesa", "llvmpipe", 1}, [&] { return osmesa(false); }, osmesa_error});
-    timed.push_back({{c.name, "osmesa-immediate", "llvmpipe", 1}, [&] { return osmesa(true); }, osmesa_error});
+    // The ratio's base: OSMesa's VBO draws, or for a list configuration OSMesa's own lists.
+    timed.push_back({{c.name, "osmesa", "llvmpipe", 1},
+                     [&] { return osmesa(c.lists ? Submission::Lists : Submission::Vbo); }, osmesa_error});
+    timed.push_back({{c.name, "osmesa-immediate", "llvmpipe", 1}, [&] { return osmesa(Submission::Immediate); }, osmesa_error});
   }
 
   // ffl's batch lighter, planned again before every draw (its kept plans make that cheap).
@@ -284,20 +314,26 @@ bool run_draw_config(const std::string& name, std::size_t vertices, int repetiti
                    }});
 
   // ffl's C API, as a ported program calls it: the changes, glBegin/glNormal/glVertex/glEnd per
-  // draw, then the captured frame lit on the CPU by fflLightCaptured.
+  // draw (compiled once into a list per draw for a list configuration, then glCallList), then
+  // the captured frame lit on the CPU by fflLightCaptured.
   FflContext* api = fflCreateContext(8);
   std::vector<float> api_out(4 * count);
+  auto api_draw = [&](const Draw& d) {
+    for (const StateChange& s : d.changes) apply_c(s);
+    fflBegin(gl::POINTS);
+    for (std::size_t i = d.first; i < d.first + d.count; ++i) {
+      fflNormal3fv(&c.normals[3 * i]);
+      fflVertex3fv(&c.positions[3 * i]);
+    }
+    fflEnd();
+  };
+  GLuint api_lists = 0;
   auto api_frame = [&] {
     fflMakeCurrent(api);
     fflClearCapture();
-    for (const Draw& d : c.draws) {
-      for (const StateChange& s : d.changes) apply_c(s);
-      fflBegin(gl::POINTS);
-      for (std::size_t i = d.first; i < d.first + d.count; ++i) {
-        fflNormal3fv(&c.normals[3 * i]);
-        fflVertex3fv(&c.positions[3 * i]);
-      }
-      fflEnd();
+    for (std::size_t k = 0; k < c.draws.size(); ++k) {
+      if (c.lists) fflCallList(api_lists + GLuint(k));
+      else api_draw(c.draws[k]);
     }
     fflLightCaptured(api_out.data(), nullptr, nullptr, nullptr, count);
     fflMakeCurrent(nullptr);
@@ -307,6 +343,14 @@ bool run_draw_config(const std::string& name, std::size_t vertices, int repetiti
   fflLoadIdentity();
   fflTranslatef(0, 0, -4);
   for (const StateChange& s : c.setup) apply_c(s);
+  if (c.lists) {
+    api_lists = fflGenLists(GLsizei(c.draws.size()));
+    for (std::size_t k = 0; k < c.draws.size(); ++k) {
+      fflNewList(api_lists + GLuint(k), GL_COMPILE);
+      api_draw(c.draws[k]);
+      fflEndList();
+    }
+  }
   fflMakeCurrent(nullptr);
   timed.push_back({{c.name, "capi", "scalar", 1}, [&] { return best_seconds_of(repetitions, api_frame); },
                    [&] {
