@@ -71,6 +71,22 @@ std::vector<Path> per_vertex_paths() {
   return {{"OSMesa GLSL 1.20", o120}, {"OSMesa GLSL 3.30", o330}, {"EGL core GLSL 3.30", egl}, {"OSMesa GLSL 1.20 uber", uber}};
 }
 
+// The script drawn per vertex by each of ffl's paths: the CPU lighting and the GLSL in OSMesa
+// (1.20, 3.30) and in an EGL core context, size x size.
+std::vector<std::pair<std::string, RenderResult>> per_vertex_images(const Script& script, int size) {
+  GlslRenderOptions o120, o330, egl;
+  o330.dialect = egl.dialect = GlslDialect::Glsl330;
+  egl.context = GlslContext::EglCore;
+  std::vector<std::pair<std::string, RenderResult>> out;
+  out.emplace_back("CPU", render_cpu(script, size, size));
+  for (auto [name, o] : {std::pair{"OSMesa GLSL 1.20", o120}, std::pair{"OSMesa GLSL 3.30", o330},
+                         std::pair{"EGL core GLSL 3.30", egl}}) {
+    o.width = o.height = size;
+    out.emplace_back(name, render_glsl(script, o));
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("per-vertex GLSL images match OSMesa's fixed function within one 8-bit level", "[glsl][mesa]") {
@@ -298,15 +314,7 @@ TEST_CASE("GL_FLAT: every primitive type takes its provoking vertex's colour, as
   constexpr int kSize = 128;
   const RenderResult reference = render_fixed_function(parsed.script, kSize, kSize);
   REQUIRE_FALSE(reference.error);
-  GlslRenderOptions o120, o330, egl;
-  o330.dialect = egl.dialect = GlslDialect::Glsl330;
-  egl.context = GlslContext::EglCore;
-  const std::pair<const char*, RenderResult> drawn[] = {
-      {"CPU", render_cpu(parsed.script, kSize, kSize)},
-      {"OSMesa GLSL 1.20", render_glsl(parsed.script, [&] { GlslRenderOptions o = o120; o.width = o.height = kSize; return o; }())},
-      {"OSMesa GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = o330; o.width = o.height = kSize; return o; }())},
-      {"EGL core GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = egl; o.width = o.height = kSize; return o; }())}};
-  for (const auto& [name, ours] : drawn) {
+  for (const auto& [name, ours] : per_vertex_images(parsed.script, kSize)) {
     INFO(name);
     REQUIRE_FALSE(ours.error);
     const ImageDiff d = diff_images(reference.image, ours.image);
@@ -472,15 +480,7 @@ TEST_CASE("rasterisation state: depth, culling, polygon modes, viewport, scissor
   const RenderResult reference = render_fixed_function(parsed.script, kSize, kSize);
   REQUIRE_FALSE(reference.error);
   CHECK(reference.warnings.empty());
-  GlslRenderOptions o120, o330, egl;
-  o330.dialect = egl.dialect = GlslDialect::Glsl330;
-  egl.context = GlslContext::EglCore;
-  const std::pair<const char*, RenderResult> drawn[] = {
-      {"CPU", render_cpu(parsed.script, kSize, kSize)},
-      {"OSMesa GLSL 1.20", render_glsl(parsed.script, [&] { GlslRenderOptions o = o120; o.width = o.height = kSize; return o; }())},
-      {"OSMesa GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = o330; o.width = o.height = kSize; return o; }())},
-      {"EGL core GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = egl; o.width = o.height = kSize; return o; }())}};
-  for (const auto& [name, ours] : drawn) {
+  for (const auto& [name, ours] : per_vertex_images(parsed.script, kSize)) {
     INFO(name);
     REQUIRE_FALSE(ours.error);
     CHECK(ours.warnings.empty());
@@ -507,15 +507,7 @@ TEST_CASE("evaluators: glEvalMesh, glEvalCoord and GL_AUTO_NORMAL draw what Mesa
   constexpr int kSize = 128;
   const RenderResult reference = render_fixed_function(parsed.script, kSize, kSize);
   REQUIRE_FALSE(reference.error);
-  GlslRenderOptions o120, o330, egl;
-  o330.dialect = egl.dialect = GlslDialect::Glsl330;
-  egl.context = GlslContext::EglCore;
-  const std::pair<const char*, RenderResult> drawn[] = {
-      {"CPU", render_cpu(parsed.script, kSize, kSize)},
-      {"OSMesa GLSL 1.20", render_glsl(parsed.script, [&] { GlslRenderOptions o = o120; o.width = o.height = kSize; return o; }())},
-      {"OSMesa GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = o330; o.width = o.height = kSize; return o; }())},
-      {"EGL core GLSL 3.30", render_glsl(parsed.script, [&] { GlslRenderOptions o = egl; o.width = o.height = kSize; return o; }())}};
-  for (const auto& [name, ours] : drawn) {
+  for (const auto& [name, ours] : per_vertex_images(parsed.script, kSize)) {
     INFO(name);
     REQUIRE_FALSE(ours.error);
     const ImageDiff d = diff_images(reference.image, ours.image);
