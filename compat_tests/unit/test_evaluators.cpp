@@ -129,6 +129,10 @@ TEST_CASE("evaluators raise GL's errors and change nothing then", "[eval]") {
   CHECK(ctx.GetError() == gl::INVALID_VALUE);
   ctx.EvalMesh2(gl::LINE_STRIP, 0, 1, 0, 1);
   CHECK(ctx.GetError() == gl::INVALID_ENUM);
+  ctx.EvalMesh2(gl::FILL, 0, 2000000000, 0, 2000000000);  // a grid no memory holds
+  CHECK(ctx.GetError() == gl::OUT_OF_MEMORY);
+  ctx.EvalMesh1(gl::LINE, -2000000000, 2000000000);
+  CHECK(ctx.GetError() == gl::OUT_OF_MEMORY);
   ctx.Begin(gl::POINTS);
   ctx.Map1f(gl::MAP1_VERTEX_3, 0, 1, 3, 2, points);
   ctx.End();

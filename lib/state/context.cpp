@@ -674,9 +674,14 @@ void Context::EvalCoord2f(GLfloat u, GLfloat v) {
 void Context::EvalPoint1(GLint i) { EvalCoord1f(evaluators_.grid1_u(i)); }
 void Context::EvalPoint2(GLint i, GLint j) { EvalCoord2f(evaluators_.grid_u(i), evaluators_.grid_v(j)); }
 
+// A mesh of more grid points than this is GL_OUT_OF_MEMORY: every point becomes a vertex that ffl
+// keeps (the same bound as a vertex-array draw's).
+constexpr std::int64_t kMaxMeshPoints = std::int64_t(1) << 26;
+
 void Context::EvalMesh1(GLenum mode, GLint i1, GLint i2) {
   if (reject_inside_begin_end()) return;
   if (mode != gl::POINT && mode != gl::LINE) return record_error(gl::INVALID_ENUM);
+  if (std::int64_t(i2) - i1 + 1 > kMaxMeshPoints) return record_error(gl::OUT_OF_MEMORY);
   Begin(mode == gl::POINT ? gl::POINTS : gl::LINE_STRIP);
   for (GLint i = i1; i <= i2; ++i) EvalPoint1(i);
   End();
@@ -690,6 +695,10 @@ void Context::EvalMesh1(GLenum mode, GLint i1, GLint i2) {
 void Context::EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
   if (reject_inside_begin_end()) return;
   if (mode != gl::POINT && mode != gl::LINE && mode != gl::FILL) return record_error(gl::INVALID_ENUM);
+  const std::int64_t columns = std::max<std::int64_t>(0, std::int64_t(i2) - i1 + 1),
+                     rows = std::max<std::int64_t>(0, std::int64_t(j2) - j1 + 1);
+  if (columns > kMaxMeshPoints || rows > kMaxMeshPoints || columns * rows * 2 > kMaxMeshPoints)
+    return record_error(gl::OUT_OF_MEMORY);
   if (mode == gl::FILL) {
     const GLenum strip = state_.shade_model == gl::FLAT && !match_mesa_ ? gl::QUAD_STRIP : gl::TRIANGLE_STRIP;
     for (GLint j = j1; j < j2; ++j) {
