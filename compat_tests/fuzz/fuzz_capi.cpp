@@ -81,7 +81,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // bytes' stride from it: the C API reads the caller's memory unchecked, as GL does.
     static double arrays[4096 / sizeof(double) + 8];
     const GLsizei stride = in.byte() % 65;
-    switch (op % 46) {
+    switch (op % 52) {
       case 0: fflLightfv(a, b, null ? nullptr : v); break;
       case 1: fflLightiv(a, b, null ? nullptr : iv); break;
       case 2: fflMaterialfv(a, b, null ? nullptr : v); break;
@@ -142,6 +142,57 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         compound = true;
         break;
       }
+      case 46:  // rasterisation state, often with enums GL rejects
+        if (uv[0] % 3 == 0) fflDepthFunc(a);
+        if (uv[0] % 3 == 1) fflCullFace(a);
+        if (uv[0] % 3 == 2) fflPolygonMode(a, b);
+        break;
+      case 47:
+        if (uv[0] % 4 == 0) fflScissor(iv[0], iv[1], iv[2], iv[3]);
+        if (uv[0] % 4 == 1) fflPointSize(v[0]);
+        if (uv[0] % 4 == 2) fflLineWidth(v[1]);
+        if (uv[0] % 4 == 3) fflPolygonOffset(v[0], v[1]);
+        break;
+      case 48: {  // a map of at most 4 x 4 points, strides of at most 16 values: inside `arrays`
+        const GLenum targets[] = {GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP2_NORMAL, GL_MAP2_COLOR_4, a};
+        static_assert(sizeof arrays >= (3 * 16 + 3 * 16 + 4) * sizeof(float));
+        fflMap2f(targets[uv[0] % 5], v[0], v[1], uv[1] % 17, uv[2] % 5, v[2], v[3], uv[3] % 17, uv[1] % 5,
+                 null ? nullptr : reinterpret_cast<const GLfloat*>(arrays));
+        break;
+      }
+      case 49:
+        fflEnable(uv[0] % 2 ? GL_MAP2_VERTEX_3 : GL_AUTO_NORMAL);
+        fflMapGrid2f(count, v[0], v[1], count, v[2], v[3]);
+        fflEvalMesh2(uv[1] % 2 ? a : GL_FILL, iv[0] & 7, iv[1] & 15, iv[2] & 7, iv[3] & 15);
+        compound = true;
+        break;
+      case 50: {  // GLU quadrics, with settings GLU rejects now and then
+        static GLUquadric* quadric = fflgluNewQuadric();
+        fflgluQuadricNormals(quadric, uv[0] % 4 == 3 ? a : GLU_SMOOTH + uv[0] % 3);
+        fflgluQuadricOrientation(quadric, uv[1] % 3 == 2 ? b : GLU_OUTSIDE + uv[1] % 2);
+        fflgluQuadricDrawStyle(quadric, GLU_POINT + uv[2] % 5);
+        if (uv[3] % 4 == 0) fflgluSphere(quadric, dv[0], count, count);
+        if (uv[3] % 4 == 1) fflgluCylinder(quadric, dv[0], dv[1], dv[2], count, count);
+        if (uv[3] % 4 == 2) fflgluDisk(quadric, dv[0], dv[1], count, count);
+        if (uv[3] % 4 == 3) fflgluPartialDisk(quadric, dv[0], dv[1], count, count, dv[2], dv[3]);
+        compound = true;
+        break;
+      }
+      case 51: {  // freeglut's shapes
+        GLdouble offset[3] = {dv[0], dv[1], dv[2]};
+        switch (uv[0] % 8) {
+          case 0: fflglutWireSphere(dv[0], count, count); break;
+          case 1: fflglutSolidCylinder(dv[0], dv[1], count, count); break;
+          case 2: fflglutWireTorus(dv[0], dv[1], count, count); break;
+          case 3: fflglutSolidIcosahedron(); break;
+          case 4: fflglutWireRhombicDodecahedron(); break;
+          case 5: fflglutSolidSierpinskiSponge(count & 3, null ? nullptr : offset, dv[3]); break;
+          case 6: fflglutSolidTeacup(dv[0]); break;
+          default: fflglutWireTeaspoon(dv[0]); break;
+        }
+        compound = true;
+        break;
+      }
       case 35:  // no current context: every call is a no-op, queries give 0
         fflMakeCurrent(nullptr);
         fflLightfv(GL_LIGHT0, GL_AMBIENT, v);
@@ -152,7 +203,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     const GLenum error = fflGetError();
     if (queries_ok && !compound && error != GL_NO_ERROR && !same_bits(before, snapshot())) {
-      std::fprintf(stderr, "call %d (case %d, args 0x%X 0x%X) raised 0x%X and changed the state\n", step, op % 46, a, b, error);
+      std::fprintf(stderr, "call %d (case %d, args 0x%X 0x%X) raised 0x%X and changed the state\n", step, op % 52, a, b, error);
       __builtin_trap();
     }
     if (fflCapturedVertexCount() > 200'000) fflClearCapture();  // keep one input's memory and time bounded
