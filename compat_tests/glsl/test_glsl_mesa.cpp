@@ -87,6 +87,23 @@ std::vector<std::pair<std::string, RenderResult>> per_vertex_images(const Script
   return out;
 }
 
+// Every path's image of the script within one level of `reference` at every pixel, covering the
+// same pixels (more than `min_pixels`); with `no_warnings`, drawn without a note.
+void check_every_path(const Image& reference, const Script& script, int size, std::size_t min_pixels,
+                      const std::string& label, bool no_warnings) {
+  for (const auto& [name, ours] : per_vertex_images(script, size)) {
+    INFO(name);
+    REQUIRE_FALSE(ours.error);
+    if (no_warnings) CHECK(ours.warnings.empty());
+    const ImageDiff d = diff_images(reference, ours.image);
+    CHECK(d.pixels > min_pixels);
+    CHECK(d.pixels_over_1_level == 0);
+    CHECK(d.coverage_mismatch == 0);
+    test::report_measurement(label + " image vs OSMesa, " + name + ", max abs", d.max_abs,
+                             std::to_string(d.pixels) + " pixels");
+  }
+}
+
 }  // namespace
 
 TEST_CASE("per-vertex GLSL images match OSMesa's fixed function within one 8-bit level", "[glsl][mesa]") {
@@ -314,16 +331,7 @@ TEST_CASE("GL_FLAT: every primitive type takes its provoking vertex's colour, as
   constexpr int kSize = 128;
   const RenderResult reference = render_fixed_function(parsed.script, kSize, kSize);
   REQUIRE_FALSE(reference.error);
-  for (const auto& [name, ours] : per_vertex_images(parsed.script, kSize)) {
-    INFO(name);
-    REQUIRE_FALSE(ours.error);
-    const ImageDiff d = diff_images(reference.image, ours.image);
-    CHECK(d.pixels > 4000);
-    CHECK(d.pixels_over_1_level == 0);
-    CHECK(d.coverage_mismatch == 0);
-    test::report_measurement(std::string("GL_FLAT image vs OSMesa, ") + name + ", max abs", d.max_abs,
-                             std::to_string(d.pixels) + " pixels");
-  }
+  check_every_path(reference.image, parsed.script, kSize, 4000, "GL_FLAT", false);
   // Smooth shading differs, so the comparison above sees the provoking vertex.
   Script smooth = parsed.script;
   std::erase_if(smooth.calls, [](const ScriptCall& c) { return c.name == "glShadeModel"; });
@@ -480,17 +488,7 @@ TEST_CASE("rasterisation state: depth, culling, polygon modes, viewport, scissor
   const RenderResult reference = render_fixed_function(parsed.script, kSize, kSize);
   REQUIRE_FALSE(reference.error);
   CHECK(reference.warnings.empty());
-  for (const auto& [name, ours] : per_vertex_images(parsed.script, kSize)) {
-    INFO(name);
-    REQUIRE_FALSE(ours.error);
-    CHECK(ours.warnings.empty());
-    const ImageDiff d = diff_images(reference.image, ours.image);
-    CHECK(d.pixels > 2000);
-    CHECK(d.pixels_over_1_level == 0);
-    CHECK(d.coverage_mismatch == 0);
-    test::report_measurement(std::string("raster state image vs OSMesa, ") + name + ", max abs", d.max_abs,
-                             std::to_string(d.pixels) + " pixels");
-  }
+  check_every_path(reference.image, parsed.script, kSize, 2000, "raster state", true);
   // Each group of calls changes the picture, so the comparison above sees it honoured.
   for (const char* group : {"glDepthFunc", "glDepthMask", "glCullFace", "glPolygonMode", "glScissor", "glPointSize", "glViewport"}) {
     INFO(group);
@@ -507,16 +505,7 @@ TEST_CASE("evaluators: glEvalMesh, glEvalCoord and GL_AUTO_NORMAL draw what Mesa
   constexpr int kSize = 128;
   const RenderResult reference = render_fixed_function(parsed.script, kSize, kSize);
   REQUIRE_FALSE(reference.error);
-  for (const auto& [name, ours] : per_vertex_images(parsed.script, kSize)) {
-    INFO(name);
-    REQUIRE_FALSE(ours.error);
-    const ImageDiff d = diff_images(reference.image, ours.image);
-    CHECK(d.pixels > 4000);
-    CHECK(d.pixels_over_1_level == 0);
-    CHECK(d.coverage_mismatch == 0);
-    test::report_measurement(std::string("evaluators image vs OSMesa, ") + name + ", max abs", d.max_abs,
-                             std::to_string(d.pixels) + " pixels");
-  }
+  check_every_path(reference.image, parsed.script, kSize, 4000, "evaluators", false);
   // The analytic normals light the patches: without them the picture changes.
   Script without = parsed.script;
   std::erase_if(without.calls, [](const ScriptCall& c) { return c.name == "glEnable" && c.args[0].values[0] == 0x0D80; });
