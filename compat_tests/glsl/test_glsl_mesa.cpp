@@ -478,6 +478,21 @@ TEST_CASE("Mesa's GL_BYTE normal arrays convert c / 127, where GL 2.1 and Mesa's
   gl.arrays().NormalPointer(gl, GL_BYTE, 0, normals);
   REQUIRE(gl.arrays().DrawArrays(gl, GL_TRIANGLES, 0, 3).empty());
   CHECK(capture.vertices.at(0).normal.x == static_cast<float>(1.0 / 255));
+  // --match-mesa converts the array as Mesa does, and lights what Mesa lights.
+  const ParseResult script = parse_script(R"(
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0); glLightfv(GL_LIGHT0, GL_POSITION, {1, 0, 0, 0});
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, {0, 0, 0, 1});
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, {0, 0, 0, 1}); glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, {1, 1, 1, 1});
+    glEnableClientState(GL_VERTEX_ARRAY); glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, {-0.5, -0.5, 0, 0.5, -0.5, 0, 0, 0.5, 0});
+    glNormalPointer(GL_BYTE, 0, {-128, 0, 127, 0, 0, 127, 0, 0, 127});
+    glDrawArrays(GL_TRIANGLES, 0, 3);)", "byte_normals.glc");
+  REQUIRE_FALSE(script.error);
+  const ShadeRun spec = shade_ffl(script.script, Precision::Exact), matched = shade_ffl(script.script, Precision::Exact, ReferenceOptions{.match_mesa = true});
+  REQUIRE(matched.rows.size() == 3);
+  CHECK(spec.rows[1].front.x == Approx(1.0 / 255).epsilon(1e-4));
+  CHECK(matched.rows[1].front.x == mesa_array);
+  CHECK(matched.rows[0].front.x == 0.0);  // -128 clamps to -1: the normal faces away from the light
 }
 
 TEST_CASE("rasterisation state: depth, culling, polygon modes, viewport, scissor and sizes, as Mesa's fixed function",

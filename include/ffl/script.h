@@ -84,7 +84,12 @@ struct ReplayResult {
 
 // Issues every call to `api`, expanding GLU and GLUT helpers into core calls, and checks
 // api.GetError() after each call.
-ReplayResult replay(const Script& script, GlApi& api);
+struct ReplayOptions {
+  // Convert signed integer normal arrays as Mesa does (docs/MESA_DIFFERENCES.md, case 7); the
+  // Context's own departures are Context::set_match_mesa's.
+  bool match_mesa = false;
+};
+ReplayResult replay(const Script& script, GlApi& api, const ReplayOptions& options = {});
 
 // True when `name` is a call that replay() understands.
 bool is_supported_call(std::string_view name);

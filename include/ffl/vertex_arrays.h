@@ -62,6 +62,9 @@ class VertexArrays {
                                 const void* indices, std::size_t index_bytes = SIZE_MAX);
   std::string MultiDrawArrays(DisplayListApi& gl, GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount);
 
+  // Converts signed integer normal arrays as Mesa does (docs/MESA_DIFFERENCES.md, case 7).
+  void set_match_mesa(bool on) { match_mesa_ = on; }
+
  private:
   class KeepCurrent;
   // Checks that elements [lowest, highest] of every enabled array lie in the bytes a script
@@ -75,6 +78,7 @@ class VertexArrays {
     Array vertex, normal, color;
   };
   std::vector<std::optional<Saved>> client_stack_;  // nullopt: a push without the array bit
+  bool match_mesa_ = false;
 };
 
 }  // namespace ffl

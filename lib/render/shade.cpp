@@ -74,7 +74,7 @@ ShadeRun shade_ffl(const Script& script, Precision precision, const ReferenceOpt
   ctx.set_match_mesa(options.match_mesa);
   StreamingShader shader(precision, options, sink);
   ctx.set_vertex_listener(&shader);
-  ReplayResult replayed = replay(script, ctx);
+  ReplayResult replayed = replay(script, ctx, ReplayOptions{options.match_mesa});
   run.warnings = std::move(replayed.warnings);
   run.error = std::move(replayed.error);
   return run;

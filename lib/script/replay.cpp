@@ -590,9 +590,10 @@ std::optional<FrameRange> parse_frame_range(std::string_view text) {
   return r;
 }
 
-ReplayResult replay(const Script& script, GlApi& target) {
+ReplayResult replay(const Script& script, GlApi& target, const ReplayOptions& options) {
   ReplayResult result;
   DisplayListApi api(target);
+  api.arrays().set_match_mesa(options.match_mesa);
   // Hand-written scripts have always been drawn depth-tested (GL_LESS); a traced program sets
   // its own depth state.
   if (!script.from_trace) api.Enable(gl::DEPTH_TEST);

@@ -37,7 +37,9 @@ double load(const unsigned char* p) {
   return static_cast<double>(v);
 }
 
-enum class Conversion { AsIs, SignedNormalized, ColorNormalized };
+// SignedNormalizedMesa: Mesa's normal arrays, c / (2^(b-1) - 1) clamped to -1 (GL 4.2's rule;
+// docs/MESA_DIFFERENCES.md, case 7), for --match-mesa.
+enum class Conversion { AsIs, SignedNormalized, SignedNormalizedMesa, ColorNormalized };
 
 // One component of `type` at p, converted for its use.
 float component(GLenum type, const unsigned char* p, Conversion conversion) {
@@ -56,6 +58,8 @@ float component(GLenum type, const unsigned char* p, Conversion conversion) {
     default: return 0;
   }
   if (conversion == Conversion::AsIs) return static_cast<float>(v);
+  if (conversion == Conversion::SignedNormalizedMesa && is_signed)
+    return static_cast<float>(std::max(-1.0, v / (std::ldexp(1.0, bits - 1) - 1.0)));
   const double scale = std::ldexp(1.0, bits) - 1.0;
   return static_cast<float>(is_signed ? (2.0 * v + 1.0) / scale : v / scale);
 }
@@ -177,7 +181,9 @@ void VertexArrays::element(DisplayListApi& gl, std::int64_t index) const {
   if (normal_.enabled && normal_.data) {
     const unsigned char* p = at(normal_);
     const int b = type_bytes(normal_.type);
-    const Conversion c = normal_.type == gl::FLOAT || normal_.type == kDouble ? Conversion::AsIs : Conversion::SignedNormalized;
+    const Conversion c = normal_.type == gl::FLOAT || normal_.type == kDouble ? Conversion::AsIs
+                         : match_mesa_                                        ? Conversion::SignedNormalizedMesa
+                                                                              : Conversion::SignedNormalized;
     gl.Normal3f(component(normal_.type, p, c), component(normal_.type, p + b, c), component(normal_.type, p + 2 * b, c));
   }
   if (color_.enabled && color_.data) {

@@ -39,7 +39,8 @@ commands:
         --reference osmesa  print what Mesa's fixed-function pipeline computes instead
                             (read back by GL_FEEDBACK; secondary columns are empty)
         --match-mesa        reproduce where OSMesa departs from GL 2.1 (shininess 0
-                            specular, vertices with w != 1); docs/MESA_DIFFERENCES.md
+                            specular, vertices with w != 1, byte normal arrays, ...);
+                            docs/MESA_DIFFERENCES.md
         --frames A-B        only the vertices of frames A to B (or one, N); frames are split
                             at buffer swaps, 0 first, and every frame's state is replayed
         --strict            exit 3 if any call raised a GL error
