@@ -325,7 +325,9 @@ void fflgluDisk(GLUquadric* quadric, GLdouble inner, GLdouble outer, GLint slice
 void fflgluPartialDisk(GLUquadric* quadric, GLdouble inner, GLdouble outer, GLint slices, GLint loops,
                        GLdouble start_degrees, GLdouble sweep_degrees);
 
-/* GLU and GLUT helpers, issued as the GL calls they make. */
+/* GLU's matrices and every freeglut 3 shape (solid and wire), issued as the GL calls they make;
+ * the shapes are vertex for vertex freeglut's (ffl/glu.h). A sponge deeper than 8 levels is
+ * GL_INVALID_VALUE, as are GLUT counts outside [0, 4096]. */
 void fflgluPerspective(GLdouble fovy, GLdouble aspect, GLdouble z_near, GLdouble z_far);
 void fflgluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top); /* glOrtho, depth [-1, 1] */
 void fflgluLookAt(GLdouble eye_x, GLdouble eye_y, GLdouble eye_z, GLdouble center_x, GLdouble center_y,
@@ -335,8 +337,6 @@ void fflglutSolidCube(GLdouble size);
 void fflglutSolidTorus(GLdouble inner_radius, GLdouble outer_radius, GLint sides, GLint rings);
 void fflglutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks);
 void fflglutSolidTeapot(GLdouble size);
-/* freeglut's other shapes and the wire forms: declared so that programs compile, not drawn yet
- * (each is named by fflAcceptedCalls). */
 void fflglutWireSphere(GLdouble radius, GLint slices, GLint stacks);
 void fflglutWireCube(GLdouble size);
 void fflglutWireTorus(GLdouble inner_radius, GLdouble outer_radius, GLint sides, GLint rings);
