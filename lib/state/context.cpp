@@ -674,9 +674,9 @@ void Context::EvalCoord2f(GLfloat u, GLfloat v) {
 void Context::EvalPoint1(GLint i) { EvalCoord1f(evaluators_.grid1_u(i)); }
 void Context::EvalPoint2(GLint i, GLint j) { EvalCoord2f(evaluators_.grid_u(i), evaluators_.grid_v(j)); }
 
-// A mesh of more grid points than this is GL_OUT_OF_MEMORY: every point becomes a vertex that ffl
-// keeps (the same bound as a vertex-array draw's).
-constexpr std::int64_t kMaxMeshPoints = std::int64_t(1) << 26;
+// A mesh of more grid points than this (a 1024 x 1024 grid) is GL_OUT_OF_MEMORY: every point is
+// a Bezier evaluation and a vertex that ffl keeps.
+constexpr std::int64_t kMaxMeshPoints = std::int64_t(1) << 20;
 
 void Context::EvalMesh1(GLenum mode, GLint i1, GLint i2) {
   if (reject_inside_begin_end()) return;

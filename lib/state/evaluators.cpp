@@ -3,6 +3,8 @@
 // polynomials (GL 2.1 section 5.1).
 #include "ffl/evaluators.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ffl {
@@ -15,21 +17,20 @@ constexpr GLenum kTargets[4][2] = {{gl::MAP1_VERTEX_3, gl::MAP2_VERTEX_3},
 constexpr int kComponents[4] = {3, 4, 3, 4};
 constexpr int kVertex3 = 0, kVertex4 = 1, kNormal = 2, kColor = 3;
 
-// The Bernstein polynomials of degree n = order - 1 at t, built up degree by degree, and their
-// derivatives in t: n (B[i-1] - B[i]) of degree n - 1.
+// The Bernstein polynomials of degree n = order - 1 at t, built up degree by degree in place,
+// and their derivatives in t: n (B[i-1] - B[i]) of degree n - 1.
 void bernstein(int order, float t, float* b, float* d) {
   const int n = order - 1;
-  std::vector<float> basis{1.0f}, lower;
+  std::array<float, Evaluators::kMaxOrder> lower{};
+  b[0] = 1.0f;
   for (int degree = 1; degree <= n; ++degree) {
-    lower = basis;
-    std::vector<float> next(degree + 1, 0.0f);
-    for (int i = 0; i <= degree; ++i) next[i] = (i < degree ? (1.0f - t) * basis[i] : 0.0f) + (i > 0 ? t * basis[i - 1] : 0.0f);
-    basis = std::move(next);
+    if (degree == n) std::copy(b, b + degree, lower.begin());
+    b[degree] = t * b[degree - 1];
+    for (int i = degree - 1; i > 0; --i) b[i] = (1.0f - t) * b[i] + t * b[i - 1];
+    b[0] *= 1.0f - t;
   }
-  for (int i = 0; i <= n; ++i) {
-    b[i] = basis[i];
+  for (int i = 0; i <= n; ++i)
     d[i] = n == 0 ? 0.0f : static_cast<float>(n) * ((i > 0 ? lower[i - 1] : 0.0f) - (i < n ? lower[i] : 0.0f));
-  }
 }
 
 glm::vec3 unit_or_zero(glm::vec3 n) {
@@ -133,7 +134,7 @@ std::optional<bool> Evaluators::enabled(GLenum cap) const {
 glm::vec4 Evaluators::evaluate(const Map& m, float u, float v, glm::vec4* du, glm::vec4* dv) const {
   // The domain mapped onto [0, 1]; derivatives come back in the map's own u and v.
   const float s = (u - m.u1) / (m.u2 - m.u1), t = (v - m.v1) / (m.v2 - m.v1);
-  std::vector<float> bu(m.uorder), dbu(m.uorder), bv(m.vorder), dbv(m.vorder);
+  std::array<float, kMaxOrder> bu, dbu, bv, dbv;
   bernstein(m.uorder, s, bu.data(), dbu.data());
   bernstein(m.vorder, t, bv.data(), dbv.data());
   glm::vec4 p(0), ps(0), pt(0);
