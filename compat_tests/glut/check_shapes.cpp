@@ -211,11 +211,6 @@ struct Case {
   bool normals = true;
 };
 
-struct QuadricStyle {
-  const char* name;
-  GLenum normals, orientation, draw_style;
-};
-
 std::vector<Case> quadric_cases() {
   std::vector<Case> cases;
   const GLenum normal_modes[] = {GLU_SMOOTH, GLU_FLAT, GLU_NONE};
