@@ -9,6 +9,8 @@
 // Compared: the primitives' modes and vertex counts exactly, positions and normals within
 // kTolerance (libGLU and freeglut round their sine tables in float, ffl in its own order).
 // freeglut's shapes need a window (it reads the current one): run under Xvfb, or pass --glu-only.
+// --verbose prints every case; FFL_SHAPES_FIRST_INEXACT=1 also each case's first vertex that is
+// not bit for bit the reference's.
 #include <GL/freeglut.h>
 #include <GL/glu.h>
 
