@@ -58,6 +58,9 @@ class Evaluators {
   // The values per control point of a map target of `dimensions` (1 or 2): 3 or 4, or 0 for any
   // other value. And the number of floats glMap reads for a layout (0 for an unknown target).
   static int components_of(GLenum target, int dimensions);
+  // The values per point when glMap would accept this target, orders and strides (1D: vorder 1,
+  // vstride ignored); 0 when it raises an error for them.
+  static int layout_ok(GLenum target, int dimensions, int ustride, int uorder, int vstride = 0, int vorder = 1);
   static int floats_read(GLenum target, int ustride, int uorder, int vstride = 0, int vorder = 1);
 
   // glPopAttrib(GL_ENABLE_BIT): the enables alone.

@@ -83,10 +83,8 @@ void glut_sponge(int levels, const GLdouble* offset, GLdouble scale, bool wire) 
 // (the float call then raises its error) or for null points.
 std::vector<GLfloat> map_floats(GLenum target, int dimensions, GLint ustride, GLint uorder, GLint vstride, GLint vorder,
                                 const GLdouble* points) {
-  const int k = ffl::Evaluators::components_of(target, dimensions);
-  if (!points || k == 0 || uorder < 1 || uorder > ffl::Evaluators::kMaxOrder || vorder < 1 ||
-      vorder > ffl::Evaluators::kMaxOrder || ustride < k || (dimensions == 2 && vstride < k))
-    return {};
+  const int k = ffl::Evaluators::layout_ok(target, dimensions, ustride, uorder, vstride, vorder);
+  if (!points || k == 0) return {};
   std::vector<GLfloat> out(static_cast<size_t>(ffl::Evaluators::floats_read(target, ustride, uorder, vstride, vorder)), 0.0f);
   for (GLint i = 0; i < uorder; ++i)
     for (GLint j = 0; j < vorder; ++j)

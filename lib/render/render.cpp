@@ -583,18 +583,7 @@ class GlslDrawer {
                                float(c.back_secondary.g), float(c.back_secondary.b)});
     }
     GLuint vao = 0, vbo = 0, ibo = 0;
-    gl_.GenVertexArrays(1, &vao);
-    gl_.BindVertexArray(vao);
-    gl_.GenBuffers(1, &vbo);
-    gl_.BindBuffer(GL_ARRAY_BUFFER, vbo);
-    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
-    const GLsizei stride = 18 * sizeof(float);
-    const std::pair<int, int> layout[] = {{0, 4}, {4, 4}, {8, 4}, {12, 3}, {15, 3}};  // offset, size
-    for (GLuint a = 0; a < 5; ++a) {
-      gl_.VertexAttribPointer(a, layout[a].second, GL_FLOAT, GL_FALSE, stride,
-                              reinterpret_cast<void*>(static_cast<std::uintptr_t>(layout[a].first * sizeof(float))));
-      gl_.EnableVertexAttribArray(a);
-    }
+    lit_vertex_buffer(data, vao, vbo);
     gl_.UseProgram(program);
     const glm::mat4 mvp = prim.projection * capture.vertices[prim.first].modelview;
     gl_.UniformMatrix4fv(gl_.GetUniformLocation(program, "ffl_modelview_projection"), 1, GL_FALSE, &mvp[0][0]);
@@ -676,21 +665,27 @@ class GlslDrawer {
     for (const auto& [data, mode] : {std::pair{&lines, GLenum(GL_LINES)}, std::pair{&points, GLenum(GL_POINTS)}}) {
       if (data->empty()) continue;
       GLuint vao = 0, vbo = 0;
-      gl_.GenVertexArrays(1, &vao);
-      gl_.BindVertexArray(vao);
-      gl_.GenBuffers(1, &vbo);
-      gl_.BindBuffer(GL_ARRAY_BUFFER, vbo);
-      gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data->size() * sizeof(float)), data->data(), GL_STREAM_DRAW);
-      const GLsizei stride = 18 * sizeof(float);
-      const std::pair<int, int> layout[] = {{0, 4}, {4, 4}, {8, 4}, {12, 3}, {15, 3}};  // offset, size
-      for (GLuint a = 0; a < 5; ++a) {
-        gl_.VertexAttribPointer(a, layout[a].second, GL_FLOAT, GL_FALSE, stride,
-                                reinterpret_cast<void*>(static_cast<std::uintptr_t>(layout[a].first * sizeof(float))));
-        gl_.EnableVertexAttribArray(a);
-      }
+      lit_vertex_buffer(*data, vao, vbo);
       gl_.DrawArrays(mode, 0, static_cast<GLsizei>(data->size() / 18));
       gl_.DeleteBuffers(1, &vbo);
       gl_.DeleteVertexArrays(1, &vao);
+    }
+  }
+
+  // A vertex array and buffer of lit vertices for the pass-through programs, bound: per vertex 18
+  // floats, position, front and back colours, front and back secondary colours.
+  void lit_vertex_buffer(const std::vector<float>& data, GLuint& vao, GLuint& vbo) {
+    gl_.GenVertexArrays(1, &vao);
+    gl_.BindVertexArray(vao);
+    gl_.GenBuffers(1, &vbo);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
+    const GLsizei stride = 18 * sizeof(float);
+    const std::pair<int, int> layout[] = {{0, 4}, {4, 4}, {8, 4}, {12, 3}, {15, 3}};  // offset, size
+    for (GLuint a = 0; a < 5; ++a) {
+      gl_.VertexAttribPointer(a, layout[a].second, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(static_cast<std::uintptr_t>(layout[a].first * sizeof(float))));
+      gl_.EnableVertexAttribArray(a);
     }
   }
 

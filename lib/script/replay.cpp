@@ -168,9 +168,7 @@ Handler map_call(int dimensions) {
     const GLenum target = as_enum(v[0]);
     const GLint ustride = as_int(v[3]), uorder = as_int(v[4]);
     const GLint vstride = dimensions == 1 ? 0 : as_int(v[7]), vorder = dimensions == 1 ? 1 : as_int(v[8]);
-    const int k = Evaluators::components_of(target, dimensions);
-    const bool valid = k > 0 && uorder >= 1 && uorder <= Evaluators::kMaxOrder && vorder >= 1 &&
-                       vorder <= Evaluators::kMaxOrder && ustride >= k && (dimensions == 1 || vstride >= k) &&
+    const bool valid = Evaluators::layout_ok(target, dimensions, ustride, uorder, vstride, vorder) > 0 &&
                        ustride <= (1 << 20) && vstride <= (1 << 20);
     std::vector<double> points;
     if (auto e = a.array(scalars, valid ? Evaluators::floats_read(target, ustride, uorder, vstride, vorder) : 0, points))

@@ -325,8 +325,8 @@ void DisplayListApi::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
 // A map's control points are copied packed (GL compiles them into the list); arguments GL
 // rejects pass on with no points, for the target to raise GL's error when the list runs.
 void DisplayListApi::Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) {
-  const int k = Evaluators::components_of(target, 1);
-  if (k == 0 || !points || order < 1 || order > Evaluators::kMaxOrder || stride < k) {
+  const int k = Evaluators::layout_ok(target, 1, stride, order);
+  if (k == 0 || !points) {
     issue([=](GlApi& gl) { gl.Map1f(target, u1, u2, stride, order, nullptr); });
     return;
   }
@@ -336,9 +336,8 @@ void DisplayListApi::Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, 
 }
 void DisplayListApi::Map2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
                            GLint vstride, GLint vorder, const GLfloat* points) {
-  const int k = Evaluators::components_of(target, 2);
-  if (k == 0 || !points || uorder < 1 || uorder > Evaluators::kMaxOrder || vorder < 1 || vorder > Evaluators::kMaxOrder ||
-      ustride < k || vstride < k) {
+  const int k = Evaluators::layout_ok(target, 2, ustride, uorder, vstride, vorder);
+  if (k == 0 || !points) {
     issue([=](GlApi& gl) { gl.Map2f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, nullptr); });
     return;
   }

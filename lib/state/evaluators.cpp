@@ -56,6 +56,13 @@ int Evaluators::components_of(GLenum target, int dimensions) {
   return s >= 0 && d == dimensions ? kComponents[s] : 0;
 }
 
+int Evaluators::layout_ok(GLenum target, int dimensions, int ustride, int uorder, int vstride, int vorder) {
+  const int k = components_of(target, dimensions);
+  const bool ok = k > 0 && uorder >= 1 && uorder <= kMaxOrder && vorder >= 1 && vorder <= kMaxOrder && ustride >= k &&
+                  (dimensions == 1 || vstride >= k);
+  return ok ? k : 0;
+}
+
 int Evaluators::floats_read(GLenum target, int ustride, int uorder, int vstride, int vorder) {
   int dimensions = 0;
   const int s = slot(target, dimensions);
