@@ -112,6 +112,35 @@ TEST_CASE("lighting off passes the colour through; uber mode declares every swit
   CHECK(u.vertex.find("for (int i = 0; i < 8; ++i)") != std::string::npos);
 }
 
+TEST_CASE("vertex materials replace every material uniform by attributes, interpolated per fragment", "[glsl]") {
+  for (LightingMode mode : kModes) {
+    for (bool two_side : {false, true}) {
+      ShadingKey key = one_light_key(0.5f, 30, true);
+      key.two_side = two_side;
+      GlslOptions o;
+      o.mode = mode;
+      o.vertex_materials = true;
+      const GlslProgram p = generate_glsl(key, o);
+      for (const char* uniform : {"ffl_scene_color_front", "ffl_emission_front", "ffl_ambient_front", "ffl_alpha_front",
+                                  "ffl_shininess_front", "ffl_light_ambient_product_front", "ffl_light_diffuse_product_front",
+                                  "ffl_light_specular_product_front", "ffl_shininess_back"})
+        CHECK_FALSE(declares(p, uniform));
+      CHECK(declares(p, "ffl_light_diffuse"));
+      CHECK(p.vertex.find("ffl_material_diffuse_front;") != std::string::npos);
+      CHECK((p.vertex.find("ffl_material_diffuse_back;") != std::string::npos) == two_side);
+      CHECK((p.fragment.find("in vec4 ffl_v_material_specular_front;") != std::string::npos) == (mode == LightingMode::PerFragment));
+    }
+  }
+  // The attributes' names and locations, for glBindAttribLocation, are distinct.
+  const std::vector<GlslAttributeName>& names = glsl_attribute_names();
+  CHECK(names.size() == 12);
+  for (size_t i = 0; i < names.size(); ++i)
+    for (size_t j = i + 1; j < names.size(); ++j) {
+      CHECK(names[i].location != names[j].location);
+      CHECK(std::string(names[i].name) != names[j].name);
+    }
+}
+
 TEST_CASE("the program cache returns one program per key and options", "[glsl]") {
   GlslCache cache;
   const ShadingKey a = one_light_key(0, 180, false), b = one_light_key(0.5f, 30, true);
@@ -128,7 +157,8 @@ TEST_CASE("the program cache returns one program per key and options", "[glsl]")
 // separate_specular, normalize, rescale when not normalize: 24) with every valid single-light key
 // (positional, spot, attenuated only when positional, ambient, diffuse, specular: 48), which is
 // 1,152 keys; lighting off; colour material in each of GL's five modes per face (20); an
-// eight-light key; GL_FLAT with lighting off and on; and the uber programs for 1 and 8 lights. Each is generated in 3 dialects x 2
+// eight-light key; GL_FLAT with lighting off and on; the uber programs for 1 and 8 lights; and
+// the last 23 keys and the 8-light uber program again with vertex materials. Each is generated in 3 dialects x 2
 // modes and compiled; 64 of them per dialect and mode (evenly spaced) are also linked as pairs.
 // Capped at 1,200 keys so that the test stays under a minute.
 TEST_CASE("every generated shader compiles and links under glslangValidator", "[glsl]") {
@@ -177,6 +207,7 @@ TEST_CASE("every generated shader compiles and links under glslangValidator", "[
   eight.flat = true;
   keys.push_back(eight);
   REQUIRE(keys.size() == 1 + 24 * 48 + 20 + 1 + 2);
+  const size_t kVertexMaterialKeys = 20 + 1 + 2;  // the last keys
   REQUIRE(keys.size() <= 1200);
 
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ffl_glsl_" + std::to_string(::getpid()));
@@ -188,6 +219,10 @@ TEST_CASE("every generated shader compiles and links under glslangValidator", "[
       std::vector<GlslProgram> programs;
       for (const ShadingKey& k : keys) programs.push_back(generate_glsl(k, {.dialect = dialect, .mode = mode, .uber = false, .max_lights = 8}));
       for (int lights : {1, 8}) programs.push_back(generate_glsl(ShadingKey{}, {.dialect = dialect, .mode = mode, .uber = true, .max_lights = lights}));
+      // Materials from vertex attributes: the colour-material, eight-light and flat keys, and uber.
+      for (size_t k = keys.size() - kVertexMaterialKeys; k < keys.size(); ++k)
+        programs.push_back(generate_glsl(keys[k], {.dialect = dialect, .mode = mode, .max_lights = 8, .vertex_materials = true}));
+      programs.push_back(generate_glsl(ShadingKey{}, {.dialect = dialect, .mode = mode, .uber = true, .max_lights = 8, .vertex_materials = true}));
       std::string files, pairs;
       const size_t link_stride = programs.size() / 64;
       for (size_t n = 0; n < programs.size(); ++n) {
@@ -211,5 +246,5 @@ TEST_CASE("every generated shader compiles and links under glslangValidator", "[
     }
   }
   std::filesystem::remove_all(dir);
-  CHECK(compiled == 6 * (static_cast<int>(keys.size()) + 2));
+  CHECK(compiled == 6 * (static_cast<int>(keys.size() + kVertexMaterialKeys) + 3));
 }

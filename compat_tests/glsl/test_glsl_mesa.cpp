@@ -392,6 +392,140 @@ TEST_CASE("glMaterial between glBegin and glEnd: each vertex lit with its own ma
   CHECK(diff_rows(glsl.rows, mesa.rows).max_primary <= 1e-4);
 }
 
+namespace {
+
+// Two strips, one wound each way (so both faces show), two-sided with a local light and a
+// specular term; `before_vertex[i]` is issued before vertex i.
+std::string material_strips(const std::string& prelude, const std::vector<std::string>& before_vertex) {
+  std::string text = R"(
+    glMatrixMode(GL_PROJECTION); glOrtho(-1, 1, -1, 1, -1, 1);
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0); glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+    glLightfv(GL_LIGHT0, GL_POSITION, {0.3, 0.5, 1, 1});
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, {0.6, 0.6, 0.6, 1}); glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20);
+  )" + prelude;
+  const float x[] = {-0.9f, -0.9f, -0.1f, -0.1f};
+  const float y[] = {-0.9f, 0.9f, -0.9f, 0.9f};
+  for (int strip = 0; strip < 2; ++strip) {
+    text += "glBegin(GL_TRIANGLE_STRIP);\n";
+    for (int i = 0; i < 4; ++i) {
+      const int k = strip == 0 ? i : (i ^ 1);  // the second strip's vertices pairwise swapped: wound the other way
+      text += before_vertex[(4 * strip + i) % before_vertex.size()];
+      text += " glNormal3f(" + std::to_string(0.3 * (k - 1.5)) + ", " + std::to_string(0.2 * (k & 1)) + ", 1);";
+      text += " glVertex2f(" + std::to_string(x[k] + strip) + ", " + std::to_string(y[k]) + ");\n";
+    }
+    text += "glEnd();\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("glMaterial between glBegin and glEnd, per fragment: the materials interpolate as the colour does under colour material",
+          "[glsl][flat]") {
+  // The same colours given per vertex either as the material or as the colour that colour
+  // material tracks: per fragment, both interpolate the same vec4, so the pictures are alike.
+  const char* const colours[] = {"{1, 0, 0, 1}", "{0, 1, 0, 0.5}", "{0.2, 0.2, 1, 1}", "{1, 1, 0, 0.8}"};
+  GlslRenderOptions o120, o330, egl, uber;
+  o330.dialect = egl.dialect = uber.dialect = GlslDialect::Glsl330;
+  egl.context = GlslContext::EglCore;
+  uber.uber = true;
+  double worst = 0;
+  for (const char* mode : {"GL_EMISSION", "GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_AMBIENT_AND_DIFFUSE"}) {
+    for (const char* face : {"GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"}) {
+      std::vector<std::string> as_material, as_colour;
+      for (const char* c : colours) {
+        if (std::string(mode) == "GL_AMBIENT_AND_DIFFUSE")  // glMaterial takes it too: one call
+          as_material.push_back(std::string("glMaterialfv(") + face + ", GL_AMBIENT_AND_DIFFUSE, " + c + ");");
+        else
+          as_material.push_back(std::string("glMaterialfv(") + face + ", " + mode + ", " + c + ");");
+        as_colour.push_back(std::string("glColor4fv(") + c + ");");
+      }
+      const Script material = parse_script(material_strips("", as_material), "material.glc").script;
+      const Script colour = parse_script(material_strips(std::string("glColorMaterial(") + face + ", " + mode +
+                                                             "); glEnable(GL_COLOR_MATERIAL);",
+                                                         as_colour),
+                                         "colour.glc")
+                                .script;
+      for (auto [name, o] : {std::pair{"OSMesa GLSL 1.20", o120}, {"OSMesa GLSL 3.30", o330}, {"EGL core GLSL 3.30", egl},
+                             {"OSMesa GLSL 3.30 uber", uber}}) {
+        INFO(mode << " " << face << ", " << name);
+        o.width = o.height = 64;
+        o.mode = LightingMode::PerFragment;
+        const RenderResult m = render_glsl(material, o), c = render_glsl(colour, o);
+        REQUIRE_FALSE(m.error);
+        REQUIRE_FALSE(c.error);
+        for (const Diagnostic& w : m.warnings) CHECK(w.message.find("first vertex") == std::string::npos);
+        const ImageDiff d = diff_images(c.image, m.image);
+        CHECK(d.pixels > 2000);
+        CHECK(d.coverage_mismatch == 0);
+        CHECK(d.max_abs <= 2e-6);
+        worst = std::max(worst, d.max_abs);
+      }
+    }
+  }
+  test::report_measurement("per fragment, glMaterial inside glBegin vs the same colours by colour material, max abs", worst,
+                           "5 modes x 3 faces x 4 paths");
+
+  // Interpolated, not the first vertex's: the picture differs from the strips drawn with the
+  // first vertex's material throughout.
+  const std::vector<std::string> diffuse{"glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, {1, 0, 0, 1});",
+                                         "glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, {0, 0, 1, 1});"};
+  o330.width = o330.height = 64;
+  o330.mode = LightingMode::PerFragment;
+  const RenderResult varying = render_glsl(parse_script(material_strips("", diffuse), "a.glc").script, o330);
+  const RenderResult first = render_glsl(parse_script(material_strips("", {diffuse[0]}), "b.glc").script, o330);
+  CHECK(diff_images(first.image, varying.image).pixels_over_1_level > 1000);
+}
+
+TEST_CASE("glMaterial between glBegin and glEnd, per fragment with GL_FLAT: each primitive has its provoking vertex's material",
+          "[glsl][flat]") {
+  // Separate triangles, whose provoking vertex is each one's last (GL 2.1 table 2.12): drawn
+  // with a material per vertex, shininess included, and drawn with the last vertex's material
+  // set before each triangle, the pictures are alike.
+  const char* const materials[] = {
+      "glMaterialfv(GL_FRONT, GL_DIFFUSE, {1, 0, 0, 1}); glMaterialf(GL_FRONT, GL_SHININESS, 5);",
+      "glMaterialfv(GL_FRONT, GL_SPECULAR, {0.2, 0.9, 0.2, 1}); glMaterialf(GL_FRONT, GL_SHININESS, 60);",
+      "glMaterialfv(GL_FRONT, GL_EMISSION, {0, 0, 0.3, 1}); glMaterialfv(GL_FRONT, GL_AMBIENT, {0.5, 0.5, 0, 1});",
+      "glMaterialfv(GL_FRONT, GL_DIFFUSE, {0.3, 0.8, 1, 1}); glMaterialf(GL_FRONT, GL_SHININESS, 128);"};
+  const std::string prelude = R"(
+    glMatrixMode(GL_PROJECTION); glOrtho(-1, 1, -1, 1, -1, 1);
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0); glShadeModel(GL_FLAT);
+    glLightfv(GL_LIGHT0, GL_POSITION, {0.2, 0.4, 0.8, 1}); glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, {0.7, 0.7, 0.7, 1});
+  )";
+  std::string per_vertex = prelude + "glBegin(GL_TRIANGLES);\n", per_triangle = prelude;
+  int next = 0;
+  for (int t = 0; t < 4; ++t) {
+    const float x0 = -0.95f + 0.48f * t;
+    const std::string corners[] = {std::to_string(x0) + ", -0.8", std::to_string(x0 + 0.44f) + ", -0.8", std::to_string(x0 + 0.2f) + ", 0.8"};
+    std::string triangle;
+    for (int i = 0; i < 3; ++i) {
+      const char* m = materials[next++ % 4];
+      per_vertex += std::string(m) + " glNormal3f(0.1, 0.2, 1); glVertex2f(" + corners[i] + ");\n";
+      per_triangle += std::string(m);  // each later call overrides: the last vertex's material wins
+      triangle += "glVertex2f(" + corners[i] + ");";
+    }
+    per_triangle += "\nglBegin(GL_TRIANGLES); glNormal3f(0.1, 0.2, 1); " + triangle + " glEnd();\n";
+  }
+  per_vertex += "glEnd();\n";
+  GlslRenderOptions o330, egl;
+  o330.dialect = egl.dialect = GlslDialect::Glsl330;
+  egl.context = GlslContext::EglCore;
+  for (auto [name, o] : {std::pair{"OSMesa GLSL 3.30", o330}, {"EGL core GLSL 3.30", egl}}) {
+    INFO(name);
+    o.width = o.height = 64;
+    o.mode = LightingMode::PerFragment;
+    const RenderResult a = render_glsl(parse_script(per_vertex, "per_vertex.glc").script, o);
+    const RenderResult b = render_glsl(parse_script(per_triangle, "per_triangle.glc").script, o);
+    REQUIRE_FALSE(a.error);
+    REQUIRE_FALSE(b.error);
+    const ImageDiff d = diff_images(b.image, a.image);
+    CHECK(d.pixels > 1000);
+    CHECK(d.max_abs <= 2e-6);
+  }
+}
+
 TEST_CASE("GL_FLAT per fragment lights each primitive with its provoking vertex's normal and colour", "[glsl][flat]") {
   // With a directional light, an infinite viewer and no specular term, the lit colour depends
   // on the normal and colour alone: per fragment with flat inputs it is then the per-vertex

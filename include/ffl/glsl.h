@@ -39,6 +39,11 @@ struct GlslOptions {
   // looped over up to max_lights. Slower per vertex, never recompiled.
   bool uber = false;
   int max_lights = kDefaultMaxLights;  // uber mode only
+  // Each face's material is a vertex attribute (GlslAttributes::kMaterial) instead of uniforms:
+  // for glMaterial between glBegin and glEnd, which gives one primitive's vertices different
+  // materials. Per fragment the materials are then interpolated, as the colour is that colour
+  // material tracks (and under GL_FLAT taken from the provoking vertex).
+  bool vertex_materials = false;
 };
 
 // Attribute locations every generated program uses (bind them before linking in GLSL 1.20).
@@ -46,7 +51,19 @@ struct GlslAttributes {
   static constexpr int kPosition = 0;  // vec4 ffl_position, object space
   static constexpr int kNormal = 1;    // vec3 ffl_normal, object space
   static constexpr int kColor = 2;     // vec4 ffl_color, the current colour (colour material)
+  // GlslOptions::vertex_materials: vec4s ffl_material_{emission,ambient,diffuse,specular}_front
+  // at kMaterial..kMaterial + 3, the same _back at kMaterial + 4.., and vec2
+  // ffl_material_shininess (front, back) at kMaterialShininess.
+  static constexpr int kMaterial = 3;
+  static constexpr int kMaterialShininess = 11;
 };
+struct GlslAttributeName {
+  int location;
+  const char* name;
+};
+// Every attribute a generated program may declare, by location: for glBindAttribLocation before
+// linking GLSL 1.20, which has no layout qualifiers.
+const std::vector<GlslAttributeName>& glsl_attribute_names();
 
 // One uniform (or uniform array) a program declares, and where its value comes from in
 // GlslUniforms. The generator declares exactly these; upload_uniforms walks them.

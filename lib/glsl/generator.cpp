@@ -87,6 +87,29 @@ const char* type_name(UniformType t) {
 
 const char* kFaceSuffix[2] = {"_front", "_back"};
 
+// The per-vertex material attributes (GlslOptions::vertex_materials), in GlslAttributes' order.
+enum MaterialPart { kEmission, kAmbient, kDiffuse, kSpecular };
+const char* const kMaterialAttributes[2][4] = {
+    {"ffl_material_emission_front", "ffl_material_ambient_front", "ffl_material_diffuse_front", "ffl_material_specular_front"},
+    {"ffl_material_emission_back", "ffl_material_ambient_back", "ffl_material_diffuse_back", "ffl_material_specular_back"}};
+const char* const kShininessAttribute = "ffl_material_shininess";
+
+std::vector<GlslAttributeName> attribute_table() {
+  std::vector<GlslAttributeName> table{{GlslAttributes::kPosition, "ffl_position"},
+                                       {GlslAttributes::kNormal, "ffl_normal"},
+                                       {GlslAttributes::kColor, "ffl_color"}};
+  for (int face = 0; face < 2; ++face)
+    for (int part = 0; part < 4; ++part) table.push_back({GlslAttributes::kMaterial + 4 * face + part, kMaterialAttributes[face][part]});
+  table.push_back({GlslAttributes::kMaterialShininess, kShininessAttribute});
+  return table;
+}
+
+int location_of(const std::string& attribute) {
+  for (const GlslAttributeName& a : glsl_attribute_names())
+    if (attribute == a.name) return a.location;
+  return -1;
+}
+
 // Everything one generation needs, and the uniforms it has declared so far.
 class Generator {
  public:
@@ -133,6 +156,57 @@ class Generator {
     return key_.color_material[0].any() || (key_.two_side && key_.color_material[1].any());
   }
   bool needs_secondary() const { return opt_.uber || (key_.lighting && key_.separate_specular); }
+
+  // ---- the material: uniforms, or vertex attributes (read per fragment through varyings)
+  bool vertex_materials() const { return opt_.vertex_materials && lit(); }
+  // The faces whose material a program with vertex materials reads: the back's only where the
+  // back face can be lit with its own.
+  std::vector<int> material_faces() const {
+    if (opt_.uber || key_.two_side) return {0, 1};
+    return {0};
+  }
+  static std::string varying_of(const std::string& attribute) { return "ffl_v_" + attribute.substr(4); }  // ffl_x -> ffl_v_x
+  // The vertex stage reads the attribute itself; the fragment stage reads its varying.
+  std::string attribute_in_stage(const std::string& attribute) const {
+    return stage_ == kFragment ? varying_of(attribute) : attribute;
+  }
+  // Every material attribute the program reads.
+  std::vector<std::pair<const char*, const char*>> material_inputs() const {  // (type, name)
+    std::vector<std::pair<const char*, const char*>> inputs;
+    for (int face : material_faces())
+      for (const char* a : kMaterialAttributes[face]) inputs.push_back({"vec4", a});
+    inputs.push_back({"vec2", kShininessAttribute});
+    return inputs;
+  }
+  std::string material(int face, MaterialPart part) { return attribute_in_stage(kMaterialAttributes[face][part]); }
+  std::string shininess(int face) {
+    if (!vertex_materials()) return face_uniform("shininess", UniformField::Shininess, UniformType::Float, face);
+    return attribute_in_stage(kShininessAttribute) + (face == 0 ? ".x" : ".y");
+  }
+  // A face's material colour times a light's colour: precomputed as a uniform, unless the
+  // material comes per vertex.
+  std::string product(int face, MaterialPart part, const std::string& i) {
+    static const char* const lights[] = {"", "ambient", "diffuse", "specular"};
+    static const char* const products[] = {"", "ambient_product", "diffuse_product", "specular_product"};
+    static const UniformField light_fields[] = {UniformField::LightAmbient, UniformField::LightAmbient, UniformField::LightDiffuse,
+                                                UniformField::LightSpecular};
+    static const UniformField product_fields[] = {UniformField::LightAmbientProduct, UniformField::LightAmbientProduct,
+                                                  UniformField::LightDiffuseProduct, UniformField::LightSpecularProduct};
+    if (vertex_materials())
+      return material(face, part) + ".rgb * " + light_uniform(lights[part], light_fields[part], UniformType::Vec3, i);
+    return light_uniform(products[part], product_fields[part], UniformType::Vec3, i, face);
+  }
+  // The material's inputs and, per fragment, the varyings that carry them.
+  std::string material_attributes() const {
+    std::string s;
+    for (auto [type, name] : material_inputs()) s += attribute(location_of(name), type, name);
+    return s;
+  }
+  std::string material_varyings(bool fragment) const {
+    std::string s;
+    for (auto [type, name] : material_inputs()) s += varying(fragment, type, varying_of(name).c_str(), true);
+    return s;
+  }
 
   // ---- uniform declarations: each is declared once, on first use
   enum Stage { kVertex = 1, kFragment = 2 };
@@ -194,14 +268,18 @@ class Generator {
     for (int face : faces_of(faces)) {
       const std::string c_pri = sum("c_pri", face, faces);
       const Cond e_cm = tracks(face, 0), a_cm = tracks(face, 1);
-      // e_cm + a_cm * a_cs: precomputed unless colour material replaces either.
-      const Cond either = any(e_cm, a_cm);
+      // e_cm + a_cm * a_cs: precomputed unless colour material replaces either, or the
+      // material comes per vertex.
+      const Cond either = vertex_materials() ? Cond::known(true) : any(e_cm, a_cm);
       w.line("vec3 " + c_pri + ";");
       w.choose(
           either,
           [&] {
-            const std::string e = pick(e_cm, text("color.rgb"), [&] { return face_uniform("emission", UniformField::Emission, UniformType::Vec4, face) + ".rgb"; });
-            const std::string a = pick(a_cm, text("color.rgb"), [&] { return face_uniform("ambient", UniformField::Ambient, UniformType::Vec4, face) + ".rgb"; });
+            auto colour = [&](MaterialPart part, const char* name, UniformField field) {
+              return [=, this] { return (vertex_materials() ? material(face, part) : face_uniform(name, field, UniformType::Vec4, face)) + ".rgb"; };
+            };
+            const std::string e = pick(e_cm, text("color.rgb"), colour(kEmission, "emission", UniformField::Emission));
+            const std::string a = pick(a_cm, text("color.rgb"), colour(kAmbient, "ambient", UniformField::Ambient));
             w.line(c_pri + " = " + e + " + " + a + " * " + global("ffl_light_model_ambient", UniformField::LightModelAmbient, UniformType::Vec4) + ".rgb;");
           },
           [&] { w.line(c_pri + " = " + face_uniform("scene_color", UniformField::SceneColor, UniformType::Vec3, face) + ";"); });
@@ -228,7 +306,9 @@ class Generator {
       }
     }
     auto alpha = [&](int face) {
-      return pick(tracks(face, 2), text("color.a"), [&] { return face_uniform("alpha", UniformField::Alpha, UniformType::Float, face); });
+      return pick(tracks(face, 2), text("color.a"), [&] {
+        return vertex_materials() ? material(face, kDiffuse) + ".a" : face_uniform("alpha", UniformField::Alpha, UniformType::Float, face);
+      });
     };
     const bool both = faces == kBothFaces;
     const int first = faces_of(faces)[0];
@@ -313,11 +393,11 @@ class Generator {
       std::string term;
       if (opt_.uber || lk.ambient)
         term = pick(a_cm, [&] { return "color.rgb * " + light_uniform("ambient", UniformField::LightAmbient, UniformType::Vec3, i); },
-                    [&] { return light_uniform("ambient_product", UniformField::LightAmbientProduct, UniformType::Vec3, i, face); });
+                    [&] { return product(face, kAmbient, i); });
       if (opt_.uber || lk.diffuse) {
         const std::string d =
             pick(d_cm, [&] { return "color.rgb * " + light_uniform("diffuse", UniformField::LightDiffuse, UniformType::Vec3, i); },
-                 [&] { return light_uniform("diffuse_product", UniformField::LightDiffuseProduct, UniformType::Vec3, i, face); });
+                 [&] { return product(face, kDiffuse, i); });
         const std::string n_dot_VP = both && face == 1 ? "-n_dot_VP" : "n_dot_VP";
         term += (term.empty() ? "" : " + ") + std::string("max(" + n_dot_VP + ", 0.0) * ") + d;
       }
@@ -326,9 +406,8 @@ class Generator {
     if (opt_.uber || lk.specular) {
       auto specular_product = [&](int face) {
         return pick(tracks(face, 3), [&] { return "color.rgb * " + light_uniform("specular", UniformField::LightSpecular, UniformType::Vec3, i); },
-                    [&] { return light_uniform("specular_product", UniformField::LightSpecularProduct, UniformType::Vec3, i, face); });
+                    [&] { return product(face, kSpecular, i); });
       };
-      auto shininess = [&](int face) { return face_uniform("shininess", UniformField::Shininess, UniformType::Float, face); };
       // Directional light, infinite viewer: the half vector is constant and precomputed.
       const Cond constant_half = opt_.uber ? Cond{Cond::Dynamic, "(" + light_uniform("positional", UniformField::LightPositional, UniformType::Int, i) +
                                                                     " == 0 && !" + local_viewer.expr + ")"}
@@ -467,8 +546,10 @@ class Generator {
         body.line("ffl_v_normal = vec3(0.0, 0.0, 1.0);");
       }
       if (needs_color()) body.line("ffl_v_color = ffl_color;");
+      if (vertex_materials())
+        for (auto [type, name] : material_inputs()) body.line(varying_of(name) + " = " + name + ";");
       outputs = varying(false, "vec3", "ffl_v_eye") + varying(false, "vec3", "ffl_v_normal", true) +
-                (needs_color() ? varying(false, "vec4", "ffl_v_color", true) : "");
+                (needs_color() ? varying(false, "vec4", "ffl_v_color", true) : "") + (vertex_materials() ? material_varyings(false) : "");
     } else {
       const bool color = needs_color();
       body.line(needs_eye ? "vec3 V = eye.xyz / eye.w;" : "vec3 V = vec3(0.0);  // not read: directional lights, infinite viewer");
@@ -482,6 +563,7 @@ class Generator {
     std::string inputs = attribute(GlslAttributes::kPosition, "vec4", "ffl_position");
     if (lit()) inputs += attribute(GlslAttributes::kNormal, "vec3", "ffl_normal");
     if (needs_color()) inputs += attribute(GlslAttributes::kColor, "vec4", "ffl_color");
+    if (vertex_materials()) inputs += material_attributes();
     const bool lights_here = !per_fragment() && lit();
     return version_header() + "// ffl " + std::string(mode_name(opt_.mode)) + (opt_.uber ? ", uber" : "") + " vertex shader\n" +
            inputs + outputs + declarations(kVertex) + helpers_if(lit(), helpers) + (lights_here ? lighting_code : "") + body.str();
@@ -529,7 +611,7 @@ class Generator {
     std::string inputs;
     if (per_fragment()) {
       inputs = varying(true, "vec3", "ffl_v_eye") + varying(true, "vec3", "ffl_v_normal", true) +
-               (needs_color() ? varying(true, "vec4", "ffl_v_color", true) : "");
+               (needs_color() ? varying(true, "vec4", "ffl_v_color", true) : "") + (vertex_materials() ? material_varyings(true) : "");
     } else {
       inputs = varying(true, "vec4", "ffl_v_front", true) + varying(true, "vec4", "ffl_v_back", true) +
                (sec ? varying(true, "vec3", "ffl_v_front_secondary", true) + varying(true, "vec3", "ffl_v_back_secondary", true) : "");
@@ -560,6 +642,11 @@ const char* dialect_name(GlslDialect dialect) {
   return "?";
 }
 
+const std::vector<GlslAttributeName>& glsl_attribute_names() {
+  static const std::vector<GlslAttributeName> table = attribute_table();
+  return table;
+}
+
 const char* mode_name(LightingMode mode) { return mode == LightingMode::PerVertex ? "per-vertex" : "per-fragment"; }
 
 GlslProgram generate_glsl(const ShadingKey& key, const GlslOptions& options) { return Generator(key, options).run(); }
@@ -567,7 +654,8 @@ GlslProgram generate_glsl(const ShadingKey& key, const GlslOptions& options) { r
 const GlslProgram& GlslCache::get(const ShadingKey& key, const GlslOptions& options) {
   std::vector<std::uint64_t> id = key.words();
   id.push_back(std::uint64_t(options.dialect) | std::uint64_t(options.mode) << 4 | std::uint64_t(options.uber) << 8 |
-               std::uint64_t(options.uber ? options.max_lights : 0) << 16 | std::uint64_t(options.debug) << 32);
+               std::uint64_t(options.uber ? options.max_lights : 0) << 16 | std::uint64_t(options.debug) << 32 |
+               std::uint64_t(options.vertex_materials) << 40);
   auto it = entries_.find(id);
   if (it == entries_.end()) it = entries_.emplace(std::move(id), generate_glsl(key, options)).first;
   return it->second;

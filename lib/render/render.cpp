@@ -283,9 +283,7 @@ GLuint build_program(GlFunctions& gl, const GlslProgram& generated, bool feedbac
     gl.AttachShader(program, shader);
     gl.DeleteShader(shader);
   }
-  gl.BindAttribLocation(program, GlslAttributes::kPosition, "ffl_position");
-  gl.BindAttribLocation(program, GlslAttributes::kNormal, "ffl_normal");
-  gl.BindAttribLocation(program, GlslAttributes::kColor, "ffl_color");
+  for (const GlslAttributeName& a : glsl_attribute_names()) gl.BindAttribLocation(program, a.location, a.name);
   if (feedback) {
     const char* names[] = {"ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary"};
     gl.TransformFeedbackVaryings(program, has_secondary(generated) ? 4 : 2, names, GL_INTERLEAVED_ATTRIBS);
@@ -368,7 +366,8 @@ class GlslDrawer {
     gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
 
     std::string error;
-    bool warned_mid_primitive = false, warned_flat = false, warned_outline = false;
+    bool warned_flat = false, warned_outline = false;
+    GLuint material_vbo = 0;
     for (const CapturedPrimitive& prim : capture.primitives) {
       if (prim.count == 0) continue;
       const CapturedVertex& first = capture.vertices[prim.first];
@@ -403,15 +402,19 @@ class GlslDrawer {
         gl_.BindVertexArray(vao);
         continue;
       }
-      if (runs.size() > 1 && !warned_mid_primitive) {
-        notes.push_back("the lighting state changes inside a glBegin/glEnd; per fragment, each primitive is lit with its first vertex's state");
-        warned_mid_primitive = true;
-      }
       if (flat_unmodelled && !warned_flat) {
         notes.push_back("GLSL 1.20 has no flat varyings: per fragment, GL_FLAT is drawn smooth (GLSL 3.30 and ES 3.00 draw it)");
         warned_flat = true;
       }
-      const GlslOptions go = options_for(state);
+      GlslOptions go = options_for(state);
+      // Per fragment, a primitive whose vertices have different materials (glMaterial between
+      // glBegin and glEnd) takes them from vertex attributes, interpolated.
+      go.vertex_materials = runs.size() > 1;
+      if (go.vertex_materials && !material_vbo) material_vbo = material_buffer(capture);
+      for (int a = GlslAttributes::kMaterial; a <= GlslAttributes::kMaterialShininess; ++a) {
+        if (go.vertex_materials) gl_.EnableVertexAttribArray(a);
+        else gl_.DisableVertexAttribArray(a);
+      }
       const ShadingKey key = make_key(state);
       const GlslProgram& generated = cache_.get(key, go);
       const GLuint program = program_for(generated, false, error);
@@ -439,6 +442,7 @@ class GlslDrawer {
     gl_.Finish();
     gl_.DeleteBuffers(1, &vbo);
     gl_.DeleteBuffers(1, &ibo);
+    if (material_vbo) gl_.DeleteBuffers(1, &material_vbo);
     gl_.DeleteVertexArrays(1, &vao);
     return error;
   }
@@ -477,6 +481,29 @@ class GlslDrawer {
       draw();
     }
     gl_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+
+  // Every captured vertex's front and back materials, bound (in the current vertex array) to
+  // the attributes that GlslOptions::vertex_materials programs read; left disabled.
+  GLuint material_buffer(const Capture& capture) {
+    constexpr int kFloats = 2 * 4 * 4 + 2;
+    std::vector<float> data;
+    data.reserve(capture.vertices.size() * kFloats);
+    for (const CapturedVertex& v : capture.vertices) {
+      const LightingState& s = capture.states[v.state];
+      for (const Material* m : {&s.front, &s.back})
+        for (const glm::vec4& c : {m->emission, m->ambient, m->diffuse, m->specular}) data.insert(data.end(), {c.r, c.g, c.b, c.a});
+      data.insert(data.end(), {s.front.shininess, s.back.shininess});
+    }
+    GLuint buffer = 0;
+    gl_.GenBuffers(1, &buffer);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, buffer);
+    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    const GLsizei stride = kFloats * sizeof(float);
+    for (int k = 0; k < 8; ++k)
+      gl_.VertexAttribPointer(GlslAttributes::kMaterial + k, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(k * 4 * sizeof(float)));
+    gl_.VertexAttribPointer(GlslAttributes::kMaterialShininess, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(32 * sizeof(float)));
+    return buffer;
   }
 
   // Consecutive vertices of a primitive that one program and its uniforms light alike.
@@ -953,7 +980,7 @@ ShadeRun shade_glsl_per_fragment(const Script& script, const GlslRenderOptions& 
           std::vector<std::string>& notes) {
         GlslDrawer drawer(gl, one);  // one drawer: each key's program is compiled once
         for (const CapturedVertex& v : capture.vertices) {
-          Capture point{capture.states, {v}, {capture.primitives[v.primitive]}};
+          Capture point{capture.states, {v}, {capture.primitives[v.primitive]}, std::nullopt};  // a point on a clear pixel
           point.vertices[0].primitive = 0;
           point.primitives[0].first = 0;
           point.primitives[0].count = 1;
