@@ -143,9 +143,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
       case 46:  // rasterisation state, often with enums GL rejects
-        if (uv[0] % 3 == 0) fflDepthFunc(a);
-        if (uv[0] % 3 == 1) fflCullFace(a);
-        if (uv[0] % 3 == 2) fflPolygonMode(a, b);
+        if (uv[0] % 4 == 0) fflDepthFunc(a);
+        if (uv[0] % 4 == 1) fflCullFace(a);
+        if (uv[0] % 4 == 2) fflPolygonMode(a, b);
+        if (uv[0] % 4 == 3) {  // a depth clear under any value (NaN too) and mask
+          fflClearDepth(v[2]);
+          fflDepthMask(uv[1] & 1);
+          fflClear(uv[2] & (GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT));
+        }
         break;
       case 47:
         if (uv[0] % 4 == 0) fflScissor(iv[0], iv[1], iv[2], iv[3]);

@@ -629,7 +629,7 @@ TEST_CASE("Mesa's GL_BYTE normal arrays convert c / 127, where GL 2.1 and Mesa's
   CHECK(matched.rows[0].front.x == 0.0);  // -128 clamps to -1: the normal faces away from the light
 }
 
-TEST_CASE("rasterisation state: depth, culling, polygon modes, viewport, scissor and sizes, as Mesa's fixed function",
+TEST_CASE("rasterisation state: depth, culling, polygon modes, viewport, scissor, depth clears and sizes, as Mesa's fixed function",
           "[glsl][mesa][raster]") {
   const ParseResult parsed = load_script(FFL_SOURCE_DIR "/samples/scripts/raster_state.glc");
   REQUIRE_FALSE(parsed.error);
@@ -639,7 +639,8 @@ TEST_CASE("rasterisation state: depth, culling, polygon modes, viewport, scissor
   CHECK(reference.warnings.empty());
   check_every_path(reference.image, parsed.script, kSize, 2000, "raster state", true);
   // Each group of calls changes the picture, so the comparison above sees it honoured.
-  for (const char* group : {"glDepthFunc", "glDepthMask", "glCullFace", "glPolygonMode", "glScissor", "glPointSize", "glViewport"}) {
+  for (const char* group : {"glDepthFunc", "glDepthMask", "glCullFace", "glPolygonMode", "glScissor", "glPointSize", "glViewport",
+                            "glClear", "glClearDepth"}) {
     INFO(group);
     Script without = parsed.script;
     std::erase_if(without.calls, [&](const ScriptCall& c) { return c.name == group; });

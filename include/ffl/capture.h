@@ -27,6 +27,9 @@ struct CapturedPrimitive {
   std::uint32_t count;
   glm::mat4 projection;  // current at glBegin (GL forbids changing it before glEnd)
   RasterState raster;    // likewise
+  // The glClear(GL_DEPTH_BUFFER_BIT) calls since the previous primitive, each as the raster
+  // state it cleared under (its clear value, depth mask and scissor): drawn before this one.
+  std::vector<RasterState> depth_clears;
 };
 
 struct Capture {
@@ -48,6 +51,7 @@ class CaptureListener final : public VertexListener {
  private:
   Capture& out_;
   std::uint64_t snapshot_version_ = ~0ull;
+  std::vector<RasterState> depth_clears_;  // for the next primitive
 };
 
 }  // namespace ffl

@@ -43,6 +43,7 @@ struct RasterState {
   bool depth_test = false;
   GLenum depth_func = gl::LESS;
   bool depth_mask = true;
+  float clear_depth = 1.0f;  // glClearDepth, clamped to [0, 1]
   bool cull_face = false;
   GLenum cull_face_mode = gl::BACK;
   std::array<GLenum, 2> polygon_mode{gl::FILL, gl::FILL};  // front, back
@@ -129,6 +130,7 @@ class Context final : public GlApi {
   void LineWidth(GLfloat width) override;
   void PolygonOffset(GLfloat factor, GLfloat units) override;
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void ClearDepth(GLdouble depth) override;
   void Clear(GLbitfield mask) override;
   GLenum GetError() override;  // returns and clears the first recorded error
 

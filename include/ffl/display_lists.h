@@ -118,6 +118,7 @@ class DisplayListApi final : public GlApi {
   void LineWidth(GLfloat width) override;
   void PolygonOffset(GLfloat factor, GLfloat units) override;
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void ClearDepth(GLdouble depth) override;
   void GetFloatv(GLenum pname, GLfloat* params) override { target_.GetFloatv(pname, params); }
   void Clear(GLbitfield mask) override;
   GLenum GetError() override;  // never compiled

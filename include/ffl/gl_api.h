@@ -75,6 +75,7 @@ class GlApi {
   virtual void LineWidth(GLfloat width) = 0;
   virtual void PolygonOffset(GLfloat factor, GLfloat units) = 0;
   virtual void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) = 0;
+  virtual void ClearDepth(GLdouble depth) = 0;
   virtual void Clear(GLbitfield mask) = 0;
 
   virtual GLenum GetError() = 0;

@@ -64,6 +64,7 @@ inline constexpr GLenum POLYGON_MODE = 0x0B40;
 inline constexpr GLenum CULL_FACE_MODE = 0x0B45;
 inline constexpr GLenum DEPTH_WRITEMASK = 0x0B72;
 inline constexpr GLenum DEPTH_FUNC = 0x0B74;
+inline constexpr GLenum DEPTH_CLEAR_VALUE = 0x0B73;
 inline constexpr GLenum SCISSOR_BOX = 0x0C10;
 inline constexpr GLenum POLYGON_OFFSET_FACTOR = 0x8038;
 inline constexpr GLenum POLYGON_OFFSET_UNITS = 0x2A00;

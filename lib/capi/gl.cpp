@@ -372,7 +372,7 @@ void fflEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
 void fflDepthFunc(GLenum func) { with_gl([&](ffl::DisplayListApi& c) { c.DepthFunc(func); }); }
 void fflDepthMask(GLboolean flag) { with_gl([&](ffl::DisplayListApi& c) { c.DepthMask(flag); }); }
 void fflDepthRange(GLclampd, GLclampd) { accepted("glDepthRange"); }
-void fflClearDepth(GLclampd) { accepted("glClearDepth"); }
+void fflClearDepth(GLclampd depth) { with_gl([&](ffl::DisplayListApi& c) { c.ClearDepth(depth); }); }
 void fflCullFace(GLenum mode) { with_gl([&](ffl::DisplayListApi& c) { c.CullFace(mode); }); }
 void fflPolygonMode(GLenum face, GLenum mode) { with_gl([&](ffl::DisplayListApi& c) { c.PolygonMode(face, mode); }); }
 void fflScissor(GLint x, GLint y, GLsizei w, GLsizei h) { with_gl([&](ffl::DisplayListApi& c) { c.Scissor(x, y, w, h); }); }

@@ -146,6 +146,7 @@ void FeedbackRecorder::PointSize(GLfloat size) { if (reject_inside_begin_end()) 
 void FeedbackRecorder::LineWidth(GLfloat width) { if (reject_inside_begin_end()) return; glLineWidth(width); }
 void FeedbackRecorder::PolygonOffset(GLfloat factor, GLfloat units) { if (reject_inside_begin_end()) return; glPolygonOffset(factor, units); }
 void FeedbackRecorder::ClearColor(GLfloat, GLfloat, GLfloat, GLfloat) { reject_inside_begin_end(); }
+void FeedbackRecorder::ClearDepth(GLdouble) { reject_inside_begin_end(); }
 // The maps reach GL; what GL evaluates from them is drawn inside GL, where feedback of single
 // vertices cannot follow: a script that evaluates is compared by its image instead.
 void FeedbackRecorder::Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) {
@@ -346,6 +347,11 @@ void FixedFunctionDrawer::EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, G
 void FixedFunctionDrawer::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   if (reject_inside_begin_end()) return;
   glClearColor(r, g, b, a);
+}
+
+void FixedFunctionDrawer::ClearDepth(GLdouble depth) {
+  if (reject_inside_begin_end()) return;
+  glClearDepth(depth);
 }
 
 void FixedFunctionDrawer::Clear(GLbitfield mask) {

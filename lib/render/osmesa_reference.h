@@ -124,6 +124,7 @@ class FeedbackRecorder : public GlApi {
   void LineWidth(GLfloat width) override;
   void PolygonOffset(GLfloat factor, GLfloat units) override;
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void ClearDepth(GLdouble depth) override;
   void Clear(GLbitfield mask) override;
   GLenum GetError() override;
   void GetFloatv(GLenum pname, GLfloat* params) override;
@@ -168,6 +169,7 @@ class FixedFunctionDrawer final : public FeedbackRecorder {
   void ShadeModel(GLenum mode) override;
   // A colour clear clears the picture to the script's clear colour, as in GL.
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void ClearDepth(GLdouble depth) override;
   void Clear(GLbitfield mask) override;
 };
 

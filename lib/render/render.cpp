@@ -97,6 +97,7 @@ struct GlFunctions {
   void (*Viewport)(GLint, GLint, GLsizei, GLsizei);
   void (*ClearColor)(GLfloat, GLfloat, GLfloat, GLfloat);
   void (*Clear)(GLbitfield);
+  void (*ClearDepth)(GLdouble);
   void (*DrawArrays)(GLenum, GLint, GLsizei);
   void (*DrawElements)(GLenum, GLsizei, GLenum, const void*);
   void (*ReadPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*);
@@ -126,7 +127,7 @@ struct GlFunctions {
     FFL_GL(BindBufferBase); FFL_GL(BindBufferRange); FFL_GL(GetBufferSubData); FFL_GL(DisableVertexAttribArray);
     FFL_GL(ShadeModel);
     FFL_GL(DepthFunc); FFL_GL(DepthMask); FFL_GL(CullFace); FFL_GL(PolygonMode); FFL_GL(Scissor); FFL_GL(PointSize);
-    FFL_GL(LineWidth); FFL_GL(PolygonOffset); FFL_GL(FrontFace); FFL_GL(Viewport); FFL_GL(ClearColor); FFL_GL(Clear); FFL_GL(DrawArrays);
+    FFL_GL(LineWidth); FFL_GL(PolygonOffset); FFL_GL(FrontFace); FFL_GL(Viewport); FFL_GL(ClearColor); FFL_GL(Clear); FFL_GL(ClearDepth); FFL_GL(DrawArrays);
     FFL_GL(DrawElements); FFL_GL(ReadPixels); FFL_GL(Finish); FFL_GL(GetError); FFL_GL(GetString);
 #undef FFL_GL
     return missing;
@@ -329,6 +330,16 @@ void apply_raster(const Gl& gl, const RasterState& r, int width, int height) {
   (void)gl.GetError();
 }
 
+// The depth clears recorded before a primitive, each under its own scissor and depth mask.
+template <class Gl>
+void clear_depth_before(const Gl& gl, const CapturedPrimitive& prim, int width, int height) {
+  for (const RasterState& r : prim.depth_clears) {
+    apply_raster(gl, r, width, height);
+    gl.ClearDepth(r.clear_depth);
+    gl.Clear(GL_DEPTH_BUFFER_BIT);
+  }
+}
+
 class GlslDrawer {
  public:
   // With `outputs`, nothing is rasterised: every vertex's front and back colours are captured
@@ -369,6 +380,7 @@ class GlslDrawer {
     bool warned_flat = false, warned_outline = false;
     GLuint material_vbo = 0;
     for (const CapturedPrimitive& prim : capture.primitives) {
+      clear_depth_before(gl_, prim, o_.width, o_.height);
       if (prim.count == 0) continue;
       const CapturedVertex& first = capture.vertices[prim.first];
       const LightingState& state = capture.states[first.state];
@@ -885,8 +897,11 @@ RenderResult render_capture_cpu(const Capture& capture, int width, int height, c
     decltype(&glLineWidth) LineWidth = glLineWidth;
     decltype(&glPolygonOffset) PolygonOffset = glPolygonOffset;
     decltype(&glGetError) GetError = glGetError;
+    decltype(&glClearDepth) ClearDepth = glClearDepth;
+    decltype(&glClear) Clear = glClear;
   } const osmesa;
   for (const CapturedPrimitive& prim : capture.primitives) {
+    clear_depth_before(osmesa, prim, width, height);
     if (prim.count == 0) continue;
     const CapturedVertex& first = capture.vertices[prim.first];
     glMatrixMode(GL_PROJECTION);
@@ -980,7 +995,7 @@ ShadeRun shade_glsl_per_fragment(const Script& script, const GlslRenderOptions& 
           std::vector<std::string>& notes) {
         GlslDrawer drawer(gl, one);  // one drawer: each key's program is compiled once
         for (const CapturedVertex& v : capture.vertices) {
-          Capture point{capture.states, {v}, {capture.primitives[v.primitive]}, std::nullopt};  // a point on a clear pixel
+          Capture point{capture.states, {v}, {capture.primitives[v.primitive]}, std::nullopt};
           point.vertices[0].primitive = 0;
           point.primitives[0].first = 0;
           point.primitives[0].count = 1;

@@ -4,7 +4,9 @@
 namespace ffl {
 
 void CaptureListener::on_begin(const Context& ctx, GLenum mode) {
-  out_.primitives.push_back({mode, static_cast<std::uint32_t>(out_.vertices.size()), 0, ctx.projection(), ctx.raster()});
+  out_.primitives.push_back({mode, static_cast<std::uint32_t>(out_.vertices.size()), 0, ctx.projection(), ctx.raster(),
+                             std::move(depth_clears_)});
+  depth_clears_.clear();
 }
 
 void CaptureListener::on_vertex(const Context& ctx, const glm::vec4& object_position) {
@@ -19,11 +21,14 @@ void CaptureListener::on_vertex(const Context& ctx, const glm::vec4& object_posi
 }
 
 void CaptureListener::on_clear(const Context& ctx, GLbitfield mask) {
-  if (!(mask & gl::COLOR_BUFFER_BIT)) return;
-  // A colour clear erases what was drawn before it: the frame is what follows.
-  out_.vertices.clear();
-  out_.primitives.clear();
-  out_.background = ctx.clear_color();
+  if (mask & gl::COLOR_BUFFER_BIT) {
+    // A colour clear erases what was drawn before it: the frame is what follows.
+    out_.vertices.clear();
+    out_.primitives.clear();
+    depth_clears_.clear();
+    out_.background = ctx.clear_color();
+  }
+  if (mask & gl::DEPTH_BUFFER_BIT) depth_clears_.push_back(ctx.raster());
 }
 
 }  // namespace ffl

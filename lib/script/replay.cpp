@@ -502,6 +502,7 @@ const std::map<std::string, Handler, std::less<>>& handlers() {
     t["glPolygonOffset"] = scalars<2>([](GlApi& api, const A2& v) { api.PolygonOffset(f32(v[0]), f32(v[1])); });
     t["glLineWidth"] = scalars<1>([](GlApi& api, const A1& v) { api.LineWidth(f32(v[0])); });
     t["glClearColor"] = scalars<4>([](GlApi& api, const A4& v) { api.ClearColor(f32(v[0]), f32(v[1]), f32(v[2]), f32(v[3])); });
+    t["glClearDepth"] = scalars<1>([](GlApi& api, const A1& v) { api.ClearDepth(v[0]); });
     t["glClear"] = scalars<1>([](GlApi& api, const A1& v) { api.Clear(as_enum(v[0])); });
 
     t["glGenLists"] = scalars<1>([](DisplayListApi& gl, const A1& v) { gl.GenLists(as_int(v[0])); });

@@ -603,6 +603,7 @@ void Context::PopAttrib() {
     raster_.depth_test = f.raster.depth_test;
     raster_.depth_func = f.raster.depth_func;
     raster_.depth_mask = f.raster.depth_mask;
+    raster_.clear_depth = f.raster.clear_depth;
   }
   if (has(gl::VIEWPORT_BIT)) raster_.viewport = f.raster.viewport;
   if (has(gl::SCISSOR_BIT)) {
@@ -784,6 +785,11 @@ void Context::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   clear_color_ = glm::clamp(glm::vec4(r, g, b, a), 0.0f, 1.0f);  // GL 2.1 clamps the clear colour
 }
 
+void Context::ClearDepth(GLdouble depth) {
+  if (reject_inside_begin_end()) return;
+  raster_.clear_depth = static_cast<float>(std::clamp(depth, 0.0, 1.0));
+}
+
 void Context::Clear(GLbitfield mask) {
   if (reject_inside_begin_end()) return;
   constexpr GLbitfield kAccumBufferBit = 0x0200;
@@ -834,6 +840,7 @@ void Context::GetFloatv(GLenum pname, GLfloat* params) {
       break;
     case gl::DEPTH_FUNC: params[0] = static_cast<float>(raster_.depth_func); break;
     case gl::DEPTH_WRITEMASK: params[0] = raster_.depth_mask; break;
+    case gl::DEPTH_CLEAR_VALUE: params[0] = raster_.clear_depth; break;
     case gl::CULL_FACE_MODE: params[0] = static_cast<float>(raster_.cull_face_mode); break;
     case gl::POLYGON_MODE:
       params[0] = static_cast<float>(raster_.polygon_mode[0]);

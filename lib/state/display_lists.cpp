@@ -372,6 +372,7 @@ void DisplayListApi::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
 void DisplayListApi::PointSize(GLfloat size) { issue([=](GlApi& gl) { gl.PointSize(size); }); }
 void DisplayListApi::LineWidth(GLfloat width) { issue([=](GlApi& gl) { gl.LineWidth(width); }); }
 void DisplayListApi::PolygonOffset(GLfloat factor, GLfloat units) { issue([=](GlApi& gl) { gl.PolygonOffset(factor, units); }); }
+void DisplayListApi::ClearDepth(GLdouble depth) { issue([=](GlApi& gl) { gl.ClearDepth(depth); }); }
 void DisplayListApi::ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   issue([=](GlApi& gl) { gl.ClearColor(r, g, b, a); });
 }
