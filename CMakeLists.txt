@@ -11,11 +11,7 @@ endif()
 option(FFL_BUILD_TOOLS "Build the ffl command-line tool (needs OSMesa for --reference)" ON)
 option(FFL_BUILD_COMPAT_TESTS "Build the Catch2 tests, including the OSMesa diffs" ON)
 
-find_package(glm REQUIRED)
-include(GNUInstallDirs)
-
-# ---------------------------------------------------------------- core library: GLM + std only
-add_library(ffl
+set(FFL_CORE_SOURCES
   lib/state/state.cpp
   lib/state/context.cpp
   lib/state/display_lists.cpp
@@ -33,6 +29,32 @@ add_library(ffl
   lib/script/glut_shapes.cpp
   lib/script/capture.cpp
 )
+
+# ---------------------------------------------------------------- WebAssembly (./run web)
+# Under emscripten only the core library (less the batch lighter: no threads, no SIMD kernels)
+# and its interface lib/web/ffl_web.cpp are built, into ffl_web.js: one file, the wasm inside.
+if(EMSCRIPTEN)
+  # GLM is headers only; the host's are used through a directory holding just them, so that no
+  # other host header shadows emscripten's.
+  set(FFL_GLM_INCLUDE_DIR /usr/include CACHE PATH "The directory that holds glm/glm.hpp")
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/glm-only)
+  file(CREATE_LINK ${FFL_GLM_INCLUDE_DIR}/glm ${CMAKE_BINARY_DIR}/glm-only/glm SYMBOLIC)
+  configure_file(lib/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/ffl/version.h @ONLY)
+  add_executable(ffl_web ${FFL_CORE_SOURCES} lib/web/ffl_web.cpp)
+  target_include_directories(ffl_web PRIVATE include lib ${CMAKE_CURRENT_BINARY_DIR}/include)
+  target_include_directories(ffl_web SYSTEM PRIVATE ${CMAKE_BINARY_DIR}/glm-only)
+  target_compile_options(ffl_web PRIVATE -Wall -Wextra)
+  target_link_options(ffl_web PRIVATE -sMODULARIZE=1 -sEXPORT_NAME=createFfl -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1
+    -sENVIRONMENT=web,node -sEXPORTED_FUNCTIONS=_ffl_web_frame,_ffl_web_shade,_ffl_web_version
+    -sEXPORTED_RUNTIME_METHODS=ccall)
+  return()
+endif()
+
+find_package(glm REQUIRED)
+include(GNUInstallDirs)
+
+# ---------------------------------------------------------------- core library: GLM + std only
+add_library(ffl ${FFL_CORE_SOURCES})
 add_library(ffl::ffl ALIAS ffl)
 
 # The batch kernel is one source compiled per instruction set; lib/cpu/batch.cpp dispatches.
@@ -150,10 +172,20 @@ endif()
 if(FFL_BUILD_TOOLS)
   add_executable(ffl_cli tools/ffl/main.cpp tools/ffl/bench.cpp tools/ffl/bench_draws.cpp tools/ffl/glm_baseline.cpp tools/ffl/glsl_commands.cpp
     tools/ffl/render_commands.cpp tools/ffl/report.cpp
-    tools/ffl/stability.cpp)
+    tools/ffl/stability.cpp tools/ffl/webgl_command.cpp)
   set_target_properties(ffl_cli PROPERTIES OUTPUT_NAME ffl)
   target_link_libraries(ffl_cli PRIVATE ffl_render)
   target_compile_options(ffl_cli PRIVATE -Wall -Wextra)
+  # `ffl webgl` inlines the page's drawer (lib/web/page.js) and finds the WebAssembly module
+  # that ./run web builds (build-web/ffl_web.js) unless told otherwise.
+  set(FFL_WEB_BUILD_DIR ${CMAKE_CURRENT_SOURCE_DIR}/build-web CACHE PATH "Where ./run web builds ffl_web.js")
+  file(READ lib/web/page.js FFL_WEB_PAGE_JS)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/web_page.h.in
+       "// Generated from lib/web/page.js by CMake.\n#pragma once\ninline constexpr const char* kWebPageJs = R\"ffl_page(@FFL_WEB_PAGE_JS@)ffl_page\";\n")
+  configure_file(${CMAKE_CURRENT_BINARY_DIR}/generated/web_page.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/web_page.h @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS lib/web/page.js)
+  target_include_directories(ffl_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  target_compile_definitions(ffl_cli PRIVATE FFL_WEB_MODULE_DEFAULT="${FFL_WEB_BUILD_DIR}/ffl_web.js")
 endif()
 
 if(FFL_BUILD_COMPAT_TESTS)
@@ -255,6 +287,19 @@ if(FFL_BUILD_COMPAT_TESTS)
                ${CMAKE_BINARY_DIR})
     endif()
     if(TARGET ffl_image_diff AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+      # The browser: the WebAssembly module (./run web builds it before ./run test runs these)
+      # under node, and each scene's page in headless Chromium (ANGLE on SwiftShader). Not in
+      # sanitizer builds either: those build no WebAssembly module.
+      find_program(FFL_NODE node)
+      find_program(FFL_CHROMIUM chromium)
+      if(FFL_NODE AND FFL_CHROMIUM)
+        file(GLOB FFL_WEB_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/samples/scripts/*.glc)
+        add_test(NAME web.wasm_reference COMMAND ${FFL_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/web/check_wasm.js
+                 ${FFL_WEB_BUILD_DIR}/ffl_web.js $<TARGET_FILE:ffl_cli> ${FFL_WEB_SCENES})
+        add_test(NAME web.chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/web/check_webgl.sh
+                 ${CMAKE_BINARY_DIR} ${FFL_WEB_BUILD_DIR}/ffl_web.js ${CMAKE_BINARY_DIR}/web)
+        set_tests_properties(web.chromium PROPERTIES TIMEOUT 900)
+      endif()
       # Every GLUT program in a real freeglut window on Xvfb against ffl's build and ffl's replay
       # of its apitrace dump, pixel for pixel. Not in sanitizer builds: their runtime must come
       # first in the process, before the frame grabber and apitrace that this test preloads.

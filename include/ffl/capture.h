@@ -41,6 +41,15 @@ struct Capture {
   std::optional<glm::vec4> background;
 };
 
+// A profile without quads and polygons (GL's core profile, GLES, WebGL2) draws a captured quad,
+// quad strip or polygon as these triangles: indices from `first`, split as Mesa splits them so
+// that colours interpolate alike, each triangle ending with the quad's or polygon's provoking
+// vertex (GL 2.1 table 2.12), which those profiles' last-vertex convention uses for GL_FLAT.
+// `clipped`: needs_clipping's answer. Empty for the other modes, which those profiles draw.
+std::vector<std::uint32_t> triangles_for(GLenum mode, std::uint32_t first, std::uint32_t count, bool flat, bool clipped);
+// True when some vertex of the primitive lies outside the clip volume (Mesa then clips the draw).
+bool needs_clipping(const Capture& capture, const CapturedPrimitive& prim);
+
 class CaptureListener final : public VertexListener {
  public:
   explicit CaptureListener(Capture& out) : out_(out) {}

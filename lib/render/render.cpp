@@ -208,38 +208,6 @@ class EglTarget {
   std::string error_;
 };
 
-// GL has no quads or polygons in the core profile: the same vertices as triangles, split as Mesa
-// splits them, so that colours interpolate the same way. Each triangle ends with the quad's or
-// polygon's provoking vertex (GL 2.1 table 2.12: a quad's last, a polygon's first), which the
-// core profile's last-vertex convention then uses for GL_FLAT.
-std::vector<GLuint> triangles_for(GLenum mode, GLuint first, GLuint count, bool flat, bool clipped) {
-  std::vector<GLuint> idx;
-  if (mode == GL_QUADS) {
-    // Mesa splits a quad along 0 to 2, and along 1 to 3 when the draw needs clipping (its
-    // clipper takes the quads apart itself). GL_FLAT: along 1 to 3, so that both triangles end
-    // with the quad's provoking vertex; one colour fills the quad either way.
-    static constexpr GLuint kInside[] = {0, 1, 2, 0, 2, 3}, kClipped[] = {0, 1, 3, 1, 2, 3};
-    for (GLuint q = 0; q + 4 <= count; q += 4)
-      for (GLuint k : flat || clipped ? kClipped : kInside) idx.push_back(first + q + k);
-  } else if (mode == GL_QUAD_STRIP) {
-    // Quad i is (2i, 2i+1, 2i+3, 2i+2); split along 2i to 2i+3, as Mesa splits it.
-    for (GLuint q = 0; q + 4 <= count; q += 2)
-      for (GLuint k : {0u, 1u, 3u, 2u, 0u, 3u}) idx.push_back(first + q + k);
-  } else if (mode == GL_POLYGON) {
-    for (GLuint k = 1; k + 1 < count; ++k) idx.insert(idx.end(), {first + k, first + k + 1, first});
-  }
-  return idx;
-}
-
-// True when some vertex of the primitive lies outside the clip volume (Mesa then clips the draw).
-bool needs_clipping(const Capture& capture, const CapturedPrimitive& prim) {
-  for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
-    const glm::vec4 c = prim.projection * capture.vertices[i].modelview * capture.vertices[i].position;
-    if (std::abs(c.x) > c.w || std::abs(c.y) > c.w || std::abs(c.z) > c.w) return true;
-  }
-  return false;
-}
-
 // The polygons of a quad or polygon primitive, each as its vertices in order (offsets from the
 // primitive's first) and its provoking vertex: what GL's GL_LINE and GL_POINT polygon modes
 // outline. Triangles are left to the core profile's own polygon modes.

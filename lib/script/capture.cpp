@@ -1,6 +1,8 @@
 // Script stage: immediate-mode capture with state snapshots taken only when the state changed.
 #include "ffl/capture.h"
 
+#include <cmath>
+
 namespace ffl {
 
 void CaptureListener::on_begin(const Context& ctx, GLenum mode) {
@@ -29,6 +31,33 @@ void CaptureListener::on_clear(const Context& ctx, GLbitfield mask) {
     out_.background = ctx.clear_color();
   }
   if (mask & gl::DEPTH_BUFFER_BIT) depth_clears_.push_back(ctx.raster());
+}
+
+std::vector<std::uint32_t> triangles_for(GLenum mode, std::uint32_t first, std::uint32_t count, bool flat, bool clipped) {
+  std::vector<std::uint32_t> idx;
+  if (mode == gl::QUADS) {
+    // Mesa splits a quad along 0 to 2, and along 1 to 3 when the draw needs clipping (its
+    // clipper takes the quads apart itself). GL_FLAT: along 1 to 3, so that both triangles end
+    // with the quad's provoking vertex; one colour fills the quad either way.
+    static constexpr std::uint32_t kInside[] = {0, 1, 2, 0, 2, 3}, kClipped[] = {0, 1, 3, 1, 2, 3};
+    for (std::uint32_t q = 0; q + 4 <= count; q += 4)
+      for (std::uint32_t k : flat || clipped ? kClipped : kInside) idx.push_back(first + q + k);
+  } else if (mode == gl::QUAD_STRIP) {
+    // Quad i is (2i, 2i+1, 2i+3, 2i+2); split along 2i to 2i+3, as Mesa splits it.
+    for (std::uint32_t q = 0; q + 4 <= count; q += 2)
+      for (std::uint32_t k : {0u, 1u, 3u, 2u, 0u, 3u}) idx.push_back(first + q + k);
+  } else if (mode == gl::POLYGON) {
+    for (std::uint32_t k = 1; k + 1 < count; ++k) idx.insert(idx.end(), {first + k, first + k + 1, first});
+  }
+  return idx;
+}
+
+bool needs_clipping(const Capture& capture, const CapturedPrimitive& prim) {
+  for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
+    const glm::vec4 c = prim.projection * capture.vertices[i].modelview * capture.vertices[i].position;
+    if (std::abs(c.x) > c.w || std::abs(c.y) > c.w || std::abs(c.z) > c.w) return true;
+  }
+  return false;
 }
 
 }  // namespace ffl

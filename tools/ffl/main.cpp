@@ -15,6 +15,7 @@
 #include "render_commands.h"
 #include "report.h"
 #include "stability.h"
+#include "webgl_command.h"
 #include "ffl/context.h"
 #include "ffl/version.h"
 #include "render/osmesa_reference.h"
@@ -78,6 +79,12 @@ commands:
         --glut DIR: the GLUT corpus's frames (compat_tests/glut/check_glut_corpus.sh BUILD DIR),
         each program's freeglut window beside ffl's three paths.
         Exit 1 if a per-vertex path is more than one 8-bit level from its reference anywhere.
+  webgl SCRIPT --out DIR [--width W] [--height H] [--mode per-vertex|per-fragment] [--uber]
+        [--module FILE] [--max-vertices N]
+        Write DIR/index.html, a page without network needs that draws the script in the
+        browser with WebGL2 and ffl's WebAssembly build (./run web makes it; --module names
+        another). When drawn, the page puts the frame's PNG in <img id="ffl-frame"> and sets
+        its title to "ffl-ready"; a script it cannot draw shows why, titled "ffl-error: ...".
   stability [--markdown]
         The numerical edge-case catalogue: each case lit by every path (long double,
         float and double reference, batch tiers, GLSL per-vertex and per-fragment, OSMesa),
@@ -233,6 +240,7 @@ int main(int argc, char** argv) {
   if (command == "render") return ffl::run_render(args);
   if (command == "compare") return ffl::run_compare(args);
   if (command == "report") return ffl::run_report(args);
+  if (command == "webgl") return ffl::run_webgl(args);
   if (command == "stability") return ffl::run_stability(args);
   return usage_error("unknown command '" + std::string(command) + "'");
 }

@@ -1,0 +1,324 @@
+// WebAssembly interface of the core library (built by `./run web` with emscripten; it links
+// nothing but ffl and the standard library). A call script goes in; out come the frame as JSON
+// (each primitive's GLSL ES 3.00 program, its uniform values and the vertices it draws, for a
+// WebGL2 page to draw) and ffl's float CPU reference as `ffl shade` computes it.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ffl/capture.h"
+#include "ffl/context.h"
+#include "ffl/cpu.h"
+#include "ffl/glsl.h"
+#include "ffl/key.h"
+#include "ffl/script.h"
+#include "ffl/version.h"
+
+#ifdef __EMSCRIPTEN__
+#include <emscripten/emscripten.h>
+#define FFL_WEB_EXPORT extern "C" EMSCRIPTEN_KEEPALIVE
+#else
+#define FFL_WEB_EXPORT extern "C"
+#endif
+
+namespace ffl {
+namespace {
+
+// ---- JSON writing: numbers as JavaScript reads them back (9 significant digits for floats,
+// which round-trip), NaN and infinities as null.
+void number(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", v);
+  out += text;
+}
+
+void quoted(std::string& out, const std::string& s) {
+  out += '"';
+  for (char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char esc[8];
+          std::snprintf(esc, sizeof esc, "\\u%04x", c);
+          out += esc;
+        } else {
+          out += c;
+        }
+    }
+  }
+  out += '"';
+}
+
+template <class Values>
+void numbers(std::string& out, const Values& values) {
+  out += '[';
+  bool first = true;
+  for (double v : values) {
+    if (!first) out += ',';
+    first = false;
+    number(out, v);
+  }
+  out += ']';
+}
+
+// ---- uniforms: upload_uniforms is given entry points that record what it would set, so the
+// page sets exactly the values (and skips exactly the names) that the native drawers do.
+struct RecordedUniform {
+  std::string name;
+  const char* type;
+  std::vector<double> values;
+};
+struct UniformRecorder {
+  std::vector<std::string> names;  // a location is an index here
+  std::vector<RecordedUniform> set;
+};
+UniformRecorder* recorder = nullptr;
+
+int record_location(unsigned, const char* name) {
+  recorder->names.emplace_back(name);
+  return static_cast<int>(recorder->names.size() - 1);
+}
+template <int kComponents>
+void record(const char* type, int location, int count, const float* v) {
+  std::string name = recorder->names[static_cast<size_t>(location)];
+  if (name.size() > 3 && name.compare(name.size() - 3, 3, "[0]") == 0) name.resize(name.size() - 3);
+  recorder->set.push_back({name, type, std::vector<double>(v, v + kComponents * count)});
+}
+void record_ints(int location, int count, const int* v) {
+  const std::vector<float> f(v, v + count);
+  record<1>("int", location, count, f.data());
+}
+const GlUniformFunctions kRecordingTable{
+    record_location,
+    record_ints,
+    [](int l, int n, const float* v) { record<1>("float", l, n, v); },
+    [](int l, int n, const float* v) { record<3>("vec3", l, n, v); },
+    [](int l, int n, const float* v) { record<4>("vec4", l, n, v); },
+    [](int l, int n, unsigned char, const float* v) { record<9>("mat3", l, n, v); },
+    [](int l, int n, unsigned char, const float* v) { record<16>("mat4", l, n, v); },
+};
+
+std::string diagnostics(const std::vector<Diagnostic>& list) {
+  std::string out = "[";
+  for (size_t i = 0; i < list.size(); ++i) {
+    if (i) out += ',';
+    quoted(out, list[i].format());
+  }
+  return out + "]";
+}
+
+void raster_json(std::string& out, const RasterState& r) {
+  out += "{\"depth_test\":" + std::string(r.depth_test ? "true" : "false");
+  out += ",\"depth_func\":" + std::to_string(r.depth_func);
+  out += ",\"depth_mask\":" + std::string(r.depth_mask ? "true" : "false");
+  out += ",\"clear_depth\":";
+  number(out, r.clear_depth);
+  out += ",\"cull_face\":" + std::string(r.cull_face ? "true" : "false");
+  out += ",\"cull_face_mode\":" + std::to_string(r.cull_face_mode);
+  out += ",\"polygon_mode\":[" + std::to_string(r.polygon_mode[0]) + "," + std::to_string(r.polygon_mode[1]) + "]";
+  out += ",\"viewport\":";
+  numbers(out, r.viewport);
+  out += ",\"scissor_test\":" + std::string(r.scissor_test ? "true" : "false");
+  out += ",\"scissor\":";
+  numbers(out, r.scissor);
+  out += ",\"point_size\":";
+  number(out, r.point_size);
+  out += ",\"line_width\":";
+  number(out, r.line_width);
+  out += ",\"offset\":[";
+  number(out, r.offset_factor);
+  out += ',';
+  number(out, r.offset_units);
+  out += "],\"offset_fill\":" + std::string(r.offset_fill ? "true" : "false") + "}";
+}
+
+// Two states light a vertex alike when they differ at most in their materials (what glMaterial
+// between glBegin and glEnd changes); then one program with vertex materials lights both.
+bool same_but_materials(LightingState a, const LightingState& b) {
+  a.front = b.front;
+  a.back = b.back;
+  return a == b;
+}
+
+std::string frame_json(const std::string& text, const std::string& file, bool per_fragment, bool uber) {
+  std::string out = "{\"version\":";
+  quoted(out, FFL_VERSION_STRING);
+  const ParseResult parsed = parse_script(text, file);
+  if (parsed.error) {
+    out += ",\"error\":";
+    quoted(out, parsed.error->format());
+    return out + "}";
+  }
+  Context ctx;
+  Capture capture;
+  CaptureListener listener(capture);
+  ctx.set_vertex_listener(&listener);
+  const ReplayResult replayed = replay(parsed.script, ctx);
+  if (replayed.error) {
+    out += ",\"error\":";
+    quoted(out, replayed.error->format());
+    return out + "}";
+  }
+  std::vector<Diagnostic> warnings = parsed.notes;
+  warnings.insert(warnings.end(), replayed.warnings.begin(), replayed.warnings.end());
+  out += ",\"warnings\":" + diagnostics(warnings);
+  out += ",\"background\":";
+  if (capture.background) numbers(out, std::vector<double>{capture.background->r, capture.background->g,
+                                                           capture.background->b, capture.background->a});
+  else out += "null";
+
+  GlslCache cache;
+  std::map<const GlslProgram*, int> program_index;
+  std::string programs = "[", primitives = "[";
+  bool any_vertex_materials = false;
+  for (size_t p = 0; p < capture.primitives.size(); ++p) {
+    const CapturedPrimitive& prim = capture.primitives[p];
+    if (p) primitives += ',';
+    primitives += "{\"mode\":" + std::to_string(prim.mode) + ",\"first\":" + std::to_string(prim.first) +
+                  ",\"count\":" + std::to_string(prim.count);
+    primitives += ",\"depth_clears\":[";
+    for (size_t k = 0; k < prim.depth_clears.size(); ++k) {
+      if (k) primitives += ',';
+      raster_json(primitives, prim.depth_clears[k]);
+    }
+    primitives += "],\"raster\":";
+    raster_json(primitives, prim.raster);
+    if (prim.count == 0) {
+      primitives += "}";
+      continue;
+    }
+    const CapturedVertex& first = capture.vertices[prim.first];
+    const LightingState& state = capture.states[first.state];
+    GlslOptions options;
+    options.dialect = GlslDialect::Es300;
+    options.mode = per_fragment ? LightingMode::PerFragment : LightingMode::PerVertex;
+    options.uber = uber;
+    options.max_lights = static_cast<int>(state.lights.size());
+    for (std::uint32_t i = prim.first + 1; i < prim.first + prim.count; ++i)
+      if (capture.vertices[i].state != first.state) options.vertex_materials = true;
+    if (options.vertex_materials) {
+      for (std::uint32_t i = prim.first + 1; i < prim.first + prim.count; ++i)
+        if (!same_but_materials(capture.states[capture.vertices[i].state], state)) {
+          out += ",\"error\":\"a primitive's vertices differ in more than their materials\"";
+          return out + "}";
+        }
+      any_vertex_materials = true;
+    }
+    const ShadingKey key = make_key(state);
+    const GlslProgram& generated = cache.get(key, options);
+    auto [it, added] = program_index.emplace(&generated, static_cast<int>(program_index.size()));
+    if (added) {
+      if (it->second) programs += ',';
+      programs += "{\"vertex\":";
+      quoted(programs, generated.vertex);
+      programs += ",\"fragment\":";
+      quoted(programs, generated.fragment);
+      programs += ",\"key\":";
+      quoted(programs, to_string(key));
+      programs += "}";
+    }
+    UniformRecorder uniforms;
+    recorder = &uniforms;
+    upload_uniforms(kRecordingTable, 0, generated, make_uniforms(state, key, first.modelview, prim.projection, options));
+    recorder = nullptr;
+    primitives += ",\"program\":" + std::to_string(it->second);
+    primitives += ",\"vertex_materials\":" + std::string(options.vertex_materials ? "true" : "false");
+    primitives += ",\"front_face\":" + std::to_string(state.front_face);
+    primitives += ",\"flat\":" + std::string(state.shade_model == gl::FLAT ? "true" : "false");
+    primitives += ",\"triangles\":";
+    numbers(primitives, triangles_for(prim.mode, prim.first, prim.count, state.shade_model == gl::FLAT,
+                                      needs_clipping(capture, prim)));
+    primitives += ",\"uniforms\":[";
+    for (size_t u = 0; u < uniforms.set.size(); ++u) {
+      if (u) primitives += ',';
+      primitives += "{\"name\":";
+      quoted(primitives, uniforms.set[u].name);
+      primitives += ",\"type\":\"" + std::string(uniforms.set[u].type) + "\",\"values\":";
+      numbers(primitives, uniforms.set[u].values);
+      primitives += "}";
+    }
+    primitives += "]}";
+  }
+  out += ",\"programs\":" + programs + "],\"primitives\":" + primitives + "]";
+
+  // Vertex attributes, 11 floats a vertex (position, normal, colour); the materials, 34 a
+  // vertex in GlslAttributes' order, only where a primitive reads them.
+  std::vector<double> attributes, materials;
+  attributes.reserve(capture.vertices.size() * 11);
+  for (const CapturedVertex& v : capture.vertices) {
+    attributes.insert(attributes.end(), {v.position.x, v.position.y, v.position.z, v.position.w, v.normal.x, v.normal.y, v.normal.z,
+                                         v.color.r, v.color.g, v.color.b, v.color.a});
+    if (!any_vertex_materials) continue;
+    const LightingState& s = capture.states[v.state];
+    for (const Material* m : {&s.front, &s.back})
+      for (const glm::vec4& c : {m->emission, m->ambient, m->diffuse, m->specular}) materials.insert(materials.end(), {c.r, c.g, c.b, c.a});
+    materials.insert(materials.end(), {s.front.shininess, s.back.shininess});
+  }
+  out += ",\"vertices\":";
+  numbers(out, attributes);
+  out += ",\"materials\":";
+  numbers(out, materials);
+  out += ",\"attributes\":[";
+  const std::vector<GlslAttributeName>& names = glsl_attribute_names();
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (i) out += ',';
+    out += "{\"location\":" + std::to_string(names[i].location) + ",\"name\":";
+    quoted(out, names[i].name);
+    out += "}";
+  }
+  return out + "]}";
+}
+
+// One row per glVertex, as `ffl shade` prints it (the exact tier: the float reference).
+std::string shade_csv(const std::string& text) {
+  const ParseResult parsed = parse_script(text, "script.glc");
+  if (parsed.error) return "error: " + parsed.error->format() + "\n";
+  struct Lighter final : VertexListener {
+    std::string csv = "vertex,r,g,b,a,back_r,back_g,back_b,back_a,sec_r,sec_g,sec_b,back_sec_r,back_sec_g,back_sec_b\n";
+    size_t n = 0;
+    void on_vertex(const Context& ctx, const glm::vec4& p) override {
+      const LitColors<float> c = light_vertex(ctx.state(), VertexInput<float>{p, ctx.current_normal(), ctx.current_color(), ctx.modelview()});
+      char row[512];
+      std::snprintf(row, sizeof row, "%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", n++,
+                    c.front_primary.r, c.front_primary.g, c.front_primary.b, c.front_primary.a, c.back_primary.r,
+                    c.back_primary.g, c.back_primary.b, c.back_primary.a, c.front_secondary.r, c.front_secondary.g,
+                    c.front_secondary.b, c.back_secondary.r, c.back_secondary.g, c.back_secondary.b);
+      csv += row;
+    }
+  } lighter;
+  Context ctx;
+  ctx.set_vertex_listener(&lighter);
+  const ReplayResult replayed = replay(parsed.script, ctx);
+  if (replayed.error) return "error: " + replayed.error->format() + "\n";
+  return lighter.csv;
+}
+
+std::string result;  // what the last call returned; valid until the next
+
+}  // namespace
+}  // namespace ffl
+
+// The frame of `script` as JSON (see frame_json); `file` names it in messages; `per_fragment` and
+// `uber` choose the programs.
+FFL_WEB_EXPORT const char* ffl_web_frame(const char* script, const char* file, int per_fragment, int uber) {
+  ffl::result = ffl::frame_json(script ? script : "", file ? file : "script", per_fragment != 0, uber != 0);
+  return ffl::result.c_str();
+}
+
+// `ffl shade SCRIPT` (exact) as CSV, or "error: ..." and a newline.
+FFL_WEB_EXPORT const char* ffl_web_shade(const char* script) {
+  ffl::result = ffl::shade_csv(script ? script : "");
+  return ffl::result.c_str();
+}
+
+FFL_WEB_EXPORT const char* ffl_web_version() { return FFL_VERSION_STRING; }
