@@ -354,6 +354,9 @@ if(FFL_BUILD_DRAW)
 endif()
 if(FFL_BUILD_TOOLS)
   install(TARGETS ffl_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The WebAssembly module for `ffl webgl`, where the installed ffl looks (../share/ffl), when
+  # ./run web has built it.
+  install(FILES ${FFL_WEB_BUILD_DIR}/ffl_web.js DESTINATION ${CMAKE_INSTALL_DATADIR}/ffl OPTIONAL)
 endif()
 configure_package_config_file(cmake/fflConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/fflConfig.cmake
   INSTALL_DESTINATION ${FFL_CMAKE_DIR})

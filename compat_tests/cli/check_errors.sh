@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# cli.errors: what `ffl shade` says of bad input (exit 2 and a located message, never a crash),
+# cli.errors: what `ffl shade` and `ffl webgl` say of bad input (exit 2 and a located message, never a crash),
 # each command's --help, and `ffl --version`.   check_errors.sh FFL
 set -uo pipefail
 ffl=$1
@@ -40,8 +40,13 @@ expect "a frame past the last" 2 "frames.glc has 2 frames \\(0-1\\); frame 2 doe
 expect "a malformed --frames" 2 "^ffl: --frames takes A-B or N" shade "$work/frames.glc" --frames 1-0
 expect "--frame with a range" 2 "^ffl: --frame takes one frame number N" compare "$work/frames.glc" --frame 0-1
 expect "an unknown command" 2 "^ffl: unknown command 'shades'" shades x
+expect "webgl without --out" 2 "^ffl: webgl needs --out DIR" webgl "$work/frames.glc"
+expect "webgl without its module" 2 "needs ffl's WebAssembly module, and .*missing.js cannot be read: build it with ./run web" \
+  webgl "$work/frames.glc" --out "$work/page" --module "$work/missing.js"
+expect "webgl of a bad script" 2 "comment.glc:2:1: error: unterminated" webgl "$work/comment.glc" --out "$work/page"
+expect "webgl's --width" 2 "^ffl: --width takes pixels in \[1, 4096\]" webgl "$work/frames.glc" --out "$work/page" --width 0
 
-for command in shade render compare glsl explain report stability; do
+for command in shade render compare glsl explain report stability webgl; do
   if ! "$ffl" "$command" --help >"$work/help" 2>&1 || ! head -n 1 "$work/help" | grep -q "^usage: ffl $command"; then
     echo "FAIL $command --help:"; head -n 3 "$work/help"; failures=$((failures + 1))
   fi

@@ -42,6 +42,12 @@ echo "==> call script: $prefix/bin/ffl shade"
 "$prefix/bin/ffl" shade "$work/lit.glc" --reference osmesa >"$work/osmesa.csv" || fail "ffl shade --reference osmesa exited $?"
 [ "$(wc -l <"$work/ffl.csv")" -eq 4 ] || fail "ffl shade printed $(($(wc -l <"$work/ffl.csv") - 1)) rows, not 3"
 "$prefix/bin/ffl" --version | tee "$work/version.txt" | grep -q 'Mesa [0-9]' || fail "ffl --version names no Mesa"
+# The installed ffl finds its installed WebAssembly module (where ./run web built one to install).
+if [ -f "$prefix/share/ffl/ffl_web.js" ]; then
+  env -u FFL_WEB_MODULE "$prefix/bin/ffl" webgl "$work/lit.glc" --out "$work/page" >/dev/null || fail "ffl webgl exited $?"
+  grep -q "ffl_web_frame" "$work/page/index.html" || fail "ffl webgl's page holds no module"
+  echo "==> ffl webgl: a page with the installed module"
+fi
 
 # The first vertex's front colour four ways; the largest difference of each to ffl shade's.
 row() { awk -F, 'NR == 2 { print $2, $3, $4, $5 }' "$1"; }
