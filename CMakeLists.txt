@@ -299,6 +299,9 @@ if(FFL_BUILD_COMPAT_TESTS)
         add_test(NAME web.chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/web/check_webgl.sh
                  ${CMAKE_BINARY_DIR} ${FFL_WEB_BUILD_DIR}/ffl_web.js ${CMAKE_BINARY_DIR}/web)
         set_tests_properties(web.chromium PROPERTIES TIMEOUT 900)
+        add_test(NAME web.viewer COMMAND bash -c "set -e; '$<TARGET_FILE:ffl_cli>' webgl '${CMAKE_CURRENT_SOURCE_DIR}/samples/scripts/two_sided_torus.glc' \
+                 --viewer --width 200 --height 200 --module '${FFL_WEB_BUILD_DIR}/ffl_web.js' --out '${CMAKE_BINARY_DIR}/web/viewer'
+                 '${FFL_NODE}' '${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/web/check_viewer.js' '${CMAKE_BINARY_DIR}/web/viewer'")
       endif()
       # Every GLUT program in a real freeglut window on Xvfb against ffl's build and ffl's replay
       # of its apitrace dump, pixel for pixel. Not in sanitizer builds: their runtime must come

@@ -4,6 +4,7 @@
 // WebGL2 page to draw) and ffl's float CPU reference as `ffl shade` computes it.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -142,6 +143,79 @@ void raster_json(std::string& out, const RasterState& r) {
   out += "],\"offset_fill\":" + std::string(r.offset_fill ? "true" : "false") + "}";
 }
 
+// ---- the viewer's edits, applied to every captured state: "name=v,v,...;name=v;..." with
+// light<i>.{position,ambient,diffuse,specular,spot_cutoff,spot_exponent,attenuation},
+// material.{ambient,diffuse,specular,emission,shininess} (both faces), two_side, local_viewer.
+// Positions are in eye space, as GL keeps them. Returns an error, or empty.
+std::string apply_overrides(const std::string& text, std::vector<LightingState>& states) {
+  size_t at = 0;
+  while (at < text.size()) {
+    size_t end = text.find(';', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string item = text.substr(at, end - at);
+    at = end + 1;
+    if (item.empty()) continue;
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) return "an edit without '=': " + item;
+    const std::string name = item.substr(0, eq);
+    std::vector<float> v;
+    for (size_t p = eq + 1; p <= item.size();) {
+      size_t comma = item.find(',', p);
+      if (comma == std::string::npos) comma = item.size();
+      char* stop = nullptr;
+      const std::string number_text = item.substr(p, comma - p);
+      const float x = std::strtof(number_text.c_str(), &stop);
+      if (number_text.empty() || *stop != '\0' || !std::isfinite(x)) return "not a number in " + item;
+      v.push_back(x);
+      p = comma + 1;
+    }
+    auto want = [&](size_t n, float lo, float hi) {
+      if (v.size() != n) return false;
+      for (float x : v)
+        if (x < lo || x > hi) return false;
+      return true;
+    };
+    auto rgba = [&] { return glm::vec4(v[0], v[1], v[2], v[3]); };
+    const std::string bad = "out of range or of the wrong length: " + item;
+    for (LightingState& s : states) {
+      if (name.rfind("light", 0) == 0 && name.size() > 6 && name[6] == '.') {
+        const int i = name[5] - '0';
+        if (i < 0 || i >= static_cast<int>(s.lights.size())) return "no such light: " + item;
+        Light& l = s.lights[static_cast<size_t>(i)];
+        const std::string field = name.substr(7);
+        if (field == "position" && want(4, -1e6f, 1e6f)) l.position = rgba();
+        else if (field == "ambient" && want(4, -1e3f, 1e3f)) l.ambient = rgba();
+        else if (field == "diffuse" && want(4, -1e3f, 1e3f)) l.diffuse = rgba();
+        else if (field == "specular" && want(4, -1e3f, 1e3f)) l.specular = rgba();
+        else if (field == "spot_cutoff" && (want(1, 0, 90) || (v.size() == 1 && v[0] == 180))) l.spot_cutoff = v[0];
+        else if (field == "spot_exponent" && want(1, 0, 128)) l.spot_exponent = v[0];
+        else if (field == "attenuation" && want(3, 0, 1e6f)) {
+          l.constant_attenuation = v[0];
+          l.linear_attenuation = v[1];
+          l.quadratic_attenuation = v[2];
+        } else return bad;
+      } else if (name.rfind("material.", 0) == 0) {
+        const std::string field = name.substr(9);
+        for (Material* m : {&s.front, &s.back}) {
+          if (field == "ambient" && want(4, -1e3f, 1e3f)) m->ambient = rgba();
+          else if (field == "diffuse" && want(4, -1e3f, 1e3f)) m->diffuse = rgba();
+          else if (field == "specular" && want(4, -1e3f, 1e3f)) m->specular = rgba();
+          else if (field == "emission" && want(4, -1e3f, 1e3f)) m->emission = rgba();
+          else if (field == "shininess" && want(1, 0, 128)) m->shininess = v[0];
+          else return bad;
+        }
+      } else if (name == "two_side" && want(1, 0, 1)) {
+        s.model.two_side = v[0] != 0;
+      } else if (name == "local_viewer" && want(1, 0, 1)) {
+        s.model.local_viewer = v[0] != 0;
+      } else {
+        return "unknown or malformed edit: " + item;
+      }
+    }
+  }
+  return {};
+}
+
 // Two states light a vertex alike when they differ at most in their materials (what glMaterial
 // between glBegin and glEnd changes); then one program with vertex materials lights both.
 bool same_but_materials(LightingState a, const LightingState& b) {
@@ -150,7 +224,8 @@ bool same_but_materials(LightingState a, const LightingState& b) {
   return a == b;
 }
 
-std::string frame_json(const std::string& text, const std::string& file, bool per_fragment, bool uber) {
+std::string frame_json(const std::string& text, const std::string& file, bool per_fragment, bool uber,
+                       const std::string& overrides, bool with_reference) {
   std::string out = "{\"version\":";
   quoted(out, FFL_VERSION_STRING);
   const ParseResult parsed = parse_script(text, file);
@@ -167,6 +242,11 @@ std::string frame_json(const std::string& text, const std::string& file, bool pe
   if (replayed.error) {
     out += ",\"error\":";
     quoted(out, replayed.error->format());
+    return out + "}";
+  }
+  if (const std::string e = apply_overrides(overrides, capture.states); !e.empty()) {
+    out += ",\"error\":";
+    quoted(out, "viewer: " + e);
     return out + "}";
   }
   std::vector<Diagnostic> warnings = parsed.notes;
@@ -250,6 +330,38 @@ std::string frame_json(const std::string& text, const std::string& file, bool pe
     primitives += "]}";
   }
   out += ",\"programs\":" + programs + "],\"primitives\":" + primitives + "]";
+  if (!capture.states.empty()) {  // the first lit state, which the viewer's controls start from
+    const LightingState& s = capture.states[capture.vertices.empty() ? 0 : capture.vertices[0].state];
+    out += ",\"state\":{\"lights\":[";
+    for (size_t i = 0; i < s.lights.size(); ++i) {
+      const Light& l = s.lights[i];
+      if (i) out += ',';
+      out += "{\"enabled\":" + std::string(l.enabled ? "true" : "false") + ",\"position\":";
+      numbers(out, std::vector<double>{l.position.x, l.position.y, l.position.z, l.position.w});
+      for (auto [key, c] : {std::pair{"ambient", l.ambient}, {"diffuse", l.diffuse}, {"specular", l.specular}}) {
+        out += ",\"" + std::string(key) + "\":";
+        numbers(out, std::vector<double>{c.r, c.g, c.b, c.a});
+      }
+      out += ",\"spot_cutoff\":";
+      number(out, l.spot_cutoff);
+      out += ",\"spot_exponent\":";
+      number(out, l.spot_exponent);
+      out += ",\"attenuation\":";
+      numbers(out, std::vector<double>{l.constant_attenuation, l.linear_attenuation, l.quadratic_attenuation});
+      out += "}";
+    }
+    out += "],\"material\":{";
+    for (auto [key, c] : {std::pair{"ambient", s.front.ambient}, {"diffuse", s.front.diffuse}, {"specular", s.front.specular},
+                          {"emission", s.front.emission}}) {
+      out += "\"" + std::string(key) + "\":";
+      numbers(out, std::vector<double>{c.r, c.g, c.b, c.a});
+      out += ',';
+    }
+    out += "\"shininess\":";
+    number(out, s.front.shininess);
+    out += "},\"two_side\":" + std::string(s.model.two_side ? "true" : "false") +
+           ",\"local_viewer\":" + std::string(s.model.local_viewer ? "true" : "false") + "}";
+  }
 
   // Vertex attributes, 11 floats a vertex (position, normal, colour); the materials, 34 a
   // vertex in GlslAttributes' order, only where a primitive reads them.
@@ -266,6 +378,19 @@ std::string frame_json(const std::string& text, const std::string& file, bool pe
   }
   out += ",\"vertices\":";
   numbers(out, attributes);
+  // The CPU reference's front and back primary colours, 8 floats a vertex: what the page's
+  // per-vertex programs must give (the viewer shows the difference).
+  out += ",\"reference\":";
+  std::vector<double> reference;
+  if (with_reference) {
+    reference.reserve(capture.vertices.size() * 8);
+    for (const CapturedVertex& v : capture.vertices) {
+      const LitColors<float> c = light_vertex(capture.states[v.state], VertexInput<float>{v.position, v.normal, v.color, v.modelview});
+      const glm::vec4 f = glm::clamp(c.front_primary, 0.0f, 1.0f), b = glm::clamp(c.back_primary, 0.0f, 1.0f);
+      reference.insert(reference.end(), {f.r, f.g, f.b, f.a, b.r, b.g, b.b, b.a});
+    }
+  }
+  numbers(out, reference);
   out += ",\"materials\":";
   numbers(out, materials);
   out += ",\"attributes\":[";
@@ -309,9 +434,12 @@ std::string result;  // what the last call returned; valid until the next
 }  // namespace ffl
 
 // The frame of `script` as JSON (see frame_json); `file` names it in messages; `per_fragment` and
-// `uber` choose the programs.
-FFL_WEB_EXPORT const char* ffl_web_frame(const char* script, const char* file, int per_fragment, int uber) {
-  ffl::result = ffl::frame_json(script ? script : "", file ? file : "script", per_fragment != 0, uber != 0);
+// `uber` choose the programs; `overrides` are the viewer's edits (apply_overrides); with
+// `with_reference`, the CPU reference's colours of every vertex come too.
+FFL_WEB_EXPORT const char* ffl_web_frame(const char* script, const char* file, int per_fragment, int uber, const char* overrides,
+                                         int with_reference) {
+  ffl::result = ffl::frame_json(script ? script : "", file ? file : "script", per_fragment != 0, uber != 0,
+                                overrides ? overrides : "", with_reference != 0);
   return ffl::result.c_str();
 }
 

@@ -3,7 +3,9 @@
 // draws it in WebGL2 as ffl's core-profile drawer draws it in EGL. When the frame is drawn, the
 // canvas's PNG goes into <img id="ffl-frame"> and the title becomes "ffl-ready", so that
 // `chromium --headless --dump-dom` carries the frame; a failure shows a message on the page and
-// titles it "ffl-error: ...".
+// titles it "ffl-error: ...". The viewer (`ffl webgl --viewer`) adds controls over the first
+// enabled light and the material; each change draws a new frame, with the generated shaders,
+// the key, and the per-vertex programs' difference to the CPU reference shown beside it.
 'use strict';
 
 const GL_QUADS = 0x0007, GL_QUAD_STRIP = 0x0008, GL_POLYGON = 0x0009, GL_FILL = 0x1B02;
@@ -25,10 +27,11 @@ function compile(gl, source, type, what) {
 // `feedback`: the per-vertex program's front and back colours captured by transform feedback.
 function link(gl, program, feedback) {
   const p = gl.createProgram();
-  gl.attachShader(p, compile(gl, program.vertex, gl.VERTEX_SHADER, 'vertex'));
-  gl.attachShader(p, compile(gl, program.fragment, gl.FRAGMENT_SHADER, 'fragment'));
+  const shaders = [compile(gl, program.vertex, gl.VERTEX_SHADER, 'vertex'), compile(gl, program.fragment, gl.FRAGMENT_SHADER, 'fragment')];
+  for (const shader of shaders) gl.attachShader(p, shader);
   if (feedback) gl.transformFeedbackVaryings(p, ['ffl_v_front', 'ffl_v_back'], gl.INTERLEAVED_ATTRIBS);
   gl.linkProgram(p);
+  for (const shader of shaders) gl.deleteShader(shader);
   if (!gl.getProgramParameter(p, gl.LINK_STATUS)) throw new Error('program did not link: ' + gl.getProgramInfoLog(p));
   return p;
 }
@@ -68,11 +71,14 @@ function applyRaster(gl, r, width, height) {
 }
 
 // Binds the frame's vertices and materials to the programs' attributes in a new vertex array;
-// returns the material attributes' locations (enabled per primitive).
+// returns the material attributes' locations (enabled per primitive) and a function that
+// deletes what it made (the viewer draws frame after frame).
 function bindVertices(gl, frame) {
+  const made = [];
   const vao = gl.createVertexArray();
   gl.bindVertexArray(vao);
   const vertices = gl.createBuffer();
+  made.push(vertices);
   gl.bindBuffer(gl.ARRAY_BUFFER, vertices);
   gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(frame.vertices.map((x) => (x === null ? NaN : x))), gl.STATIC_DRAW);
   const stride = 11 * 4;
@@ -83,6 +89,7 @@ function bindVertices(gl, frame) {
   const materialLocations = [];
   if (frame.materials.length) {
     const materials = gl.createBuffer();
+    made.push(materials);
     gl.bindBuffer(gl.ARRAY_BUFFER, materials);
     gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(frame.materials), gl.STATIC_DRAW);
     const m = 34 * 4;
@@ -93,13 +100,18 @@ function bindVertices(gl, frame) {
     gl.vertexAttribPointer(11, 2, gl.FLOAT, false, m, 128);
     materialLocations.push(11);
   }
-  return materialLocations;
+  const release = () => {
+    gl.bindVertexArray(null);
+    gl.deleteVertexArray(vao);
+    for (const b of made) gl.deleteBuffer(b);
+  };
+  return [materialLocations, release];
 }
 
 // Every vertex's front and back colours as the per-vertex programs compute them, read back by
 // transform feedback (nothing is rasterised): one "r,g,b,a,back_r,back_g,back_b,back_a" line each.
 function readBackVertices(gl, frame) {
-  const materialLocations = bindVertices(gl, frame);
+  const [materialLocations, release] = bindVertices(gl, frame);
   const programs = frame.programs.map((p) => link(gl, p, true));
   const lines = [];
   gl.enable(gl.RASTERIZER_DISCARD);
@@ -124,6 +136,9 @@ function readBackVertices(gl, frame) {
     for (let i = 0; i < prim.count; ++i) lines.push(Array.from(data.subarray(8 * i, 8 * i + 8)).join(','));
   }
   gl.disable(gl.RASTERIZER_DISCARD);
+  gl.deleteBuffer(buffer);
+  for (const p of programs) gl.deleteProgram(p);
+  release();
   const e = gl.getError();
   if (e !== gl.NO_ERROR) throw new Error('WebGL error 0x' + e.toString(16) + ' reading vertices back');
   return lines.join('\n');
@@ -138,7 +153,7 @@ function drawFrame(gl, frame, width, height) {
   gl.clearDepth(1);
   gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
 
-  const materialLocations = bindVertices(gl, frame);
+  const [materialLocations, release] = bindVertices(gl, frame);
   const indices = gl.createBuffer();
   gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indices);
 
@@ -171,7 +186,132 @@ function drawFrame(gl, frame, width, height) {
     if (e !== gl.NO_ERROR) throw new Error('WebGL error 0x' + e.toString(16) + ' drawing a primitive of mode ' + prim.mode);
   }
   gl.finish();
+  gl.deleteBuffer(indices);
+  for (const p of programs) gl.deleteProgram(p);
+  release();
   return [...notes];
+}
+
+// The largest difference between the page's per-vertex outputs and the CPU reference's colours.
+function largestDifference(lines, reference) {
+  let worst = 0;
+  lines.split('\n').forEach((line, v) => {
+    if (!line) return;
+    line.split(',').forEach((x, k) => {
+      const a = Number(x), b = reference[8 * v + k];
+      if (!(Number.isNaN(a) && (b === null || Number.isNaN(b)))) worst = Math.max(worst, Math.abs(a - (b === null ? NaN : b)) || 0);
+    });
+  });
+  return worst;
+}
+
+const text = (id, value) => { document.getElementById(id).textContent = value; };
+
+// One frame: generated by the module under the current options and edits, read back per vertex,
+// drawn, and handed to the <img>; the title is "ffl-ready" after each (data-frames counts them).
+function render(gl, ffl, script, options, edits) {
+  const frame = JSON.parse(ffl.ccall('ffl_web_frame', 'string', ['string', 'string', 'number', 'number', 'string', 'number'],
+                                     [script, options.file, options.mode === 'per-fragment' ? 1 : 0, options.uber ? 1 : 0,
+                                      edits, options.viewer ? 1 : 0]));
+  if (frame.error) throw new Error(frame.error);
+  const vertexCount = frame.vertices.length / 11;
+  if (vertexCount > options.max_vertices)
+    throw new Error(vertexCount + ' vertices is more than this page draws (' + options.max_vertices + ')');
+  let vertices = '';
+  if (options.mode === 'per-vertex' || options.viewer) {
+    // The per-vertex programs' outputs (in per-fragment mode, a second frame's).
+    const perVertex = options.mode === 'per-vertex' ? frame : JSON.parse(ffl.ccall('ffl_web_frame', 'string',
+        ['string', 'string', 'number', 'number', 'string', 'number'], [script, options.file, 0, options.uber ? 1 : 0, edits, 0]));
+    vertices = readBackVertices(gl, perVertex);
+    text('ffl-vertices', vertices);
+  }
+  const notes = drawFrame(gl, frame, options.width, options.height);
+  text('ffl-notes', frame.warnings.concat(notes).join('\n'));
+  if (options.viewer) {
+    const first = frame.primitives.find((p) => p.program !== undefined);
+    const program = first ? frame.programs[first.program] : {vertex: '', fragment: '', key: ''};
+    text('ffl-key', program.key);
+    text('ffl-vertex-shader', program.vertex);
+    text('ffl-fragment-shader', program.fragment);
+    text('ffl-difference', 'the per-vertex programs against the CPU reference (in the page), ' + vertexCount + ' vertices: largest |difference| ' +
+         largestDifference(vertices, frame.reference).toExponential(2));
+    window.fflLastFrame = frame;
+  }
+  document.getElementById('ffl-frame').src = gl.canvas.toDataURL('image/png');
+  document.body.dataset.frames = String(Number(document.body.dataset.frames || 0) + 1);
+  document.title = 'ffl-ready';
+  return frame;
+}
+
+// ---- the viewer: controls over the first light the script enables and its front material
+function hex(c) {
+  return '#' + c.slice(0, 3).map((x) => Math.round(Math.min(1, Math.max(0, x)) * 255).toString(16).padStart(2, '0')).join('');
+}
+function rgba(hexColour, alpha) {
+  return [1, 3, 5].map((i) => parseInt(hexColour.slice(i, i + 2), 16) / 255).concat([alpha]);
+}
+
+function buildViewer(state, redraw) {
+  const panel = document.getElementById('ffl-controls');
+  const lightIndex = Math.max(0, state.lights.findIndex((l) => l.enabled));
+  const light = state.lights[lightIndex];
+  const edits = {};
+  const add = (label, input) => {
+    const row = document.createElement('label');
+    row.textContent = label + ' ';
+    row.appendChild(input);
+    panel.appendChild(row);
+    return input;
+  };
+  const control = (label, id, type, value, onChange, extra = {}) => {
+    const input = document.createElement(type === 'select' ? 'select' : 'input');
+    if (type !== 'select') input.type = type;
+    input.id = id;
+    Object.assign(input, extra);
+    if (type === 'checkbox') input.checked = value; else input.value = value;
+    input.addEventListener(type === 'range' ? 'input' : 'change', () => { onChange(input); redraw(); });
+    return add(label, input);
+  };
+  const mode = control('lighting', 'ffl-mode', 'select', '', (i) => { redraw.options.mode = i.value; });
+  for (const m of ['per-vertex', 'per-fragment']) mode.add(new Option(m, m, false, m === redraw.options.mode));
+  control('uber', 'ffl-uber', 'checkbox', redraw.options.uber, (i) => { redraw.options.uber = i.checked; });
+  const L = 'light' + lightIndex;
+  for (const part of ['ambient', 'diffuse', 'specular'])
+    control('GL_LIGHT' + lightIndex + ' ' + part, 'ffl-light-' + part, 'color', hex(light[part]),
+            (i) => { edits[L + '.' + part] = rgba(i.value, light[part][3]); });
+  control('spot cutoff', 'ffl-spot-cutoff', 'range', light.spot_cutoff === 180 ? 90 : light.spot_cutoff,
+          (i) => { edits[L + '.spot_cutoff'] = [Number(i.value) >= 90 ? 180 : Number(i.value)]; }, {min: 0, max: 90, step: 1});
+  control('spot exponent', 'ffl-spot-exponent', 'range', light.spot_exponent,
+          (i) => { edits[L + '.spot_exponent'] = [Number(i.value)]; }, {min: 0, max: 128, step: 1});
+  const k = light.attenuation.slice();
+  ['constant', 'linear', 'quadratic'].forEach((name, n) =>
+    control(name + ' attenuation', 'ffl-attenuation-' + name, 'number', k[n],
+            (i) => { k[n] = Math.max(0, Number(i.value) || 0); edits[L + '.attenuation'] = k.slice(); }, {min: 0, step: 0.05}));
+  for (const part of ['ambient', 'diffuse', 'specular', 'emission'])
+    control('material ' + part, 'ffl-material-' + part, 'color', hex(state.material[part]),
+            (i) => { edits['material.' + part] = rgba(i.value, state.material[part][3]); });
+  control('shininess', 'ffl-shininess', 'range', state.material.shininess,
+          (i) => { edits['material.shininess'] = [Number(i.value)]; }, {min: 0, max: 128, step: 1});
+  control('two-sided', 'ffl-two-side', 'checkbox', state.two_side, (i) => { edits.two_side = [i.checked ? 1 : 0]; });
+  control('local viewer', 'ffl-local-viewer', 'checkbox', state.local_viewer, (i) => { edits.local_viewer = [i.checked ? 1 : 0]; });
+
+  // Dragging on the canvas turns the light about the eye: azimuth and elevation of its
+  // direction (or of its eye-space position, at the same distance).
+  const p = light.position, distance = Math.hypot(p[0], p[1], p[2]) || 1;
+  let azimuth = Math.atan2(p[0], p[2]), elevation = Math.asin(Math.max(-1, Math.min(1, p[1] / distance))), last = null;
+  const canvas = document.getElementById('ffl-canvas');
+  canvas.addEventListener('pointerdown', (e) => { last = [e.clientX, e.clientY]; canvas.setPointerCapture(e.pointerId); });
+  canvas.addEventListener('pointerup', () => { last = null; });
+  canvas.addEventListener('pointermove', (e) => {
+    if (!last) return;
+    azimuth += (e.clientX - last[0]) * 0.02;
+    elevation = Math.max(-1.55, Math.min(1.55, elevation - (e.clientY - last[1]) * 0.02));
+    last = [e.clientX, e.clientY];
+    const d = [Math.cos(elevation) * Math.sin(azimuth), Math.sin(elevation), Math.cos(elevation) * Math.cos(azimuth)];
+    edits[L + '.position'] = [d[0] * distance, d[1] * distance, d[2] * distance, p[3]];
+    redraw();
+  });
+  return () => Object.entries(edits).map(([name, v]) => name + '=' + v.join(',')).join(';');
 }
 
 async function main() {
@@ -185,21 +325,21 @@ async function main() {
   const gl = canvas.getContext('webgl2', {antialias: false, alpha: true, premultipliedAlpha: false, depth: true,
                                           preserveDrawingBuffer: true});
   if (!gl) return fail('this browser gives no WebGL2 context');
-  const ffl = await createFfl();
-  const frame = JSON.parse(ffl.ccall('ffl_web_frame', 'string', ['string', 'string', 'number', 'number'],
-                                     [script, options.file, options.mode === 'per-fragment' ? 1 : 0, options.uber ? 1 : 0]));
-  if (frame.error) return fail(frame.error);
-  const vertexCount = frame.vertices.length / 11;
-  if (vertexCount > options.max_vertices)
-    return fail(vertexCount + ' vertices is more than this page draws (' + options.max_vertices + ')');
-  if (options.mode === 'per-vertex') document.getElementById('ffl-vertices').textContent = readBackVertices(gl, frame);
-  const notes = drawFrame(gl, frame, options.width, options.height);
-  document.getElementById('ffl-notes').textContent = frame.warnings.concat(notes).join('\n');
   const debug = gl.getExtension('WEBGL_debug_renderer_info');
-  document.getElementById('ffl-renderer').textContent = gl.getParameter(gl.VERSION) + ' | ' +
-      (debug ? gl.getParameter(debug.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
-  document.getElementById('ffl-frame').src = canvas.toDataURL('image/png');
-  document.title = 'ffl-ready';
+  text('ffl-renderer', gl.getParameter(gl.VERSION) + ' | ' + (debug ? gl.getParameter(debug.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER)));
+  const ffl = await createFfl();
+  const first = render(gl, ffl, script, options, '');
+  if (!options.viewer || !first.state) return;
+  let edits = () => '';
+  const redraw = () => {
+    try {
+      render(gl, ffl, script, options, edits());
+      text('ffl-message', '');
+    } catch (e) {
+      fail(String(e && e.message ? e.message : e));
+    }
+  };
+  redraw.options = options;
+  edits = buildViewer(first.state, redraw);
 }
-
 main().catch((e) => fail(String(e && e.message ? e.message : e)));

@@ -146,6 +146,10 @@ void write_html(const fs::path& path, const std::vector<SceneResult>& scenes, co
        "4/255 for the per-vertex paths and 0.25 for per-fragment lighting, which is a different model by design. "
        "Script scenes are compared in float (read back from float buffers); sample programs from their 8-bit PNGs, so "
        "rounding alone gives them up to 1/255. Pixels covered by one image only are counted apart.</p>\n";
+  // The viewer that ./run demo writes beside the report (`ffl webgl --viewer`), where it exists.
+  if (fs::exists(path.parent_path() / "viewer" / "index.html"))
+    h << "<p><a href='viewer/index.html'>Open the interactive viewer</a>: a scene lit by ffl in the browser (WebGL2 and "
+         "ffl's WebAssembly build), its light dragged and its colours edited, with the generated shaders beside it.</p>\n";
   h << "<h2>Summary</h2>\n<table><tr><th>scene</th><th>kind</th>";
   for (int p = 1; p < 4; ++p) h << "<th>" << kPaths[p].title << ": max |d|</th><th>over 1/255</th>";
   h << "</tr>\n";

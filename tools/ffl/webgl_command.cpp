@@ -85,7 +85,7 @@ int run_webgl(const std::vector<std::string_view>& args) {
   std::string script_path, out_dir, module, mode = "per-vertex";
   int width = 256, height = 256;
   long max_vertices = 1'000'000;
-  bool uber = false;
+  bool uber = false, viewer = false;
   auto number = [](std::string_view text, long lo, long hi, long& v) {
     char* end = nullptr;
     const std::string s(text);
@@ -116,6 +116,8 @@ int run_webgl(const std::vector<std::string_view>& args) {
       }
     } else if (a == "--uber") {
       uber = true;
+    } else if (a == "--viewer") {
+      viewer = true;
     } else if (a.starts_with("-")) {
       return usage_error("unknown option " + std::string(a));
     } else if (script_path.empty()) {
@@ -153,12 +155,18 @@ int run_webgl(const std::vector<std::string_view>& args) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ffl</title>\n"
        << "<style>body{font:14px sans-serif;margin:1em} canvas,img{border:1px solid #ccc;margin-right:1em;"
-          "image-rendering:pixelated} #ffl-message{color:#b00;font-weight:bold} pre{color:#555}</style></head>\n"
+          "image-rendering:pixelated} #ffl-message{color:#b00;font-weight:bold} pre{color:#555}"
+          " #ffl-controls label{display:inline-block;margin:0.2em 1em 0.2em 0}</style></head>\n"
        << "<body><h1>ffl: " << html_text(name) << " (" << mode << (uber ? ", uber" : "") << ")</h1>\n"
        << "<p id=\"ffl-message\"></p>\n<canvas id=\"ffl-canvas\"></canvas><img id=\"ffl-frame\" alt=\"\">\n"
+       << (viewer ? "<p>Drag on the left image to turn the light.</p><div id=\"ffl-controls\"></div>\n"
+                    "<p id=\"ffl-difference\"></p><h2>Key</h2><pre id=\"ffl-key\"></pre>\n"
+                    "<h2>Vertex shader</h2><pre id=\"ffl-vertex-shader\"></pre><h2>Fragment shader</h2>"
+                    "<pre id=\"ffl-fragment-shader\"></pre>\n"
+                  : "")
        << "<pre id=\"ffl-renderer\"></pre><pre id=\"ffl-notes\"></pre><pre id=\"ffl-vertices\" hidden></pre>\n"
        << "<script type=\"application/json\" id=\"ffl-options\">{\"width\":" << width << ",\"height\":" << height
-       << ",\"file\":\"" << json_text(name) << "\",\"mode\":\"" << mode << "\",\"uber\":" << (uber ? "true" : "false") << ",\"max_vertices\":" << max_vertices
+       << ",\"file\":\"" << json_text(name) << "\",\"mode\":\"" << mode << "\",\"uber\":" << (uber ? "true" : "false") << ",\"viewer\":" << (viewer ? "true" : "false") << ",\"max_vertices\":" << max_vertices
        << "}</script>\n<script type=\"text/plain\" id=\"ffl-script\">" << base64(script) << "</script>\n"
        << "<script>\n" << module_js << "\n</script>\n<script>\n" << kWebPageJs << "\n</script>\n</body></html>\n";
   const std::filesystem::path page = std::filesystem::path(out_dir) / "index.html";
