@@ -20,6 +20,7 @@ set(FFL_CORE_SOURCES
   lib/key/key.cpp
   lib/glsl/generator.cpp
   lib/glsl/uniforms.cpp
+  lib/glsl/sweep.cpp
   lib/capi/gl.cpp
   lib/cpu/reference.cpp
   lib/script/parser.cpp
@@ -45,7 +46,7 @@ if(EMSCRIPTEN)
   target_include_directories(ffl_web SYSTEM PRIVATE ${CMAKE_BINARY_DIR}/glm-only)
   target_compile_options(ffl_web PRIVATE -Wall -Wextra)
   target_link_options(ffl_web PRIVATE -sMODULARIZE=1 -sEXPORT_NAME=createFfl -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1
-    -sENVIRONMENT=web,node -sEXPORTED_FUNCTIONS=_ffl_web_frame,_ffl_web_shade,_ffl_web_version
+    -sENVIRONMENT=web,node -sEXPORTED_FUNCTIONS=_ffl_web_frame,_ffl_web_shade,_ffl_web_sweep,_ffl_web_version
     -sEXPORTED_RUNTIME_METHODS=ccall)
   return()
 endif()

@@ -153,61 +153,13 @@ TEST_CASE("the program cache returns one program per key and options", "[glsl]")
   CHECK(cache.size() == 3);
 }
 
-// The sweep: with lighting on, every global decision (two_side, local_viewer,
-// separate_specular, normalize, rescale when not normalize: 24) with every valid single-light key
-// (positional, spot, attenuated only when positional, ambient, diffuse, specular: 48), which is
-// 1,152 keys; lighting off; colour material in each of GL's five modes per face (20); an
-// eight-light key; GL_FLAT with lighting off and on; the uber programs for 1 and 8 lights; and
-// the last 23 keys and the 8-light uber program again with vertex materials. Each is generated in 3 dialects x 2
-// modes and compiled; 64 of them per dialect and mode (evenly spaced) are also linked as pairs.
-// Capped at 1,200 keys so that the test stays under a minute.
+// The sweep (glsl_sweep_programs: 1,176 keys, the uber programs, vertex materials), generated in
+// 3 dialects x 2 modes and compiled; 64 of them per dialect and mode (evenly spaced) are also
+// linked as pairs. Capped at 1,200 keys so that the test stays under a minute.
 TEST_CASE("every generated shader compiles and links under glslangValidator", "[glsl]") {
   REQUIRE(std::system("command -v glslangValidator >/dev/null 2>&1") == 0);  // package glslang-tools
-  std::vector<ShadingKey> keys;
-  keys.push_back(ShadingKey{});  // lighting off
-  for (int g = 0; g < 32; ++g) {
-    ShadingKey k;
-    k.lighting = true;
-    k.two_side = g & 1;
-    k.local_viewer = g & 2;
-    k.separate_specular = g & 4;
-    k.normalize = g & 8;
-    k.rescale_normal = g & 16;
-    if (k.normalize && k.rescale_normal) continue;  // make_key never sets both
-    for (int l = 0; l < 64; ++l) {
-      const LightKey light{3, bool(l & 1), bool(l & 2), bool(l & 4), bool(l & 8), bool(l & 16), bool(l & 32)};
-      if (light.attenuated && !light.positional) continue;
-      k.lights = {light};
-      keys.push_back(k);
-    }
-  }
-  const ColorMaterialKey modes[] = {{true, false, false, false}, {false, true, false, false}, {false, false, true, false},
-                                    {false, false, false, true}, {false, true, true, false}};
-  for (const ColorMaterialKey& m : modes) {
-    for (int faces = 1; faces <= 3; faces += 2) {
-      for (bool two_side : {false, true}) {
-        ShadingKey k;
-        k.lighting = true;
-        k.two_side = two_side;
-        if (faces & 1) k.color_material[0] = m;
-        if ((faces & 2) && two_side) k.color_material[1] = m;
-        k.lights.push_back({0, true, false, false, true, true, true});
-        keys.push_back(k);
-      }
-    }
-  }
-  ShadingKey eight;
-  eight.lighting = eight.two_side = eight.separate_specular = true;
-  for (int i = 0; i < 8; ++i) eight.lights.push_back({std::uint8_t(i), true, true, true, true, true, true});
-  keys.push_back(eight);
-  // GL_FLAT: lighting off, and the eight-light key with both colours.
-  ShadingKey flat_off;
-  flat_off.flat = true;
-  keys.push_back(flat_off);
-  eight.flat = true;
-  keys.push_back(eight);
+  const std::vector<ShadingKey> keys = glsl_sweep_keys();
   REQUIRE(keys.size() == 1 + 24 * 48 + 20 + 1 + 2);
-  const size_t kVertexMaterialKeys = 20 + 1 + 2;  // the last keys
   REQUIRE(keys.size() <= 1200);
 
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ffl_glsl_" + std::to_string(::getpid()));
@@ -216,13 +168,7 @@ TEST_CASE("every generated shader compiles and links under glslangValidator", "[
     for (LightingMode mode : kModes) {
       std::filesystem::remove_all(dir);
       std::filesystem::create_directories(dir);
-      std::vector<GlslProgram> programs;
-      for (const ShadingKey& k : keys) programs.push_back(generate_glsl(k, {.dialect = dialect, .mode = mode, .uber = false, .max_lights = 8}));
-      for (int lights : {1, 8}) programs.push_back(generate_glsl(ShadingKey{}, {.dialect = dialect, .mode = mode, .uber = true, .max_lights = lights}));
-      // Materials from vertex attributes: the colour-material, eight-light and flat keys, and uber.
-      for (size_t k = keys.size() - kVertexMaterialKeys; k < keys.size(); ++k)
-        programs.push_back(generate_glsl(keys[k], {.dialect = dialect, .mode = mode, .max_lights = 8, .vertex_materials = true}));
-      programs.push_back(generate_glsl(ShadingKey{}, {.dialect = dialect, .mode = mode, .uber = true, .max_lights = 8, .vertex_materials = true}));
+      const std::vector<GlslProgram> programs = glsl_sweep_programs(dialect, mode);
       std::string files, pairs;
       const size_t link_stride = programs.size() / 64;
       for (size_t n = 0; n < programs.size(); ++n) {
@@ -246,5 +192,5 @@ TEST_CASE("every generated shader compiles and links under glslangValidator", "[
     }
   }
   std::filesystem::remove_all(dir);
-  CHECK(compiled == 6 * (static_cast<int>(keys.size() + kVertexMaterialKeys) + 3));
+  CHECK(compiled == 6 * (static_cast<int>(keys.size() + kSweepVertexMaterialKeys) + 3));
 }

@@ -6,6 +6,7 @@
 # level of OSMesa's fixed function, per fragment within one level of ffl's own per-fragment
 # program in llvmpipe (an EGL core context, which draws quads as the page does). A scene the
 # page says it cannot draw as GL does (polygon modes, wide points) is listed with its reason.
+# Then every program of ffl's shader sweep through ANGLE, and two pages that must fail.
 # usage: check_webgl.sh BUILD_DIR WEB_MODULE [OUT_DIR]
 set -uo pipefail
 build=$1
@@ -96,6 +97,19 @@ for script in "${FFL_WEBGL_SCENES:-$scripts}"/*.glc; do
     fi
   done
 done
+# The shader sweep (glsl_sweep_programs, ES 3.00, both modes) through ANGLE's translator: every
+# program compiled and linked in the page.
+page="$out/sweep"
+rm -rf "$page"
+"$ffl" webgl "$scripts/apitrace_dump.glc" --sweep --out "$page" --module "$module" >/dev/null 2>&1
+title=$(draw_in_chromium "$page")
+swept=$(python3 -c 'import html, re, sys; m = re.search(r"<pre id=\"ffl-sweep\">(.*?)</pre>", open(sys.argv[1]).read(), re.S); print(html.unescape(m.group(1)) if m else "")' "$page/dom.html")
+if [ "$title" = ffl-ready ] && [[ "$swept" == *" programs compiled and linked, 0 failures" ]]; then
+  printf '  %-28s %-13s %s\n' "shader sweep" "ES 3.00" "$swept (ANGLE's translator)"
+else
+  echo "FAIL shader sweep: $title: $swept"; failures=$((failures + 1))
+fi
+
 # Pages that cannot draw say why, in the page and its title: a script past the vertex budget,
 # and one whose replay fails (an array of one value where glLightfv needs four).
 bad="$out/bad"

@@ -155,6 +155,18 @@ struct GlUniformFunctions {
 void upload_uniforms(const GlUniformFunctions& gl, unsigned program, const GlslProgram& generated,
                      const GlslUniforms& uniforms);
 
+// The keys that ffl's shader validation sweeps compile (glslangValidator in the tests, ANGLE in
+// the browser): lighting off; with lighting on, every global decision (two_side, local_viewer,
+// separate_specular, normalize, rescale when not normalize: 24) with every valid single light
+// (positional, spot, attenuated only when positional, ambient, diffuse, specular: 48); colour
+// material in each of GL's five modes per face (20); eight lights; GL_FLAT with lighting off and
+// on. 1,176 keys; the last kSweepVertexMaterialKeys are compiled with vertex materials too.
+std::vector<ShadingKey> glsl_sweep_keys();
+inline constexpr std::size_t kSweepVertexMaterialKeys = 20 + 1 + 2;
+// The sweep's programs in one dialect and mode: each key's, the uber programs for 1 and 8 lights,
+// the last keys again with vertex materials, and the 8-light uber program with them.
+std::vector<GlslProgram> glsl_sweep_programs(GlslDialect dialect, LightingMode mode);
+
 // A small cache of generated programs by (key, options), for callers that compile lazily.
 class GlslCache {
  public:

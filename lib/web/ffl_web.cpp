@@ -449,4 +449,23 @@ FFL_WEB_EXPORT const char* ffl_web_shade(const char* script) {
   return ffl::result.c_str();
 }
 
+// Every program of the validation sweep (glsl_sweep_programs) in GLSL ES 3.00, per vertex or per
+// fragment, as JSON: [{"vertex": ..., "fragment": ...}, ...].
+FFL_WEB_EXPORT const char* ffl_web_sweep(int per_fragment) {
+  ffl::result = "[";
+  bool first = true;
+  for (const ffl::GlslProgram& p :
+       ffl::glsl_sweep_programs(ffl::GlslDialect::Es300, per_fragment ? ffl::LightingMode::PerFragment : ffl::LightingMode::PerVertex)) {
+    if (!first) ffl::result += ',';
+    first = false;
+    ffl::result += "{\"vertex\":";
+    ffl::quoted(ffl::result, p.vertex);
+    ffl::result += ",\"fragment\":";
+    ffl::quoted(ffl::result, p.fragment);
+    ffl::result += "}";
+  }
+  ffl::result += "]";
+  return ffl::result.c_str();
+}
+
 FFL_WEB_EXPORT const char* ffl_web_version() { return FFL_VERSION_STRING; }

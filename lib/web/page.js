@@ -314,6 +314,25 @@ function buildViewer(state, redraw) {
   return () => Object.entries(edits).map(([name, v]) => name + '=' + v.join(',')).join(';');
 }
 
+// The validation sweep through this browser's compiler (ANGLE's translator, then the driver's):
+// every program compiled and linked. Returns "N programs, F failures" and the first failures.
+function sweep(gl, ffl) {
+  let count = 0;
+  const failures = [];
+  for (const mode of [0, 1]) {
+    for (const program of JSON.parse(ffl.ccall('ffl_web_sweep', 'string', ['number'], [mode]))) {
+      ++count;
+      try {
+        gl.deleteProgram(link(gl, program, false));
+      } catch (e) {
+        if (failures.length < 5) failures.push((mode ? 'per-fragment' : 'per-vertex') + ' program ' + count + ': ' + e.message);
+        else failures.push('');
+      }
+    }
+  }
+  return count + ' programs compiled and linked, ' + failures.length + ' failures' + (failures.length ? '\n' + failures.filter(Boolean).join('\n') : '');
+}
+
 async function main() {
   const options = JSON.parse(document.getElementById('ffl-options').textContent);
   // The script travels in base64, so that no text in it can end the element early.
@@ -328,6 +347,7 @@ async function main() {
   const debug = gl.getExtension('WEBGL_debug_renderer_info');
   text('ffl-renderer', gl.getParameter(gl.VERSION) + ' | ' + (debug ? gl.getParameter(debug.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER)));
   const ffl = await createFfl();
+  if (options.sweep) text('ffl-sweep', sweep(gl, ffl));
   const first = render(gl, ffl, script, options, '');
   if (!options.viewer || !first.state) return;
   let edits = () => '';

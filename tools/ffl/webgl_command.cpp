@@ -85,7 +85,7 @@ int run_webgl(const std::vector<std::string_view>& args) {
   std::string script_path, out_dir, module, mode = "per-vertex";
   int width = 256, height = 256;
   long max_vertices = 1'000'000;
-  bool uber = false, viewer = false;
+  bool uber = false, viewer = false, sweep = false;
   auto number = [](std::string_view text, long lo, long hi, long& v) {
     char* end = nullptr;
     const std::string s(text);
@@ -118,6 +118,8 @@ int run_webgl(const std::vector<std::string_view>& args) {
       uber = true;
     } else if (a == "--viewer") {
       viewer = true;
+    } else if (a == "--sweep") {
+      sweep = true;
     } else if (a.starts_with("-")) {
       return usage_error("unknown option " + std::string(a));
     } else if (script_path.empty()) {
@@ -164,9 +166,9 @@ int run_webgl(const std::vector<std::string_view>& args) {
                     "<h2>Vertex shader</h2><pre id=\"ffl-vertex-shader\"></pre><h2>Fragment shader</h2>"
                     "<pre id=\"ffl-fragment-shader\"></pre>\n"
                   : "")
-       << "<pre id=\"ffl-renderer\"></pre><pre id=\"ffl-notes\"></pre><pre id=\"ffl-vertices\" hidden></pre>\n"
+       << "<pre id=\"ffl-renderer\"></pre><pre id=\"ffl-notes\"></pre><pre id=\"ffl-vertices\" hidden></pre><pre id=\"ffl-sweep\"></pre>\n"
        << "<script type=\"application/json\" id=\"ffl-options\">{\"width\":" << width << ",\"height\":" << height
-       << ",\"file\":\"" << json_text(name) << "\",\"mode\":\"" << mode << "\",\"uber\":" << (uber ? "true" : "false") << ",\"viewer\":" << (viewer ? "true" : "false") << ",\"max_vertices\":" << max_vertices
+       << ",\"file\":\"" << json_text(name) << "\",\"mode\":\"" << mode << "\",\"uber\":" << (uber ? "true" : "false") << ",\"viewer\":" << (viewer ? "true" : "false") << ",\"sweep\":" << (sweep ? "true" : "false") << ",\"max_vertices\":" << max_vertices
        << "}</script>\n<script type=\"text/plain\" id=\"ffl-script\">" << base64(script) << "</script>\n"
        << "<script>\n" << module_js << "\n</script>\n<script>\n" << kWebPageJs << "\n</script>\n</body></html>\n";
   const std::filesystem::path page = std::filesystem::path(out_dir) / "index.html";
