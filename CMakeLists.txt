@@ -47,7 +47,7 @@ if(EMSCRIPTEN)
   target_compile_options(ffl_web PRIVATE -Wall -Wextra)
   target_link_options(ffl_web PRIVATE -sMODULARIZE=1 -sEXPORT_NAME=createFfl -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1
     -sENVIRONMENT=web,node -sEXPORTED_FUNCTIONS=_ffl_web_frame,_ffl_web_shade,_ffl_web_sweep,_ffl_web_version
-    -sEXPORTED_RUNTIME_METHODS=ccall)
+    -sEXPORTED_RUNTIME_METHODS=ccall,FS -sFORCE_FILESYSTEM=1)
   return()
 endif()
 
@@ -299,7 +299,7 @@ if(FFL_BUILD_COMPAT_TESTS)
                  ${FFL_WEB_BUILD_DIR}/ffl_web.js $<TARGET_FILE:ffl_cli> ${FFL_WEB_SCENES})
         add_test(NAME web.chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/web/check_webgl.sh
                  ${CMAKE_BINARY_DIR} ${FFL_WEB_BUILD_DIR}/ffl_web.js ${CMAKE_BINARY_DIR}/web)
-        set_tests_properties(web.chromium PROPERTIES TIMEOUT 900)
+        set_tests_properties(web.chromium PROPERTIES TIMEOUT 1200 DEPENDS glut.corpus)
         add_test(NAME web.viewer COMMAND bash -c "set -e; '$<TARGET_FILE:ffl_cli>' webgl '${CMAKE_CURRENT_SOURCE_DIR}/samples/scripts/two_sided_torus.glc' \
                  --viewer --width 200 --height 200 --module '${FFL_WEB_BUILD_DIR}/ffl_web.js' --out '${CMAKE_BINARY_DIR}/web/viewer'
                  '${FFL_NODE}' '${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/web/check_viewer.js' '${CMAKE_BINARY_DIR}/web/viewer'")

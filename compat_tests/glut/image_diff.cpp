@@ -45,25 +45,28 @@ int level(float v) { return static_cast<int>(std::lround(std::fmin(std::fmax(v, 
 // With --edges, a pixel more than one level off is put down to rasterisation, not lighting, when it
 // lies on an edge of the picture, where two rasterisers' sub-pixel rules legitimately differ:
 // - one image covers it and the other does not (alpha), or a neighbour is uncovered in either
-//   (a silhouette);
+//   (a silhouette); only where the reference has coverage at all: a window's frame has no alpha,
+//   and a test image's empty pixels must then match the window's background;
 // - the reference has the test's colour (within one level) at a neighbouring pixel (an edge
 //   drawn one pixel away);
-// - the reference changes by more than kEdgeLevels to a neighbouring pixel (a crease or an
-//   occluding edge; a smooth surface changes by a few levels a pixel).
+// - either image changes by more than kEdgeLevels to a neighbouring pixel (a crease, an
+//   occluding edge, a crack between patches or a line; a smooth surface changes by a few levels
+//   a pixel).
 constexpr int kEdgeLevels = 8;
-bool on_an_edge(const ffl::Image& ref, const ffl::Image& test, int x, int y) {
+bool on_an_edge(const ffl::Image& ref, const ffl::Image& test, int x, int y, bool coverage) {
   const size_t p = static_cast<size_t>(y) * ref.width + x;
-  if ((ref.rgba[p * 4 + 3] > 0) != (test.rgba[p * 4 + 3] > 0)) return true;
+  if (coverage && (ref.rgba[p * 4 + 3] > 0) != (test.rgba[p * 4 + 3] > 0)) return true;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       const int qx = x + dx, qy = y + dy;
       if (qx < 0 || qy < 0 || qx >= ref.width || qy >= ref.height || (dx == 0 && dy == 0)) continue;
       const size_t q = static_cast<size_t>(qy) * ref.width + qx;
-      if (ref.rgba[q * 4 + 3] == 0 || test.rgba[q * 4 + 3] == 0) return true;
+      if (coverage && (ref.rgba[q * 4 + 3] == 0 || test.rgba[q * 4 + 3] == 0)) return true;
       int to_test = 0, jump = 0;
       for (int c = 0; c < 3; ++c) {
         to_test = std::max(to_test, std::abs(level(ref.rgba[q * 4 + c]) - level(test.rgba[p * 4 + c])));
-        jump = std::max(jump, std::abs(level(ref.rgba[q * 4 + c]) - level(ref.rgba[p * 4 + c])));
+        jump = std::max({jump, std::abs(level(ref.rgba[q * 4 + c]) - level(ref.rgba[p * 4 + c])),
+                         std::abs(level(test.rgba[q * 4 + c]) - level(test.rgba[p * 4 + c]))});
       }
       if (to_test <= 1 || jump > kEdgeLevels) return true;
     }
@@ -103,6 +106,8 @@ int main(int argc, char** argv) {
     std::cerr << "sizes differ: " << a.width << "x" << a.height << " and " << b.width << "x" << b.height << "\n";
     return 2;
   }
+  bool coverage = false;  // the reference marks pixels it did not draw (alpha 0)
+  for (size_t p = 0; p < a.rgba.size() / 4 && !coverage; ++p) coverage = a.rgba[p * 4 + 3] == 0;
   int worst = 0;
   size_t over = 0, at_edges = 0, worst_x = 0, worst_y = 0;
   ffl::Image heat{a.width, a.height, std::vector<float>(a.rgba.size(), 1.0f)};
@@ -111,7 +116,7 @@ int main(int argc, char** argv) {
     for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(level(a.rgba[p * 4 + c]) - level(b.rgba[p * 4 + c])));
     for (int c = 0; c < 3; ++c) heat.rgba[p * 4 + c] = std::fmin(1.0f, d / 4.0f);
     const int x = static_cast<int>(p % a.width), y = static_cast<int>(p / a.width);
-    if (d > 1 && edges && on_an_edge(a, b, x, y)) {
+    if (d > 1 && edges && on_an_edge(a, b, x, y, coverage)) {
       ++at_edges;
       continue;
     }

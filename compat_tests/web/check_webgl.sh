@@ -25,7 +25,7 @@ size=128
 # PAGE_DIR -> PAGE_DIR/frame.png; prints the page's title (ffl-ready, or ffl-error: ...).
 draw_in_chromium() {
   timeout 120 chromium --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
-    --user-data-dir="$profile" --virtual-time-budget=30000 --dump-dom "file://$1/index.html" >"$1/dom.html" 2>"$1/chromium.log"
+    --user-data-dir="$profile" --virtual-time-budget=300000 --dump-dom "file://$1/index.html" >"$1/dom.html" 2>"$1/chromium.log"
   python3 - "$1" <<'PY'
 import base64, html, re, sys
 d = open(sys.argv[1] + "/dom.html", encoding="utf-8").read()
@@ -97,6 +97,51 @@ for script in "${FFL_WEBGL_SCENES:-$scripts}"/*.glc; do
     fi
   done
 done
+# The GLUT corpus's frames: each program's apitrace dump (frame 0, its blob files inside the
+# page) against its freeglut window on Mesa (per vertex) and against ffl's per-fragment program in
+# llvmpipe, as the corpus test (glut.corpus, run first) left them in build/glut/corpus. Dumps that
+# the corpus test could not compare (apitrace reports them incomplete) have no trace image there.
+corpus=$build/glut/corpus
+programs=0
+for dump in "$corpus"/*.trace/*.dump; do
+  [ -f "$dump" ] || continue
+  name=$(basename "$dump" .dump)
+  [ -f "$corpus/$name.trace-330.png" ] || { printf '  %-28s %-13s %s\n' "$name (GLUT)" "" "not compared: the corpus test could not compare its dump"; continue; }
+  programs=$((programs + 1))
+  size=$("$diff" --size "$corpus/$name.window.png")
+  for mode in per-vertex per-fragment; do
+    page="$out/glut_$name.$mode"
+    rm -rf "$page"
+    if ! "$ffl" webgl "$dump" --frame 0 --width "${size%x*}" --height "${size#*x}" --mode $mode --module "$module" --out "$page" >/dev/null 2>"$page.log"; then
+      if grep -q "more than a page can carry" "$page.log"; then  # freeglut's wire shapes: one blob per array draw
+        printf '  %-28s %-13s %s\n' "$name (GLUT)" "$mode" "not compared: $(grep -o "the dump's blob files.*" "$page.log")"
+        continue
+      fi
+      echo "FAIL $name (GLUT) $mode: ffl webgl"; tail -n 3 "$page.log"; failures=$((failures + 1)); continue
+    fi
+    title=$(draw_in_chromium "$page")
+    if [ "$title" != ffl-ready ] || [ ! -s "$page/frame.png" ]; then
+      echo "FAIL $name (GLUT) $mode: the page did not draw ($title)"; failures=$((failures + 1)); continue
+    fi
+    if [ $mode = per-vertex ]; then
+      reference="$corpus/$name.window.png"
+    else
+      reference="$page/reference.png"
+      "$ffl" render "$dump" --frame 0 --mode per-fragment --context egl --dialect 330 --size "$size" --out "$reference" >/dev/null 2>&1
+    fi
+    result=$("$diff" "$reference" "$page/frame.png" --edges --heatmap "$page/diff.png" 2>&1)
+    status=$?
+    unsupported=$(grep -h "WebGL2" "$page/notes.txt" | paste -sd ';' -)
+    if [ -n "$unsupported" ]; then
+      printf '  %-28s %-13s %s (not required: %s)\n' "$name (GLUT)" "$mode" "$result" "$unsupported"
+    else
+      printf '  %-28s %-13s %s\n' "$name (GLUT)" "$mode" "$result"
+      [ $status -eq 0 ] || failures=$((failures + 1))
+    fi
+  done
+done
+[ $programs -gt 0 ] || echo "  (no GLUT corpus frames in $corpus: glut.corpus writes them)"
+
 # The shader sweep (glsl_sweep_programs, ES 3.00, both modes) through ANGLE's translator: every
 # program compiled and linked in the page.
 page="$out/sweep"
@@ -131,5 +176,5 @@ for case in "budget:$scripts/directional_sphere.glc:--max-vertices 10:more than 
 done
 
 echo "  renderer: $(cat "$out"/apitrace_dump.per-vertex/renderer.txt 2>/dev/null)"
-echo "WebGL2 in headless Chromium: $scenes scenes, 2 modes, $failures failures (pages and frames in $out)"
+echo "WebGL2 in headless Chromium: $scenes scenes and $programs GLUT programs, 2 modes, $failures failures (pages and frames in $out)"
 [ $failures -eq 0 ]

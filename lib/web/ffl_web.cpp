@@ -224,7 +224,7 @@ bool same_but_materials(LightingState a, const LightingState& b) {
   return a == b;
 }
 
-std::string frame_json(const std::string& text, const std::string& file, bool per_fragment, bool uber,
+std::string frame_json(const std::string& text, const std::string& file, int frame, bool per_fragment, bool uber,
                        const std::string& overrides, bool with_reference) {
   std::string out = "{\"version\":";
   quoted(out, FFL_VERSION_STRING);
@@ -234,11 +234,20 @@ std::string frame_json(const std::string& text, const std::string& file, bool pe
     quoted(out, parsed.error->format());
     return out + "}";
   }
+  Script script = parsed.script;
+  if (frame >= 0) {
+    if (frame >= frame_count(script)) {
+      out += ",\"error\":";
+      quoted(out, file + " has " + std::to_string(frame_count(script)) + " frames; frame " + std::to_string(frame) + " does not exist");
+      return out + "}";
+    }
+    script.frames = FrameRange{frame, frame};
+  }
   Context ctx;
   Capture capture;
   CaptureListener listener(capture);
   ctx.set_vertex_listener(&listener);
-  const ReplayResult replayed = replay(parsed.script, ctx);
+  const ReplayResult replayed = replay(script, ctx);
   if (replayed.error) {
     out += ",\"error\":";
     quoted(out, replayed.error->format());
@@ -433,12 +442,13 @@ std::string result;  // what the last call returned; valid until the next
 }  // namespace
 }  // namespace ffl
 
-// The frame of `script` as JSON (see frame_json); `file` names it in messages; `per_fragment` and
-// `uber` choose the programs; `overrides` are the viewer's edits (apply_overrides); with
-// `with_reference`, the CPU reference's colours of every vertex come too.
-FFL_WEB_EXPORT const char* ffl_web_frame(const char* script, const char* file, int per_fragment, int uber, const char* overrides,
-                                         int with_reference) {
-  ffl::result = ffl::frame_json(script ? script : "", file ? file : "script", per_fragment != 0, uber != 0,
+// The frame of `script` as JSON (see frame_json); `file` names it in messages (and its blob files
+// lie beside it, in the module's file system); `frame` picks one frame (buffer swaps split them),
+// or -1 for all; `per_fragment` and `uber` choose the programs; `overrides` are the viewer's
+// edits (apply_overrides); with `with_reference`, the CPU reference's colours of every vertex.
+FFL_WEB_EXPORT const char* ffl_web_frame(const char* script, const char* file, int frame, int per_fragment, int uber,
+                                         const char* overrides, int with_reference) {
+  ffl::result = ffl::frame_json(script ? script : "", file ? file : "script", frame, per_fragment != 0, uber != 0,
                                 overrides ? overrides : "", with_reference != 0);
   return ffl::result.c_str();
 }

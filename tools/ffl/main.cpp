@@ -80,11 +80,12 @@ commands:
         each program's freeglut window beside ffl's three paths.
         Exit 1 if a per-vertex path is more than one 8-bit level from its reference anywhere.
   webgl SCRIPT --out DIR [--width W] [--height H] [--mode per-vertex|per-fragment] [--uber]
-        [--viewer] [--sweep] [--module FILE] [--max-vertices N]
+        [--frame N] [--viewer] [--sweep] [--module FILE] [--max-vertices N]
         Write DIR/index.html, a page without network needs that draws the script in the
         browser with WebGL2 and ffl's WebAssembly build (./run web makes it; --module names
         another). When drawn, the page puts the frame's PNG in <img id="ffl-frame"> and sets
         its title to "ffl-ready"; a script it cannot draw shows why, titled "ffl-error: ...".
+        An apitrace dump's blob files go into the page too; --frame N draws frame N alone.
         --viewer adds controls: drag the light, edit its colours, cone and attenuation, the
         material, two-sided and local viewer, switch modes; shows the shaders and the key.
         --sweep also compiles and links every program of ffl's shader sweep in the browser.

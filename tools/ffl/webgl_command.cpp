@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "cli.h"
@@ -78,13 +79,45 @@ std::filesystem::path find_module(const std::string& given) {
   return FFL_WEB_MODULE_DEFAULT;
 }
 
+// The blob files an apitrace dump names (blob("FILE"), `apitrace dump --blobs`), read as the
+// parser reads them (beside the script, or in the working directory), as a JSON object of
+// base64 strings. Returns false with `error` set when one cannot be read.
+bool blobs_json(const std::string& script, const std::filesystem::path& script_path, std::string& out, std::string& error) {
+  // A browser loads a page of some tens of MiB; past this a page would not open.
+  constexpr size_t kMaxBlobBytes = size_t(48) << 20;
+  size_t total = 0;
+  out = "{";
+  std::set<std::string> seen;
+  for (size_t at = script.find("blob(\""); at != std::string::npos; at = script.find("blob(\"", at + 1)) {
+    const size_t start = at + 6, end = script.find('"', start);
+    if (end == std::string::npos) break;
+    const std::string name = script.substr(start, end - start);
+    if (!seen.insert(name).second) continue;
+    const std::filesystem::path beside = script_path.parent_path() / name;
+    std::string bytes;
+    if (!read_file(std::filesystem::is_regular_file(beside) ? beside : std::filesystem::path(name), bytes)) {
+      error = "cannot read blob file " + name + " (beside the script or in the working directory)";
+      return false;
+    }
+    total += bytes.size();
+    if (total > kMaxBlobBytes) {
+      error = "the dump's blob files hold more than " + std::to_string(kMaxBlobBytes >> 20) + " MiB, more than a page can carry";
+      return false;
+    }
+    if (seen.size() > 1) out += ',';
+    out += "\"" + json_text(name) + "\":\"" + base64(bytes) + "\"";
+  }
+  out += "}";
+  return true;
+}
+
 }  // namespace
 
 int run_webgl(const std::vector<std::string_view>& args) {
   using cli::usage_error;
   std::string script_path, out_dir, module, mode = "per-vertex";
   int width = 256, height = 256;
-  long max_vertices = 1'000'000;
+  long max_vertices = 1'000'000, frame = -1;
   bool uber = false, viewer = false, sweep = false;
   auto number = [](std::string_view text, long lo, long hi, long& v) {
     char* end = nullptr;
@@ -98,7 +131,8 @@ int run_webgl(const std::vector<std::string_view>& args) {
       if (i + 1 >= args.size()) return std::nullopt;
       return args[++i];
     };
-    if (a == "--out" || a == "--width" || a == "--height" || a == "--mode" || a == "--module" || a == "--max-vertices") {
+    if (a == "--out" || a == "--width" || a == "--height" || a == "--mode" || a == "--module" || a == "--max-vertices" ||
+        a == "--frame") {
       const auto v = value();
       if (!v) return usage_error(std::string(a) + " needs a value");
       long n = 0;
@@ -107,6 +141,8 @@ int run_webgl(const std::vector<std::string_view>& args) {
       else if (a == "--mode") {
         if (*v != "per-vertex" && *v != "per-fragment") return usage_error("--mode takes per-vertex or per-fragment");
         mode = *v;
+      } else if (a == "--frame") {
+        if (!number(*v, 0, 1'000'000'000, frame)) return usage_error("--frame takes one frame number N (0 is the first)");
       } else if (a == "--max-vertices") {
         if (!number(*v, 1, 100'000'000, n)) return usage_error("--max-vertices takes a count in [1, 100000000]");
         max_vertices = n;
@@ -143,6 +179,11 @@ int run_webgl(const std::vector<std::string_view>& args) {
               << " cannot be read: build it with ./run web, or name it with --module FILE\n";
     return cli::kExitUsage;
   }
+  std::string blobs, blob_error;
+  if (!blobs_json(script, script_path, blobs, blob_error)) {
+    std::cerr << "ffl: " << blob_error << "\n";
+    return cli::kExitUsage;
+  }
   if (module_js.find("</script") != std::string::npos) {
     std::cerr << "ffl: " << module_path.string() << " holds \"</script\", which cannot be inlined in a page\n";
     return cli::kExitUsage;
@@ -168,8 +209,9 @@ int run_webgl(const std::vector<std::string_view>& args) {
                   : "")
        << "<pre id=\"ffl-renderer\"></pre><pre id=\"ffl-notes\"></pre><pre id=\"ffl-vertices\" hidden></pre><pre id=\"ffl-sweep\"></pre>\n"
        << "<script type=\"application/json\" id=\"ffl-options\">{\"width\":" << width << ",\"height\":" << height
-       << ",\"file\":\"" << json_text(name) << "\",\"mode\":\"" << mode << "\",\"uber\":" << (uber ? "true" : "false") << ",\"viewer\":" << (viewer ? "true" : "false") << ",\"sweep\":" << (sweep ? "true" : "false") << ",\"max_vertices\":" << max_vertices
+       << ",\"file\":\"" << json_text(name) << "\",\"mode\":\"" << mode << "\",\"uber\":" << (uber ? "true" : "false") << ",\"viewer\":" << (viewer ? "true" : "false") << ",\"sweep\":" << (sweep ? "true" : "false") << ",\"frame\":" << frame << ",\"max_vertices\":" << max_vertices
        << "}</script>\n<script type=\"text/plain\" id=\"ffl-script\">" << base64(script) << "</script>\n"
+       << "<script type=\"application/json\" id=\"ffl-blobs\">" << blobs << "</script>\n"
        << "<script>\n" << module_js << "\n</script>\n<script>\n" << kWebPageJs << "\n</script>\n</body></html>\n";
   const std::filesystem::path page = std::filesystem::path(out_dir) / "index.html";
   {
