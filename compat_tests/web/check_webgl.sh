@@ -107,8 +107,8 @@ for dump in "$corpus"/*.trace/*.dump; do
   [ -f "$dump" ] || continue
   name=$(basename "$dump" .dump)
   [ -f "$corpus/$name.trace-330.png" ] || { printf '  %-28s %-13s %s\n' "$name (GLUT)" "" "not compared: the corpus test could not compare its dump"; continue; }
-  programs=$((programs + 1))
   size=$("$diff" --size "$corpus/$name.window.png")
+  compared=no
   for mode in per-vertex per-fragment; do
     page="$out/glut_$name.$mode"
     rm -rf "$page"
@@ -131,6 +131,7 @@ for dump in "$corpus"/*.trace/*.dump; do
     fi
     result=$("$diff" "$reference" "$page/frame.png" --edges --heatmap "$page/diff.png" 2>&1)
     status=$?
+    compared=yes
     unsupported=$(grep -h "WebGL2" "$page/notes.txt" | paste -sd ';' -)
     if [ -n "$unsupported" ]; then
       printf '  %-28s %-13s %s (not required: %s)\n' "$name (GLUT)" "$mode" "$result" "$unsupported"
@@ -139,6 +140,7 @@ for dump in "$corpus"/*.trace/*.dump; do
       [ $status -eq 0 ] || failures=$((failures + 1))
     fi
   done
+  [ $compared = no ] || programs=$((programs + 1))
 done
 [ $programs -gt 0 ] || echo "  (no GLUT corpus frames in $corpus: glut.corpus writes them)"
 
