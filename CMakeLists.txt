@@ -299,7 +299,7 @@ if(FFL_BUILD_COMPAT_TESTS)
                  ${FFL_WEB_BUILD_DIR}/ffl_web.js $<TARGET_FILE:ffl_cli> ${FFL_WEB_SCENES})
         add_test(NAME web.chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/web/check_webgl.sh
                  ${CMAKE_BINARY_DIR} ${FFL_WEB_BUILD_DIR}/ffl_web.js ${CMAKE_BINARY_DIR}/web)
-        set_tests_properties(web.chromium PROPERTIES TIMEOUT 1200 DEPENDS glut.corpus)
+        set_tests_properties(web.chromium PROPERTIES TIMEOUT 2400 DEPENDS glut.corpus)
         add_test(NAME web.viewer COMMAND bash -c "set -e; '$<TARGET_FILE:ffl_cli>' webgl '${CMAKE_CURRENT_SOURCE_DIR}/samples/scripts/two_sided_torus.glc' \
                  --viewer --width 200 --height 200 --module '${FFL_WEB_BUILD_DIR}/ffl_web.js' --out '${CMAKE_BINARY_DIR}/web/viewer'
                  '${FFL_NODE}' '${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/web/check_viewer.js' '${CMAKE_BINARY_DIR}/web/viewer'")

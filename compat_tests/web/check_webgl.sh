@@ -23,9 +23,12 @@ command -v chromium >/dev/null || { echo "check_webgl: chromium is not installed
 size=128
 
 # PAGE_DIR -> PAGE_DIR/frame.png; prints the page's title (ffl-ready, or ffl-error: ...).
+# Chromium dumps the page when its virtual clock has run the budget. The clock runs while the
+# page loads, which for a dump with tens of MiB of blobs on a busy machine took over 300 s, and
+# jumps ahead once the page is idle; so the budget is large and `timeout` is the real bound.
 draw_in_chromium() {
-  timeout 120 chromium --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
-    --user-data-dir="$profile" --virtual-time-budget=300000 --dump-dom "file://$1/index.html" >"$1/dom.html" 2>"$1/chromium.log"
+  timeout 400 chromium --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
+    --user-data-dir="$profile" --virtual-time-budget=3600000 --dump-dom "file://$1/index.html" >"$1/dom.html" 2>"$1/chromium.log"
   python3 - "$1" <<'PY'
 import base64, html, re, sys
 d = open(sys.argv[1] + "/dom.html", encoding="utf-8").read()
