@@ -1,5 +1,5 @@
 // The viewer in a real browser: headless Chromium (ANGLE on SwiftShader) driven over the DevTools
-// protocol (--remote-debugging-pipe: JSON messages on fds 3 and 4, no network). Real mouse
+// protocol (cdp.js: --remote-debugging-pipe, no network). Real mouse
 // events drag on the canvas and click a checkbox; after each, the next frame must differ:
 //   - the drag turns GL_LIGHT0: its position uniform changes, and the lit surface changes while
 //     the background stays as it was;
@@ -7,59 +7,25 @@
 //   - through both, the per-vertex programs stay within 1e-5 of the CPU reference in the page.
 // usage: node check_viewer.js PAGE_DIR (a page that `ffl webgl SCENE --viewer` wrote)
 'use strict';
-const {spawn} = require('child_process');
-const fs = require('fs');
-const os = require('os');
 const path = require('path');
+const cdp = require('./cdp.js');
 
-const page = 'file://' + path.resolve(process.argv[2], 'index.html');
-const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ffl-viewer-'));
-const chromium = spawn('chromium', ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-                                    '--user-data-dir=' + profile, '--remote-debugging-pipe', 'about:blank'],
-                       {stdio: ['ignore', 'ignore', 'ignore', 'pipe', 'pipe']});
 let failures = 0;
 function check(ok, what) {
   console.log((ok ? 'ok   ' : 'FAIL ') + what);
   if (!ok) ++failures;
 }
-function finish(code) {
-  chromium.once('exit', () => {
-    fs.rmSync(profile, {recursive: true, force: true});
-    process.exit(code);
-  });
-  chromium.kill('SIGKILL');
+
+let page = null;
+async function finish(code) {
+  if (page) await page.close();
+  process.exit(code);
 }
 setTimeout(() => { console.log('check_viewer: timed out'); finish(1); }, 120000);
 
-// ---- the protocol: each message JSON, ended by a NUL byte
-let nextId = 1, buffered = '';
-const waiting = new Map();
-chromium.stdio[4].on('data', (chunk) => {
-  buffered += chunk.toString();
-  let end;
-  while ((end = buffered.indexOf('\0')) >= 0) {
-    const message = JSON.parse(buffered.slice(0, end));
-    buffered = buffered.slice(end + 1);
-    if (message.id && waiting.has(message.id)) {
-      waiting.get(message.id)(message);
-      waiting.delete(message.id);
-    }
-  }
-});
-function send(method, params = {}, sessionId = undefined) {
-  const id = nextId++;
-  chromium.stdio[3].write(JSON.stringify({id, method, params, sessionId}) + '\0');
-  return new Promise((resolve, reject) => waiting.set(id, (m) => (m.error ? reject(new Error(method + ': ' + m.error.message)) : resolve(m.result))));
-}
-
 async function main() {
-  const {targetId} = await send('Target.createTarget', {url: page});
-  const {sessionId} = await send('Target.attachToTarget', {targetId, flatten: true});
-  const evaluate = async (expression) => {
-    const r = await send('Runtime.evaluate', {expression, returnByValue: true, awaitPromise: true}, sessionId);
-    if (r.exceptionDetails) throw new Error('in the page: ' + r.exceptionDetails.text + ' ' + expression);
-    return r.result.value;
-  };
+  page = await cdp.open('file://' + path.resolve(process.argv[2], 'index.html'));
+  const evaluate = page.evaluate;
   const frames = () => evaluate('Number(document.body.dataset.frames || 0)');
   const waitForFrame = async (after) => {
     for (let i = 0; i < 600; ++i) {
@@ -94,7 +60,7 @@ async function main() {
   const centre = async (id) => evaluate(`(() => { const r = document.getElementById('${id}').getBoundingClientRect();
     return [r.left + r.width / 2, r.top + r.height / 2]; })()`);
   const mouse = (type, [x, y], buttons) =>
-    send('Input.dispatchMouseEvent', {type, x, y, button: 'left', buttons, clickCount: type === 'mouseMoved' ? 0 : 1}, sessionId);
+    page.send('Input.dispatchMouseEvent', {type, x, y, button: 'left', buttons, clickCount: type === 'mouseMoved' ? 0 : 1});
 
   await waitForFrame(0);
   const first = await snapshot();

@@ -15,20 +15,18 @@ out=${3:-$(mktemp -d)}
 mkdir -p "$out"
 ffl=$build/ffl
 diff=$build/glut/ffl_image_diff
-scripts=$(cd "$(dirname "$0")/../../samples/scripts" && pwd)
-profile=$(mktemp -d)
-trap 'rm -rf "$profile"' EXIT
+here=$(cd "$(dirname "$0")" && pwd)
+scripts=$(cd "$here/../../samples/scripts" && pwd)
 command -v chromium >/dev/null || { echo "check_webgl: chromium is not installed (./run installs it)"; exit 1; }
+command -v node >/dev/null || { echo "check_webgl: node is not installed (./run installs it with emscripten)"; exit 1; }
 [ -r "$module" ] || { echo "check_webgl: no WebAssembly module at $module (./run web builds it)"; exit 1; }
 size=128
 
-# PAGE_DIR -> PAGE_DIR/frame.png; prints the page's title (ffl-ready, or ffl-error: ...).
-# Chromium dumps the page when its virtual clock has run the budget. The clock runs while the
-# page loads, which for a dump with tens of MiB of blobs on a busy machine took over 300 s, and
-# jumps ahead once the page is idle; so the budget is large and `timeout` is the real bound.
+# PAGE_DIR -> PAGE_DIR/frame.png; prints the page's title (ffl-ready, or ffl-error: ...). The
+# page is read once it says it is done (dump_page.js, over the DevTools protocol): --dump-dom's
+# virtual clock jumps ahead while the page waits on its module's compile, and could dump it early.
 draw_in_chromium() {
-  timeout 400 chromium --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
-    --user-data-dir="$profile" --virtual-time-budget=3600000 --dump-dom "file://$1/index.html" >"$1/dom.html" 2>"$1/chromium.log"
+  timeout 400 node "$here/dump_page.js" "$1" 300 >"$1/dom.html" 2>"$1/chromium.log"
   python3 - "$1" <<'PY'
 import base64, html, re, sys
 d = open(sys.argv[1] + "/dom.html", encoding="utf-8").read()
@@ -67,6 +65,21 @@ sys.exit(0 if worst <= 1e-5 else 1)
 PY
 }
 
+# LABEL MODE REFERENCE PAGE_DIR: the page's frame against the reference, off edges (a failure
+# unless the page named something WebGL2 cannot draw as GL does).
+judge() {
+  local result status unsupported
+  result=$("$diff" "$3" "$4/frame.png" --edges --heatmap "$4/diff.png" 2>&1)
+  status=$?
+  unsupported=$(grep -h "WebGL2" "$4/notes.txt" | paste -sd ';' -)
+  if [ -n "$unsupported" ]; then
+    printf '  %-28s %-13s %s (not required: %s)\n' "$1" "$2" "$result" "$unsupported"
+  else
+    printf '  %-28s %-13s %s\n' "$1" "$2" "$result"
+    [ $status -eq 0 ] || failures=$((failures + 1))
+  fi
+}
+
 failures=0 scenes=0
 printf '  %-28s %-13s %s\n' scene mode "difference (SwiftShader page against its reference)"
 for script in "${FFL_WEBGL_SCENES:-$scripts}"/*.glc; do
@@ -89,15 +102,7 @@ for script in "${FFL_WEBGL_SCENES:-$scripts}"/*.glc; do
     else
       "$ffl" render "$script" --mode per-fragment --context egl --dialect 330 --size ${size}x$size --out "$page/reference.png" >/dev/null 2>&1
     fi
-    result=$("$diff" "$page/reference.png" "$page/frame.png" --edges --heatmap "$page/diff.png" 2>&1)
-    status=$?
-    unsupported=$(grep -h "WebGL2" "$page/notes.txt" | paste -sd ';' -)
-    if [ -n "$unsupported" ]; then
-      printf '  %-28s %-13s %s (not required: %s)\n' "$name" "$mode" "$result" "$unsupported"
-    else
-      printf '  %-28s %-13s %s\n' "$name" "$mode" "$result"
-      [ $status -eq 0 ] || failures=$((failures + 1))
-    fi
+    judge "$name" $mode "$page/reference.png" "$page"
   done
 done
 # The GLUT corpus's frames: each program's apitrace dump (frame 0, its blob files inside the
@@ -132,16 +137,8 @@ for dump in "$corpus"/*.trace/*.dump; do
       reference="$page/reference.png"
       "$ffl" render "$dump" --frame 0 --mode per-fragment --context egl --dialect 330 --size "$size" --out "$reference" >/dev/null 2>&1
     fi
-    result=$("$diff" "$reference" "$page/frame.png" --edges --heatmap "$page/diff.png" 2>&1)
-    status=$?
+    judge "$name (GLUT)" $mode "$reference" "$page"
     compared=yes
-    unsupported=$(grep -h "WebGL2" "$page/notes.txt" | paste -sd ';' -)
-    if [ -n "$unsupported" ]; then
-      printf '  %-28s %-13s %s (not required: %s)\n' "$name (GLUT)" "$mode" "$result" "$unsupported"
-    else
-      printf '  %-28s %-13s %s\n' "$name (GLUT)" "$mode" "$result"
-      [ $status -eq 0 ] || failures=$((failures + 1))
-    fi
   done
   [ $compared = no ] || programs=$((programs + 1))
 done
