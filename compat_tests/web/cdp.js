@@ -11,7 +11,7 @@ async function open(url) {
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'ffl-chromium-'));
   const chromium = spawn('chromium', ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
                                       '--user-data-dir=' + profile, '--remote-debugging-pipe', 'about:blank'],
-                         {stdio: ['ignore', 'ignore', 'ignore', 'pipe', 'pipe']});
+                         {stdio: ['ignore', 'ignore', 'ignore', 'pipe', 'pipe'], detached: true});
   let nextId = 1, buffered = '';
   const waiting = new Map();
   chromium.stdio[4].on('data', (chunk) => {
@@ -32,12 +32,22 @@ async function open(url) {
     return new Promise((resolve, reject) =>
       waiting.set(id, (m) => (m.error ? reject(new Error(method + ': ' + m.error.message)) : resolve(m.result))));
   };
+  // Chromium's own process group goes, its GPU and renderer processes too, before its profile;
+  // a profile a straggler still writes to is left for the system's temporary files.
   const close = () => new Promise((resolve) => {
     chromium.once('exit', () => {
-      fs.rmSync(profile, {recursive: true, force: true});
+      try {
+        fs.rmSync(profile, {recursive: true, force: true, maxRetries: 10, retryDelay: 100});
+      } catch (e) {
+        console.error('note: ' + profile + ' left behind (' + e.code + ')');
+      }
       resolve();
     });
-    chromium.kill('SIGKILL');
+    try {
+      process.kill(-chromium.pid, 'SIGKILL');
+    } catch (e) {
+      chromium.kill('SIGKILL');
+    }
   });
   const {targetId} = await send('Target.createTarget', {url});
   const {sessionId} = await send('Target.attachToTarget', {targetId, flatten: true});
