@@ -80,6 +80,7 @@ target_include_directories(ffl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(ffl PRIVATE lib)
 target_compile_options(ffl PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(ffl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -116,6 +117,20 @@ if(FFL_BUILD_DRAW)
   target_link_libraries(ffl_draw PUBLIC ffl PRIVATE ffl_render)
   target_compile_options(ffl_draw PRIVATE -Wall -Wextra)
   set_target_properties(ffl_draw PROPERTIES EXPORT_NAME draw POSITION_INDEPENDENT_CODE ON)
+endif()
+
+# The live libGL (libffl_gl.so): GL's entry points for what ffl models, drawing each primitive with
+# ffl's generated program in the calling program's own context (LD_PRELOAD, or linked in place
+# of -lGL); every other call goes to the system's libGL, opened with dlopen, not linked.
+option(FFL_BUILD_LIVE "Build libffl_gl.so, the live libGL (needs the GL, GLX and EGL headers)" ON)
+if(FFL_BUILD_LIVE)
+  add_library(ffl_gl SHARED lib/live/driver.cpp lib/live/live_context.cpp lib/live/drawer.cpp lib/live/exports.cpp)
+  target_include_directories(ffl_gl PRIVATE lib)
+  target_link_libraries(ffl_gl PRIVATE ffl ${CMAKE_DL_LIBS})
+  target_compile_options(ffl_gl PRIVATE -Wall -Wextra)
+  target_link_options(ffl_gl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/lib/live/exports.map -Wl,--no-undefined)
+  set_target_properties(ffl_gl PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/live/exports.map
+                                          VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 endif()
 
 # Classic GL 1.x programs, each built twice from one source: against OSMesa's GL, and against

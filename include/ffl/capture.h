@@ -50,6 +50,10 @@ std::vector<std::uint32_t> triangles_for(GLenum mode, std::uint32_t first, std::
 // True when some vertex of the primitive lies outside the clip volume (Mesa then clips the draw).
 bool needs_clipping(const Capture& capture, const CapturedPrimitive& prim);
 
+// Two states light a vertex alike in one program when they differ at most in the material
+// parameters that colour material tracks: a shader takes those from the vertex colour.
+bool lit_alike(const LightingState& a, const LightingState& b);
+
 class CaptureListener final : public VertexListener {
  public:
   explicit CaptureListener(Capture& out) : out_(out) {}

@@ -174,6 +174,9 @@ class Context final : public GlApi {
   // Records a GL error (the first one sticks until GetError), for front ends that validate
   // arguments of their own: the C API's null pointers and tessellation counts.
   void record_error(GLenum error);
+  // Counts every error recorded, also those GL's one flag drops: a front end that passes a call
+  // on to a driver as well (the live libGL) does so only if this did not move.
+  std::uint64_t errors_recorded() const { return errors_recorded_; }
 
  private:
   static constexpr GLenum kNoPrimitive = 0xFFFFFFFFu;
@@ -218,6 +221,7 @@ class Context final : public GlApi {
   std::vector<AttribFrame> attrib_stack_;
   GLenum begin_mode_ = kNoPrimitive;
   GLenum error_ = gl::NO_ERROR;
+  std::uint64_t errors_recorded_ = 0;
   std::uint64_t state_version_ = 0;
   VertexListener* listener_ = nullptr;
   bool match_mesa_ = false;

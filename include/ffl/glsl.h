@@ -44,6 +44,12 @@ struct GlslOptions {
   // materials. Per fragment the materials are then interpolated, as the colour is that colour
   // material tracks (and under GL_FLAT taken from the provoking vertex).
   bool vertex_materials = false;
+  // GLSL 1.20 per vertex, for a compatibility context that keeps GL's fixed fragment stage: the
+  // program is a vertex shader alone (its fragment source is empty) that writes GL's built-in
+  // outputs, the front and back colours and secondary colours, texture coordinates 0..3
+  // through the texture matrices, the fog coordinate and the clip vertex, so that texturing,
+  // fog, colour sum and user clip planes work unchanged.
+  bool fixed_fragment = false;
 };
 
 // Attribute locations every generated program uses (bind them before linking in GLSL 1.20).
@@ -56,6 +62,7 @@ struct GlslAttributes {
   // ffl_material_shininess (front, back) at kMaterialShininess.
   static constexpr int kMaterial = 3;
   static constexpr int kMaterialShininess = 11;
+  static constexpr int kMaterialFloats = 2 * 4 * 4 + 2;  // per vertex, as append_vertex_materials packs them
 };
 struct GlslAttributeName {
   int location;
@@ -64,6 +71,12 @@ struct GlslAttributeName {
 // Every attribute a generated program may declare, by location: for glBindAttribLocation before
 // linking GLSL 1.20, which has no layout qualifiers.
 const std::vector<GlslAttributeName>& glsl_attribute_names();
+// One vertex's materials for GlslOptions::vertex_materials programs: each face's emission,
+// ambient, diffuse and specular (front first), then both shininesses; kMaterialFloats floats.
+void append_vertex_materials(const LightingState& state, std::vector<float>& out);
+// Points the material attributes into the bound array buffer, packed as above from offset 0;
+// `vertex_attrib_pointer` is GL's glVertexAttribPointer.
+void set_material_attributes(void (*vertex_attrib_pointer)(unsigned, int, unsigned, unsigned char, int, const void*));
 
 // One uniform (or uniform array) a program declares, and where its value comes from in
 // GlslUniforms. The generator declares exactly these; upload_uniforms walks them.
@@ -111,6 +124,7 @@ struct GlslLightUniforms {
   glm::vec3 ambient_product[2]{}, diffuse_product[2]{}, specular_product[2]{};  // per face
   // Uber mode flags (1 or 0).
   int enabled = 0, positional = 0, spot = 0, attenuated = 0;
+  friend bool operator==(const GlslLightUniforms&, const GlslLightUniforms&) = default;
 };
 
 struct GlslFaceUniforms {
@@ -119,6 +133,7 @@ struct GlslFaceUniforms {
   float shininess = 0;
   float alpha = 1;           // d_cm.a
   int tracks_emission = 0, tracks_ambient = 0, tracks_diffuse = 0, tracks_specular = 0;  // colour material
+  friend bool operator==(const GlslFaceUniforms&, const GlslFaceUniforms&) = default;
 };
 
 struct GlslUniforms {
@@ -131,6 +146,7 @@ struct GlslUniforms {
   std::vector<GlslLightUniforms> lights;  // the key's lights in order (uber: every light)
   // Uber mode flags.
   int lighting = 0, two_side = 0, local_viewer = 0, separate_specular = 0, normalize = 0, rescale = 0;
+  friend bool operator==(const GlslUniforms&, const GlslUniforms&) = default;
 };
 
 // `key` is make_key(state), the key the program was generated from: the uniforms follow its

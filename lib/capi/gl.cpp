@@ -3,6 +3,8 @@
 // normals and colours, transposes for the *TransposeMatrix calls).
 #include "ffl/gl.h"
 
+#include "capi/capi_context.h"
+
 #include <algorithm>
 #include <initializer_list>
 #include <new>
@@ -20,11 +22,16 @@
 #include "ffl/version.h"
 
 struct FflContext {
-  explicit FflContext(int max_lights) : context(ffl::ContextLimits{.max_lights = max_lights}), listener(capture) {
-    context.set_vertex_listener(&listener);
+  FflContext(int max_lights, ffl::CapiFrontEnd front_end)
+      : context(ffl::ContextLimits{.max_lights = max_lights}),
+        wrapper(front_end.wrap ? front_end.wrap(context) : nullptr),
+        gl(wrapper ? *wrapper : static_cast<ffl::GlApi&>(context)),
+        listener(capture) {
+    context.set_vertex_listener(front_end.listener ? front_end.listener : &listener);
   }
   ffl::Context context;
-  ffl::DisplayListApi gl{context};  // every GL call goes through here, so any can be compiled into a list
+  std::unique_ptr<ffl::GlApi> wrapper;  // a front end's, between the lists and the context
+  ffl::DisplayListApi gl;  // every GL call goes through here, so any can be compiled into a list
   ffl::Capture capture;
   ffl::CaptureListener listener;
   std::set<std::string> accepted;  // the accepted, unmodelled calls made, by GL name
@@ -119,11 +126,16 @@ void accepted(const char* gl_name) {
 
 namespace ffl {
 const Capture* current_capture() { return g_current ? &g_current->capture : nullptr; }
+FflContext* create_capi_context(int max_lights, CapiFrontEnd front_end) {
+  return new FflContext(max_lights > 0 ? max_lights : kDefaultMaxLights, std::move(front_end));
+}
+Context& capi_context(FflContext* context) { return context->context; }
+DisplayListApi& capi_lists(FflContext* context) { return context->gl; }
 }  // namespace ffl
 
 extern "C" {
 
-FflContext* fflCreateContext(int max_lights) { return new FflContext(max_lights > 0 ? max_lights : ffl::kDefaultMaxLights); }
+FflContext* fflCreateContext(int max_lights) { return ffl::create_capi_context(max_lights, {}); }
 void fflDestroyContext(FflContext* context) {
   if (g_current == context) g_current = nullptr;
   delete context;

@@ -131,13 +131,14 @@ class Generator {
       }
     }
     p.vertex = vertex_shader(helpers, lighting_code);
-    p.fragment = fragment_shader(helpers, lighting_code);
+    p.fragment = fixed_fragment() ? std::string() : fragment_shader(helpers, lighting_code);
     p.uniforms = slots_;
     return p;
   }
 
  private:
   bool per_fragment() const { return opt_.mode == LightingMode::PerFragment; }
+  bool fixed_fragment() const { return opt_.fixed_fragment && legacy() && !per_fragment(); }
   // Two-sided per vertex, with the key known: one function lights both faces, and each light's
   // VP, attenuation, spot factor, half vector and specular power are computed once, not once per
   // face. Per fragment only the face seen is lit; the uber program tests two-sidedness at run
@@ -527,7 +528,7 @@ class Generator {
     Writer body;
     body.open("void main()");
     // The eye position is needed by positional lights, a local viewer and per-fragment lighting.
-    bool needs_eye = opt_.uber || per_fragment() || key_.local_viewer;
+    bool needs_eye = opt_.uber || per_fragment() || key_.local_viewer || fixed_fragment();
     for (const LightKey& l : key_.lights) needs_eye |= l.positional;
     if (needs_eye) body.line("vec4 eye = " + global("ffl_modelview", UniformField::Modelview, UniformType::Mat4) + " * ffl_position;");
     // The clip position from the combined matrix, as Mesa's fixed function forms it, so that
@@ -558,6 +559,7 @@ class Generator {
       emit_shading(body, "ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary", true);
       outputs = varying(false, "vec4", "ffl_v_front", true) + varying(false, "vec4", "ffl_v_back", true) +
                 (sec ? varying(false, "vec3", "ffl_v_front_secondary", true) + varying(false, "vec3", "ffl_v_back_secondary", true) : "");
+      if (fixed_fragment()) emit_fixed_fragment_outputs(body, sec);
     }
     body.close();
     std::string inputs = attribute(GlslAttributes::kPosition, "vec4", "ffl_position");
@@ -567,6 +569,22 @@ class Generator {
     const bool lights_here = !per_fragment() && lit();
     return version_header() + "// ffl " + std::string(mode_name(opt_.mode)) + (opt_.uber ? ", uber" : "") + " vertex shader\n" +
            inputs + outputs + declarations(kVertex) + helpers_if(lit(), helpers) + (lights_here ? lighting_code : "") + body.str();
+  }
+
+  // GL's built-in vertex outputs, read by the fixed fragment stage (GlslOptions::fixed_fragment).
+  // GL adds the secondary colour only under GL_COLOR_SUM while a vertex shader runs (section
+  // 3.9): the caller enables it. Fog's coordinate is the eye distance GL approximates by |z_e|.
+  static void emit_fixed_fragment_outputs(Writer& body, bool secondary) {
+    body.line("gl_FrontColor = ffl_v_front;");
+    body.line("gl_BackColor = ffl_v_back;");
+    body.line(std::string("gl_FrontSecondaryColor = ") + (secondary ? "vec4(ffl_v_front_secondary, 0.0)" : "vec4(0.0)") + ";");
+    body.line(std::string("gl_BackSecondaryColor = ") + (secondary ? "vec4(ffl_v_back_secondary, 0.0)" : "vec4(0.0)") + ";");
+    for (int unit = 0; unit < 4; ++unit) {
+      const std::string u = std::to_string(unit);
+      body.line("gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * gl_MultiTexCoord" + u + ";");
+    }
+    body.line("gl_FogFragCoord = abs(eye.z);");
+    body.line("gl_ClipVertex = eye;");
   }
 
   std::string helpers_if(bool used, const std::string& helpers) const { return used ? helpers : ""; }
@@ -655,7 +673,7 @@ const GlslProgram& GlslCache::get(const ShadingKey& key, const GlslOptions& opti
   std::vector<std::uint64_t> id = key.words();
   id.push_back(std::uint64_t(options.dialect) | std::uint64_t(options.mode) << 4 | std::uint64_t(options.uber) << 8 |
                std::uint64_t(options.uber ? options.max_lights : 0) << 16 | std::uint64_t(options.debug) << 32 |
-               std::uint64_t(options.vertex_materials) << 40);
+               std::uint64_t(options.vertex_materials) << 40 | std::uint64_t(options.fixed_fragment) << 41);
   auto it = entries_.find(id);
   if (it == entries_.end()) it = entries_.emplace(std::move(id), generate_glsl(key, options)).first;
   return it->second;

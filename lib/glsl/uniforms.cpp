@@ -165,4 +165,17 @@ void upload_uniforms(const GlUniformFunctions& gl, unsigned program, const GlslP
   }
 }
 
+void append_vertex_materials(const LightingState& state, std::vector<float>& out) {
+  for (const Material* m : {&state.front, &state.back})
+    for (const glm::vec4& c : {m->emission, m->ambient, m->diffuse, m->specular}) out.insert(out.end(), {c.r, c.g, c.b, c.a});
+  out.insert(out.end(), {state.front.shininess, state.back.shininess});
+}
+
+void set_material_attributes(void (*vertex_attrib_pointer)(unsigned, int, unsigned, unsigned char, int, const void*)) {
+  const int stride = GlslAttributes::kMaterialFloats * sizeof(float);
+  for (int k = 0; k < 8; ++k)
+    vertex_attrib_pointer(GlslAttributes::kMaterial + k, 4, gl::FLOAT, 0, stride, reinterpret_cast<const void*>(k * 4 * sizeof(float)));
+  vertex_attrib_pointer(GlslAttributes::kMaterialShininess, 2, gl::FLOAT, 0, stride, reinterpret_cast<const void*>(32 * sizeof(float)));
+}
+
 }  // namespace ffl

@@ -466,23 +466,14 @@ class GlslDrawer {
   // Every captured vertex's front and back materials, bound (in the current vertex array) to
   // the attributes that GlslOptions::vertex_materials programs read; left disabled.
   GLuint material_buffer(const Capture& capture) {
-    constexpr int kFloats = 2 * 4 * 4 + 2;
     std::vector<float> data;
-    data.reserve(capture.vertices.size() * kFloats);
-    for (const CapturedVertex& v : capture.vertices) {
-      const LightingState& s = capture.states[v.state];
-      for (const Material* m : {&s.front, &s.back})
-        for (const glm::vec4& c : {m->emission, m->ambient, m->diffuse, m->specular}) data.insert(data.end(), {c.r, c.g, c.b, c.a});
-      data.insert(data.end(), {s.front.shininess, s.back.shininess});
-    }
+    data.reserve(capture.vertices.size() * GlslAttributes::kMaterialFloats);
+    for (const CapturedVertex& v : capture.vertices) append_vertex_materials(capture.states[v.state], data);
     GLuint buffer = 0;
     gl_.GenBuffers(1, &buffer);
     gl_.BindBuffer(GL_ARRAY_BUFFER, buffer);
     gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
-    const GLsizei stride = kFloats * sizeof(float);
-    for (int k = 0; k < 8; ++k)
-      gl_.VertexAttribPointer(GlslAttributes::kMaterial + k, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(k * 4 * sizeof(float)));
-    gl_.VertexAttribPointer(GlslAttributes::kMaterialShininess, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(32 * sizeof(float)));
+    set_material_attributes(gl_.VertexAttribPointer);
     return buffer;
   }
 
@@ -499,22 +490,6 @@ class GlslDrawer {
     go.uber = o_.uber;
     go.max_lights = static_cast<int>(state.lights.size());
     return go;
-  }
-
-  // Two states light a vertex alike in one program when they differ at most in the material
-  // parameters that colour material tracks: the shader takes those from the vertex colour.
-  static bool lit_alike(const LightingState& a, LightingState b) {
-    if (!(a.color_material == b.color_material)) return false;
-    for (bool back : {false, true}) {
-      const ColorMaterialTargets t = color_material_targets(a.color_material, back);
-      Material& m = back ? b.back : b.front;
-      const Material& n = a.material(back);
-      if (t.ambient) m.ambient = n.ambient;
-      if (t.diffuse) m.diffuse = n.diffuse;
-      if (t.specular) m.specular = n.specular;
-      if (t.emission) m.emission = n.emission;
-    }
-    return a == b;
   }
 
   // glMaterial between glBegin and glEnd gives a primitive's vertices different states.

@@ -60,4 +60,19 @@ bool needs_clipping(const Capture& capture, const CapturedPrimitive& prim) {
   return false;
 }
 
+bool lit_alike(const LightingState& a, const LightingState& b_in) {
+  if (!(a.color_material == b_in.color_material)) return false;
+  LightingState b = b_in;
+  for (bool back : {false, true}) {
+    const ColorMaterialTargets t = color_material_targets(a.color_material, back);
+    Material& m = back ? b.back : b.front;
+    const Material& n = a.material(back);
+    if (t.ambient) m.ambient = n.ambient;
+    if (t.diffuse) m.diffuse = n.diffuse;
+    if (t.specular) m.specular = n.specular;
+    if (t.emission) m.emission = n.emission;
+  }
+  return a == b;
+}
+
 }  // namespace ffl

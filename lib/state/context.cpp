@@ -75,6 +75,7 @@ Context::Context(ContextLimits limits) : limits_(limits), state_(limits.max_ligh
 }
 
 void Context::record_error(GLenum error) {
+  ++errors_recorded_;
   if (error_ == gl::NO_ERROR) error_ = error;  // GL keeps the first error until glGetError
 }
 

@@ -1,0 +1,315 @@
+// The live libGL's drawing: one captured primitive at a time into the program's own context,
+// with the generated program of its key (compiled once per key), its vertices streamed through
+// ffl's own vertex array and buffers, and every binding and enable it changes put back after.
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "ffl/cpu.h"
+#include "ffl/key.h"
+#include "live/driver.h"
+#include "live/live.h"
+
+namespace ffl::live {
+namespace {
+
+constexpr int kVertexFloats = 11;  // position, normal, colour
+constexpr int kLitFloats = 18;     // position, front, back, front and back secondary (CPU path)
+
+// The CPU path's programs: colours lit already, passed through. A compatibility context keeps
+// its fixed fragment stage (a vertex shader alone); a core or ES one chooses the face's colours
+// and sums them in a fragment shader.
+GlslProgram lit_pass_through(Profile profile, bool flat) {
+  if (profile == Profile::Compatibility) {
+    std::string v =
+        "#version 120\nattribute vec4 ffl_position; attribute vec4 ffl_lit_front, ffl_lit_back;\n"
+        "attribute vec3 ffl_lit_front_secondary, ffl_lit_back_secondary;\n"
+        "uniform mat4 ffl_modelview; uniform mat4 ffl_modelview_projection;\nvoid main() {\n"
+        "  vec4 eye = ffl_modelview * ffl_position;\n  gl_Position = ffl_modelview_projection * ffl_position;\n"
+        "  gl_FrontColor = ffl_lit_front; gl_BackColor = ffl_lit_back;\n"
+        "  gl_FrontSecondaryColor = vec4(ffl_lit_front_secondary, 0.0); gl_BackSecondaryColor = vec4(ffl_lit_back_secondary, 0.0);\n";
+    for (int unit = 0; unit < 4; ++unit) {
+      const std::string u = std::to_string(unit);
+      v += "  gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * gl_MultiTexCoord" + u + ";\n";
+    }
+    v += "  gl_FogFragCoord = abs(eye.z);\n  gl_ClipVertex = eye;\n}\n";
+    return {v, "", {}};
+  }
+  const std::string version = profile == Profile::Es ? "#version 300 es\nprecision highp float;\n" : "#version 330 core\n";
+  const std::string q = flat ? "flat " : "";
+  const std::string v = version +
+                        "layout(location = 0) in vec4 ffl_position;\nlayout(location = 1) in vec4 ffl_lit_front;\n"
+                        "layout(location = 2) in vec4 ffl_lit_back;\nlayout(location = 3) in vec3 ffl_lit_front_secondary;\n"
+                        "layout(location = 4) in vec3 ffl_lit_back_secondary;\nuniform mat4 ffl_modelview_projection;\n" +
+                        q + "out vec4 f; " + q + "out vec4 b; " + q + "out vec3 fs; " + q + "out vec3 bs;\n"
+                        "void main() {\n  gl_Position = ffl_modelview_projection * ffl_position;\n"
+                        "  f = ffl_lit_front; b = ffl_lit_back; fs = ffl_lit_front_secondary; bs = ffl_lit_back_secondary;\n}\n";
+  const std::string f = version + q + "in vec4 f; " + q + "in vec4 b; " + q + "in vec3 fs; " + q + "in vec3 bs;\n"
+                        "layout(location = 0) out vec4 color;\nvoid main() {\n  vec4 p = gl_FrontFacing ? f : b;\n"
+                        "  color = clamp(vec4(p.rgb + (gl_FrontFacing ? fs : bs), p.a), 0.0, 1.0);\n}\n";
+  return {v, f, {}};
+}
+
+// What the drawer changes in the program's context, read before and put back after.
+struct SavedBindings {
+  GLint program = 0, vertex_array = 0, array_buffer = 0;
+  bool two_side = false, color_sum = false;
+};
+
+}  // namespace
+
+struct LiveDrawer::Impl {
+  Profile profile;
+  LiveMode mode;
+  GlslCache cache;
+  struct Program {
+    GLuint id = 0;
+    bool failed = false;
+    bool uploaded = false;
+    GlslUniforms last;  // what the program holds: uploads only when this changes
+  };
+  std::map<const GlslProgram*, Program> programs;  // cache entries never move
+  std::map<bool, std::pair<GlslProgram, Program>> pass_through;  // by GL_FLAT
+  GLuint vao = 0, vbo = 0, ibo = 0, material_vbo = 0;
+  std::vector<float> data, materials;
+
+  GLuint build(const GlslProgram& source, Program& p, const char* attributes[], int count) {
+    if (p.id || p.failed) return p.id;
+    const Driver& d = driver();
+    std::string log;
+    auto stage = [&](GLenum type, const std::string& text) {
+      const GLuint s = d.CreateShader(type);
+      const char* src = text.c_str();
+      d.ShaderSource(s, 1, &src, nullptr);
+      d.CompileShader(s);
+      GLint ok = 0;
+      d.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+      if (!ok) {
+        char text_log[2048] = "";
+        d.GetShaderInfoLog(s, sizeof text_log, nullptr, text_log);
+        log += text_log;
+      }
+      return s;
+    };
+    const GLuint program = d.CreateProgram();
+    const GLuint vs = stage(GL_VERTEX_SHADER, source.vertex);
+    d.AttachShader(program, vs);
+    GLuint fs = 0;
+    if (!source.fragment.empty()) {
+      fs = stage(GL_FRAGMENT_SHADER, source.fragment);
+      d.AttachShader(program, fs);
+    }
+    if (attributes) {
+      for (int a = 0; a < count; ++a) d.BindAttribLocation(program, a, attributes[a]);
+    } else {
+      for (const GlslAttributeName& a : glsl_attribute_names()) d.BindAttribLocation(program, a.location, a.name);
+    }
+    d.LinkProgram(program);
+    GLint linked = 0;
+    d.GetProgramiv(program, GL_LINK_STATUS, &linked);
+    if (!linked) {
+      char text_log[2048] = "";
+      d.GetProgramInfoLog(program, sizeof text_log, nullptr, text_log);
+      log += text_log;
+    }
+    d.DeleteShader(vs);
+    if (fs) d.DeleteShader(fs);
+    if (!linked) {
+      std::fprintf(stderr, "libffl_gl: a generated program did not build; its primitives are not drawn:\n%s\n", log.c_str());
+      p.failed = true;
+      return 0;
+    }
+    ++stats().programs;
+    if (stats().frames > 0) ++stats().programs_after_first_frame;
+    return p.id = program;
+  }
+
+  GlslOptions options_for(const LightingState& state, bool vertex_materials) const {
+    GlslOptions go;
+    go.dialect = profile == Profile::Compatibility ? GlslDialect::Glsl120 : profile == Profile::Core ? GlslDialect::Glsl330 : GlslDialect::Es300;
+    go.mode = mode == LiveMode::PerFragment ? LightingMode::PerFragment : LightingMode::PerVertex;
+    go.max_lights = static_cast<int>(state.lights.size());
+    go.vertex_materials = vertex_materials;
+    go.fixed_fragment = profile == Profile::Compatibility && go.mode == LightingMode::PerVertex;
+    return go;
+  }
+
+  void ensure_buffers() {
+    if (vao) return;
+    const Driver& d = driver();
+    d.GenVertexArrays(1, &vao);
+    d.GenBuffers(1, &vbo);
+    d.GenBuffers(1, &ibo);
+    d.GenBuffers(1, &material_vbo);
+  }
+
+  SavedBindings save(bool compat) const {
+    const Driver& d = driver();
+    SavedBindings s;
+    d.GetIntegerv(GL_CURRENT_PROGRAM, &s.program);
+    d.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vertex_array);
+    d.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &s.array_buffer);
+    if (compat) {
+      s.two_side = d.IsEnabled(GL_VERTEX_PROGRAM_TWO_SIDE);
+      s.color_sum = d.IsEnabled(GL_COLOR_SUM);
+    }
+    return s;
+  }
+  void restore(const SavedBindings& s, bool compat) const {
+    const Driver& d = driver();
+    d.UseProgram(static_cast<GLuint>(s.program));
+    d.BindVertexArray(static_cast<GLuint>(s.vertex_array));
+    d.BindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(s.array_buffer));
+    if (compat) {
+      s.two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
+      s.color_sum ? d.Enable(GL_COLOR_SUM) : d.Disable(GL_COLOR_SUM);
+    }
+  }
+
+  void upload(Program& p, const GlslProgram& generated, const GlslUniforms& u) {
+    if (p.uploaded && p.last == u) return;
+    const Driver& d = driver();
+    GlUniformFunctions table;
+    table.GetUniformLocation = d.GetUniformLocation;
+    table.Uniform1iv = d.Uniform1iv;
+    table.Uniform1fv = d.Uniform1fv;
+    table.Uniform3fv = d.Uniform3fv;
+    table.Uniform4fv = d.Uniform4fv;
+    table.UniformMatrix3fv = d.UniformMatrix3fv;
+    table.UniformMatrix4fv = d.UniformMatrix4fv;
+    upload_uniforms(table, p.id, generated, u);
+    p.last = u;
+    p.uploaded = true;
+    ++stats().uniform_uploads;
+  }
+
+  // The primitive as the driver takes it: a core or ES context has no quads or polygons.
+  void issue(const CapturedPrimitive& prim, const Capture& capture, bool flat) {
+    const Driver& d = driver();
+    const std::vector<std::uint32_t> tris =
+        profile == Profile::Compatibility ? std::vector<std::uint32_t>{}
+                                          : triangles_for(prim.mode, 0, prim.count, flat, needs_clipping(capture, prim));
+    if (tris.empty()) return d.DrawArrays(prim.mode, 0, static_cast<GLsizei>(prim.count));
+    d.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(GLuint)), tris.data(), GL_STREAM_DRAW);
+    d.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
+  }
+
+  void draw_generated(const Capture& capture, const CapturedPrimitive& prim) {
+    const Driver& d = driver();
+    const LightingState& state = capture.states[capture.vertices[prim.first].state];
+    bool several = false;
+    for (std::uint32_t i = prim.first + 1; i < prim.first + prim.count && !several; ++i) {
+      const std::uint32_t s = capture.vertices[i].state;
+      several = s != capture.vertices[prim.first].state && !lit_alike(state, capture.states[s]);
+    }
+    const GlslOptions go = options_for(state, several);
+    const ShadingKey key = make_key(state);
+    stats().key(key);
+    const GlslProgram& generated = cache.get(key, go);
+    Program& program = programs[&generated];
+    if (!build(generated, program, nullptr, 0)) return;
+
+    data.clear();
+    for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
+      const CapturedVertex& v = capture.vertices[i];
+      data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.position.w, v.normal.x, v.normal.y, v.normal.z,
+                               v.color.r, v.color.g, v.color.b, v.color.a});
+    }
+    const bool compat = profile == Profile::Compatibility;
+    const SavedBindings saved = save(compat);
+    ensure_buffers();
+    d.BindVertexArray(vao);
+    d.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
+    const GLsizei stride = kVertexFloats * sizeof(float);
+    d.VertexAttribPointer(GlslAttributes::kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
+    d.VertexAttribPointer(GlslAttributes::kNormal, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(4 * sizeof(float)));
+    d.VertexAttribPointer(GlslAttributes::kColor, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(7 * sizeof(float)));
+    for (int a : {GlslAttributes::kPosition, GlslAttributes::kNormal, GlslAttributes::kColor}) d.EnableVertexAttribArray(a);
+    if (several) {
+      materials.clear();
+      for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i)
+        append_vertex_materials(capture.states[capture.vertices[i].state], materials);
+      d.BindBuffer(GL_ARRAY_BUFFER, material_vbo);
+      d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(materials.size() * sizeof(float)), materials.data(), GL_STREAM_DRAW);
+      set_material_attributes(d.VertexAttribPointer);
+    }
+    for (int a = GlslAttributes::kMaterial; a <= GlslAttributes::kMaterialShininess; ++a)
+      several ? d.EnableVertexAttribArray(a) : d.DisableVertexAttribArray(a);
+    d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    d.UseProgram(program.id);
+    upload(program, generated, make_uniforms(state, key, capture.vertices[prim.first].modelview, prim.projection, go));
+    if (compat) {
+      // With a vertex shader GL applies two-sided colour and the colour sum only when asked.
+      key.lighting && key.two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
+      d.Enable(GL_COLOR_SUM);
+    }
+    issue(prim, capture, key.flat);
+    restore(saved, compat);
+  }
+
+  void draw_cpu(const Capture& capture, const CapturedPrimitive& prim) {
+    const Driver& d = driver();
+    const LightingState& first_state = capture.states[capture.vertices[prim.first].state];
+    const bool flat = first_state.shade_model == gl::FLAT;
+    auto& [source, program] = pass_through[flat && profile != Profile::Compatibility];
+    if (source.vertex.empty()) source = lit_pass_through(profile, flat);
+    const char* names[] = {"ffl_position", "ffl_lit_front", "ffl_lit_back", "ffl_lit_front_secondary", "ffl_lit_back_secondary"};
+    if (!build(source, program, names, 5)) return;
+    data.clear();
+    for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
+      const CapturedVertex& v = capture.vertices[i];
+      const LitColors<float> c = light_vertex(capture.states[v.state], VertexInput<float>{v.position, v.normal, v.color, v.modelview});
+      data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.position.w, c.front_primary.r, c.front_primary.g,
+                               c.front_primary.b, c.front_primary.a, c.back_primary.r, c.back_primary.g, c.back_primary.b,
+                               c.back_primary.a, c.front_secondary.r, c.front_secondary.g, c.front_secondary.b,
+                               c.back_secondary.r, c.back_secondary.g, c.back_secondary.b});
+    }
+    const bool compat = profile == Profile::Compatibility;
+    const SavedBindings saved = save(compat);
+    ensure_buffers();
+    d.BindVertexArray(vao);
+    d.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
+    const GLsizei stride = kLitFloats * sizeof(float);
+    const std::pair<int, int> layout[] = {{0, 4}, {4, 4}, {8, 4}, {12, 3}, {15, 3}};  // offset, size
+    for (GLuint a = 0; a < 5; ++a) {
+      d.VertexAttribPointer(a, layout[a].second, GL_FLOAT, GL_FALSE, stride,
+                            reinterpret_cast<void*>(static_cast<std::uintptr_t>(layout[a].first * sizeof(float))));
+      d.EnableVertexAttribArray(a);
+    }
+    for (GLuint a = 5; a <= GlslAttributes::kMaterialShininess; ++a) d.DisableVertexAttribArray(a);
+    d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    d.UseProgram(program.id);
+    const glm::mat4& modelview = capture.vertices[prim.first].modelview;
+    const glm::mat4 mvp = prim.projection * modelview;
+    d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview_projection"), 1, GL_FALSE, glm::value_ptr(mvp));
+    if (compat) {
+      d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview"), 1, GL_FALSE, glm::value_ptr(modelview));
+      first_state.lighting && first_state.model.two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
+      d.Enable(GL_COLOR_SUM);
+    }
+    issue(prim, capture, flat);
+    restore(saved, compat);
+  }
+};
+
+LiveDrawer::LiveDrawer(Profile profile, LiveMode mode) : impl_(std::make_unique<Impl>()) {
+  impl_->profile = profile;
+  impl_->mode = mode;
+}
+// The GL objects are left to the context: it may not be current when this runs.
+LiveDrawer::~LiveDrawer() = default;
+
+void LiveDrawer::draw(const Capture& capture, const CapturedPrimitive& prim) {
+  if (!driver().UseProgram) return;
+  ++stats().draws;
+  stats().vertices += prim.count;
+  if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim);
+  else impl_->draw_generated(capture, prim);
+}
+
+}  // namespace ffl::live

@@ -1,0 +1,69 @@
+// The live libGL's view of the system's GL: the real libGL opened by its path with dlopen
+// (libEGL beside it for EGL contexts), and every function ffl calls itself resolved there,
+// never through ffl's own exports.
+#pragma once
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <string>
+
+namespace ffl::live {
+
+// The real library's function `name`: its own symbol, else what its glXGetProcAddressARB or
+// libEGL's eglGetProcAddress give. Null when neither has it (a core profile's glBegin).
+void* real_symbol(const char* name);
+// dlsym as glibc gives it, past ffl's own interposer (exports.cpp).
+using DlsymFunction = void* (*)(void*, const char*);
+DlsymFunction glibc_dlsym();
+void* real_dlsym(void* handle, const char* name);
+// The path the real libGL was opened from, for messages and the log.
+const std::string& real_libgl_path();
+
+// The entry points the drawer calls, resolved once per process.
+struct Driver {
+  void (*GetIntegerv)(GLenum, GLint*);
+  GLboolean (*IsEnabled)(GLenum);
+  void (*Enable)(GLenum);
+  void (*Disable)(GLenum);
+  GLenum (*GetError)();
+  const GLubyte* (*GetString)(GLenum);
+  void (*DrawArrays)(GLenum, GLint, GLsizei);
+  void (*DrawElements)(GLenum, GLsizei, GLenum, const void*);
+  PFNGLUSEPROGRAMPROC UseProgram;
+  PFNGLGENVERTEXARRAYSPROC GenVertexArrays;
+  PFNGLBINDVERTEXARRAYPROC BindVertexArray;
+  PFNGLGENBUFFERSPROC GenBuffers;
+  PFNGLBINDBUFFERPROC BindBuffer;
+  PFNGLBUFFERDATAPROC BufferData;
+  PFNGLVERTEXATTRIBPOINTERPROC VertexAttribPointer;
+  PFNGLENABLEVERTEXATTRIBARRAYPROC EnableVertexAttribArray;
+  PFNGLDISABLEVERTEXATTRIBARRAYPROC DisableVertexAttribArray;
+  PFNGLCREATESHADERPROC CreateShader;
+  PFNGLSHADERSOURCEPROC ShaderSource;
+  PFNGLCOMPILESHADERPROC CompileShader;
+  PFNGLGETSHADERIVPROC GetShaderiv;
+  PFNGLGETSHADERINFOLOGPROC GetShaderInfoLog;
+  PFNGLCREATEPROGRAMPROC CreateProgram;
+  PFNGLATTACHSHADERPROC AttachShader;
+  PFNGLBINDATTRIBLOCATIONPROC BindAttribLocation;
+  PFNGLLINKPROGRAMPROC LinkProgram;
+  PFNGLGETPROGRAMIVPROC GetProgramiv;
+  PFNGLGETPROGRAMINFOLOGPROC GetProgramInfoLog;
+  PFNGLDELETESHADERPROC DeleteShader;
+  PFNGLGETUNIFORMLOCATIONPROC GetUniformLocation;
+  PFNGLUNIFORM1IVPROC Uniform1iv;
+  PFNGLUNIFORM1FVPROC Uniform1fv;
+  PFNGLUNIFORM3FVPROC Uniform3fv;
+  PFNGLUNIFORM4FVPROC Uniform4fv;
+  PFNGLUNIFORMMATRIX3FVPROC UniformMatrix3fv;
+  PFNGLUNIFORMMATRIX4FVPROC UniformMatrix4fv;
+
+  // Fills every pointer; returns the first name the driver lacks, or empty.
+  std::string load();
+};
+// The process's one table, loaded on first use (with a context current: GetProcAddress needs one
+// on some drivers).
+const Driver& driver();
+
+}  // namespace ffl::live

@@ -1,0 +1,299 @@
+// libffl_gl.so's exported entry points. The GL calls ffl models go to the current context's ffl
+// state (live.h); with none (no context current yet, or FFL_LIGHTING=off) they go to the driver.
+// Context switches are followed through glXMakeCurrent, glXMakeContextCurrent and eglMakeCurrent;
+// glXGetProcAddress, eglGetProcAddress and dlsym return ffl's functions for the names it takes
+// over, so that programs and replayers that look GL up at run time (apitrace's glretrace) get
+// them too. The version script (exports.map) exports only these.
+#include <dlfcn.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "capi/capi_context.h"
+#include "ffl/gl.h"
+#include "live/driver.h"
+#include "live/live.h"
+
+// Last: X11's headers define None, Bool and Status as macros.
+#include <EGL/egl.h>
+#include <GL/glx.h>
+
+#define FFL_EXPORT extern "C" __attribute__((visibility("default")))
+
+namespace {
+
+using ffl::live::current;
+using ffl::live::LiveContext;
+
+// A driver function that ffl's entry point passes calls to, looked up on first use and counted
+// for FFL_LOG.
+struct Forward {
+  const char* name;
+  std::atomic<void*> fn{nullptr};
+  std::atomic<std::uint64_t> calls{0};
+  explicit Forward(const char* n);
+  template <class F>
+  F get() {
+    calls.fetch_add(1, std::memory_order_relaxed);
+    void* f = fn.load(std::memory_order_relaxed);
+    if (!f) fn.store(f = ffl::live::real_symbol(name), std::memory_order_relaxed);
+    return reinterpret_cast<F>(f);
+  }
+};
+std::vector<Forward*>& forwards() {
+  static auto* all = new std::vector<Forward*>;
+  return *all;
+}
+Forward::Forward(const char* n) : name(n) { forwards().push_back(this); }
+
+template <class R>
+R none() {
+  if constexpr (!std::is_void_v<R>) return R{};
+}
+
+// ffl's knowledge of a capability or query, found by asking its context and taking back the
+// error an unknown name records.
+template <class Ask>
+bool ffl_answers(LiveContext* c, Ask ask) {
+  ffl::Context& ctx = c->context();
+  const GLenum pending = ctx.GetError();
+  const std::uint64_t before = ctx.errors_recorded();
+  ask(ctx);
+  const bool known = ctx.errors_recorded() == before;
+  (void)ctx.GetError();
+  if (pending != GL_NO_ERROR) ctx.record_error(pending);
+  return known;
+}
+bool ffl_capability(LiveContext* c, GLenum cap) {
+  return ffl_answers(c, [&](ffl::Context& ctx) { (void)ctx.IsEnabled(cap); });
+}
+bool ffl_query(LiveContext* c, GLenum pname) {
+  GLint list_state = 0;
+  if (ffl::capi_lists(c->capi()).get_list_state(pname, &list_state)) return true;
+  GLfloat scratch[16];
+  return ffl_answers(c, [&](ffl::Context& ctx) { ctx.GetFloatv(pname, scratch); });
+}
+
+const std::unordered_map<std::string, void*>& own_functions();
+
+}  // namespace
+
+// ---------------------------------------------------------------- the calls ffl models
+#define FFL_FORWARD(R, name, params, args) \
+  static Forward forward_##name{#name};    \
+  if (auto fn_ = forward_##name.get<R(*) params>()) return fn_ args; \
+  return none<R>();
+
+#define FFL_ENTRY(R, name, ffl_name, params, args) \
+  FFL_EXPORT R name params {                       \
+    if (current()) return ffl_name args;           \
+    FFL_FORWARD(R, name, params, args)             \
+  }
+// Client-array state: ffl reads arrays in client memory; one in a buffer object is the driver's
+// alone. A compatibility driver gets every call as well, for the draws that stay its own.
+#define FFL_ARRAY_ENTRY(R, name, ffl_name, params, args)                                   \
+  FFL_EXPORT R name params {                                                               \
+    LiveContext* c = current();                                                            \
+    if (c) {                                                                               \
+      const int slot = array_slot(#name);                                                  \
+      if (slot >= 0) c->array_in_buffer[slot] = c->app_array_buffer != 0;                 \
+      if (slot < 0 || !c->array_in_buffer[slot]) ffl_name args;                            \
+      if (c->profile() != ffl::live::Profile::Compatibility) return none<R>();             \
+    }                                                                                      \
+    FFL_FORWARD(R, name, params, args)                                                     \
+  }
+// Array draws: ffl's while it can read the arrays, the driver's otherwise (the program's own
+// shader program, arrays or indices in buffer objects).
+#define FFL_DRAW_ENTRY(R, name, ffl_name, params, args)                                          \
+  FFL_EXPORT R name params {                                                                     \
+    LiveContext* c = current();                                                                  \
+    if (c && !c->arrays_need_driver() && !(uses_indices(#name) && c->app_element_buffer != 0))  \
+      return ffl_name args;                                                                      \
+    if (c) ++ffl::live::stats().driver_draws;                                                    \
+    FFL_FORWARD(R, name, params, args)                                                           \
+  }
+
+namespace {
+int array_slot(const char* name) {
+  if (!std::strcmp(name, "glVertexPointer")) return 0;
+  if (!std::strcmp(name, "glNormalPointer")) return 1;
+  if (!std::strcmp(name, "glColorPointer")) return 2;
+  return -1;
+}
+bool uses_indices(const char* name) { return std::strstr(name, "Elements") != nullptr; }
+}  // namespace
+
+#include "live/entry_points.inc"
+
+// Capabilities and queries: ffl's answer for what it models, the driver's for the rest.
+FFL_EXPORT void glEnable(GLenum cap) {
+  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return fflEnable(cap);
+  FFL_FORWARD(void, glEnable, (GLenum), (cap))
+}
+FFL_EXPORT void glDisable(GLenum cap) {
+  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return fflDisable(cap);
+  FFL_FORWARD(void, glDisable, (GLenum), (cap))
+}
+FFL_EXPORT GLboolean glIsEnabled(GLenum cap) {
+  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return fflIsEnabled(cap);
+  FFL_FORWARD(GLboolean, glIsEnabled, (GLenum), (cap))
+}
+FFL_EXPORT void glGetFloatv(GLenum pname, GLfloat* v) {
+  if (LiveContext* c = current(); c && ffl_query(c, pname)) return fflGetFloatv(pname, v);
+  FFL_FORWARD(void, glGetFloatv, (GLenum, GLfloat*), (pname, v))
+}
+FFL_EXPORT void glGetIntegerv(GLenum pname, GLint* v) {
+  if (LiveContext* c = current(); c && ffl_query(c, pname)) return fflGetIntegerv(pname, v);
+  FFL_FORWARD(void, glGetIntegerv, (GLenum, GLint*), (pname, v))
+}
+// GL's one error flag over both: ffl's error came first when it has one.
+FFL_EXPORT GLenum glGetError(void) {
+  if (current()) {
+    if (const GLenum e = fflGetError(); e != GL_NO_ERROR) return e;
+  }
+  FFL_FORWARD(GLenum, glGetError, (), ())
+}
+
+// The program's own GL use that decides who draws: its shader programs and buffer objects.
+FFL_EXPORT void glUseProgram(GLuint program) {
+  if (LiveContext* c = current()) c->app_program = program;
+  FFL_FORWARD(void, glUseProgram, (GLuint), (program))
+}
+FFL_EXPORT void glBindBuffer(GLenum target, GLuint buffer) {
+  if (LiveContext* c = current()) {
+    if (target == GL_ARRAY_BUFFER) c->app_array_buffer = buffer;
+    if (target == GL_ELEMENT_ARRAY_BUFFER) c->app_element_buffer = buffer;
+  }
+  FFL_FORWARD(void, glBindBuffer, (GLenum, GLuint), (target, buffer))
+}
+FFL_EXPORT void glBindBufferARB(GLenum target, GLuint buffer) { glBindBuffer(target, buffer); }
+FFL_EXPORT void glUseProgramObjectARB(GLhandleARB program) { glUseProgram(program); }
+
+// ---------------------------------------------------------------- contexts and frames
+FFL_EXPORT Bool glXMakeCurrent(Display* dpy, GLXDrawable drawable, GLXContext ctx) {
+  static Forward f{"glXMakeCurrent"};
+  const Bool ok = f.get<Bool (*)(Display*, GLXDrawable, GLXContext)>()(dpy, drawable, ctx);
+  if (ok) ffl::live::make_current(ctx);
+  return ok;
+}
+FFL_EXPORT Bool glXMakeContextCurrent(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx) {
+  static Forward f{"glXMakeContextCurrent"};
+  const Bool ok = f.get<Bool (*)(Display*, GLXDrawable, GLXDrawable, GLXContext)>()(dpy, draw, read, ctx);
+  if (ok) ffl::live::make_current(ctx);
+  return ok;
+}
+FFL_EXPORT void glXDestroyContext(Display* dpy, GLXContext ctx) {
+  ffl::live::forget_context(ctx);
+  static Forward f{"glXDestroyContext"};
+  f.get<void (*)(Display*, GLXContext)>()(dpy, ctx);
+}
+FFL_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
+  ++ffl::live::stats().frames;
+  static Forward f{"glXSwapBuffers"};
+  f.get<void (*)(Display*, GLXDrawable)>()(dpy, drawable);
+}
+FFL_EXPORT EGLBoolean eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EGLSurface read, EGLContext ctx) {
+  static Forward f{"eglMakeCurrent"};
+  const EGLBoolean ok = f.get<EGLBoolean (*)(EGLDisplay, EGLSurface, EGLSurface, EGLContext)>()(dpy, draw, read, ctx);
+  if (ok) ffl::live::make_current(ctx == EGL_NO_CONTEXT ? nullptr : ctx);
+  return ok;
+}
+FFL_EXPORT EGLBoolean eglDestroyContext(EGLDisplay dpy, EGLContext ctx) {
+  ffl::live::forget_context(ctx);
+  static Forward f{"eglDestroyContext"};
+  return f.get<EGLBoolean (*)(EGLDisplay, EGLContext)>()(dpy, ctx);
+}
+FFL_EXPORT EGLBoolean eglSwapBuffers(EGLDisplay dpy, EGLSurface surface) {
+  ++ffl::live::stats().frames;
+  static Forward f{"eglSwapBuffers"};
+  return f.get<EGLBoolean (*)(EGLDisplay, EGLSurface)>()(dpy, surface);
+}
+
+// ---------------------------------------------------------------- run-time lookups
+namespace {
+const std::unordered_map<std::string, void*>& own_functions() {
+  static const auto* table = new std::unordered_map<std::string, void*>{
+#define FFL_OWN(R, name, ffl_name, params, args) {#name, reinterpret_cast<void*>(&name)},
+#undef FFL_ENTRY
+#undef FFL_ARRAY_ENTRY
+#undef FFL_DRAW_ENTRY
+#define FFL_ENTRY FFL_OWN
+#define FFL_ARRAY_ENTRY FFL_OWN
+#define FFL_DRAW_ENTRY FFL_OWN
+#include "live/entry_points.inc"
+#define FFL_OWN_NAMED(name) {#name, reinterpret_cast<void*>(&name)},
+      FFL_OWN_NAMED(glEnable) FFL_OWN_NAMED(glDisable) FFL_OWN_NAMED(glIsEnabled) FFL_OWN_NAMED(glGetFloatv)
+      FFL_OWN_NAMED(glGetIntegerv) FFL_OWN_NAMED(glGetError) FFL_OWN_NAMED(glUseProgram) FFL_OWN_NAMED(glBindBuffer)
+      FFL_OWN_NAMED(glBindBufferARB) FFL_OWN_NAMED(glUseProgramObjectARB) FFL_OWN_NAMED(glXMakeCurrent)
+      FFL_OWN_NAMED(glXMakeContextCurrent) FFL_OWN_NAMED(glXDestroyContext) FFL_OWN_NAMED(glXSwapBuffers)
+      FFL_OWN_NAMED(eglMakeCurrent) FFL_OWN_NAMED(eglDestroyContext) FFL_OWN_NAMED(eglSwapBuffers)};
+  return *table;
+}
+void* own_function(const char* name) {
+  if (!name || ffl::live::live_mode() == ffl::live::LiveMode::Off) return nullptr;
+  auto it = own_functions().find(name);
+  return it == own_functions().end() ? nullptr : it->second;
+}
+}  // namespace
+
+FFL_EXPORT __GLXextFuncPtr glXGetProcAddressARB(const GLubyte* name) {
+  if (void* own = own_function(reinterpret_cast<const char*>(name))) return reinterpret_cast<__GLXextFuncPtr>(own);
+  static Forward f{"glXGetProcAddressARB"};
+  auto real = f.get<__GLXextFuncPtr (*)(const GLubyte*)>();
+  return real ? real(name) : nullptr;
+}
+FFL_EXPORT __GLXextFuncPtr glXGetProcAddress(const GLubyte* name) { return glXGetProcAddressARB(name); }
+FFL_EXPORT __eglMustCastToProperFunctionPointerType eglGetProcAddress(const char* name) {
+  if (void* own = own_function(name)) return reinterpret_cast<__eglMustCastToProperFunctionPointerType>(own);
+  static Forward f{"eglGetProcAddress"};
+  auto real = f.get<__eglMustCastToProperFunctionPointerType (*)(const char*)>();
+  return real ? real(name) : nullptr;
+}
+// A GL name looked up in any library that has it gives ffl's function instead. RTLD_NEXT
+// lookups depend on who calls: those go on to glibc as a sibling call (a jump, optimised builds
+// only), so that glibc sees the original caller's return address.
+FFL_EXPORT void* dlsym(void* handle, const char* name) {
+  if (handle != RTLD_NEXT) {
+    void* found = ffl::live::real_dlsym(handle, name);
+    if (found && (name[0] == 'g' || name[0] == 'e'))
+      if (void* own = own_function(name)) return own;
+    return found;
+  }
+  return ffl::live::glibc_dlsym()(handle, name);
+}
+
+// ---------------------------------------------------------------- FFL_LOG
+namespace {
+const char* mode_label() {
+  switch (ffl::live::live_mode()) {
+    case ffl::live::LiveMode::PerVertex: return "per-vertex";
+    case ffl::live::LiveMode::PerFragment: return "per-fragment";
+    case ffl::live::LiveMode::Cpu: return "cpu";
+    case ffl::live::LiveMode::Off: return "off";
+  }
+  return "?";
+}
+void print_log() {
+  ffl::live::LiveStats& s = ffl::live::stats();
+  std::fprintf(stderr,
+               "libffl_gl: FFL_LIGHTING=%s, %llu frames: %llu draws (%llu vertices) drawn by ffl, %llu left to the driver; "
+               "%llu programs compiled (%llu after the first frame) for %zu keys; %llu uniform uploads\n",
+               mode_label(), static_cast<unsigned long long>(s.frames.load()), static_cast<unsigned long long>(s.draws.load()),
+               static_cast<unsigned long long>(s.vertices.load()), static_cast<unsigned long long>(s.driver_draws.load()),
+               static_cast<unsigned long long>(s.programs.load()), static_cast<unsigned long long>(s.programs_after_first_frame.load()),
+               s.keys.size(), static_cast<unsigned long long>(s.uniform_uploads.load()));
+  std::string line;
+  for (const Forward* f : forwards())
+    if (const auto n = f->calls.load()) line += " " + std::string(f->name) + " " + std::to_string(n);
+  std::fprintf(stderr, "libffl_gl: calls passed to %s:%s\n", ffl::live::real_libgl_path().c_str(), line.empty() ? " none" : line.c_str());
+}
+__attribute__((constructor)) void register_log() {
+  const char* log = std::getenv("FFL_LOG");
+  if (log && *log && std::strcmp(log, "0") != 0) std::atexit(print_log);
+}
+}  // namespace

@@ -1,0 +1,96 @@
+// The live libGL (libffl_gl.so): ffl's state machine in front of the program's own GL context.
+// The calls ffl models reach a C API context per GL context; each primitive is drawn at its
+// glEnd (glDrawArrays, glCallList, ...) into the program's context with ffl's generated program
+// for its key; everything else goes to the system's libGL.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ffl/capture.h"
+#include "ffl/gl.h"
+#include "ffl/glsl.h"
+
+namespace ffl::live {
+
+// FFL_LIGHTING, read once: per-vertex (the default), per-fragment, cpu (ffl's CPU reference
+// lights, the driver rasterises) or off (every call goes to the driver, for A/B runs).
+enum class LiveMode { PerVertex, PerFragment, Cpu, Off };
+LiveMode live_mode();
+
+// A compatibility context keeps GL's fixed fragment stage and takes every state call as well
+// (ffl shadows them into it); a core or ES context has neither, and ffl supplies the program.
+enum class Profile { Compatibility, Core, Es };
+
+// What FFL_LOG=1 prints at exit.
+struct LiveStats {
+  std::atomic<std::uint64_t> draws{0}, vertices{0}, driver_draws{0}, programs{0}, uniform_uploads{0};
+  std::atomic<std::uint64_t> frames{0}, programs_after_first_frame{0};  // frames: buffer swaps
+  std::mutex mutex;
+  std::set<std::vector<std::uint64_t>> keys;       // distinct keys drawn
+  std::map<std::string, std::uint64_t> forwarded;  // calls passed to the driver, by name
+  void forward(const char* name);
+  void key(const ShadingKey& key);
+};
+LiveStats& stats();
+
+class LiveApi;
+class LiveDrawer;
+
+// ffl's state for one GL context, with what it tracks of the program's own GL use.
+class LiveContext final : public VertexListener {
+ public:
+  explicit LiveContext(Profile profile);
+  ~LiveContext() override;
+  LiveContext(const LiveContext&) = delete;
+  LiveContext& operator=(const LiveContext&) = delete;
+
+  FflContext* capi() const { return capi_; }
+  Context& context();
+  Profile profile() const { return profile_; }
+
+  // The program's own shader program and buffers: while one of its programs is in use, or an
+  // array ffl would read lives in a buffer object, its draws go to the driver.
+  GLuint app_program = 0, app_array_buffer = 0, app_element_buffer = 0;
+  bool array_in_buffer[3] = {false, false, false};  // vertex, normal, colour
+  bool arrays_need_driver() const;
+
+  // VertexListener: a primitive is drawn as soon as it ends.
+  void on_begin(const Context& ctx, GLenum mode) override;
+  void on_vertex(const Context& ctx, const glm::vec4& object_position) override;
+  void on_end(const Context& ctx) override;
+
+ private:
+  Profile profile_;
+  Capture capture_;
+  CaptureListener recorder_{capture_};
+  std::unique_ptr<LiveDrawer> drawer_;
+  LiveApi* api_ = nullptr;  // owned by capi_
+  FflContext* capi_ = nullptr;
+};
+
+// The context ffl follows on this thread (null: none current, or FFL_LIGHTING=off), made
+// current with the GL context `handle` (a GLXContext or EGLContext); null handle: none.
+LiveContext* current();
+void make_current(const void* handle);
+void forget_context(const void* handle);
+
+// Draws captured primitives into the current GL context, restoring what it binds.
+class LiveDrawer {
+ public:
+  LiveDrawer(Profile profile, LiveMode mode);
+  ~LiveDrawer();
+  void draw(const Capture& capture, const CapturedPrimitive& prim);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ffl::live

@@ -1,0 +1,315 @@
+// The live libGL's per-context state: LiveApi stands between ffl's display lists and its
+// Context, passing each accepted call on to the driver as well where the driver needs it, and
+// LiveContext draws each primitive as it ends.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <unordered_map>
+
+#include "capi/capi_context.h"
+#include "ffl/key.h"
+#include "live/driver.h"
+#include "live/live.h"
+
+namespace ffl::live {
+
+LiveMode live_mode() {
+  static const LiveMode mode = [] {
+    const char* env = std::getenv("FFL_LIGHTING");
+    const std::string v = env ? env : "";
+    if (v.empty() || v == "per-vertex") return LiveMode::PerVertex;
+    if (v == "per-fragment") return LiveMode::PerFragment;
+    if (v == "cpu") return LiveMode::Cpu;
+    if (v == "off") return LiveMode::Off;
+    std::fprintf(stderr, "libffl_gl: FFL_LIGHTING=%s is not per-vertex, per-fragment, cpu or off; using per-vertex\n", v.c_str());
+    return LiveMode::PerVertex;
+  }();
+  return mode;
+}
+
+void LiveStats::forward(const char* name) {
+  std::lock_guard lock(mutex);
+  ++forwarded[name];
+}
+void LiveStats::key(const ShadingKey& k) {
+  std::lock_guard lock(mutex);
+  keys.insert(k.words());
+}
+LiveStats& stats() {
+  static LiveStats* s = new LiveStats;  // never destroyed: the exit log reads it last
+  return *s;
+}
+
+namespace {
+
+// The driver's function `name` of type F, looked up once per call site.
+#define FFL_DRIVER(name, F) ([]() { static const auto fn_ = reinterpret_cast<F>(real_symbol(name)); return fn_; }())
+// Calls the driver's `name` with the arguments if it has it.
+#define FFL_ALSO(name, F, ...) \
+  do {                                                  \
+    if (auto fn_ = FFL_DRIVER(name, F)) fn_(__VA_ARGS__); \
+  } while (0)
+
+bool core_capability(GLenum cap) {
+  switch (cap) {
+    case GL_DEPTH_TEST: case GL_CULL_FACE: case GL_SCISSOR_TEST: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE:
+    case GL_POLYGON_OFFSET_POINT: case GL_BLEND: case GL_STENCIL_TEST: case GL_DITHER: case GL_MULTISAMPLE:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+// Each call reaches ffl's Context; when the Context accepted it, and the driver keeps that state
+// too, the driver gets it as well. A compatibility context gets every state call (its fixed
+// fragment stage, glRasterPos, glBitmap and the program's own draws read them); a core or ES
+// context only what it has (depth, culling, scissor, viewport, offsets, clears).
+class LiveApi final : public GlApi {
+ public:
+  LiveApi(Context& ctx, Profile profile, const LiveContext& owner)
+      : ctx_(ctx), compat_(profile == Profile::Compatibility), es_(profile == Profile::Es), owner_(owner) {}
+
+  // True between glBegin and glEnd of a primitive the driver draws (the program's own shader
+  // program is in use): its vertices go to the driver, and ffl does not draw it.
+  bool passing_through() const { return passing_through_; }
+
+  void Enable(GLenum cap) override { both([&] { ctx_.Enable(cap); }, compat_ || core_capability(cap), [&] { FFL_ALSO("glEnable", void (*)(GLenum), cap); }); }
+  void Disable(GLenum cap) override { both([&] { ctx_.Disable(cap); }, compat_ || core_capability(cap), [&] { FFL_ALSO("glDisable", void (*)(GLenum), cap); }); }
+
+#define FFL_SHADOWED(method, name, F, params, args)                                     \
+  void method params override {                                                           \
+    both([&] { ctx_.method args; }, compat_, [&] { FFL_ALSO(name, F, FFL_UNPAREN args); }); \
+  }
+#define FFL_UNPAREN(...) __VA_ARGS__
+  FFL_SHADOWED(Lightf, "glLightf", void (*)(GLenum, GLenum, GLfloat), (GLenum l, GLenum p, GLfloat v), (l, p, v))
+  FFL_SHADOWED(Lighti, "glLighti", void (*)(GLenum, GLenum, GLint), (GLenum l, GLenum p, GLint v), (l, p, v))
+  FFL_SHADOWED(Lightfv, "glLightfv", void (*)(GLenum, GLenum, const GLfloat*), (GLenum l, GLenum p, const GLfloat* v), (l, p, v))
+  FFL_SHADOWED(Lightiv, "glLightiv", void (*)(GLenum, GLenum, const GLint*), (GLenum l, GLenum p, const GLint* v), (l, p, v))
+  FFL_SHADOWED(Materialf, "glMaterialf", void (*)(GLenum, GLenum, GLfloat), (GLenum f, GLenum p, GLfloat v), (f, p, v))
+  FFL_SHADOWED(Materiali, "glMateriali", void (*)(GLenum, GLenum, GLint), (GLenum f, GLenum p, GLint v), (f, p, v))
+  FFL_SHADOWED(Materialfv, "glMaterialfv", void (*)(GLenum, GLenum, const GLfloat*), (GLenum f, GLenum p, const GLfloat* v), (f, p, v))
+  FFL_SHADOWED(Materialiv, "glMaterialiv", void (*)(GLenum, GLenum, const GLint*), (GLenum f, GLenum p, const GLint* v), (f, p, v))
+  FFL_SHADOWED(LightModelf, "glLightModelf", void (*)(GLenum, GLfloat), (GLenum p, GLfloat v), (p, v))
+  FFL_SHADOWED(LightModeli, "glLightModeli", void (*)(GLenum, GLint), (GLenum p, GLint v), (p, v))
+  FFL_SHADOWED(LightModelfv, "glLightModelfv", void (*)(GLenum, const GLfloat*), (GLenum p, const GLfloat* v), (p, v))
+  FFL_SHADOWED(LightModeliv, "glLightModeliv", void (*)(GLenum, const GLint*), (GLenum p, const GLint* v), (p, v))
+  FFL_SHADOWED(ColorMaterial, "glColorMaterial", void (*)(GLenum, GLenum), (GLenum f, GLenum m), (f, m))
+  FFL_SHADOWED(ShadeModel, "glShadeModel", void (*)(GLenum), (GLenum m), (m))
+  FFL_SHADOWED(MatrixMode, "glMatrixMode", void (*)(GLenum), (GLenum m), (m))
+  FFL_SHADOWED(LoadIdentity, "glLoadIdentity", void (*)(), (), ())
+  FFL_SHADOWED(LoadMatrixf, "glLoadMatrixf", void (*)(const GLfloat*), (const GLfloat* m), (m))
+  FFL_SHADOWED(LoadMatrixd, "glLoadMatrixd", void (*)(const GLdouble*), (const GLdouble* m), (m))
+  FFL_SHADOWED(MultMatrixf, "glMultMatrixf", void (*)(const GLfloat*), (const GLfloat* m), (m))
+  FFL_SHADOWED(MultMatrixd, "glMultMatrixd", void (*)(const GLdouble*), (const GLdouble* m), (m))
+  FFL_SHADOWED(PushMatrix, "glPushMatrix", void (*)(), (), ())
+  FFL_SHADOWED(PopMatrix, "glPopMatrix", void (*)(), (), ())
+  FFL_SHADOWED(Translatef, "glTranslatef", void (*)(GLfloat, GLfloat, GLfloat), (GLfloat x, GLfloat y, GLfloat z), (x, y, z))
+  FFL_SHADOWED(Rotatef, "glRotatef", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), (GLfloat a, GLfloat x, GLfloat y, GLfloat z), (a, x, y, z))
+  FFL_SHADOWED(Scalef, "glScalef", void (*)(GLfloat, GLfloat, GLfloat), (GLfloat x, GLfloat y, GLfloat z), (x, y, z))
+  FFL_SHADOWED(Frustum, "glFrustum", void (*)(GLdouble, GLdouble, GLdouble, GLdouble, GLdouble, GLdouble),
+               (GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f), (l, r, b, t, n, f))
+  FFL_SHADOWED(Ortho, "glOrtho", void (*)(GLdouble, GLdouble, GLdouble, GLdouble, GLdouble, GLdouble),
+               (GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f), (l, r, b, t, n, f))
+  FFL_SHADOWED(Normal3f, "glNormal3f", void (*)(GLfloat, GLfloat, GLfloat), (GLfloat x, GLfloat y, GLfloat z), (x, y, z))
+  FFL_SHADOWED(Color4f, "glColor4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), (GLfloat r, GLfloat g, GLfloat b, GLfloat a), (r, g, b, a))
+#undef FFL_SHADOWED
+
+  // Raster state: every profile's driver keeps it.
+#define FFL_RASTER(method, name, F, params, args)                                      \
+  void method params override {                                                          \
+    both([&] { ctx_.method args; }, true, [&] { FFL_ALSO(name, F, FFL_UNPAREN args); }); \
+  }
+  FFL_RASTER(FrontFace, "glFrontFace", void (*)(GLenum), (GLenum m), (m))
+  FFL_RASTER(Viewport, "glViewport", void (*)(GLint, GLint, GLsizei, GLsizei), (GLint x, GLint y, GLsizei w, GLsizei h), (x, y, w, h))
+  FFL_RASTER(DepthFunc, "glDepthFunc", void (*)(GLenum), (GLenum f), (f))
+  FFL_RASTER(DepthMask, "glDepthMask", void (*)(GLboolean), (GLboolean f), (f))
+  FFL_RASTER(CullFace, "glCullFace", void (*)(GLenum), (GLenum m), (m))
+  FFL_RASTER(Scissor, "glScissor", void (*)(GLint, GLint, GLsizei, GLsizei), (GLint x, GLint y, GLsizei w, GLsizei h), (x, y, w, h))
+  FFL_RASTER(LineWidth, "glLineWidth", void (*)(GLfloat), (GLfloat w), (w))
+  FFL_RASTER(PolygonOffset, "glPolygonOffset", void (*)(GLfloat, GLfloat), (GLfloat f, GLfloat u), (f, u))
+  FFL_RASTER(ClearColor, "glClearColor", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), (GLfloat r, GLfloat g, GLfloat b, GLfloat a), (r, g, b, a))
+  FFL_RASTER(Clear, "glClear", void (*)(GLbitfield), (GLbitfield m), (m))
+#undef FFL_RASTER
+#undef FFL_UNPAREN
+  void PolygonMode(GLenum face, GLenum mode) override {
+    both([&] { ctx_.PolygonMode(face, mode); }, !es_, [&] { FFL_ALSO("glPolygonMode", void (*)(GLenum, GLenum), compat_ ? face : GLenum(GL_FRONT_AND_BACK), mode); });
+  }
+  void PointSize(GLfloat size) override {
+    both([&] { ctx_.PointSize(size); }, !es_, [&] { FFL_ALSO("glPointSize", void (*)(GLfloat), size); });
+  }
+  void ClearDepth(GLdouble depth) override {
+    both([&] { ctx_.ClearDepth(depth); }, true, [&] {
+      if (es_) FFL_ALSO("glClearDepthf", void (*)(GLfloat), static_cast<GLfloat>(depth));
+      else FFL_ALSO("glClearDepth", void (*)(GLdouble), depth);
+    });
+  }
+
+  void PushAttrib(GLbitfield mask) override {
+    both([&] { ctx_.PushAttrib(mask); }, compat_, [&] { FFL_ALSO("glPushAttrib", void (*)(GLbitfield), mask); });
+  }
+  // A core or ES driver has no attribute stack: the raster state ffl popped is set again.
+  void PopAttrib() override {
+    both([&] { ctx_.PopAttrib(); }, true, [&] {
+      if (compat_) FFL_ALSO("glPopAttrib", void (*)());
+      else sync_raster();
+    });
+  }
+
+  // The program's own shader program draws immediate mode itself: the driver gets the vertices.
+  void Begin(GLenum mode) override {
+    const bool driver_draws = compat_ && owner_.app_program != 0 && !ctx_.inside_begin_end();
+    ctx_.Begin(mode);
+    passing_through_ = driver_draws && ctx_.inside_begin_end();
+    if (passing_through_) FFL_ALSO("glBegin", void (*)(GLenum), mode);
+  }
+  void End() override {
+    const bool was = passing_through_;
+    ctx_.End();
+    if (was) FFL_ALSO("glEnd", void (*)());
+    passing_through_ = false;
+  }
+  void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override {
+    ctx_.Vertex4f(x, y, z, w);
+    if (passing_through_) FFL_ALSO("glVertex4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), x, y, z, w);
+  }
+
+  // Evaluators and queries are ffl's alone: it emits the evaluated vertices itself.
+  void Map1f(GLenum t, GLfloat u1, GLfloat u2, GLint s, GLint o, const GLfloat* p) override { ctx_.Map1f(t, u1, u2, s, o, p); }
+  void Map2f(GLenum t, GLfloat u1, GLfloat u2, GLint us, GLint uo, GLfloat v1, GLfloat v2, GLint vs, GLint vo,
+             const GLfloat* p) override {
+    ctx_.Map2f(t, u1, u2, us, uo, v1, v2, vs, vo, p);
+  }
+  void MapGrid1f(GLint n, GLfloat u1, GLfloat u2) override { ctx_.MapGrid1f(n, u1, u2); }
+  void MapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) override { ctx_.MapGrid2f(un, u1, u2, vn, v1, v2); }
+  void EvalCoord1f(GLfloat u) override { ctx_.EvalCoord1f(u); }
+  void EvalCoord2f(GLfloat u, GLfloat v) override { ctx_.EvalCoord2f(u, v); }
+  void EvalPoint1(GLint i) override { ctx_.EvalPoint1(i); }
+  void EvalPoint2(GLint i, GLint j) override { ctx_.EvalPoint2(i, j); }
+  void EvalMesh1(GLenum m, GLint i1, GLint i2) override { ctx_.EvalMesh1(m, i1, i2); }
+  void EvalMesh2(GLenum m, GLint i1, GLint i2, GLint j1, GLint j2) override { ctx_.EvalMesh2(m, i1, i2, j1, j2); }
+  GLenum GetError() override { return ctx_.GetError(); }
+  void GetFloatv(GLenum pname, GLfloat* params) override { ctx_.GetFloatv(pname, params); }
+
+ private:
+  template <class Call, class Also>
+  void both(Call call, bool pass_on, Also also) {
+    const std::uint64_t errors = ctx_.errors_recorded();
+    call();
+    if (pass_on && ctx_.errors_recorded() == errors) also();
+  }
+
+  void sync_raster() {
+    const RasterState& r = ctx_.raster();
+    auto set = [&](GLenum cap, bool on) {
+      if (on) FFL_ALSO("glEnable", void (*)(GLenum), cap);
+      else FFL_ALSO("glDisable", void (*)(GLenum), cap);
+    };
+    set(GL_DEPTH_TEST, r.depth_test);
+    set(GL_CULL_FACE, r.cull_face);
+    set(GL_SCISSOR_TEST, r.scissor_test);
+    set(GL_POLYGON_OFFSET_FILL, r.offset_fill);
+    FFL_ALSO("glDepthFunc", void (*)(GLenum), r.depth_func);
+    FFL_ALSO("glDepthMask", void (*)(GLboolean), GLboolean(r.depth_mask));
+    FFL_ALSO("glCullFace", void (*)(GLenum), r.cull_face_mode);
+    FFL_ALSO("glFrontFace", void (*)(GLenum), ctx_.state().front_face);
+    FFL_ALSO("glPolygonOffset", void (*)(GLfloat, GLfloat), r.offset_factor, r.offset_units);
+    if (r.scissor[2] > 0 || r.scissor[3] > 0) FFL_ALSO("glScissor", void (*)(GLint, GLint, GLsizei, GLsizei), r.scissor[0], r.scissor[1], r.scissor[2], r.scissor[3]);
+    if (r.viewport[2] > 0 || r.viewport[3] > 0) FFL_ALSO("glViewport", void (*)(GLint, GLint, GLsizei, GLsizei), r.viewport[0], r.viewport[1], r.viewport[2], r.viewport[3]);
+  }
+
+  Context& ctx_;
+  bool compat_, es_;
+  const LiveContext& owner_;
+  bool passing_through_ = false;
+};
+
+LiveContext::LiveContext(Profile profile) : profile_(profile), drawer_(std::make_unique<LiveDrawer>(profile, live_mode())) {
+  CapiFrontEnd front_end;
+  front_end.wrap = [this](Context& ctx) {
+    auto api = std::make_unique<LiveApi>(ctx, profile_, *this);
+    api_ = api.get();
+    return api;
+  };
+  front_end.listener = this;
+  capi_ = create_capi_context(kDefaultMaxLights, std::move(front_end));
+}
+
+LiveContext::~LiveContext() { fflDestroyContext(capi_); }
+
+Context& LiveContext::context() { return capi_context(capi_); }
+
+bool LiveContext::arrays_need_driver() const {
+  return app_program != 0 || array_in_buffer[0] || array_in_buffer[1] || array_in_buffer[2];
+}
+
+void LiveContext::on_begin(const Context& ctx, GLenum mode) { recorder_.on_begin(ctx, mode); }
+void LiveContext::on_vertex(const Context& ctx, const glm::vec4& p) { recorder_.on_vertex(ctx, p); }
+void LiveContext::on_end(const Context&) {
+  if (api_->passing_through()) {
+    ++stats().driver_draws;
+  } else if (!capture_.primitives.empty() && capture_.primitives.back().count > 0) {
+    drawer_->draw(capture_, capture_.primitives.back());
+  }
+  capture_.vertices.clear();
+  capture_.primitives.clear();
+  // The state snapshots are kept while few, so that an unchanged state is not copied again.
+  if (capture_.states.size() > 64) capture_.states.clear();
+}
+
+namespace {
+
+struct Registry {
+  std::mutex mutex;
+  std::unordered_map<const void*, std::unique_ptr<LiveContext>> contexts;
+};
+Registry& registry() {
+  static Registry* r = new Registry;  // never destroyed: contexts may outlive static destruction
+  return *r;
+}
+thread_local LiveContext* t_current = nullptr;
+
+Profile profile_of_current() {
+  const Driver& d = driver();
+  const char* version = d.GetString ? reinterpret_cast<const char*>(d.GetString(GL_VERSION)) : nullptr;
+  if (version && std::strncmp(version, "OpenGL ES", 9) == 0) return Profile::Es;
+  GLint mask = 0;
+  if (d.GetIntegerv) {
+    d.GetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+    if (d.GetError) (void)d.GetError();  // a GL 2.1 driver has no profile mask
+  }
+  return (mask & GL_CONTEXT_CORE_PROFILE_BIT) ? Profile::Core : Profile::Compatibility;
+}
+
+}  // namespace
+
+LiveContext* current() { return t_current; }
+
+void make_current(const void* handle) {
+  if (live_mode() == LiveMode::Off || !handle) {
+    t_current = nullptr;
+    fflMakeCurrent(nullptr);
+    return;
+  }
+  Registry& r = registry();
+  std::lock_guard lock(r.mutex);
+  std::unique_ptr<LiveContext>& c = r.contexts[handle];
+  if (!c) c = std::make_unique<LiveContext>(profile_of_current());
+  t_current = c.get();
+  fflMakeCurrent(c->capi());
+}
+
+void forget_context(const void* handle) {
+  Registry& r = registry();
+  std::lock_guard lock(r.mutex);
+  auto it = r.contexts.find(handle);
+  if (it == r.contexts.end()) return;
+  if (t_current == it->second.get()) {
+    t_current = nullptr;
+    fflMakeCurrent(nullptr);
+  }
+  r.contexts.erase(it);
+}
+
+}  // namespace ffl::live
