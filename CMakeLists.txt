@@ -324,6 +324,24 @@ if(FFL_BUILD_COMPAT_TESTS)
       # first in the process, before the frame grabber and apitrace that this test preloads.
       add_test(NAME glut.corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/glut/check_glut_corpus.sh
                ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/glut/corpus)
+      if(TARGET ffl_gl)
+        # The live libGL preloaded into every GLUT program's unmodified freeglut build.
+        add_test(NAME live.corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/glut/check_live.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/live/corpus)
+      endif()
+    endif()
+    if(TARGET ffl_gl AND TARGET ffl_image_diff)
+      # One legacy program built against OSMesa and against libffl_gl in an EGL core profile.
+      add_executable(ffl_live_core_osmesa compat_tests/live/core_profile.c)
+      target_compile_definitions(ffl_live_core_osmesa PRIVATE FFL_LIVE_OSMESA)
+      target_link_libraries(ffl_live_core_osmesa PRIVATE PkgConfig::OSMESA PNG::PNG m)
+      add_executable(ffl_live_core_ffl compat_tests/live/core_profile.c)
+      target_link_libraries(ffl_live_core_ffl PRIVATE ffl_gl PkgConfig::EGL PNG::PNG m)
+      add_test(NAME live.core_profile COMMAND bash -c "set -e; d='${CMAKE_BINARY_DIR}/live'; mkdir -p \"$d\"
+               '$<TARGET_FILE:ffl_live_core_osmesa>' \"$d/core.osmesa.png\"
+               FFL_LOG=1 '$<TARGET_FILE:ffl_live_core_ffl>' \"$d/core.ffl.png\" 2>\"$d/core.log\" || { cat \"$d/core.log\"; exit 1; }
+               cat \"$d/core.log\"; grep -q ' 0 left to the driver' \"$d/core.log\"
+               '$<TARGET_FILE:ffl_image_diff>' \"$d/core.osmesa.png\" \"$d/core.ffl.png\" --heatmap \"$d/core.diff.png\"")
     endif()
     if(TARGET ffl_shape_check)
       # Every GLU quadric and freeglut shape, vertex for vertex against libGLU's and freeglut's calls.

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The live libGL on the GLUT corpus: each program's freeglut build, unmodified, runs in a real
+# window on Xvfb plain (Mesa's fixed function) and with libffl_gl.so preloaded, and its first
+# frame is read back from the window (grab_frame.c). Checked, on every pixel, within one 8-bit
+# level of the plain frame: FFL_LIGHTING=per-vertex and cpu; identical: off (every call passed
+# on). Per fragment must differ somewhere, which shows that ffl drew. FFL_LOG must report that
+# ffl drew every primitive and left none to the driver, and compiled nothing after frame 1.
+# usage: check_live.sh BUILD_DIR [OUT_DIR]
+set -uo pipefail
+build=$1
+out=${2:-$(mktemp -d)}
+mkdir -p "$out"
+work=$(mktemp -d)
+glut=$build/glut
+live=$(realpath "$build/libffl_gl.so")
+# shellcheck source=compat_tests/glut/xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
+start_xvfb "$work" || exit 1
+
+failures=0 programs=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+printf '  %-14s %-13s %s\n' program FFL_LIGHTING "difference to the plain window"
+for reference in "$glut"/glut_*_freeglut; do
+  name=${reference##*/glut_}
+  name=${name%_freeglut}
+  programs=$((programs + 1))
+  FFL_GRAB_OUT="$out/$name.plain.png" LD_PRELOAD="$glut/libffl_grab_frame.so" timeout 60 "$reference" >/dev/null 2>"$work/$name.plain.log" ||
+    { fail "$name: the plain run did not draw a frame"; cat "$work/$name.plain.log"; continue; }
+  for mode in per-vertex cpu off per-fragment; do
+    log="$out/$name.$mode.log"
+    if ! FFL_LOG=1 FFL_LIGHTING=$mode FFL_GRAB_OUT="$out/$name.$mode.png" LD_PRELOAD="$live $glut/libffl_grab_frame.so" \
+         timeout 60 "$reference" >/dev/null 2>"$log"; then
+      fail "$name: the run with libffl_gl ($mode) did not draw a frame"; cat "$log"; continue
+    fi
+    result=$("$glut/ffl_image_diff" "$out/$name.plain.png" "$out/$name.$mode.png" 2>&1)
+    status=$?
+    printf '  %-14s %-13s %s\n' "$name" "$mode" "$result"
+    summary=$(grep -m 1 "drawn by ffl" "$log")
+    case $mode in
+      per-fragment)
+        [ "$status" -ne 0 ] || fail "$name: per fragment draws what Mesa's per-vertex lighting draws (did ffl draw?)" ;;
+      off)
+        [[ $result == "max 0 levels"* ]] || fail "$name: with FFL_LIGHTING=off the frame differs"
+        [[ $summary == *" 0 draws "* ]] || fail "$name: with FFL_LIGHTING=off ffl drew: $summary" ;;
+      *)
+        [ "$status" -eq 0 ] || fail "$name: $mode is more than one level from the plain window" ;;
+    esac
+    if [ "$mode" != off ]; then
+      [[ $summary == *" 0 draws "* ]] && fail "$name ($mode): ffl drew nothing: $summary"
+      [[ $summary == *" 0 left to the driver"* ]] || fail "$name ($mode): draws were left to the driver: $summary"
+      [[ $summary == *"(0 after the first frame)"* ]] || fail "$name ($mode): programs compiled after frame 1: $summary"
+    fi
+  done
+done
+echo "live libGL: $programs programs, $failures failures (frames and FFL_LOG output in $out)"
+[ "$programs" -ge 1 ] && [ "$failures" -eq 0 ]

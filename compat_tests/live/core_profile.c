@@ -1,0 +1,223 @@
+/* A legacy lighting program with no window of its own, built twice from this one source: against
+ * OSMesa (Mesa's fixed function draws it) and against libffl_gl.so in an EGL surfaceless
+ * core-profile context, where the driver has no glBegin, glLight or glMaterial and ffl supplies
+ * them. Each build draws the same frame into a WIDTH x HEIGHT RGBA8 buffer and writes it to the
+ * PNG it is given; the test compares the two. The ffl build also checks GL's answers to bad
+ * input: ffl's errors for the state it owns, the driver's for the rest.
+ * usage: core_profile OUT.png */
+#include <math.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifdef FFL_LIVE_OSMESA
+#include <GL/osmesa.h>
+#else
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#endif
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+enum { WIDTH = 160, HEIGHT = 120 };
+
+/* The legacy code: two lights, two materials, a smooth sphere of quad strips and a flat-shaded
+ * fan, all in immediate mode, with a display list and push/pop attrib on the way. */
+static void sphere(float radius, int slices, int stacks) {
+  for (int i = 0; i < stacks; ++i) {
+    const float a0 = (float)M_PI * i / stacks - (float)M_PI / 2, a1 = (float)M_PI * (i + 1) / stacks - (float)M_PI / 2;
+    glBegin(GL_QUAD_STRIP);
+    for (int j = 0; j <= slices; ++j) {
+      const float b = 2 * (float)M_PI * j / slices;
+      glNormal3f(cosf(a1) * cosf(b), sinf(a1), cosf(a1) * sinf(b));
+      glVertex3f(radius * cosf(a1) * cosf(b), radius * sinf(a1), radius * cosf(a1) * sinf(b));
+      glNormal3f(cosf(a0) * cosf(b), sinf(a0), cosf(a0) * sinf(b));
+      glVertex3f(radius * cosf(a0) * cosf(b), radius * sinf(a0), radius * cosf(a0) * sinf(b));
+    }
+    glEnd();
+  }
+}
+
+static void draw_scene(void) {
+  const GLfloat white[] = {1, 1, 1, 1}, warm[] = {1.0f, 0.7f, 0.4f, 1}, position0[] = {2, 3, 4, 0};
+  const GLfloat position1[] = {-3, -1, 2, 1}, red[] = {0.8f, 0.1f, 0.1f, 1}, blue[] = {0.1f, 0.2f, 0.9f, 1};
+  const GLfloat grey[] = {0.2f, 0.2f, 0.2f, 1};
+  glViewport(0, 0, WIDTH, HEIGHT);
+  glClearColor(0.1f, 0.1f, 0.15f, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-0.8, 0.8, -0.6, 0.6, 2, 20);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(0, 0, -6);
+  glLightfv(GL_LIGHT0, GL_POSITION, position0);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+  glLightfv(GL_LIGHT1, GL_POSITION, position1);
+  glLightfv(GL_LIGHT1, GL_DIFFUSE, warm);
+  glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.2f);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_LIGHT1);
+
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  sphere(1.0f, 24, 16);
+  glEndList();
+
+  glPushMatrix();
+  glTranslatef(-1.1f, 0, 0);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, red);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40);
+  glCallList(list);
+  glPopMatrix();
+
+  glPushAttrib(GL_LIGHTING_BIT);
+  glShadeModel(GL_FLAT);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, blue);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, grey);
+  glPushMatrix();
+  glTranslatef(1.2f, 0, 0);
+  glRotatef(30, 1, 0, 0);
+  glBegin(GL_TRIANGLE_FAN);
+  glNormal3f(0, 0, 1);
+  glVertex3f(0, 0, 0.6f);
+  for (int k = 0; k <= 8; ++k) {
+    const float a = 2 * (float)M_PI * k / 8;
+    glNormal3f(cosf(a), sinf(a), 0.4f);
+    glVertex3f(0.9f * cosf(a), 0.9f * sinf(a), 0);
+  }
+  glEnd();
+  glPopMatrix();
+  glPopAttrib();
+  glDeleteLists(list, 1);
+}
+
+static int write_png(const char* path, const unsigned char* rgba) {
+  png_image image;
+  memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  image.width = WIDTH;
+  image.height = HEIGHT;
+  image.format = PNG_FORMAT_RGBA;
+  if (!png_image_write_to_file(&image, path, 0, rgba, -(png_int_32)(WIDTH * 4), NULL)) {
+    fprintf(stderr, "core_profile: cannot write %s: %s\n", path, image.message);
+    return 0;
+  }
+  return 1;
+}
+
+#ifdef FFL_LIVE_OSMESA
+int main(int argc, char** argv) {
+  static unsigned char pixels[WIDTH * HEIGHT * 4];
+  if (argc != 2) return fprintf(stderr, "usage: core_profile OUT.png\n"), 2;
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+  if (!ctx || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, WIDTH, HEIGHT)) return fprintf(stderr, "no OSMesa context\n"), 1;
+  OSMesaPixelStore(OSMESA_Y_UP, 1);
+  draw_scene();
+  glFinish();
+  const int ok = write_png(argv[1], pixels);
+  OSMesaDestroyContext(ctx);
+  return ok ? 0 : 1;
+}
+#else
+static int failures;
+static void expect_error(const char* what, GLenum want) {
+  const GLenum got = glGetError();
+  if (got != want) {
+    fprintf(stderr, "FAIL %s: glGetError 0x%04x, expected 0x%04x\n", what, got, want);
+    ++failures;
+  }
+}
+
+/* GL's answers to bad input, with a core-profile driver behind ffl. */
+static void check_bad_input(void) {
+  const GLfloat red[] = {1, 0, 0, 1};
+  GLfloat got[4] = {0};
+  GLint value = 0;
+  expect_error("a fresh context", GL_NO_ERROR);
+  glBegin(GL_TRIANGLES);
+  glBegin(GL_TRIANGLES);
+  expect_error("glBegin inside glBegin", GL_INVALID_OPERATION);
+  glEnd();
+  expect_error("glEnd of the first glBegin", GL_NO_ERROR);
+  glLightfv(GL_LIGHT0, 0x1234, red);
+  expect_error("glLightfv of an unknown parameter", GL_INVALID_ENUM);
+  glLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, red);
+  expect_error("glLightfv of GL_LIGHT8", GL_INVALID_ENUM);
+  glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
+  glGetMaterialfv(GL_FRONT, GL_DIFFUSE, got);
+  if (got[0] != 1 || got[1] != 0 || got[3] != 1) fprintf(stderr, "FAIL glGetMaterialfv: %g %g %g %g\n", got[0], got[1], got[2], got[3]), ++failures;
+  glGetIntegerv(GL_MAX_LIGHTS, &value);
+  if (value != 8) fprintf(stderr, "FAIL glGetIntegerv(GL_MAX_LIGHTS) = %d\n", value), ++failures;
+  glGetIntegerv(GL_MATRIX_MODE, &value);
+  if (value != GL_MODELVIEW) fprintf(stderr, "FAIL glGetIntegerv(GL_MATRIX_MODE) = 0x%x\n", value), ++failures;
+  value = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &value);  /* not ffl's: the driver answers */
+  if (value < 64) fprintf(stderr, "FAIL glGetIntegerv(GL_MAX_TEXTURE_SIZE) = %d (the driver's answer)\n", value), ++failures;
+  glEnable(0x9999);
+  expect_error("glEnable of an unknown capability (the driver's error)", GL_INVALID_ENUM);
+  glPopMatrix();
+  expect_error("glPopMatrix of an empty stack", GL_STACK_UNDERFLOW);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, (const GLfloat[]){0.8f, 0.8f, 0.8f, 1});
+}
+
+int main(int argc, char** argv) {
+  static unsigned char pixels[WIDTH * HEIGHT * 4];
+  if (argc != 2) return fprintf(stderr, "usage: core_profile OUT.png\n"), 2;
+  PFNEGLGETPLATFORMDISPLAYEXTPROC get_display = (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
+  EGLDisplay dpy = get_display ? get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL) : EGL_NO_DISPLAY;
+  if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, NULL, NULL)) return fprintf(stderr, "no EGL surfaceless display\n"), 1;
+  eglBindAPI(EGL_OPENGL_API);
+  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  EGLConfig config = NULL;
+  EGLint n = 0;
+  eglChooseConfig(dpy, config_attribs, &config, 1, &n);
+  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  EGLContext ctx = eglCreateContext(dpy, n > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attribs);
+  if (ctx == EGL_NO_CONTEXT || !eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) return fprintf(stderr, "no core context\n"), 1;
+
+  /* What the program needs beyond legacy GL, from the driver through eglGetProcAddress. */
+  PFNGLGENFRAMEBUFFERSPROC gen_framebuffers = (PFNGLGENFRAMEBUFFERSPROC)eglGetProcAddress("glGenFramebuffers");
+  PFNGLBINDFRAMEBUFFERPROC bind_framebuffer = (PFNGLBINDFRAMEBUFFERPROC)eglGetProcAddress("glBindFramebuffer");
+  PFNGLGENRENDERBUFFERSPROC gen_renderbuffers = (PFNGLGENRENDERBUFFERSPROC)eglGetProcAddress("glGenRenderbuffers");
+  PFNGLBINDRENDERBUFFERPROC bind_renderbuffer = (PFNGLBINDRENDERBUFFERPROC)eglGetProcAddress("glBindRenderbuffer");
+  PFNGLRENDERBUFFERSTORAGEPROC storage = (PFNGLRENDERBUFFERSTORAGEPROC)eglGetProcAddress("glRenderbufferStorage");
+  PFNGLFRAMEBUFFERRENDERBUFFERPROC attach = (PFNGLFRAMEBUFFERRENDERBUFFERPROC)eglGetProcAddress("glFramebufferRenderbuffer");
+  void (*read_pixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) =
+      (void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*))eglGetProcAddress("glReadPixels");
+  const GLubyte* (*get_string)(GLenum) = (const GLubyte* (*)(GLenum))eglGetProcAddress("glGetString");
+  GLint profile = 0;
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+  printf("core_profile: %s, %s\n", get_string(GL_VERSION), (profile & GL_CONTEXT_CORE_PROFILE_BIT) ? "core profile" : "NOT a core profile");
+  if (!(profile & GL_CONTEXT_CORE_PROFILE_BIT)) return 1;
+  GLuint fbo, rb[2];
+  gen_framebuffers(1, &fbo);
+  bind_framebuffer(GL_FRAMEBUFFER, fbo);
+  gen_renderbuffers(2, rb);
+  bind_renderbuffer(GL_RENDERBUFFER, rb[0]);
+  storage(GL_RENDERBUFFER, GL_RGBA8, WIDTH, HEIGHT);
+  attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  bind_renderbuffer(GL_RENDERBUFFER, rb[1]);
+  storage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, WIDTH, HEIGHT);
+  attach(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+
+  check_bad_input();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  draw_scene();
+  expect_error("the scene", GL_NO_ERROR);
+  read_pixels(0, 0, WIDTH, HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  const int ok = write_png(argv[1], pixels);
+  eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  eglDestroyContext(dpy, ctx);
+  eglTerminate(dpy);
+  if (failures) fprintf(stderr, "core_profile: %d bad-input checks failed\n", failures);
+  return ok && !failures ? 0 : 1;
+}
+#endif
