@@ -131,6 +131,7 @@ if(FFL_BUILD_LIVE)
   target_link_options(ffl_gl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/lib/live/exports.map -Wl,--no-undefined)
   set_target_properties(ffl_gl PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/live/exports.map
                                           VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  install(TARGETS ffl_gl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 
 # Classic GL 1.x programs, each built twice from one source: against OSMesa's GL, and against
@@ -330,8 +331,10 @@ if(FFL_BUILD_COMPAT_TESTS)
                  ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/live/corpus)
       endif()
     endif()
-    if(TARGET ffl_gl AND TARGET ffl_image_diff)
-      # One legacy program built against OSMesa and against libffl_gl in an EGL core profile.
+    if(TARGET ffl_gl AND TARGET ffl_image_diff AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+      # One legacy program built against OSMesa and against libffl_gl in an EGL core profile. Not in
+      # sanitizer builds: libffl_gl's dlsym passes RTLD_NEXT lookups on by a sibling call, which
+      # their optimisation level does not make.
       add_executable(ffl_live_core_osmesa compat_tests/live/core_profile.c)
       target_compile_definitions(ffl_live_core_osmesa PRIVATE FFL_LIVE_OSMESA)
       target_link_libraries(ffl_live_core_osmesa PRIVATE PkgConfig::OSMESA PNG::PNG m)
