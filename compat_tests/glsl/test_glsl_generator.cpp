@@ -194,3 +194,31 @@ TEST_CASE("every generated shader compiles and links under glslangValidator", "[
   std::filesystem::remove_all(dir);
   CHECK(compiled == 6 * (static_cast<int>(keys.size() + kSweepVertexMaterialKeys) + 3));
 }
+
+TEST_CASE("fixed-fragment programs are a GLSL 1.20 vertex stage writing GL's built-in outputs, and compile", "[glsl]") {
+  REQUIRE(std::system("command -v glslangValidator >/dev/null 2>&1") == 0);
+  GlslOptions o;
+  o.dialect = GlslDialect::Glsl120;
+  o.fixed_fragment = true;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ffl_glsl_fixed_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::vector<ShadingKey> keys = glsl_sweep_keys();
+  std::string files;
+  for (size_t n = 0; n < keys.size(); n += 7) {
+    o.vertex_materials = n % 2 == 1;
+    const GlslProgram p = generate_glsl(keys[n], o);
+    CHECK(p.fragment.empty());
+    for (const char* out : {"gl_FrontColor", "gl_BackColor", "gl_FrontSecondaryColor", "gl_TexCoord[0]", "gl_FogFragCoord", "gl_ClipVertex"})
+      CHECK(p.vertex.find(out) != std::string::npos);
+    std::ofstream(dir / (std::to_string(n) + ".vert")) << p.vertex;
+    files += " " + std::to_string(n) + ".vert";
+  }
+  // Per fragment the option does nothing: the fragment stage is ffl's.
+  GlslOptions f = o;
+  f.mode = LightingMode::PerFragment;
+  CHECK_FALSE(generate_glsl(keys[1], f).fragment.empty());
+  const std::string cmd = "cd '" + dir.string() + "' && glslangValidator" + files + " > compile.txt 2>&1 || { grep -B1 -A4 ERROR compile.txt | head -n 40; exit 1; }";
+  CHECK(std::system(cmd.c_str()) == 0);
+  std::filesystem::remove_all(dir);
+}
