@@ -123,12 +123,16 @@ endif()
 # ffl's generated program in the calling program's own context (LD_PRELOAD, or linked in place
 # of -lGL); every other call goes to the system's libGL, opened with dlopen, not linked.
 option(FFL_BUILD_LIVE "Build libffl_gl.so, the live libGL (needs the GL, GLX and EGL headers)" ON)
-if(FFL_BUILD_LIVE)
+# Built with the drawing libraries (the fuzzing build leaves both out).
+if(FFL_BUILD_LIVE AND FFL_BUILD_DRAW)
   add_library(ffl_gl SHARED lib/live/driver.cpp lib/live/live_context.cpp lib/live/drawer.cpp lib/live/exports.cpp)
   target_include_directories(ffl_gl PRIVATE lib)
   target_link_libraries(ffl_gl PRIVATE ffl ${CMAKE_DL_LIBS})
   target_compile_options(ffl_gl PRIVATE -Wall -Wextra)
-  target_link_options(ffl_gl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/lib/live/exports.map -Wl,--no-undefined)
+  target_link_options(ffl_gl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/lib/live/exports.map)
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    target_link_options(ffl_gl PRIVATE -Wl,--no-undefined)  # a sanitizer's runtime comes with the program
+  endif()
   set_target_properties(ffl_gl PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/live/exports.map
                                           VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   install(TARGETS ffl_gl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
