@@ -333,6 +333,9 @@ if(FFL_BUILD_COMPAT_TESTS)
         # The live libGL preloaded into every GLUT program's unmodified freeglut build.
         add_test(NAME live.corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/glut/check_live.sh
                  ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/live/corpus)
+        # Each program's apitrace trace replayed by glretrace plain and with libffl_gl preloaded.
+        add_test(NAME live.traces COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/glut/check_traces.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/live/traces)
       endif()
     endif()
     if(TARGET ffl_gl AND TARGET ffl_image_diff AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")

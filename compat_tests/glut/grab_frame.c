@@ -1,7 +1,8 @@
 /* Preloaded (LD_PRELOAD) into a GLUT program built against freeglut and libGL: each
  * glutSwapBuffers first reads the back buffer back from the program's window, as the program
  * drew it, and writes it to FFL_GRAB_OUT as an RGB PNG; after FFL_GRAB_FRAMES frames (default
- * 1) the program exits with status 0. */
+ * 1) the program exits with status 0. Until then each swap asks for another redisplay, so that a
+ * program that draws only on demand draws the frames asked for. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <stdio.h>
@@ -42,4 +43,5 @@ void glutSwapBuffers(void) {
   if (out && !write_frame(out)) exit(2);
   real_swap();
   if (++frames_written >= wanted) exit(0);
+  glutPostRedisplay();
 }
