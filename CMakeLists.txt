@@ -176,6 +176,11 @@ if(FFL_BUILD_GLUT_CORPUS AND FFL_BUILD_TOOLS AND FFL_FREEGLUT_FOUND)
     set_target_properties(glut_${name}_ffl PROPERTIES LINKER_LANGUAGE CXX)  # ffl_draw is C++
     set_target_properties(glut_${name}_freeglut glut_${name}_ffl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut)
   endforeach()
+  # The live benchmark's programs that are not in the corpus (live_bench.sh), freeglut builds only.
+  add_executable(bench_teapots_freeglut bench/glut/teapots.c)
+  target_include_directories(bench_teapots_freeglut PRIVATE ${FFL_FREEGLUT_INCLUDE_DIRS})
+  target_link_libraries(bench_teapots_freeglut PRIVATE ${FFL_FREEGLUT_LIBRARIES} m)
+  set_target_properties(bench_teapots_freeglut PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut)
   # Preloaded into the freeglut builds: reads each frame back from the window before it is
   # swapped. And the image diff that compares it with ffl's frame.
   add_library(ffl_grab_frame SHARED compat_tests/glut/grab_frame.c)

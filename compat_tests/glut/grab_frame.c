@@ -2,17 +2,28 @@
  * glutSwapBuffers first reads the back buffer back from the program's window, as the program
  * drew it, and writes it to FFL_GRAB_OUT as an RGB PNG; after FFL_GRAB_FRAMES frames (default
  * 1) the program exits with status 0. Until then each swap asks for another redisplay, so that a
- * program that draws only on demand draws the frames asked for. */
+ * program that draws only on demand draws the frames asked for. With FFL_GRAB_CLOCK=1 it prints,
+ * at exit, the wall and process CPU time of the frames after the first (from the end of the first
+ * swap to the end of the last), which live_bench.sh turns into frame rates; FFL_GRAB_OUT may then
+ * be left unset, so that no frame is read back. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <time.h>
 
 #include <GL/gl.h>
 #include <GL/glut.h>
 #include <png.h>
 
 static int frames_written;
+static struct timespec wall_start, cpu_start;
+
+static double seconds_since(clockid_t clock, const struct timespec* start) {
+  struct timespec now;
+  clock_gettime(clock, &now);
+  return (double)(now.tv_sec - start->tv_sec) + 1e-9 * (double)(now.tv_nsec - start->tv_nsec);
+}
 
 static int write_frame(const char* path) {
   const int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
@@ -42,6 +53,16 @@ void glutSwapBuffers(void) {
   const int wanted = frames ? atoi(frames) : 1;
   if (out && !write_frame(out)) exit(2);
   real_swap();
-  if (++frames_written >= wanted) exit(0);
+  const int clocked = getenv("FFL_GRAB_CLOCK") != NULL;
+  if (clocked && frames_written == 0) {
+    clock_gettime(CLOCK_MONOTONIC, &wall_start);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu_start);
+  }
+  if (++frames_written >= wanted) {
+    if (clocked)
+      fprintf(stderr, "grab_frame: %d frames after the first: %.6f s wall, %.6f s cpu\n", frames_written - 1,
+              seconds_since(CLOCK_MONOTONIC, &wall_start), seconds_since(CLOCK_PROCESS_CPUTIME_ID, &cpu_start));
+    exit(0);
+  }
   glutPostRedisplay();
 }

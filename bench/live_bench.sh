@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# The live libGL's frame rate: a gears-like program (samples/glut/gears.c) and 24 teapots of 24
+# materials (bench/glut/teapots.c), unmodified freeglut builds in the same window on Xvfb, timed
+# plain (Mesa's fixed function) and with libffl_gl.so preloaded per vertex and per fragment.
+#
+# Each run draws FRAMES frames and the frame grabber (FFL_GRAB_CLOCK) times those after the first,
+# whose compiles are counted apart (FFL_LOG). The runs go in rounds, the order of the modes reversed
+# every other round so that a busy spell on a shared machine does not always hit the same one; each
+# row keeps its best round. Before timing, each mode's first frame is held to the plain window's
+# (within one 8-bit level per vertex), so that the rates are of the right picture.
+#
+# Prints one table and writes OUT_DIR/live_bench.csv. CPU time is the process's (the program,
+# libffl_gl, and llvmpipe's threads); "added" is its per-frame difference to the plain run.
+# usage: live_bench.sh BUILD_DIR [OUT_DIR]   (environment: FFL_LIVE_BENCH_ROUNDS, default 3)
+set -uo pipefail
+build=$1
+out=${2:-out}
+rounds=${FFL_LIVE_BENCH_ROUNDS:-3}
+glut=$build/glut
+live=$(realpath "$build/libffl_gl.so")
+mkdir -p "$out/live_bench"
+work=$(mktemp -d)
+# shellcheck source=compat_tests/glut/xvfb.sh
+source "$(dirname "$0")/../compat_tests/glut/xvfb.sh"
+start_xvfb "$work" || exit 1
+
+programs=("gears:$glut/glut_gears_freeglut:400" "teapots:$glut/bench_teapots_freeglut:40")
+modes=(plain per-vertex per-fragment)
+for entry in "${programs[@]}"; do
+  binary=${entry#*:}; binary=${binary%:*}
+  [ -x "$binary" ] || { echo "live_bench: $binary is not built (configure with the GLUT corpus and libffl_gl)"; exit 2; }
+done
+
+preload_for() { [ "$1" = plain ] && echo "$glut/libffl_grab_frame.so" || echo "$live $glut/libffl_grab_frame.so"; }
+
+failures=0
+declare -A best_fps best_cpu after_first
+echo "live_bench: checking each mode's first frame against the plain window"
+for entry in "${programs[@]}"; do
+  name=${entry%%:*}; binary=${entry#*:}; binary=${binary%:*}
+  for mode in "${modes[@]}"; do
+    FFL_LIGHTING=$mode FFL_GRAB_OUT="$out/live_bench/$name.$mode.png" LD_PRELOAD="$(preload_for "$mode")" \
+      timeout 120 "$binary" >/dev/null 2>"$work/check.log" || { echo "live_bench: $name ($mode) did not draw"; cat "$work/check.log"; exit 1; }
+  done
+  result=$("$glut/ffl_image_diff" "$out/live_bench/$name.plain.png" "$out/live_bench/$name.per-vertex.png" 2>&1) ||
+    { echo "live_bench: FAIL $name: per vertex is more than one level from the plain window: $result"; failures=$((failures + 1)); }
+  echo "  $name, per vertex against plain: $result"
+done
+
+for ((round = 1; round <= rounds; round++)); do
+  order=("${modes[@]}")
+  ((round % 2 == 0)) && order=(per-fragment per-vertex plain)
+  echo "live_bench: round $round of $rounds (${order[*]})"
+  for entry in "${programs[@]}"; do
+    name=${entry%%:*}; frames=${entry##*:}; binary=${entry#*:}; binary=${binary%:*}
+    for mode in "${order[@]}"; do
+      log="$work/$name.$mode.log"
+      FFL_LOG=1 FFL_LIGHTING=$mode FFL_GRAB_FRAMES=$((frames + 1)) FFL_GRAB_CLOCK=1 LD_PRELOAD="$(preload_for "$mode")" \
+        timeout 300 "$binary" >/dev/null 2>"$log" || { echo "live_bench: $name ($mode) failed"; cat "$log"; exit 1; }
+      read -r n wall cpu < <(sed -n 's/^grab_frame: \([0-9]*\) frames after the first: \([0-9.]*\) s wall, \([0-9.]*\) s cpu$/\1 \2 \3/p' "$log")
+      [ -n "${n:-}" ] || { echo "live_bench: $name ($mode) printed no timing"; cat "$log"; exit 1; }
+      fps=$(awk -v n="$n" -v w="$wall" 'BEGIN { printf "%.1f", n / w }')
+      cpu_ms=$(awk -v n="$n" -v c="$cpu" 'BEGIN { printf "%.3f", 1000 * c / n }')
+      key=$name.$mode
+      if [ -z "${best_fps[$key]:-}" ] || awk -v a="$fps" -v b="${best_fps[$key]}" 'BEGIN { exit !(a > b) }'; then
+        best_fps[$key]=$fps best_cpu[$key]=$cpu_ms
+      fi
+      if [ "$mode" = plain ]; then after_first[$key]="-"
+      else after_first[$key]=$(sed -n 's/.*programs compiled (\([0-9]*\) after the first frame).*/\1/p' "$log"); fi
+      printf '    %-8s %-13s %8s frames/s\n' "$name" "$mode" "$fps"
+    done
+  done
+done
+
+csv="$out/live_bench.csv"
+echo "program,mode,frames_per_s,ratio_to_plain,cpu_ms_per_frame,cpu_ms_added_per_frame,programs_after_first_frame" >"$csv"
+printf '\n%-8s %-13s %10s %9s %14s %14s %s\n' program mode frames/s "x plain" "CPU ms/frame" "added ms" "compiles after frame 1"
+for entry in "${programs[@]}"; do
+  name=${entry%%:*}
+  for mode in "${modes[@]}"; do
+    key=$name.$mode
+    ratio=$(awk -v a="${best_fps[$key]}" -v b="${best_fps[$name.plain]}" 'BEGIN { printf "%.2f", a / b }')
+    added=$(awk -v a="${best_cpu[$key]}" -v b="${best_cpu[$name.plain]}" 'BEGIN { printf "%.3f", a - b }')
+    printf '%-8s %-13s %10s %8sx %14s %14s %s\n' "$name" "$mode" "${best_fps[$key]}" "$ratio" "${best_cpu[$key]}" "$added" "${after_first[$key]}"
+    echo "$name,$mode,${best_fps[$key]},$ratio,${best_cpu[$key]},$added,${after_first[$key]}" >>"$csv"
+    [ "$mode" = plain ] || [ "${after_first[$key]}" = 0 ] || { echo "live_bench: FAIL $name ($mode) compiled programs after frame 1"; failures=$((failures + 1)); }
+  done
+done
+echo "target: per vertex at 1.0x plain or more on both programs; 0 compiles after frame 1"
+for entry in "${programs[@]}"; do
+  name=${entry%%:*}
+  awk -v a="${best_fps[$name.per-vertex]}" -v b="${best_fps[$name.plain]}" 'BEGIN { exit !(a >= b) }' &&
+    echo "  $name: met" || echo "  $name: not met"
+done
+echo "live_bench: wrote $csv"
+[ "$failures" -eq 0 ]
