@@ -5,6 +5,9 @@
 # level of the plain frame: FFL_LIGHTING=per-vertex and cpu; identical: off (every call passed
 # on). Per fragment must differ somewhere, which shows that ffl drew. FFL_LOG must report that
 # ffl drew every primitive and left none to the driver, and compiled nothing after frame 1.
+# Where the build has it, the program's build linked with -lffl_gl in place of -lGL (libffl_gl's
+# forwarding stubs) runs too, per vertex, with nothing preloaded but the grabber: its executable
+# must not need libGL itself, and its frame is held to the same tolerance.
 # usage: check_live.sh BUILD_DIR [OUT_DIR]
 set -uo pipefail
 build=$1
@@ -17,8 +20,20 @@ live=$(realpath "$build/libffl_gl.so")
 source "$(dirname "$0")/xvfb.sh"
 start_xvfb "$work" || exit 1
 
-failures=0 programs=0
+failures=0 programs=0 linked_runs=0
 fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+# FFL_LOG's summary of one run: ffl drew every primitive (none under off), left none to the
+# driver, and compiled nothing after the first frame.
+check_summary() {
+  local what=$1 mode=$2 summary=$3
+  if [ "$mode" = off ]; then
+    [[ $summary == *" 0 draws "* ]] || fail "$what: with FFL_LIGHTING=off ffl drew: $summary"
+    return
+  fi
+  [[ $summary == *" 0 draws "* || -z $summary ]] && fail "$what: ffl drew nothing: $summary"
+  [[ $summary == *" 0 left to the driver"* ]] || fail "$what: draws were left to the driver: $summary"
+  [[ $summary == *"(0 after the first frame)"* ]] || fail "$what: programs compiled after frame 1: $summary"
+}
 printf '  %-14s %-13s %s\n' program FFL_LIGHTING "difference to the plain window"
 for reference in "$glut"/glut_*_freeglut; do
   name=${reference##*/glut_}
@@ -40,17 +55,24 @@ for reference in "$glut"/glut_*_freeglut; do
       per-fragment)
         [ "$status" -ne 0 ] || fail "$name: per fragment draws what Mesa's per-vertex lighting draws (did ffl draw?)" ;;
       off)
-        [[ $result == "max 0 levels"* ]] || fail "$name: with FFL_LIGHTING=off the frame differs"
-        [[ $summary == *" 0 draws "* ]] || fail "$name: with FFL_LIGHTING=off ffl drew: $summary" ;;
+        [[ $result == "max 0 levels"* ]] || fail "$name: with FFL_LIGHTING=off the frame differs" ;;
       *)
         [ "$status" -eq 0 ] || fail "$name: $mode is more than one level from the plain window" ;;
     esac
-    if [ "$mode" != off ]; then
-      [[ $summary == *" 0 draws "* ]] && fail "$name ($mode): ffl drew nothing: $summary"
-      [[ $summary == *" 0 left to the driver"* ]] || fail "$name ($mode): draws were left to the driver: $summary"
-      [[ $summary == *"(0 after the first frame)"* ]] || fail "$name ($mode): programs compiled after frame 1: $summary"
-    fi
+    check_summary "$name ($mode)" "$mode" "$summary"
   done
+  linked="$glut/glut_${name}_linked"
+  [ -x "$linked" ] || continue
+  linked_runs=$((linked_runs + 1))
+  readelf -d "$linked" | grep -q "NEEDED.*libGL\.so" && fail "$name: the build linked with -lffl_gl needs libGL itself"
+  log="$out/$name.linked.log"
+  if ! FFL_LOG=1 FFL_LIGHTING=per-vertex FFL_GRAB_OUT="$out/$name.linked.png" LD_PRELOAD="$glut/libffl_grab_frame.so" timeout 60 "$linked" >/dev/null 2>"$log"; then
+    fail "$name: the build linked with -lffl_gl did not draw a frame"; cat "$log"; continue
+  fi
+  result=$("$glut/ffl_image_diff" "$out/$name.plain.png" "$out/$name.linked.png" 2>&1) ||
+    fail "$name: the build linked with -lffl_gl is more than one level from the plain window"
+  printf '  %-14s %-13s %s\n' "$name" "(linked)" "$result"
+  check_summary "$name (linked)" per-vertex "$(grep -m 1 "drawn by ffl" "$log")"
 done
-echo "live libGL: $programs programs, $failures failures (frames and FFL_LOG output in $out)"
+echo "live libGL: $programs programs ($linked_runs also linked with -lffl_gl), $failures failures (frames and FFL_LOG output in $out)"
 [ "$programs" -ge 1 ] && [ "$failures" -eq 0 ]

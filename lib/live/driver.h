@@ -19,6 +19,9 @@ DlsymFunction glibc_dlsym();
 void* real_dlsym(void* handle, const char* name);
 // The path the real libGL was opened from, for messages and the log.
 const std::string& real_libgl_path();
+// " name count" for each function that went through the forwarding stubs (forward.cpp): every
+// libGL function libffl_gl does not define itself. Nothing where the stubs are not built.
+void append_stub_calls(std::string& line);
 
 // The entry points the drawer calls, resolved once per process.
 struct Driver {
