@@ -374,10 +374,10 @@ if(FFL_BUILD_COMPAT_TESTS)
       target_compile_definitions(ffl_live_core_osmesa PRIVATE FFL_LIVE_OSMESA)
       target_link_libraries(ffl_live_core_osmesa PRIVATE PkgConfig::OSMESA PNG::PNG m)
       add_executable(ffl_live_core_ffl compat_tests/live/core_profile.c)
-      target_link_libraries(ffl_live_core_ffl PRIVATE ffl_gl PkgConfig::EGL PNG::PNG m)
+      target_link_libraries(ffl_live_core_ffl PRIVATE ffl_gl PkgConfig::EGL PNG::PNG Threads::Threads m)
       add_test(NAME live.core_profile COMMAND bash -c "set -e; d='${CMAKE_BINARY_DIR}/live'; mkdir -p \"$d\"
                '$<TARGET_FILE:ffl_live_core_osmesa>' \"$d/core.osmesa.png\"
-               FFL_LOG=1 '$<TARGET_FILE:ffl_live_core_ffl>' \"$d/core.ffl.png\" 2>\"$d/core.log\" || { cat \"$d/core.log\"; exit 1; }
+               FFL_LOG=1 '$<TARGET_FILE:ffl_live_core_ffl>' \"$d/core.ffl.png\" 4 2>\"$d/core.log\" || { cat \"$d/core.log\"; exit 1; }
                cat \"$d/core.log\"; grep -q ' 0 left to the driver' \"$d/core.log\"
                '$<TARGET_FILE:ffl_image_diff>' \"$d/core.osmesa.png\" \"$d/core.ffl.png\" --heatmap \"$d/core.diff.png\"")
     endif()

@@ -3,8 +3,9 @@
  * core-profile context, where the driver has no glBegin, glLight or glMaterial and ffl supplies
  * them. Each build draws the same frame into a WIDTH x HEIGHT RGBA8 buffer and writes it to the
  * PNG it is given; the test compares the two. The ffl build also checks GL's answers to bad
- * input: ffl's errors for the state it owns, the driver's for the rest.
- * usage: core_profile OUT.png */
+ * input: ffl's errors for the state it owns, the driver's for the rest, and, given THREADS,
+ * draws the frame again in that many contexts on as many threads at once.
+ * usage: core_profile OUT.png [THREADS] */
 #include <math.h>
 #include <png.h>
 #include <stdio.h>
@@ -16,6 +17,7 @@
 #else
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#include <pthread.h>
 #endif
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -166,58 +168,134 @@ static void check_bad_input(void) {
   glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, (const GLfloat[]){0.8f, 0.8f, 0.8f, 1});
 }
 
-int main(int argc, char** argv) {
-  static unsigned char pixels[WIDTH * HEIGHT * 4];
-  if (argc != 2) return fprintf(stderr, "usage: core_profile OUT.png\n"), 2;
-  PFNEGLGETPLATFORMDISPLAYEXTPROC get_display = (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
-  EGLDisplay dpy = get_display ? get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL) : EGL_NO_DISPLAY;
-  if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, NULL, NULL)) return fprintf(stderr, "no EGL surfaceless display\n"), 1;
-  eglBindAPI(EGL_OPENGL_API);
-  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-  EGLConfig config = NULL;
-  EGLint n = 0;
-  eglChooseConfig(dpy, config_attribs, &config, 1, &n);
+static EGLDisplay dpy;
+static EGLConfig config;
+static EGLint have_config;
+static struct {
+  PFNGLGENFRAMEBUFFERSPROC gen_framebuffers;
+  PFNGLBINDFRAMEBUFFERPROC bind_framebuffer;
+  PFNGLGENRENDERBUFFERSPROC gen_renderbuffers;
+  PFNGLBINDRENDERBUFFERPROC bind_renderbuffer;
+  PFNGLRENDERBUFFERSTORAGEPROC storage;
+  PFNGLFRAMEBUFFERRENDERBUFFERPROC attach;
+  void (*read_pixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*);
+  const GLubyte* (*get_string)(GLenum);
+} gl;
+
+/* A 3.3 core context of its own, made current on the calling thread, drawing into a
+ * WIDTH x HEIGHT colour and depth framebuffer object. */
+static EGLContext core_context(void) {
   const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-  EGLContext ctx = eglCreateContext(dpy, n > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attribs);
-  if (ctx == EGL_NO_CONTEXT || !eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) return fprintf(stderr, "no core context\n"), 1;
-
-  /* What the program needs beyond legacy GL, from the driver through eglGetProcAddress. */
-  PFNGLGENFRAMEBUFFERSPROC gen_framebuffers = (PFNGLGENFRAMEBUFFERSPROC)eglGetProcAddress("glGenFramebuffers");
-  PFNGLBINDFRAMEBUFFERPROC bind_framebuffer = (PFNGLBINDFRAMEBUFFERPROC)eglGetProcAddress("glBindFramebuffer");
-  PFNGLGENRENDERBUFFERSPROC gen_renderbuffers = (PFNGLGENRENDERBUFFERSPROC)eglGetProcAddress("glGenRenderbuffers");
-  PFNGLBINDRENDERBUFFERPROC bind_renderbuffer = (PFNGLBINDRENDERBUFFERPROC)eglGetProcAddress("glBindRenderbuffer");
-  PFNGLRENDERBUFFERSTORAGEPROC storage = (PFNGLRENDERBUFFERSTORAGEPROC)eglGetProcAddress("glRenderbufferStorage");
-  PFNGLFRAMEBUFFERRENDERBUFFERPROC attach = (PFNGLFRAMEBUFFERRENDERBUFFERPROC)eglGetProcAddress("glFramebufferRenderbuffer");
-  void (*read_pixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) =
-      (void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*))eglGetProcAddress("glReadPixels");
-  const GLubyte* (*get_string)(GLenum) = (const GLubyte* (*)(GLenum))eglGetProcAddress("glGetString");
-  GLint profile = 0;
-  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
-  printf("core_profile: %s, %s\n", get_string(GL_VERSION), (profile & GL_CONTEXT_CORE_PROFILE_BIT) ? "core profile" : "NOT a core profile");
-  if (!(profile & GL_CONTEXT_CORE_PROFILE_BIT)) return 1;
+  eglBindAPI(EGL_OPENGL_API); /* the bound API is per thread */
+  EGLContext ctx = eglCreateContext(dpy, have_config > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attribs);
+  if (ctx == EGL_NO_CONTEXT || !eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) return EGL_NO_CONTEXT;
   GLuint fbo, rb[2];
-  gen_framebuffers(1, &fbo);
-  bind_framebuffer(GL_FRAMEBUFFER, fbo);
-  gen_renderbuffers(2, rb);
-  bind_renderbuffer(GL_RENDERBUFFER, rb[0]);
-  storage(GL_RENDERBUFFER, GL_RGBA8, WIDTH, HEIGHT);
-  attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
-  bind_renderbuffer(GL_RENDERBUFFER, rb[1]);
-  storage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, WIDTH, HEIGHT);
-  attach(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  gl.gen_framebuffers(1, &fbo);
+  gl.bind_framebuffer(GL_FRAMEBUFFER, fbo);
+  gl.gen_renderbuffers(2, rb);
+  gl.bind_renderbuffer(GL_RENDERBUFFER, rb[0]);
+  gl.storage(GL_RENDERBUFFER, GL_RGBA8, WIDTH, HEIGHT);
+  gl.attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  gl.bind_renderbuffer(GL_RENDERBUFFER, rb[1]);
+  gl.storage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, WIDTH, HEIGHT);
+  gl.attach(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  return ctx;
+}
 
-  check_bad_input();
+static void draw_frame(unsigned char* pixels) {
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   draw_scene();
+  gl.read_pixels(0, 0, WIDTH, HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+}
+
+/* Contexts on several threads at once: each thread draws the scene FRAMES times in a context of
+ * its own while the others draw theirs, and every frame must be the main thread's, byte for byte,
+ * with no GL error. A current context or ffl state shared between threads would mix their
+ * glBegin/glEnd and state calls. */
+enum { FRAMES_PER_THREAD = 8 };
+static const unsigned char* reference;
+static pthread_barrier_t start_together;
+struct Job {
+  int index, failed_context, frames_differing, errors;
+  unsigned char pixels[WIDTH * HEIGHT * 4];
+};
+static void* thread_main(void* arg) {
+  struct Job* job = arg;
+  EGLContext ctx = core_context();
+  job->failed_context = ctx == EGL_NO_CONTEXT;
+  pthread_barrier_wait(&start_together);
+  if (job->failed_context) return NULL;
+  for (int f = 0; f < FRAMES_PER_THREAD; ++f) {
+    draw_frame(job->pixels);
+    if (memcmp(job->pixels, reference, sizeof job->pixels) != 0) ++job->frames_differing;
+    while (glGetError() != GL_NO_ERROR) ++job->errors;
+  }
+  eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  eglDestroyContext(dpy, ctx);
+  return NULL;
+}
+static int check_threads(int count) {
+  struct Job* jobs = calloc((size_t)count, sizeof *jobs);
+  pthread_t* threads = calloc((size_t)count, sizeof *threads);
+  int bad = 0;
+  if (!jobs || !threads) return fprintf(stderr, "core_profile: out of memory\n"), 1;
+  pthread_barrier_init(&start_together, NULL, (unsigned)count);
+  for (int t = 0; t < count; ++t) {
+    jobs[t].index = t;
+    pthread_create(&threads[t], NULL, thread_main, &jobs[t]);
+  }
+  for (int t = 0; t < count; ++t) {
+    pthread_join(threads[t], NULL);
+    if (jobs[t].failed_context) fprintf(stderr, "FAIL thread %d: no core context\n", t), ++bad;
+    if (jobs[t].frames_differing) fprintf(stderr, "FAIL thread %d: %d of %d frames differ from the main thread's\n", t, jobs[t].frames_differing, FRAMES_PER_THREAD), ++bad;
+    if (jobs[t].errors) fprintf(stderr, "FAIL thread %d: %d GL errors\n", t, jobs[t].errors), ++bad;
+  }
+  printf("core_profile: %d threads, each its own context, %d frames each at once: %s\n", count, FRAMES_PER_THREAD,
+         bad ? "FAILED" : "every frame the main thread's, no GL error");
+  pthread_barrier_destroy(&start_together);
+  free(jobs);
+  free(threads);
+  return bad;
+}
+
+int main(int argc, char** argv) {
+  static unsigned char pixels[WIDTH * HEIGHT * 4];
+  if (argc != 2 && argc != 3) return fprintf(stderr, "usage: core_profile OUT.png [THREADS]\n"), 2;
+  const int thread_count = argc == 3 ? atoi(argv[2]) : 0;
+  PFNEGLGETPLATFORMDISPLAYEXTPROC get_display = (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
+  dpy = get_display ? get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL) : EGL_NO_DISPLAY;
+  if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, NULL, NULL)) return fprintf(stderr, "no EGL surfaceless display\n"), 1;
+  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  eglChooseConfig(dpy, config_attribs, &config, 1, &have_config);
+
+  /* What the program needs beyond legacy GL, from the driver through eglGetProcAddress. */
+  gl.gen_framebuffers = (PFNGLGENFRAMEBUFFERSPROC)eglGetProcAddress("glGenFramebuffers");
+  gl.bind_framebuffer = (PFNGLBINDFRAMEBUFFERPROC)eglGetProcAddress("glBindFramebuffer");
+  gl.gen_renderbuffers = (PFNGLGENRENDERBUFFERSPROC)eglGetProcAddress("glGenRenderbuffers");
+  gl.bind_renderbuffer = (PFNGLBINDRENDERBUFFERPROC)eglGetProcAddress("glBindRenderbuffer");
+  gl.storage = (PFNGLRENDERBUFFERSTORAGEPROC)eglGetProcAddress("glRenderbufferStorage");
+  gl.attach = (PFNGLFRAMEBUFFERRENDERBUFFERPROC)eglGetProcAddress("glFramebufferRenderbuffer");
+  gl.read_pixels = (void (*)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*))eglGetProcAddress("glReadPixels");
+  gl.get_string = (const GLubyte* (*)(GLenum))eglGetProcAddress("glGetString");
+  EGLContext ctx = core_context();
+  if (ctx == EGL_NO_CONTEXT) return fprintf(stderr, "no core context\n"), 1;
+  GLint profile = 0;
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+  printf("core_profile: %s, %s\n", gl.get_string(GL_VERSION), (profile & GL_CONTEXT_CORE_PROFILE_BIT) ? "core profile" : "NOT a core profile");
+  if (!(profile & GL_CONTEXT_CORE_PROFILE_BIT)) return 1;
+
+  check_bad_input();
+  draw_frame(pixels);
   expect_error("the scene", GL_NO_ERROR);
-  read_pixels(0, 0, WIDTH, HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
   const int ok = write_png(argv[1], pixels);
+  reference = pixels;
+  if (thread_count > 0) failures += check_threads(thread_count);
   eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(dpy, ctx);
   eglTerminate(dpy);
-  if (failures) fprintf(stderr, "core_profile: %d bad-input checks failed\n", failures);
+  if (failures) fprintf(stderr, "core_profile: %d checks failed\n", failures);
   return ok && !failures ? 0 : 1;
 }
 #endif
