@@ -1,7 +1,9 @@
 // The live libGL's drawing: one captured primitive at a time into the program's own context,
 // with the generated program of its key (compiled once per key), its vertices streamed through
 // ffl's own vertex array and buffers, and every binding and enable it changes put back after.
+#include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
@@ -73,8 +75,25 @@ struct LiveDrawer::Impl {
   };
   std::map<const GlslProgram*, Program> programs;  // cache entries never move
   std::map<bool, std::pair<GlslProgram, Program>> pass_through;  // by GL_FLAT
-  GLuint vao = 0, vbo = 0, ibo = 0, material_vbo = 0;
+  GLuint vao = 0;
+  // ffl's buffers keep their storage: a primitive that fits is copied in, not reallocated.
+  struct StreamBuffer {
+    GLuint id = 0;
+    GLsizeiptr capacity = 0;
+  } vbo, ibo, material_vbo;
   std::vector<float> data, materials;
+
+  template <class T>
+  static void fill(GLenum target, StreamBuffer& b, const std::vector<T>& values) {
+    const Driver& d = driver();
+    const auto bytes = static_cast<GLsizeiptr>(values.size() * sizeof(T));
+    d.BindBuffer(target, b.id);
+    if (bytes > b.capacity) {
+      b.capacity = std::max<GLsizeiptr>(bytes, 2 * b.capacity);
+      d.BufferData(target, b.capacity, nullptr, GL_STREAM_DRAW);
+    }
+    d.BufferSubData(target, 0, bytes, values.data());
+  }
 
   GLuint build(const GlslProgram& source, Program& p, const char* attributes[], int count) {
     if (p.id || p.failed) return p.id;
@@ -141,9 +160,7 @@ struct LiveDrawer::Impl {
     if (vao) return;
     const Driver& d = driver();
     d.GenVertexArrays(1, &vao);
-    d.GenBuffers(1, &vbo);
-    d.GenBuffers(1, &ibo);
-    d.GenBuffers(1, &material_vbo);
+    for (StreamBuffer* b : {&vbo, &ibo, &material_vbo}) d.GenBuffers(1, &b->id);
   }
 
   SavedBindings save(bool compat) const {
@@ -193,12 +210,56 @@ struct LiveDrawer::Impl {
         profile == Profile::Compatibility ? std::vector<std::uint32_t>{}
                                           : triangles_for(prim.mode, 0, prim.count, flat, needs_clipping(capture, prim));
     if (tris.empty()) return d.DrawArrays(prim.mode, 0, static_cast<GLsizei>(prim.count));
-    d.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(GLuint)), tris.data(), GL_STREAM_DRAW);
+    fill(GL_ELEMENT_ARRAY_BUFFER, ibo, tris);
     d.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
   }
 
-  void draw_generated(const Capture& capture, const CapturedPrimitive& prim) {
+  // One attribute of the interleaved vertices in `data`: location, floats, offset in floats.
+  struct Attribute {
+    GLuint location;
+    int size, offset;
+  };
+
+  // Both paths once the program is built and `data` (and `materials`, with vertex materials) hold
+  // the primitive: save what the drawer changes, stream the vertices through ffl's vertex array,
+  // use the program and set its uniforms, draw, and put the program's own bindings back.
+  template <class SetUniforms>
+  void stream_and_draw(const Capture& capture, const CapturedPrimitive& prim, GLuint program, int floats_per_vertex,
+                       std::initializer_list<Attribute> layout, bool vertex_materials, bool two_side, bool flat,
+                       SetUniforms set_uniforms) {
     const Driver& d = driver();
+    const bool compat = profile == Profile::Compatibility;
+    const SavedBindings saved = save(compat);
+    ensure_buffers();
+    d.BindVertexArray(vao);
+    fill(GL_ARRAY_BUFFER, vbo, data);
+    const GLsizei stride = floats_per_vertex * static_cast<GLsizei>(sizeof(float));
+    std::uint32_t enabled = 0;
+    for (const Attribute& a : layout) {
+      d.VertexAttribPointer(a.location, a.size, GL_FLOAT, GL_FALSE, stride,
+                            reinterpret_cast<void*>(static_cast<std::uintptr_t>(a.offset * sizeof(float))));
+      enabled |= 1u << a.location;
+    }
+    if (vertex_materials) {
+      fill(GL_ARRAY_BUFFER, material_vbo, materials);
+      set_material_attributes(d.VertexAttribPointer);
+      for (int a = GlslAttributes::kMaterial; a <= GlslAttributes::kMaterialShininess; ++a) enabled |= 1u << a;
+    }
+    for (GLuint a = 0; a <= GlslAttributes::kMaterialShininess; ++a)
+      enabled & (1u << a) ? d.EnableVertexAttribArray(a) : d.DisableVertexAttribArray(a);
+    d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.id);
+    d.UseProgram(program);
+    set_uniforms();
+    if (compat) {
+      // With a vertex shader GL applies two-sided colour and the colour sum only when asked.
+      two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
+      d.Enable(GL_COLOR_SUM);
+    }
+    issue(prim, capture, flat);
+    restore(saved, compat);
+  }
+
+  void draw_generated(const Capture& capture, const CapturedPrimitive& prim) {
     const LightingState& state = capture.states[capture.vertices[prim.first].state];
     bool several = false;
     for (std::uint32_t i = prim.first + 1; i < prim.first + prim.count && !several; ++i) {
@@ -218,37 +279,16 @@ struct LiveDrawer::Impl {
       data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.position.w, v.normal.x, v.normal.y, v.normal.z,
                                v.color.r, v.color.g, v.color.b, v.color.a});
     }
-    const bool compat = profile == Profile::Compatibility;
-    const SavedBindings saved = save(compat);
-    ensure_buffers();
-    d.BindVertexArray(vao);
-    d.BindBuffer(GL_ARRAY_BUFFER, vbo);
-    d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
-    const GLsizei stride = kVertexFloats * sizeof(float);
-    d.VertexAttribPointer(GlslAttributes::kPosition, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
-    d.VertexAttribPointer(GlslAttributes::kNormal, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(4 * sizeof(float)));
-    d.VertexAttribPointer(GlslAttributes::kColor, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(7 * sizeof(float)));
-    for (int a : {GlslAttributes::kPosition, GlslAttributes::kNormal, GlslAttributes::kColor}) d.EnableVertexAttribArray(a);
     if (several) {
       materials.clear();
       for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i)
         append_vertex_materials(capture.states[capture.vertices[i].state], materials);
-      d.BindBuffer(GL_ARRAY_BUFFER, material_vbo);
-      d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(materials.size() * sizeof(float)), materials.data(), GL_STREAM_DRAW);
-      set_material_attributes(d.VertexAttribPointer);
     }
-    for (int a = GlslAttributes::kMaterial; a <= GlslAttributes::kMaterialShininess; ++a)
-      several ? d.EnableVertexAttribArray(a) : d.DisableVertexAttribArray(a);
-    d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-    d.UseProgram(program.id);
-    upload(program, generated, make_uniforms(state, key, capture.vertices[prim.first].modelview, prim.projection, go));
-    if (compat) {
-      // With a vertex shader GL applies two-sided colour and the colour sum only when asked.
-      key.lighting && key.two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
-      d.Enable(GL_COLOR_SUM);
-    }
-    issue(prim, capture, key.flat);
-    restore(saved, compat);
+    stream_and_draw(capture, prim, program.id, kVertexFloats,
+                    {{GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4}, {GlslAttributes::kColor, 4, 7}}, several,
+                    key.lighting && key.two_side, key.flat, [&] {
+                      upload(program, generated, make_uniforms(state, key, capture.vertices[prim.first].modelview, prim.projection, go));
+                    });
   }
 
   void draw_cpu(const Capture& capture, const CapturedPrimitive& prim) {
@@ -268,32 +308,14 @@ struct LiveDrawer::Impl {
                                c.back_primary.a, c.front_secondary.r, c.front_secondary.g, c.front_secondary.b,
                                c.back_secondary.r, c.back_secondary.g, c.back_secondary.b});
     }
-    const bool compat = profile == Profile::Compatibility;
-    const SavedBindings saved = save(compat);
-    ensure_buffers();
-    d.BindVertexArray(vao);
-    d.BindBuffer(GL_ARRAY_BUFFER, vbo);
-    d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
-    const GLsizei stride = kLitFloats * sizeof(float);
-    const std::pair<int, int> layout[] = {{0, 4}, {4, 4}, {8, 4}, {12, 3}, {15, 3}};  // offset, size
-    for (GLuint a = 0; a < 5; ++a) {
-      d.VertexAttribPointer(a, layout[a].second, GL_FLOAT, GL_FALSE, stride,
-                            reinterpret_cast<void*>(static_cast<std::uintptr_t>(layout[a].first * sizeof(float))));
-      d.EnableVertexAttribArray(a);
-    }
-    for (GLuint a = 5; a <= GlslAttributes::kMaterialShininess; ++a) d.DisableVertexAttribArray(a);
-    d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-    d.UseProgram(program.id);
     const glm::mat4& modelview = capture.vertices[prim.first].modelview;
-    const glm::mat4 mvp = prim.projection * modelview;
-    d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview_projection"), 1, GL_FALSE, glm::value_ptr(mvp));
-    if (compat) {
-      d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview"), 1, GL_FALSE, glm::value_ptr(modelview));
-      first_state.lighting && first_state.model.two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
-      d.Enable(GL_COLOR_SUM);
-    }
-    issue(prim, capture, flat);
-    restore(saved, compat);
+    stream_and_draw(capture, prim, program.id, kLitFloats, {{0, 4, 0}, {1, 4, 4}, {2, 4, 8}, {3, 3, 12}, {4, 3, 15}}, false,
+                    first_state.lighting && first_state.model.two_side, flat, [&] {
+                      const glm::mat4 mvp = prim.projection * modelview;
+                      d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview_projection"), 1, GL_FALSE, glm::value_ptr(mvp));
+                      if (profile == Profile::Compatibility)
+                        d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview"), 1, GL_FALSE, glm::value_ptr(modelview));
+                    });
   }
 };
 

@@ -289,7 +289,12 @@ void print_log() {
                s.keys.size(), static_cast<unsigned long long>(s.uniform_uploads.load()));
   std::string line;
   for (const Forward* f : forwards())
-    if (const auto n = f->calls.load()) line += " " + std::string(f->name) + " " + std::to_string(n);
+    if (const auto n = f->calls.load()) {
+      line += ' ';
+      line += f->name;
+      line += ' ';
+      line += std::to_string(n);
+    }
   ffl::live::append_stub_calls(line);
   std::fprintf(stderr, "libffl_gl: calls passed to %s:%s\n", ffl::live::real_libgl_path().c_str(), line.empty() ? " none" : line.c_str());
 }
