@@ -19,6 +19,7 @@ struct CapturedVertex {
   glm::mat4 modelview;  // current at glVertex time
   std::uint32_t state;  // index into Capture::states
   std::uint32_t primitive;
+  glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};  // texture unit 0's, current at glVertex time
 };
 
 struct CapturedPrimitive {

@@ -103,6 +103,7 @@ class Context final : public GlApi {
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
   void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
   void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
+  void TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) override;
   void Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) override;
   void Map2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride,
              GLint vorder, const GLfloat* points) override;
@@ -154,6 +155,8 @@ class Context final : public GlApi {
   const glm::mat4& projection() const { return stacks_[1].back(); }
   const glm::vec3& current_normal() const { return current_normal_; }
   const glm::vec4& current_color() const { return current_color_; }
+  const glm::vec4& current_texcoord() const { return current_texcoord_; }
+  const glm::mat4& texture_matrix() const { return stacks_[2].back(); }
   const std::array<GLint, 4>& viewport() const { return raster_.viewport; }
   const RasterState& raster() const { return raster_; }
   const glm::vec4& clear_color() const { return clear_color_; }
@@ -196,6 +199,7 @@ class Context final : public GlApi {
     LightingState state;
     glm::vec3 normal;
     glm::vec4 color;
+    glm::vec4 texcoord;
     int matrix_mode_index;
     RasterState raster;
     Evaluators evaluators;
@@ -212,6 +216,7 @@ class Context final : public GlApi {
   int matrix_mode_index_ = 0;
   glm::vec3 current_normal_{0.0f, 0.0f, 1.0f};         // table 6.5
   glm::vec4 current_color_{1.0f, 1.0f, 1.0f, 1.0f};    // table 6.5
+  glm::vec4 current_texcoord_{0.0f, 0.0f, 0.0f, 1.0f};  // table 6.5, unit 0
   RasterState raster_;
   Evaluators evaluators_;
   glm::vec4 clear_color_{0.0f, 0.0f, 0.0f, 0.0f};

@@ -94,6 +94,7 @@ class DisplayListApi final : public GlApi {
   void End() override;
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
   void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
+  void TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) override;
   void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void PushAttrib(GLbitfield mask) override;
   void PopAttrib() override;

@@ -48,6 +48,8 @@ class GlApi {
   virtual void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) = 0;
   virtual void Normal3f(GLfloat x, GLfloat y, GLfloat z) = 0;
   virtual void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) = 0;
+  // Texture unit 0's coordinates (s, t, r, q): carried with each vertex, not lit.
+  virtual void TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) = 0;
 
   // Evaluators (GL 2.1 section 5.1); stride counts floats.
   virtual void Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) = 0;

@@ -2,8 +2,9 @@
 // are client state, never compiled into a display list; a draw reads the arrays and issues what
 // GL defines it as, glBegin, then glNormal/glColor/glVertex per element, then glEnd, into the
 // display-list layer, so a draw inside a list is compiled with its data copied, as GL says.
-// Texture-coordinate, index, edge-flag, fog and secondary-colour arrays are accepted and not
-// read: nothing ffl lights depends on them.
+// Texture unit 0's coordinate array is read as glTexCoord would give them, for the live libGL
+// to draw; index, edge-flag, fog and secondary-colour arrays are accepted and not read: nothing
+// ffl lights depends on them.
 #pragma once
 
 #include <cstddef>
@@ -47,10 +48,11 @@ class VertexArrays {
   void VertexPointer(DisplayListApi& gl, GLint size, GLenum type, GLsizei stride, const void* pointer, Bytes owned = {});
   void NormalPointer(DisplayListApi& gl, GLenum type, GLsizei stride, const void* pointer, Bytes owned = {});
   void ColorPointer(DisplayListApi& gl, GLint size, GLenum type, GLsizei stride, const void* pointer, Bytes owned = {});
+  void TexCoordPointer(DisplayListApi& gl, GLint size, GLenum type, GLsizei stride, const void* pointer, Bytes owned = {});
   void InterleavedArrays(DisplayListApi& gl, GLenum format, GLsizei stride, const void* pointer, Bytes owned = {});
   void PushClientAttrib(DisplayListApi& gl, GLbitfield mask);
   void PopClientAttrib(DisplayListApi& gl);
-  GLboolean IsEnabled(GLenum array) const;  // for the three arrays read; false otherwise
+  GLboolean IsEnabled(GLenum array) const;  // for the four arrays read; false otherwise
 
   // The draws: each returns an error message when it would read past bytes a script gave (then
   // nothing is drawn), or empty.
@@ -73,9 +75,9 @@ class VertexArrays {
   void element(DisplayListApi& gl, std::int64_t index) const;
   bool valid_draw(DisplayListApi& gl, GLenum mode, std::int64_t count);
 
-  Array vertex_, normal_, color_;
+  Array vertex_, normal_, color_, texcoord_;
   struct Saved {
-    Array vertex, normal, color;
+    Array vertex, normal, color, texcoord;
   };
   std::vector<std::optional<Saved>> client_stack_;  // nullopt: a push without the array bit
   bool match_mesa_ = false;

@@ -275,7 +275,12 @@ void fflNormalPointer(GLenum type, GLsizei stride, const GLvoid* p) {
 void fflColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
   with_gl([&](ffl::DisplayListApi& c) { c.arrays().ColorPointer(c, size, type, stride, p); });
 }
-void fflTexCoordPointer(GLint, GLenum, GLsizei, const GLvoid*) { accepted("glTexCoordPointer"); }
+// Texture coordinates are kept with each vertex (the live libGL textures with them); ffl's own
+// drawing has no textures, so they stay among the calls accepted without effect there.
+void fflTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* p) {
+  accepted("glTexCoordPointer");
+  with_gl([&](ffl::DisplayListApi& c) { c.arrays().TexCoordPointer(c, size, type, stride, p); });
+}
 void fflInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* p) {
   with_gl([&](ffl::DisplayListApi& c) { c.arrays().InterleavedArrays(c, format, stride, p); });
 }
@@ -429,11 +434,17 @@ void fflTexImage2D(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum
 void fflTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, const GLvoid*) { accepted("glTexSubImage2D"); }
 void fflBindTexture(GLenum, GLuint) { accepted("glBindTexture"); }
 void fflDeleteTextures(GLsizei, const GLuint*) { accepted("glDeleteTextures"); }
-void fflTexCoord1f(GLfloat) { accepted("glTexCoord1f"); }
-void fflTexCoord2f(GLfloat, GLfloat) { accepted("glTexCoord2f"); }
-void fflTexCoord2d(GLdouble, GLdouble) { accepted("glTexCoord2d"); }
-void fflTexCoord2fv(const GLfloat*) { accepted("glTexCoord2fv"); }
-void fflTexCoord3f(GLfloat, GLfloat, GLfloat) { accepted("glTexCoord3f"); }
+namespace {
+void tex_coord(const char* gl_name, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
+  accepted(gl_name);
+  with_gl([&](ffl::DisplayListApi& c) { c.TexCoord4f(s, t, r, q); });
+}
+}  // namespace
+void fflTexCoord1f(GLfloat s) { tex_coord("glTexCoord1f", s, 0, 0, 1); }
+void fflTexCoord2f(GLfloat s, GLfloat t) { tex_coord("glTexCoord2f", s, t, 0, 1); }
+void fflTexCoord2d(GLdouble s, GLdouble t) { tex_coord("glTexCoord2d", GLfloat(s), GLfloat(t), 0, 1); }
+void fflTexCoord2fv(const GLfloat* v) { tex_coord("glTexCoord2fv", v[0], v[1], 0, 1); }
+void fflTexCoord3f(GLfloat s, GLfloat t, GLfloat r) { tex_coord("glTexCoord3f", s, t, r, 1); }
 void fflEdgeFlag(GLboolean) { accepted("glEdgeFlag"); }
 void fflRasterPos2f(GLfloat, GLfloat) { accepted("glRasterPos2f"); }
 void fflRasterPos2i(GLint, GLint) { accepted("glRasterPos2i"); }

@@ -125,6 +125,7 @@ void FeedbackRecorder::Scalef(GLfloat x, GLfloat y, GLfloat z) { if (reject_insi
 void FeedbackRecorder::Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { if (reject_inside_begin_end()) return; glFrustum(l, r, b, t, n, f); }
 void FeedbackRecorder::Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { if (reject_inside_begin_end()) return; glOrtho(l, r, b, t, n, f); }
 void FeedbackRecorder::Normal3f(GLfloat x, GLfloat y, GLfloat z) { glNormal3f(x, y, z); }
+void FeedbackRecorder::TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) { glTexCoord4f(s, t, r, q); }
 void FeedbackRecorder::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { glColor4f(r, g, b, a); }
 // The recorder owns the viewport and the framebuffer; these do not affect lighting.
 void FeedbackRecorder::Viewport(GLint, GLint, GLsizei w, GLsizei h) {

@@ -100,6 +100,7 @@ class FeedbackRecorder : public GlApi {
   void End() override;
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
   void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
+  void TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) override;
   void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void Map1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) override;
   void Map2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride,

@@ -529,6 +529,7 @@ void Context::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
 }
 
 void Context::Normal3f(GLfloat x, GLfloat y, GLfloat z) { current_normal_ = glm::vec3(x, y, z); }
+void Context::TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) { current_texcoord_ = glm::vec4(s, t, r, q); }
 
 void Context::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   current_color_ = glm::vec4(r, g, b, a);
@@ -543,7 +544,7 @@ void Context::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
 void Context::PushAttrib(GLbitfield mask) {
   if (reject_inside_begin_end()) return;
   if (static_cast<int>(attrib_stack_.size()) >= limits_.max_attrib_depth) return record_error(gl::STACK_OVERFLOW);
-  attrib_stack_.push_back({mask, state_, current_normal_, current_color_, matrix_mode_index_, raster_, evaluators_,
+  attrib_stack_.push_back({mask, state_, current_normal_, current_color_, current_texcoord_, matrix_mode_index_, raster_, evaluators_,
                            clear_color_, other_capabilities_});
 }
 
@@ -557,6 +558,7 @@ void Context::PopAttrib() {
   if (has(gl::CURRENT_BIT)) {
     current_color_ = f.color;
     current_normal_ = f.normal;
+    current_texcoord_ = f.texcoord;
   }
   if (has(gl::LIGHTING_BIT)) {  // every lighting value, and the lighting enables
     state_.lights = s.lights;
@@ -823,6 +825,7 @@ void Context::GetFloatv(GLenum pname, GLfloat* params) {
       break;
     case gl::CURRENT_COLOR: put(glm::value_ptr(current_color_), 4); break;
     case gl::CURRENT_NORMAL: put(glm::value_ptr(current_normal_), 3); break;
+    case 0x0B03 /* GL_CURRENT_TEXTURE_COORDS */: put(glm::value_ptr(current_texcoord_), 4); break;
     case gl::LIGHT_MODEL_AMBIENT: put(glm::value_ptr(state_.model.ambient), 4); break;
     case gl::LIGHT_MODEL_LOCAL_VIEWER: params[0] = state_.model.local_viewer; break;
     case gl::LIGHT_MODEL_TWO_SIDE: params[0] = state_.model.two_side; break;
@@ -865,6 +868,7 @@ void Context::GetIntegerv(GLenum pname, GLint* params) {
       n = 4;
       break;
     case gl::CURRENT_NORMAL: n = 3; break;
+    case 0x0B03 /* GL_CURRENT_TEXTURE_COORDS */: n = 4; break;
     case gl::POLYGON_MODE: n = 2; break;
     default: break;
   }

@@ -312,6 +312,9 @@ void DisplayListApi::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   });
 }
 void DisplayListApi::Normal3f(GLfloat x, GLfloat y, GLfloat z) { issue([=](GlApi& gl) { gl.Normal3f(x, y, z); }); }
+void DisplayListApi::TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
+  issue([=](GlApi& gl) { gl.TexCoord4f(s, t, r, q); });
+}
 void DisplayListApi::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   issue([=](GlApi& gl) { gl.Color4f(r, g, b, a); });
 }

@@ -13,10 +13,11 @@
 namespace ffl {
 namespace {
 
-constexpr GLenum kVertexArray = 0x8074, kNormalArray = 0x8075, kColorArray = 0x8076;
-// Arrays GL has that ffl accepts without reading: index, texture coordinates, edge flags, fog
-// coordinates, secondary colours.
-constexpr GLenum kUnreadArrays[] = {0x8077, 0x8078, 0x8079, 0x8457, 0x845E};
+constexpr GLenum kVertexArray = 0x8074, kNormalArray = 0x8075, kColorArray = 0x8076, kTexCoordArray = 0x8078;
+constexpr GLenum kCurrentTextureCoords = 0x0B03;
+// Arrays GL has that ffl accepts without reading: index, edge flags, fog coordinates, secondary
+// colours.
+constexpr GLenum kUnreadArrays[] = {0x8077, 0x8079, 0x8457, 0x845E};
 constexpr GLenum kDouble = 0x140A;
 constexpr GLbitfield kClientVertexArrayBit = 0x0002;
 
@@ -74,24 +75,25 @@ struct Interleaved {
   GLenum format;
   bool color, normal;
   GLint color_size, vertex_size;
+  GLint texcoord_size;  // 0: none; the coordinates come first
   GLenum color_type;
   float color_at, normal_at, vertex_at, stride;  // in 4-byte units
 };
 constexpr Interleaved kInterleaved[] = {
-    {0x2A20 /* V2F */, false, false, 0, 2, gl::FLOAT, 0, 0, 0, 2},
-    {0x2A21 /* V3F */, false, false, 0, 3, gl::FLOAT, 0, 0, 0, 3},
-    {0x2A22 /* C4UB_V2F */, true, false, 4, 2, gl::UNSIGNED_BYTE, 0, 0, 1, 3},
-    {0x2A23 /* C4UB_V3F */, true, false, 4, 3, gl::UNSIGNED_BYTE, 0, 0, 1, 4},
-    {0x2A24 /* C3F_V3F */, true, false, 3, 3, gl::FLOAT, 0, 0, 3, 6},
-    {0x2A25 /* N3F_V3F */, false, true, 0, 3, gl::FLOAT, 0, 0, 3, 6},
-    {0x2A26 /* C4F_N3F_V3F */, true, true, 4, 3, gl::FLOAT, 0, 4, 7, 10},
-    {0x2A27 /* T2F_V3F */, false, false, 0, 3, gl::FLOAT, 0, 0, 2, 5},
-    {0x2A28 /* T4F_V4F */, false, false, 0, 4, gl::FLOAT, 0, 0, 4, 8},
-    {0x2A29 /* T2F_C4UB_V3F */, true, false, 4, 3, gl::UNSIGNED_BYTE, 2, 0, 3, 6},
-    {0x2A2A /* T2F_C3F_V3F */, true, false, 3, 3, gl::FLOAT, 2, 0, 5, 8},
-    {0x2A2B /* T2F_N3F_V3F */, false, true, 0, 3, gl::FLOAT, 0, 2, 5, 8},
-    {0x2A2C /* T2F_C4F_N3F_V3F */, true, true, 4, 3, gl::FLOAT, 2, 6, 9, 12},
-    {0x2A2D /* T4F_C4F_N3F_V4F */, true, true, 4, 4, gl::FLOAT, 4, 8, 11, 15}};
+    {0x2A20 /* V2F */, false, false, 0, 2, 0, gl::FLOAT, 0, 0, 0, 2},
+    {0x2A21 /* V3F */, false, false, 0, 3, 0, gl::FLOAT, 0, 0, 0, 3},
+    {0x2A22 /* C4UB_V2F */, true, false, 4, 2, 0, gl::UNSIGNED_BYTE, 0, 0, 1, 3},
+    {0x2A23 /* C4UB_V3F */, true, false, 4, 3, 0, gl::UNSIGNED_BYTE, 0, 0, 1, 4},
+    {0x2A24 /* C3F_V3F */, true, false, 3, 3, 0, gl::FLOAT, 0, 0, 3, 6},
+    {0x2A25 /* N3F_V3F */, false, true, 0, 3, 0, gl::FLOAT, 0, 0, 3, 6},
+    {0x2A26 /* C4F_N3F_V3F */, true, true, 4, 3, 0, gl::FLOAT, 0, 4, 7, 10},
+    {0x2A27 /* T2F_V3F */, false, false, 0, 3, 2, gl::FLOAT, 0, 0, 2, 5},
+    {0x2A28 /* T4F_V4F */, false, false, 0, 4, 4, gl::FLOAT, 0, 0, 4, 8},
+    {0x2A29 /* T2F_C4UB_V3F */, true, false, 4, 3, 2, gl::UNSIGNED_BYTE, 2, 0, 3, 6},
+    {0x2A2A /* T2F_C3F_V3F */, true, false, 3, 3, 2, gl::FLOAT, 2, 0, 5, 8},
+    {0x2A2B /* T2F_N3F_V3F */, false, true, 0, 3, 2, gl::FLOAT, 0, 2, 5, 8},
+    {0x2A2C /* T2F_C4F_N3F_V3F */, true, true, 4, 3, 2, gl::FLOAT, 2, 6, 9, 12},
+    {0x2A2D /* T4F_C4F_N3F_V4F */, true, true, 4, 4, 4, gl::FLOAT, 4, 8, 11, 15}};
 
 }  // namespace
 
@@ -100,6 +102,7 @@ void VertexArrays::EnableClientState(DisplayListApi& gl, GLenum array, bool enab
     case kVertexArray: vertex_.enabled = enable; return;
     case kNormalArray: normal_.enabled = enable; return;
     case kColorArray: color_.enabled = enable; return;
+    case kTexCoordArray: texcoord_.enabled = enable; return;
     default: break;
   }
   if (std::find(std::begin(kUnreadArrays), std::end(kUnreadArrays), array) == std::end(kUnreadArrays))
@@ -107,8 +110,11 @@ void VertexArrays::EnableClientState(DisplayListApi& gl, GLenum array, bool enab
 }
 
 GLboolean VertexArrays::IsEnabled(GLenum array) const {
-  return array == kVertexArray ? vertex_.enabled : array == kNormalArray ? normal_.enabled
-                                                   : array == kColorArray ? color_.enabled : false;
+  return array == kVertexArray     ? vertex_.enabled
+         : array == kNormalArray   ? normal_.enabled
+         : array == kColorArray    ? color_.enabled
+         : array == kTexCoordArray ? texcoord_.enabled
+                                   : false;
 }
 
 void VertexArrays::VertexPointer(DisplayListApi& gl, GLint size, GLenum type, GLsizei stride, const void* pointer,
@@ -132,6 +138,13 @@ void VertexArrays::ColorPointer(DisplayListApi& gl, GLint size, GLenum type, GLs
   color_ = {color_.enabled, size, type, stride, static_cast<const unsigned char*>(pointer), std::move(owned)};
 }
 
+void VertexArrays::TexCoordPointer(DisplayListApi& gl, GLint size, GLenum type, GLsizei stride, const void* pointer,
+                                   Bytes owned) {
+  if (size < 1 || size > 4 || stride < 0) return gl.record_error(gl::INVALID_VALUE);
+  if (type != gl::SHORT && type != gl::INT && type != gl::FLOAT && type != kDouble) return gl.record_error(gl::INVALID_ENUM);
+  texcoord_ = {texcoord_.enabled, size, type, stride, static_cast<const unsigned char*>(pointer), std::move(owned)};
+}
+
 void VertexArrays::InterleavedArrays(DisplayListApi& gl, GLenum format, GLsizei stride, const void* pointer,
                                      Bytes owned) {
   const auto* f = std::find_if(std::begin(kInterleaved), std::end(kInterleaved),
@@ -145,11 +158,12 @@ void VertexArrays::InterleavedArrays(DisplayListApi& gl, GLenum format, GLsizei 
   vertex_ = {true, f->vertex_size, gl::FLOAT, s, at(f->vertex_at), owned};
   normal_ = {f->normal, 3, gl::FLOAT, s, at(f->normal_at), owned};
   color_ = {f->color, f->color ? f->color_size : 4, f->color_type, s, at(f->color_at), owned};
+  texcoord_ = {f->texcoord_size > 0, f->texcoord_size > 0 ? f->texcoord_size : 4, gl::FLOAT, s, at(0), owned};
 }
 
 void VertexArrays::PushClientAttrib(DisplayListApi& gl, GLbitfield mask) {
   if (static_cast<int>(client_stack_.size()) >= kMaxClientAttribDepth) return gl.record_error(gl::STACK_OVERFLOW);
-  if (mask & kClientVertexArrayBit) client_stack_.push_back(Saved{vertex_, normal_, color_});
+  if (mask & kClientVertexArrayBit) client_stack_.push_back(Saved{vertex_, normal_, color_, texcoord_});
   else client_stack_.push_back(std::nullopt);
 }
 
@@ -159,12 +173,14 @@ void VertexArrays::PopClientAttrib(DisplayListApi& gl) {
     vertex_ = s->vertex;
     normal_ = s->normal;
     color_ = s->color;
+    texcoord_ = s->texcoord;
   }
   client_stack_.pop_back();
 }
 
 std::string VertexArrays::check_extent(std::int64_t lowest, std::int64_t highest) const {
-  const std::pair<const char*, const Array*> arrays[] = {{"vertex", &vertex_}, {"normal", &normal_}, {"colour", &color_}};
+  const std::pair<const char*, const Array*> arrays[] = {
+      {"vertex", &vertex_}, {"normal", &normal_}, {"colour", &color_}, {"texture coordinate", &texcoord_}};
   for (const auto& [name, a] : arrays) {
     if (!a->enabled || !a->owned) continue;
     const std::int64_t start = a->data ? a->data - a->owned->data() : 0;
@@ -192,6 +208,13 @@ void VertexArrays::element(DisplayListApi& gl, std::int64_t index) const {
     std::array<float, 4> c{0, 0, 0, 1};
     for (int k = 0; k < color_.size; ++k) c[k] = component(color_.type, p + k * b, Conversion::ColorNormalized);
     gl.Color4f(c[0], c[1], c[2], c[3]);
+  }
+  if (texcoord_.enabled && texcoord_.data) {
+    const unsigned char* p = at(texcoord_);
+    const int b = type_bytes(texcoord_.type);
+    std::array<float, 4> t{0, 0, 0, 1};
+    for (int k = 0; k < texcoord_.size; ++k) t[k] = component(texcoord_.type, p + k * b, Conversion::AsIs);
+    gl.TexCoord4f(t[0], t[1], t[2], t[3]);
   }
   if (vertex_.enabled && vertex_.data) {
     const unsigned char* p = at(vertex_);
@@ -221,19 +244,21 @@ std::string VertexArrays::ArrayElement(DisplayListApi& gl, GLint index) {
 class VertexArrays::KeepCurrent {
  public:
   KeepCurrent(const VertexArrays& arrays, DisplayListApi& gl)
-      : gl_(gl), normal_(arrays.normal_.enabled), color_(arrays.color_.enabled) {
+      : gl_(gl), normal_(arrays.normal_.enabled), color_(arrays.color_.enabled), texcoord_(arrays.texcoord_.enabled) {
     if (normal_) gl_.GetFloatv(gl::CURRENT_NORMAL, &n_[0]);
     if (color_) gl_.GetFloatv(gl::CURRENT_COLOR, &c_[0]);
+    if (texcoord_) gl_.GetFloatv(kCurrentTextureCoords, &t_[0]);
   }
   ~KeepCurrent() {
     if (normal_) gl_.Normal3f(n_[0], n_[1], n_[2]);
     if (color_) gl_.Color4f(c_[0], c_[1], c_[2], c_[3]);
+    if (texcoord_) gl_.TexCoord4f(t_[0], t_[1], t_[2], t_[3]);
   }
 
  private:
   DisplayListApi& gl_;
-  bool normal_, color_;
-  std::array<GLfloat, 4> n_{0, 0, 1, 0}, c_{1, 1, 1, 1};
+  bool normal_, color_, texcoord_;
+  std::array<GLfloat, 4> n_{0, 0, 1, 0}, c_{1, 1, 1, 1}, t_{0, 0, 0, 1};
 };
 
 std::string VertexArrays::DrawArrays(DisplayListApi& gl, GLenum mode, GLint first, GLsizei count) {
