@@ -2,6 +2,7 @@
 // shader it can emit compiles and links in each dialect under glslangValidator.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -133,7 +134,7 @@ TEST_CASE("vertex materials replace every material uniform by attributes, interp
   }
   // The attributes' names and locations, for glBindAttribLocation, are distinct.
   const std::vector<GlslAttributeName>& names = glsl_attribute_names();
-  CHECK(names.size() == 12);
+  CHECK(names.size() == 13);  // position, normal, colour, 9 material attributes, texture coordinates 0
   for (size_t i = 0; i < names.size(); ++i)
     for (size_t j = i + 1; j < names.size(); ++j) {
       CHECK(names[i].location != names[j].location);
@@ -218,6 +219,52 @@ TEST_CASE("fixed-fragment programs are a GLSL 1.20 vertex stage writing GL's bui
   GlslOptions f = o;
   f.mode = LightingMode::PerFragment;
   CHECK_FALSE(generate_glsl(keys[1], f).fragment.empty());
+  const std::string cmd = "cd '" + dir.string() + "' && glslangValidator" + files + " > compile.txt 2>&1 || { grep -B1 -A4 ERROR compile.txt | head -n 40; exit 1; }";
+  CHECK(std::system(cmd.c_str()) == 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("texture0 programs modulate the primary colour by unit 0's texel, and compile", "[glsl]") {
+  REQUIRE(std::system("command -v glslangValidator >/dev/null 2>&1") == 0);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ffl_glsl_texture0_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::vector<ShadingKey> keys = glsl_sweep_keys();
+  std::string files;
+  int count = 0;
+  for (GlslDialect dialect : {GlslDialect::Glsl120, GlslDialect::Glsl330, GlslDialect::Es300}) {
+    for (LightingMode mode : {LightingMode::PerVertex, LightingMode::PerFragment}) {
+      GlslOptions o;
+      o.dialect = dialect;
+      o.mode = mode;
+      o.texture0 = true;
+      for (size_t n = 3; n < keys.size(); n += 97) {
+        const GlslProgram p = generate_glsl(keys[n], o);
+        CHECK(p.vertex.find("ffl_texcoord0") != std::string::npos);
+        CHECK(p.fragment.find("ffl_texture0") != std::string::npos);
+        // The texel multiplies the primary colour before the colour sum adds the secondary.
+        const size_t modulate = p.fragment.find("primary *= ");
+        CHECK(modulate != std::string::npos);
+        CHECK(modulate < p.fragment.find("primary.rgb + secondary"));
+        CHECK(std::any_of(p.uniforms.begin(), p.uniforms.end(), [](const UniformSlot& u) { return u.field == UniformField::TextureMatrix0; }));
+        const std::string name = std::to_string(count++);
+        std::ofstream(dir / (name + ".vert")) << p.vertex;
+        std::ofstream(dir / (name + ".frag")) << p.fragment;
+        files += " " + name + ".vert " + name + ".frag";
+      }
+    }
+  }
+  // A fixed-fragment program takes only unit 0's coordinates from the attribute.
+  GlslOptions fixed;
+  fixed.dialect = GlslDialect::Glsl120;
+  fixed.fixed_fragment = true;
+  fixed.texture0 = true;
+  const GlslProgram p = generate_glsl(keys[1], fixed);
+  CHECK(p.fragment.empty());
+  CHECK(p.vertex.find("gl_TexCoord[0] = gl_TextureMatrix[0] * ffl_texcoord0;") != std::string::npos);
+  CHECK(p.vertex.find("gl_TexCoord[1] = gl_TextureMatrix[1] * gl_MultiTexCoord1;") != std::string::npos);
+  std::ofstream(dir / "fixed.vert") << p.vertex;
+  files += " fixed.vert";
   const std::string cmd = "cd '" + dir.string() + "' && glslangValidator" + files + " > compile.txt 2>&1 || { grep -B1 -A4 ERROR compile.txt | head -n 40; exit 1; }";
   CHECK(std::system(cmd.c_str()) == 0);
   std::filesystem::remove_all(dir);

@@ -50,6 +50,12 @@ struct GlslOptions {
   // through the texture matrices, the fog coordinate and the clip vertex, so that texturing,
   // fog, colour sum and user clip planes work unchanged.
   bool fixed_fragment = false;
+  // Texture unit 0 in GL_MODULATE, the first of GL's texture environments: the program reads
+  // vec4 ffl_texcoord0 (GlslAttributes::kTexCoord0), takes it through ffl_texture_matrix0, and
+  // multiplies the primary colour by sampler2D ffl_texture0 (unit 0 unless set otherwise) at the
+  // projected coordinate, before the colour sum. With fixed_fragment only gl_TexCoord[0] comes
+  // from ffl_texcoord0 (through gl_TextureMatrix[0]); GL's fixed fragment stage textures.
+  bool texture0 = false;
 };
 
 // Attribute locations every generated program uses (bind them before linking in GLSL 1.20).
@@ -63,6 +69,7 @@ struct GlslAttributes {
   static constexpr int kMaterial = 3;
   static constexpr int kMaterialShininess = 11;
   static constexpr int kMaterialFloats = 2 * 4 * 4 + 2;  // per vertex, as append_vertex_materials packs them
+  static constexpr int kTexCoord0 = 12;  // vec4 ffl_texcoord0 (GlslOptions::texture0)
 };
 struct GlslAttributeName {
   int location;
@@ -93,6 +100,7 @@ enum class UniformField {
   LightEnabled, LightPositional, LightSpot, LightAttenuated,
   // uber-mode switches
   Lighting, TwoSide, LocalViewer, SeparateSpecular, Normalize, Rescale,
+  TextureMatrix0,  // GlslOptions::texture0
 };
 struct UniformSlot {
   std::string name;
@@ -146,6 +154,7 @@ struct GlslUniforms {
   std::vector<GlslLightUniforms> lights;  // the key's lights in order (uber: every light)
   // Uber mode flags.
   int lighting = 0, two_side = 0, local_viewer = 0, separate_specular = 0, normalize = 0, rescale = 0;
+  glm::mat4 texture_matrix0{1};  // GlslOptions::texture0: texture unit 0's matrix (not lighting state)
   friend bool operator==(const GlslUniforms&, const GlslUniforms&) = default;
 };
 

@@ -101,6 +101,7 @@ std::vector<GlslAttributeName> attribute_table() {
   for (int face = 0; face < 2; ++face)
     for (int part = 0; part < 4; ++part) table.push_back({GlslAttributes::kMaterial + 4 * face + part, kMaterialAttributes[face][part]});
   table.push_back({GlslAttributes::kMaterialShininess, kShininessAttribute});
+  table.push_back({GlslAttributes::kTexCoord0, "ffl_texcoord0"});
   return table;
 }
 
@@ -139,6 +140,7 @@ class Generator {
  private:
   bool per_fragment() const { return opt_.mode == LightingMode::PerFragment; }
   bool fixed_fragment() const { return opt_.fixed_fragment && legacy() && !per_fragment(); }
+  bool texture0() const { return opt_.texture0; }
   // Two-sided per vertex, with the key known: one function lights both faces, and each light's
   // VP, attenuation, spot factor, half vector and specular power are computed once, not once per
   // face. Per fragment only the face seen is lit; the uber program tests two-sidedness at run
@@ -559,13 +561,19 @@ class Generator {
       emit_shading(body, "ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary", true);
       outputs = varying(false, "vec4", "ffl_v_front", true) + varying(false, "vec4", "ffl_v_back", true) +
                 (sec ? varying(false, "vec3", "ffl_v_front_secondary", true) + varying(false, "vec3", "ffl_v_back_secondary", true) : "");
-      if (fixed_fragment()) emit_fixed_fragment_outputs(body, sec);
+      if (fixed_fragment()) emit_fixed_fragment_outputs(body, sec, texture0());
+    }
+    if (texture0() && !fixed_fragment()) {
+      body.line("ffl_v_texcoord0 = " + global("ffl_texture_matrix0", UniformField::TextureMatrix0, UniformType::Mat4) +
+                " * ffl_texcoord0;");
+      outputs += varying(false, "vec4", "ffl_v_texcoord0");
     }
     body.close();
     std::string inputs = attribute(GlslAttributes::kPosition, "vec4", "ffl_position");
     if (lit()) inputs += attribute(GlslAttributes::kNormal, "vec3", "ffl_normal");
     if (needs_color()) inputs += attribute(GlslAttributes::kColor, "vec4", "ffl_color");
     if (vertex_materials()) inputs += material_attributes();
+    if (texture0()) inputs += attribute(GlslAttributes::kTexCoord0, "vec4", "ffl_texcoord0");
     const bool lights_here = !per_fragment() && lit();
     return version_header() + "// ffl " + std::string(mode_name(opt_.mode)) + (opt_.uber ? ", uber" : "") + " vertex shader\n" +
            inputs + outputs + declarations(kVertex) + helpers_if(lit(), helpers) + (lights_here ? lighting_code : "") + body.str();
@@ -574,14 +582,15 @@ class Generator {
   // GL's built-in vertex outputs, read by the fixed fragment stage (GlslOptions::fixed_fragment).
   // GL adds the secondary colour only under GL_COLOR_SUM while a vertex shader runs (section
   // 3.9): the caller enables it. Fog's coordinate is the eye distance GL approximates by |z_e|.
-  static void emit_fixed_fragment_outputs(Writer& body, bool secondary) {
+  static void emit_fixed_fragment_outputs(Writer& body, bool secondary, bool texcoord0) {
     body.line("gl_FrontColor = ffl_v_front;");
     body.line("gl_BackColor = ffl_v_back;");
     body.line(std::string("gl_FrontSecondaryColor = ") + (secondary ? "vec4(ffl_v_front_secondary, 0.0)" : "vec4(0.0)") + ";");
     body.line(std::string("gl_BackSecondaryColor = ") + (secondary ? "vec4(ffl_v_back_secondary, 0.0)" : "vec4(0.0)") + ";");
     for (int unit = 0; unit < 4; ++unit) {
       const std::string u = std::to_string(unit);
-      body.line("gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * gl_MultiTexCoord" + u + ";");
+      const std::string coordinate = unit == 0 && texcoord0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u;
+      body.line("gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * " + coordinate + ";");
     }
     body.line("gl_FogFragCoord = abs(eye.z);");
     body.line("gl_ClipVertex = eye;");
@@ -618,6 +627,9 @@ class Generator {
       body.line("vec4 primary = gl_FrontFacing ? ffl_v_front : ffl_v_back;");
       body.line(std::string("vec3 secondary = ") + (sec ? "gl_FrontFacing ? ffl_v_front_secondary : ffl_v_back_secondary" : "vec3(0.0)") + ";");
     }
+    // GL_MODULATE (section 3.8.13): the primary colour times the texel, before the colour sum.
+    if (texture0())
+      body.line(std::string("primary *= ") + (legacy() ? "texture2DProj" : "textureProj") + "(ffl_texture0, ffl_v_texcoord0);");
     // GL's colour sum (section 3.9): primary + secondary, then clamped.
     switch (per_fragment() ? opt_.debug : DebugOutput::None) {
       case DebugOutput::None: body.line(out + " = clamp(vec4(primary.rgb + secondary, primary.a), 0.0, 1.0);"); break;
@@ -634,6 +646,7 @@ class Generator {
       inputs = varying(true, "vec4", "ffl_v_front", true) + varying(true, "vec4", "ffl_v_back", true) +
                (sec ? varying(true, "vec3", "ffl_v_front_secondary", true) + varying(true, "vec3", "ffl_v_back_secondary", true) : "");
     }
+    if (texture0()) inputs += varying(true, "vec4", "ffl_v_texcoord0") + "uniform sampler2D ffl_texture0;\n";
     if (!legacy()) inputs += "layout(location = 0) out vec4 ffl_frag_color;\n";
     const bool lights_here = per_fragment();
     return version_header() + "// ffl " + std::string(mode_name(opt_.mode)) + (opt_.uber ? ", uber" : "") + " fragment shader\n" +
@@ -673,7 +686,8 @@ const GlslProgram& GlslCache::get(const ShadingKey& key, const GlslOptions& opti
   std::vector<std::uint64_t> id = key.words();
   id.push_back(std::uint64_t(options.dialect) | std::uint64_t(options.mode) << 4 | std::uint64_t(options.uber) << 8 |
                std::uint64_t(options.uber ? options.max_lights : 0) << 16 | std::uint64_t(options.debug) << 32 |
-               std::uint64_t(options.vertex_materials) << 40 | std::uint64_t(options.fixed_fragment) << 41);
+               std::uint64_t(options.vertex_materials) << 40 | std::uint64_t(options.fixed_fragment) << 41 |
+               std::uint64_t(options.texture0) << 42);
   auto it = entries_.find(id);
   if (it == entries_.end()) it = entries_.emplace(std::move(id), generate_glsl(key, options)).first;
   return it->second;

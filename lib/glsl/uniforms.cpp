@@ -98,6 +98,7 @@ void gather(const GlslUniforms& u, const UniformSlot& slot, int element, std::ve
   const GlslLightUniforms& l = light_field && element < static_cast<int>(u.lights.size()) ? u.lights[element] : kNoLight;
   switch (slot.field) {
     case UniformField::Modelview: out.insert(out.end(), &u.modelview[0][0], &u.modelview[0][0] + 16); break;
+    case UniformField::TextureMatrix0: out.insert(out.end(), &u.texture_matrix0[0][0], &u.texture_matrix0[0][0] + 16); break;
     case UniformField::ModelviewProjection:
       out.insert(out.end(), &u.modelview_projection[0][0], &u.modelview_projection[0][0] + 16);
       break;
