@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The live libGL on the GLUT corpus: each program's freeglut build, unmodified, runs in a real
-# window on Xvfb plain (Mesa's fixed function) and with libffl_gl.so preloaded, and its first
-# frame is read back from the window (grab_frame.c). Checked, on every pixel, within one 8-bit
-# level of the plain frame: FFL_LIGHTING=per-vertex and cpu; identical: off (every call passed
-# on). Per fragment must differ somewhere, which shows that ffl drew. FFL_LOG must report that
-# ffl drew every primitive and left none to the driver, and compiled nothing after frame 1.
+# The live libGL on the GLUT corpus (and compat_tests/live's textured program): each program's
+# freeglut build, unmodified, runs in a real window on Xvfb plain (Mesa's fixed function) and
+# with libffl_gl.so preloaded, and its first frame is read back from the window (grab_frame.c).
+# Checked, on every pixel, within one 8-bit level of the plain frame: FFL_LIGHTING=per-vertex and
+# cpu; identical: off (every call passed on). Per fragment must differ somewhere, which shows
+# that ffl drew. FFL_LOG must report that ffl drew every primitive and left none to the driver,
+# and compiled nothing after frame 1.
 # Where the build has it, the program's build linked with -lffl_gl in place of -lGL (libffl_gl's
 # forwarding stubs) runs too, per vertex, with nothing preloaded but the grabber: its executable
 # must not need libGL itself, and its frame is held to the same tolerance.
@@ -35,8 +36,10 @@ check_summary() {
   [[ $summary == *"(0 after the first frame)"* ]] || fail "$what: programs compiled after frame 1: $summary"
 }
 printf '  %-14s %-13s %s\n' program FFL_LIGHTING "difference to the plain window"
-for reference in "$glut"/glut_*_freeglut; do
-  name=${reference##*/glut_}
+# The corpus, and the live libGL's own GLUT programs (compat_tests/live/*.c: textures).
+for reference in "$glut"/glut_*_freeglut "$glut"/live_*_freeglut; do
+  name=${reference##*/}
+  name=${name#glut_}
   name=${name%_freeglut}
   programs=$((programs + 1))
   FFL_GRAB_OUT="$out/$name.plain.png" LD_PRELOAD="$glut/libffl_grab_frame.so" timeout 60 "$reference" >/dev/null 2>"$work/$name.plain.log" ||

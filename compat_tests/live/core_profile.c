@@ -24,8 +24,59 @@
 
 enum { WIDTH = 160, HEIGHT = 120 };
 
+/* A lit strip along the bottom with an 8 x 8 checkerboard on texture unit 0 in GL_MODULATE, its
+ * coordinates scaled by the texture matrix; the quad is compiled into a display list, and the
+ * texture enable is undone by glPopAttrib. */
+static void draw_textured_strip(void) {
+  static unsigned char texels[8 * 8 * 4];
+  for (int i = 0; i < 8 * 8; ++i) {
+    const int dark = ((i % 8) + (i / 8)) % 2;
+    texels[4 * i + 0] = dark ? 60 : 250;
+    texels[4 * i + 1] = dark ? 90 : 240;
+    texels[4 * i + 2] = dark ? 200 : 120;
+    texels[4 * i + 3] = 255;
+  }
+  GLuint texture;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  const GLfloat white[] = {1, 1, 1, 1};
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glBegin(GL_QUADS);
+  glNormal3f(0, 0.6f, 0.8f);
+  glTexCoord2f(0, 0);
+  glVertex3f(-2.1f, -1.75f, 0.3f);
+  glTexCoord2f(1, 0);
+  glVertex3f(2.1f, -1.75f, 0.3f);
+  glTexCoord2f(1, 0.25f);
+  glVertex3f(2.1f, -1.1f, -0.2f);
+  glTexCoord2f(0, 0.25f);
+  glVertex3f(-2.1f, -1.1f, -0.2f);
+  glEnd();
+  glEndList();
+  glPushAttrib(GL_ENABLE_BIT | GL_TEXTURE_BIT);
+  glEnable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glMatrixMode(GL_TEXTURE);
+  glLoadIdentity();
+  glScalef(2, 2, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, white);
+  glCallList(list);
+  glPopAttrib();
+  glMatrixMode(GL_TEXTURE);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glDeleteLists(list, 1);
+  glDeleteTextures(1, &texture);
+}
+
 /* The legacy code: two lights, two materials, a smooth sphere of quad strips and a flat-shaded
- * fan, all in immediate mode, with a display list and push/pop attrib on the way. */
+ * fan, all in immediate mode, with a display list and push/pop attrib on the way, and then the
+ * textured strip. */
 static void sphere(float radius, int slices, int stacks) {
   for (int i = 0; i < stacks; ++i) {
     const float a0 = (float)M_PI * i / stacks - (float)M_PI / 2, a1 = (float)M_PI * (i + 1) / stacks - (float)M_PI / 2;
@@ -97,6 +148,7 @@ static void draw_scene(void) {
   glPopMatrix();
   glPopAttrib();
   glDeleteLists(list, 1);
+  draw_textured_strip();
 }
 
 static int write_png(const char* path, const unsigned char* rgba) {

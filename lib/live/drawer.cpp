@@ -18,24 +18,25 @@
 namespace ffl::live {
 namespace {
 
-constexpr int kVertexFloats = 11;  // position, normal, colour
-constexpr int kLitFloats = 18;     // position, front, back, front and back secondary (CPU path)
+constexpr int kVertexFloats = 11;  // position, normal, colour; then texture coordinates, where read
+constexpr int kLitFloats = 22;     // position, front, back, front and back secondary, texcoord 0 (CPU path)
 
-// The CPU path's programs: colours lit already, passed through. A compatibility context keeps
-// its fixed fragment stage (a vertex shader alone); a core or ES one chooses the face's colours
-// and sums them in a fragment shader.
-GlslProgram lit_pass_through(Profile profile, bool flat) {
+// The CPU path's programs: colours lit already, passed through, with texture unit 0's
+// coordinates (attribute 5). A compatibility context keeps its fixed fragment stage (a vertex
+// shader alone); a core or ES one chooses the face's colours, textures them in GL_MODULATE when
+// `textured`, and sums them in a fragment shader.
+GlslProgram lit_pass_through(Profile profile, bool flat, bool textured) {
   if (profile == Profile::Compatibility) {
     std::string v =
         "#version 120\nattribute vec4 ffl_position; attribute vec4 ffl_lit_front, ffl_lit_back;\n"
-        "attribute vec3 ffl_lit_front_secondary, ffl_lit_back_secondary;\n"
+        "attribute vec3 ffl_lit_front_secondary, ffl_lit_back_secondary; attribute vec4 ffl_texcoord0;\n"
         "uniform mat4 ffl_modelview; uniform mat4 ffl_modelview_projection;\nvoid main() {\n"
         "  vec4 eye = ffl_modelview * ffl_position;\n  gl_Position = ffl_modelview_projection * ffl_position;\n"
         "  gl_FrontColor = ffl_lit_front; gl_BackColor = ffl_lit_back;\n"
         "  gl_FrontSecondaryColor = vec4(ffl_lit_front_secondary, 0.0); gl_BackSecondaryColor = vec4(ffl_lit_back_secondary, 0.0);\n";
     for (int unit = 0; unit < 4; ++unit) {
       const std::string u = std::to_string(unit);
-      v += "  gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * gl_MultiTexCoord" + u + ";\n";
+      v += "  gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * " + (unit == 0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u) + ";\n";
     }
     v += "  gl_FogFragCoord = abs(eye.z);\n  gl_ClipVertex = eye;\n}\n";
     return {v, "", {}};
@@ -45,12 +46,16 @@ GlslProgram lit_pass_through(Profile profile, bool flat) {
   const std::string v = version +
                         "layout(location = 0) in vec4 ffl_position;\nlayout(location = 1) in vec4 ffl_lit_front;\n"
                         "layout(location = 2) in vec4 ffl_lit_back;\nlayout(location = 3) in vec3 ffl_lit_front_secondary;\n"
-                        "layout(location = 4) in vec3 ffl_lit_back_secondary;\nuniform mat4 ffl_modelview_projection;\n" +
-                        q + "out vec4 f; " + q + "out vec4 b; " + q + "out vec3 fs; " + q + "out vec3 bs;\n"
+                        "layout(location = 4) in vec3 ffl_lit_back_secondary;\nlayout(location = 5) in vec4 ffl_texcoord0;\n"
+                        "uniform mat4 ffl_modelview_projection; uniform mat4 ffl_texture_matrix0;\n" +
+                        q + "out vec4 f; " + q + "out vec4 b; " + q + "out vec3 fs; " + q + "out vec3 bs; out vec4 tc;\n"
                         "void main() {\n  gl_Position = ffl_modelview_projection * ffl_position;\n"
-                        "  f = ffl_lit_front; b = ffl_lit_back; fs = ffl_lit_front_secondary; bs = ffl_lit_back_secondary;\n}\n";
-  const std::string f = version + q + "in vec4 f; " + q + "in vec4 b; " + q + "in vec3 fs; " + q + "in vec3 bs;\n"
-                        "layout(location = 0) out vec4 color;\nvoid main() {\n  vec4 p = gl_FrontFacing ? f : b;\n"
+                        "  f = ffl_lit_front; b = ffl_lit_back; fs = ffl_lit_front_secondary; bs = ffl_lit_back_secondary;\n"
+                        "  tc = ffl_texture_matrix0 * ffl_texcoord0;\n}\n";
+  const std::string f = version + q + "in vec4 f; " + q + "in vec4 b; " + q + "in vec3 fs; " + q + "in vec3 bs; in vec4 tc;\n"
+                        "uniform sampler2D ffl_texture0;\n"
+                        "layout(location = 0) out vec4 color;\nvoid main() {\n  vec4 p = gl_FrontFacing ? f : b;\n" +
+                        (textured ? "  p *= textureProj(ffl_texture0, tc);\n" : "") +
                         "  color = clamp(vec4(p.rgb + (gl_FrontFacing ? fs : bs), p.a), 0.0, 1.0);\n}\n";
   return {v, f, {}};
 }
@@ -74,8 +79,9 @@ struct LiveDrawer::Impl {
     GlslUniforms last;  // what the program holds: uploads only when this changes
   };
   std::map<const GlslProgram*, Program> programs;  // cache entries never move
-  std::map<bool, std::pair<GlslProgram, Program>> pass_through;  // by GL_FLAT
+  std::map<std::pair<bool, bool>, std::pair<GlslProgram, Program>> pass_through;  // by GL_FLAT, textured
   GLuint vao = 0;
+  mutable bool warned_env_mode = false;
   // ffl's buffers keep their storage: a primitive that fits is copied in, not reallocated.
   struct StreamBuffer {
     GLuint id = 0;
@@ -146,13 +152,21 @@ struct LiveDrawer::Impl {
     return p.id = program;
   }
 
-  GlslOptions options_for(const LightingState& state, bool vertex_materials) const {
+  GlslOptions options_for(const LightingState& state, bool vertex_materials, const TextureUnit0& texture) const {
     GlslOptions go;
     go.dialect = profile == Profile::Compatibility ? GlslDialect::Glsl120 : profile == Profile::Core ? GlslDialect::Glsl330 : GlslDialect::Es300;
     go.mode = mode == LiveMode::PerFragment ? LightingMode::PerFragment : LightingMode::PerVertex;
     go.max_lights = static_cast<int>(state.lights.size());
     go.vertex_materials = vertex_materials;
     go.fixed_fragment = profile == Profile::Compatibility && go.mode == LightingMode::PerVertex;
+    // The fixed fragment stage textures by itself: unit 0's coordinates go with every vertex.
+    // Elsewhere ffl's fragment shader textures unit 0's 2D texture, in GL_MODULATE.
+    go.texture0 = go.fixed_fragment || texture.enabled;
+    if (texture.enabled && !go.fixed_fragment && texture.env_mode != GL_MODULATE && !warned_env_mode) {
+      std::fprintf(stderr, "libffl_gl: GL_TEXTURE_ENV_MODE 0x%04x is drawn as GL_MODULATE, the one mode ffl's shaders have\n",
+                   texture.env_mode);
+      warned_env_mode = true;
+    }
     return go;
   }
 
@@ -245,7 +259,7 @@ struct LiveDrawer::Impl {
       set_material_attributes(d.VertexAttribPointer);
       for (int a = GlslAttributes::kMaterial; a <= GlslAttributes::kMaterialShininess; ++a) enabled |= 1u << a;
     }
-    for (GLuint a = 0; a <= GlslAttributes::kMaterialShininess; ++a)
+    for (GLuint a = 0; a <= GlslAttributes::kTexCoord0; ++a)
       enabled & (1u << a) ? d.EnableVertexAttribArray(a) : d.DisableVertexAttribArray(a);
     d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.id);
     d.UseProgram(program);
@@ -259,14 +273,14 @@ struct LiveDrawer::Impl {
     restore(saved, compat);
   }
 
-  void draw_generated(const Capture& capture, const CapturedPrimitive& prim) {
+  void draw_generated(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture) {
     const LightingState& state = capture.states[capture.vertices[prim.first].state];
     bool several = false;
     for (std::uint32_t i = prim.first + 1; i < prim.first + prim.count && !several; ++i) {
       const std::uint32_t s = capture.vertices[i].state;
       several = s != capture.vertices[prim.first].state && !lit_alike(state, capture.states[s]);
     }
-    const GlslOptions go = options_for(state, several);
+    const GlslOptions go = options_for(state, several, texture);
     const ShadingKey key = make_key(state);
     stats().key(key);
     const GlslProgram& generated = cache.get(key, go);
@@ -278,27 +292,36 @@ struct LiveDrawer::Impl {
       const CapturedVertex& v = capture.vertices[i];
       data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.position.w, v.normal.x, v.normal.y, v.normal.z,
                                v.color.r, v.color.g, v.color.b, v.color.a});
+      if (go.texture0) data.insert(data.end(), {v.texcoord.s, v.texcoord.t, v.texcoord.p, v.texcoord.q});
     }
     if (several) {
       materials.clear();
       for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i)
         append_vertex_materials(capture.states[capture.vertices[i].state], materials);
     }
-    stream_and_draw(capture, prim, program.id, kVertexFloats,
-                    {{GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4}, {GlslAttributes::kColor, 4, 7}}, several,
+    const std::initializer_list<Attribute> plain = {
+        {GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4}, {GlslAttributes::kColor, 4, 7}};
+    const std::initializer_list<Attribute> textured = {{GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4},
+                                                       {GlslAttributes::kColor, 4, 7}, {GlslAttributes::kTexCoord0, 4, 11}};
+    stream_and_draw(capture, prim, program.id, kVertexFloats + (go.texture0 ? 4 : 0), go.texture0 ? textured : plain, several,
                     key.lighting && key.two_side, key.flat, [&] {
-                      upload(program, generated, make_uniforms(state, key, capture.vertices[prim.first].modelview, prim.projection, go));
+                      GlslUniforms u = make_uniforms(state, key, capture.vertices[prim.first].modelview, prim.projection, go);
+                      if (go.texture0 && !go.fixed_fragment) u.texture_matrix0 = texture.matrix;
+                      upload(program, generated, u);
                     });
   }
 
-  void draw_cpu(const Capture& capture, const CapturedPrimitive& prim) {
+  void draw_cpu(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture) {
     const Driver& d = driver();
     const LightingState& first_state = capture.states[capture.vertices[prim.first].state];
     const bool flat = first_state.shade_model == gl::FLAT;
-    auto& [source, program] = pass_through[flat && profile != Profile::Compatibility];
-    if (source.vertex.empty()) source = lit_pass_through(profile, flat);
-    const char* names[] = {"ffl_position", "ffl_lit_front", "ffl_lit_back", "ffl_lit_front_secondary", "ffl_lit_back_secondary"};
-    if (!build(source, program, names, 5)) return;
+    const bool compat = profile == Profile::Compatibility;
+    const bool textured = !compat && texture.enabled;
+    auto& [source, program] = pass_through[{flat && !compat, textured}];
+    if (source.vertex.empty()) source = lit_pass_through(profile, flat, textured);
+    const char* names[] = {"ffl_position", "ffl_lit_front", "ffl_lit_back", "ffl_lit_front_secondary", "ffl_lit_back_secondary",
+                           "ffl_texcoord0"};
+    if (!build(source, program, names, 6)) return;
     data.clear();
     for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
       const CapturedVertex& v = capture.vertices[i];
@@ -306,15 +329,19 @@ struct LiveDrawer::Impl {
       data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.position.w, c.front_primary.r, c.front_primary.g,
                                c.front_primary.b, c.front_primary.a, c.back_primary.r, c.back_primary.g, c.back_primary.b,
                                c.back_primary.a, c.front_secondary.r, c.front_secondary.g, c.front_secondary.b,
-                               c.back_secondary.r, c.back_secondary.g, c.back_secondary.b});
+                               c.back_secondary.r, c.back_secondary.g, c.back_secondary.b, v.texcoord.s, v.texcoord.t,
+                               v.texcoord.p, v.texcoord.q});
     }
     const glm::mat4& modelview = capture.vertices[prim.first].modelview;
-    stream_and_draw(capture, prim, program.id, kLitFloats, {{0, 4, 0}, {1, 4, 4}, {2, 4, 8}, {3, 3, 12}, {4, 3, 15}}, false,
+    stream_and_draw(capture, prim, program.id, kLitFloats, {{0, 4, 0}, {1, 4, 4}, {2, 4, 8}, {3, 3, 12}, {4, 3, 15}, {5, 4, 18}}, false,
                     first_state.lighting && first_state.model.two_side, flat, [&] {
                       const glm::mat4 mvp = prim.projection * modelview;
                       d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview_projection"), 1, GL_FALSE, glm::value_ptr(mvp));
-                      if (profile == Profile::Compatibility)
+                      if (compat)
                         d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview"), 1, GL_FALSE, glm::value_ptr(modelview));
+                      else
+                        d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_texture_matrix0"), 1, GL_FALSE,
+                                           glm::value_ptr(texture.matrix));
                     });
   }
 };
@@ -326,12 +353,12 @@ LiveDrawer::LiveDrawer(Profile profile, LiveMode mode) : impl_(std::make_unique<
 // The GL objects are left to the context: it may not be current when this runs.
 LiveDrawer::~LiveDrawer() = default;
 
-void LiveDrawer::draw(const Capture& capture, const CapturedPrimitive& prim) {
+void LiveDrawer::draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture) {
   if (!driver().UseProgram) return;
   ++stats().draws;
   stats().vertices += prim.count;
-  if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim);
-  else impl_->draw_generated(capture, prim);
+  if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim, texture);
+  else impl_->draw_generated(capture, prim, texture);
 }
 
 }  // namespace ffl::live

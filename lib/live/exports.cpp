@@ -81,6 +81,29 @@ bool ffl_query(LiveContext* c, GLenum pname) {
 
 const std::unordered_map<std::string, void*>& own_functions();
 
+// An array call for a texture unit other than the one ffl reads (glClientActiveTexture): the
+// texture-coordinate pointer and its enable. Called with the entry point's arguments.
+auto for_another_texture_unit(const LiveContext& c, const char* name) {
+  return [&c, name](auto... args) {
+    if (c.client_active_texture == 0) return false;
+    if (!std::strcmp(name, "glTexCoordPointer")) return true;
+    if constexpr (sizeof...(args) == 1)
+      return std::strstr(name, "ClientState") && ((static_cast<GLenum>(args) == GL_TEXTURE_COORD_ARRAY) && ...);
+    return false;
+  };
+}
+
+// glTexEnv: unit 0's GL_TEXTURE_ENV_MODE is the drawer's (live.h). True when the call goes on to
+// the driver too: a compatibility context's fixed fragment stage reads it; a core or ES driver
+// has no texture environment.
+bool take_tex_env(GLenum target, GLenum pname, GLfloat value) {
+  LiveContext* c = current();
+  if (!c) return true;
+  if (target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_MODE && c->active_texture == 0)
+    c->texture_env_mode0 = static_cast<GLenum>(value);
+  return c->profile() == ffl::live::Profile::Compatibility;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- the calls ffl models
@@ -99,6 +122,10 @@ const std::unordered_map<std::string, void*>& own_functions();
 #define FFL_ARRAY_ENTRY(R, name, ffl_name, params, args)                                   \
   FFL_EXPORT R name params {                                                               \
     LiveContext* c = current();                                                            \
+    if (c && for_another_texture_unit(*c, #name) args) {                                    \
+      if (c->profile() != ffl::live::Profile::Compatibility) return none<R>();             \
+      c = nullptr;                                                                         \
+    }                                                                                      \
     if (c) {                                                                               \
       const int slot = array_slot(#name);                                                  \
       if (slot >= 0) c->array_in_buffer[slot] = c->app_array_buffer != 0;                 \
@@ -123,6 +150,7 @@ int array_slot(const char* name) {
   if (!std::strcmp(name, "glVertexPointer")) return 0;
   if (!std::strcmp(name, "glNormalPointer")) return 1;
   if (!std::strcmp(name, "glColorPointer")) return 2;
+  if (!std::strcmp(name, "glTexCoordPointer")) return 3;
   return -1;
 }
 bool uses_indices(const char* name) { return std::strstr(name, "Elements") != nullptr; }
@@ -172,6 +200,37 @@ FFL_EXPORT void glBindBuffer(GLenum target, GLuint buffer) {
   FFL_FORWARD(void, glBindBuffer, (GLenum, GLuint), (target, buffer))
 }
 FFL_EXPORT void glBindBufferARB(GLenum target, GLuint buffer) { glBindBuffer(target, buffer); }
+
+// Texture units and unit 0's environment (live.h).
+FFL_EXPORT void glActiveTexture(GLenum texture) {
+  if (LiveContext* c = current()) c->active_texture = texture - GL_TEXTURE0;
+  FFL_FORWARD(void, glActiveTexture, (GLenum), (texture))
+}
+FFL_EXPORT void glActiveTextureARB(GLenum texture) { glActiveTexture(texture); }
+FFL_EXPORT void glClientActiveTexture(GLenum texture) {
+  if (LiveContext* c = current()) {
+    c->client_active_texture = texture - GL_TEXTURE0;
+    if (c->profile() != ffl::live::Profile::Compatibility) return;
+  }
+  FFL_FORWARD(void, glClientActiveTexture, (GLenum), (texture))
+}
+FFL_EXPORT void glClientActiveTextureARB(GLenum texture) { glClientActiveTexture(texture); }
+FFL_EXPORT void glTexEnvi(GLenum target, GLenum pname, GLint param) {
+  if (!take_tex_env(target, pname, static_cast<GLfloat>(param))) return;
+  FFL_FORWARD(void, glTexEnvi, (GLenum, GLenum, GLint), (target, pname, param))
+}
+FFL_EXPORT void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
+  if (!take_tex_env(target, pname, param)) return;
+  FFL_FORWARD(void, glTexEnvf, (GLenum, GLenum, GLfloat), (target, pname, param))
+}
+FFL_EXPORT void glTexEnviv(GLenum target, GLenum pname, const GLint* params) {
+  if (!take_tex_env(target, pname, static_cast<GLfloat>(params[0]))) return;
+  FFL_FORWARD(void, glTexEnviv, (GLenum, GLenum, const GLint*), (target, pname, params))
+}
+FFL_EXPORT void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
+  if (!take_tex_env(target, pname, params[0])) return;
+  FFL_FORWARD(void, glTexEnvfv, (GLenum, GLenum, const GLfloat*), (target, pname, params))
+}
 FFL_EXPORT void glUseProgramObjectARB(GLhandleARB program) { glUseProgram(program); }
 
 // ---------------------------------------------------------------- contexts and frames
@@ -231,7 +290,10 @@ const std::unordered_map<std::string, void*>& own_functions() {
       FFL_OWN_NAMED(glGetIntegerv) FFL_OWN_NAMED(glGetError) FFL_OWN_NAMED(glUseProgram) FFL_OWN_NAMED(glBindBuffer)
       FFL_OWN_NAMED(glBindBufferARB) FFL_OWN_NAMED(glUseProgramObjectARB) FFL_OWN_NAMED(glXMakeCurrent)
       FFL_OWN_NAMED(glXMakeContextCurrent) FFL_OWN_NAMED(glXDestroyContext) FFL_OWN_NAMED(glXSwapBuffers)
-      FFL_OWN_NAMED(eglMakeCurrent) FFL_OWN_NAMED(eglDestroyContext) FFL_OWN_NAMED(eglSwapBuffers)};
+      FFL_OWN_NAMED(eglMakeCurrent) FFL_OWN_NAMED(eglDestroyContext) FFL_OWN_NAMED(eglSwapBuffers)
+      FFL_OWN_NAMED(glActiveTexture) FFL_OWN_NAMED(glActiveTextureARB) FFL_OWN_NAMED(glClientActiveTexture)
+      FFL_OWN_NAMED(glClientActiveTextureARB) FFL_OWN_NAMED(glTexEnvi) FFL_OWN_NAMED(glTexEnvf) FFL_OWN_NAMED(glTexEnviv)
+      FFL_OWN_NAMED(glTexEnvfv)};
   return *table;
 }
 void* own_function(const char* name) {

@@ -58,7 +58,13 @@ class LiveContext final : public VertexListener {
   // The program's own shader program and buffers: while one of its programs is in use, or an
   // array ffl would read lives in a buffer object, its draws go to the driver.
   GLuint app_program = 0, app_array_buffer = 0, app_element_buffer = 0;
-  bool array_in_buffer[3] = {false, false, false};  // vertex, normal, colour
+  bool array_in_buffer[4] = {false, false, false, false};  // vertex, normal, colour, texture coordinates
+  // Texture unit 0 as the program set it, for the drawer: the units glActiveTexture and
+  // glClientActiveTexture select (ffl takes texture enables, coordinates and the environment
+  // for unit 0 only), and unit 0's GL_TEXTURE_ENV_MODE. Whether GL_TEXTURE_2D is on is ffl's
+  // Context's (glEnable, display lists and glPushAttrib keep it).
+  GLenum active_texture = 0, client_active_texture = 0;  // unit numbers, 0 for GL_TEXTURE0
+  GLenum texture_env_mode0 = 0x2100;                     // GL_MODULATE
   bool arrays_need_driver() const;
 
   // VertexListener: a primitive is drawn as soon as it ends.
@@ -81,12 +87,19 @@ LiveContext* current();
 void make_current(const void* handle);
 void forget_context(const void* handle);
 
+// Texture unit 0 at a primitive's end: GL_TEXTURE_2D, the environment mode, the texture matrix.
+struct TextureUnit0 {
+  bool enabled;
+  GLenum env_mode;
+  glm::mat4 matrix;
+};
+
 // Draws captured primitives into the current GL context, restoring what it binds.
 class LiveDrawer {
  public:
   LiveDrawer(Profile profile, LiveMode mode);
   ~LiveDrawer();
-  void draw(const Capture& capture, const CapturedPrimitive& prim);
+  void draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture);
 
  private:
   struct Impl;

@@ -75,8 +75,8 @@ class LiveApi final : public GlApi {
   // program is in use): its vertices go to the driver, and ffl does not draw it.
   bool passing_through() const { return passing_through_; }
 
-  void Enable(GLenum cap) override { both([&] { ctx_.Enable(cap); }, compat_ || core_capability(cap), [&] { FFL_ALSO("glEnable", void (*)(GLenum), cap); }); }
-  void Disable(GLenum cap) override { both([&] { ctx_.Disable(cap); }, compat_ || core_capability(cap), [&] { FFL_ALSO("glDisable", void (*)(GLenum), cap); }); }
+  void Enable(GLenum cap) override { enable(cap, true); }
+  void Disable(GLenum cap) override { enable(cap, false); }
 
 #define FFL_SHADOWED(method, name, F, params, args)                                     \
   void method params override {                                                           \
@@ -114,6 +114,7 @@ class LiveApi final : public GlApi {
                (GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f), (l, r, b, t, n, f))
   FFL_SHADOWED(Normal3f, "glNormal3f", void (*)(GLfloat, GLfloat, GLfloat), (GLfloat x, GLfloat y, GLfloat z), (x, y, z))
   FFL_SHADOWED(Color4f, "glColor4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), (GLfloat r, GLfloat g, GLfloat b, GLfloat a), (r, g, b, a))
+  FFL_SHADOWED(TexCoord4f, "glTexCoord4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), (GLfloat s, GLfloat t, GLfloat r, GLfloat q), (s, t, r, q))
 #undef FFL_SHADOWED
 
   // Raster state: every profile's driver keeps it.
@@ -193,6 +194,21 @@ class LiveApi final : public GlApi {
   void GetFloatv(GLenum pname, GLfloat* params) override { ctx_.GetFloatv(pname, params); }
 
  private:
+  // A texture target's enable belongs to the active unit: ffl keeps unit 0's, and a
+  // compatibility driver every unit's; a core or ES driver has none.
+  void enable(GLenum cap, bool on) {
+    const bool texture_target = cap == GL_TEXTURE_1D || cap == GL_TEXTURE_2D || cap == GL_TEXTURE_3D || cap == GL_TEXTURE_CUBE_MAP;
+    auto driver = [&] {
+      if (on) FFL_ALSO("glEnable", void (*)(GLenum), cap);
+      else FFL_ALSO("glDisable", void (*)(GLenum), cap);
+    };
+    if (texture_target && owner_.active_texture != 0) {
+      if (compat_) driver();
+      return;
+    }
+    both([&] { on ? ctx_.Enable(cap) : ctx_.Disable(cap); }, compat_ || core_capability(cap), driver);
+  }
+
   template <class Call, class Also>
   void both(Call call, bool pass_on, Also also) {
     const std::uint64_t errors = ctx_.errors_recorded();
@@ -241,16 +257,17 @@ LiveContext::~LiveContext() { fflDestroyContext(capi_); }
 Context& LiveContext::context() { return capi_context(capi_); }
 
 bool LiveContext::arrays_need_driver() const {
-  return app_program != 0 || array_in_buffer[0] || array_in_buffer[1] || array_in_buffer[2];
+  return app_program != 0 || array_in_buffer[0] || array_in_buffer[1] || array_in_buffer[2] || array_in_buffer[3];
 }
 
 void LiveContext::on_begin(const Context& ctx, GLenum mode) { recorder_.on_begin(ctx, mode); }
 void LiveContext::on_vertex(const Context& ctx, const glm::vec4& p) { recorder_.on_vertex(ctx, p); }
-void LiveContext::on_end(const Context&) {
+void LiveContext::on_end(const Context& ctx) {
   if (api_->passing_through()) {
     ++stats().driver_draws;
   } else if (!capture_.primitives.empty() && capture_.primitives.back().count > 0) {
-    drawer_->draw(capture_, capture_.primitives.back());
+    const TextureUnit0 texture{context().IsEnabled(GL_TEXTURE_2D) == GL_TRUE, texture_env_mode0, ctx.texture_matrix()};
+    drawer_->draw(capture_, capture_.primitives.back(), texture);
   }
   capture_.vertices.clear();
   capture_.primitives.clear();
