@@ -20,6 +20,7 @@ struct CapturedVertex {
   std::uint32_t state;  // index into Capture::states
   std::uint32_t primitive;
   glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};  // texture unit 0's, current at glVertex time
+  std::uint32_t element = UINT32_MAX;          // glDrawElements's element (Context::vertex_element)
 };
 
 struct CapturedPrimitive {

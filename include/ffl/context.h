@@ -101,6 +101,7 @@ class Context final : public GlApi {
   void Begin(GLenum mode) override;
   void End() override;
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
+  void IndexedVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w, std::uint32_t element) override;
   void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
   void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;
   void TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) override;
@@ -156,6 +157,9 @@ class Context final : public GlApi {
   const glm::vec3& current_normal() const { return current_normal_; }
   const glm::vec4& current_color() const { return current_color_; }
   const glm::vec4& current_texcoord() const { return current_texcoord_; }
+  // The glDrawElements element of the vertex being specified (IndexedVertex4f), else kNoElement.
+  static constexpr std::uint32_t kNoElement = UINT32_MAX;
+  std::uint32_t vertex_element() const { return vertex_element_; }
   const glm::mat4& texture_matrix() const { return stacks_[2].back(); }
   const std::array<GLint, 4>& viewport() const { return raster_.viewport; }
   const RasterState& raster() const { return raster_; }
@@ -217,6 +221,7 @@ class Context final : public GlApi {
   glm::vec3 current_normal_{0.0f, 0.0f, 1.0f};         // table 6.5
   glm::vec4 current_color_{1.0f, 1.0f, 1.0f, 1.0f};    // table 6.5
   glm::vec4 current_texcoord_{0.0f, 0.0f, 0.0f, 1.0f};  // table 6.5, unit 0
+  std::uint32_t vertex_element_ = kNoElement;
   RasterState raster_;
   Evaluators evaluators_;
   glm::vec4 clear_color_{0.0f, 0.0f, 0.0f, 0.0f};

@@ -93,6 +93,7 @@ class DisplayListApi final : public GlApi {
   void Begin(GLenum mode) override;
   void End() override;
   void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) override;
+  void IndexedVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w, std::uint32_t element) override;
   void Normal3f(GLfloat x, GLfloat y, GLfloat z) override;
   void TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) override;
   void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) override;

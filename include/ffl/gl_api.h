@@ -2,6 +2,8 @@
 // it; the reference back ends implement it on a real GL, so one call script drives both.
 #pragma once
 
+#include <cstdint>
+
 #include "ffl/gl_enums.h"
 
 namespace ffl {
@@ -46,6 +48,13 @@ class GlApi {
   virtual void Begin(GLenum mode) = 0;
   virtual void End() = 0;
   virtual void Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) = 0;
+  // glVertex of element `element` of glDrawElements's arrays. Within one primitive the same
+  // element is the same vertex, so a drawer may stream it once and draw by index; GL itself
+  // sees a glVertex.
+  virtual void IndexedVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w, std::uint32_t element) {
+    (void)element;
+    Vertex4f(x, y, z, w);
+  }
   virtual void Normal3f(GLfloat x, GLfloat y, GLfloat z) = 0;
   virtual void Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) = 0;
   // Texture unit 0's coordinates (s, t, r, q): carried with each vertex, not lit.

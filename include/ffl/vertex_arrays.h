@@ -72,7 +72,8 @@ class VertexArrays {
   // Checks that elements [lowest, highest] of every enabled array lie in the bytes a script
   // gave; empty when they do or when the extent is the caller's.
   std::string check_extent(std::int64_t lowest, std::int64_t highest) const;
-  void element(DisplayListApi& gl, std::int64_t index) const;
+  // `indexed`: glDrawElements's, whose vertices name their element (GlApi::IndexedVertex4f).
+  void element(DisplayListApi& gl, std::int64_t index, bool indexed = false) const;
   bool valid_draw(DisplayListApi& gl, GLenum mode, std::int64_t count);
 
   Array vertex_, normal_, color_, texcoord_;

@@ -88,6 +88,8 @@ struct LiveDrawer::Impl {
     GLsizeiptr capacity = 0;
   } vbo, ibo, material_vbo;
   std::vector<float> data, materials;
+  // A glDrawElements primitive's vertices, each recurring element once (share_elements).
+  std::vector<std::uint32_t> streamed, indices, element_slot;
 
   template <class T>
   static void fill(GLenum target, StreamBuffer& b, const std::vector<T>& values) {
@@ -217,15 +219,48 @@ struct LiveDrawer::Impl {
     ++stats().uniform_uploads;
   }
 
-  // The primitive as the driver takes it: a core or ES context has no quads or polygons.
-  void issue(const CapturedPrimitive& prim, const Capture& capture, bool flat) {
+  // glDrawElements's primitives name each vertex by its element, and a recurring element is the
+  // same vertex: `streamed` gets each once (the capture's vertex numbers) and `indices` the
+  // primitive's order over them, so that the driver shades each once, as it would the program's
+  // own indexed draw. False for other primitives, or where nothing recurs.
+  bool share_elements(const Capture& capture, const CapturedPrimitive& prim) {
+    constexpr std::uint32_t kNone = UINT32_MAX;
+    std::uint32_t highest = 0;
+    for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
+      const std::uint32_t e = capture.vertices[i].element;
+      if (e == Context::kNoElement) return false;
+      highest = std::max(highest, e);
+    }
+    if (highest >= 8 * prim.count) return false;  // sparse elements: the table would cost more than it saves
+    element_slot.assign(highest + 1, kNone);
+    streamed.clear();
+    indices.clear();
+    for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
+      std::uint32_t& slot = element_slot[capture.vertices[i].element];
+      if (slot == kNone) {
+        slot = static_cast<std::uint32_t>(streamed.size());
+        streamed.push_back(i);
+      }
+      indices.push_back(slot);
+    }
+    return streamed.size() < prim.count;
+  }
+
+  // The primitive as the driver takes it: a core or ES context has no quads or polygons. With
+  // `shared` (share_elements), by index over the vertices streamed.
+  void issue(const CapturedPrimitive& prim, const Capture& capture, bool flat, bool shared) {
     const Driver& d = driver();
-    const std::vector<std::uint32_t> tris =
+    std::vector<std::uint32_t> tris =
         profile == Profile::Compatibility ? std::vector<std::uint32_t>{}
                                           : triangles_for(prim.mode, 0, prim.count, flat, needs_clipping(capture, prim));
+    GLenum mode = tris.empty() ? prim.mode : GL_TRIANGLES;
+    if (shared) {
+      if (tris.empty()) tris = indices;
+      else for (std::uint32_t& t : tris) t = indices[t];
+    }
     if (tris.empty()) return d.DrawArrays(prim.mode, 0, static_cast<GLsizei>(prim.count));
     fill(GL_ELEMENT_ARRAY_BUFFER, ibo, tris);
-    d.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
+    d.DrawElements(mode, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
   }
 
   // One attribute of the interleaved vertices in `data`: location, floats, offset in floats.
@@ -240,7 +275,7 @@ struct LiveDrawer::Impl {
   template <class SetUniforms>
   void stream_and_draw(const Capture& capture, const CapturedPrimitive& prim, GLuint program, int floats_per_vertex,
                        std::initializer_list<Attribute> layout, bool vertex_materials, bool two_side, bool flat,
-                       SetUniforms set_uniforms) {
+                       bool shared, SetUniforms set_uniforms) {
     const Driver& d = driver();
     const bool compat = profile == Profile::Compatibility;
     const SavedBindings saved = save(compat);
@@ -269,7 +304,7 @@ struct LiveDrawer::Impl {
       two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
       d.Enable(GL_COLOR_SUM);
     }
-    issue(prim, capture, flat);
+    issue(prim, capture, flat, shared);
     restore(saved, compat);
   }
 
@@ -287,12 +322,17 @@ struct LiveDrawer::Impl {
     Program& program = programs[&generated];
     if (!build(generated, program, nullptr, 0)) return;
 
+    const bool shared = !several && share_elements(capture, prim);
     data.clear();
-    for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
-      const CapturedVertex& v = capture.vertices[i];
+    auto append = [&](const CapturedVertex& v) {
       data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.position.w, v.normal.x, v.normal.y, v.normal.z,
                                v.color.r, v.color.g, v.color.b, v.color.a});
       if (go.texture0) data.insert(data.end(), {v.texcoord.s, v.texcoord.t, v.texcoord.p, v.texcoord.q});
+    };
+    if (shared) {
+      for (std::uint32_t i : streamed) append(capture.vertices[i]);
+    } else {
+      for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) append(capture.vertices[i]);
     }
     if (several) {
       materials.clear();
@@ -304,7 +344,7 @@ struct LiveDrawer::Impl {
     const std::initializer_list<Attribute> textured = {{GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4},
                                                        {GlslAttributes::kColor, 4, 7}, {GlslAttributes::kTexCoord0, 4, 11}};
     stream_and_draw(capture, prim, program.id, kVertexFloats + (go.texture0 ? 4 : 0), go.texture0 ? textured : plain, several,
-                    key.lighting && key.two_side, key.flat, [&] {
+                    key.lighting && key.two_side, key.flat, shared, [&] {
                       GlslUniforms u = make_uniforms(state, key, capture.vertices[prim.first].modelview, prim.projection, go);
                       if (go.texture0 && !go.fixed_fragment) u.texture_matrix0 = texture.matrix;
                       upload(program, generated, u);
@@ -334,7 +374,7 @@ struct LiveDrawer::Impl {
     }
     const glm::mat4& modelview = capture.vertices[prim.first].modelview;
     stream_and_draw(capture, prim, program.id, kLitFloats, {{0, 4, 0}, {1, 4, 4}, {2, 4, 8}, {3, 3, 12}, {4, 3, 15}, {5, 4, 18}}, false,
-                    first_state.lighting && first_state.model.two_side, flat, [&] {
+                    first_state.lighting && first_state.model.two_side, flat, false, [&] {
                       const glm::mat4 mvp = prim.projection * modelview;
                       d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview_projection"), 1, GL_FALSE, glm::value_ptr(mvp));
                       if (compat)

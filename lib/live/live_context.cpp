@@ -175,6 +175,10 @@ class LiveApi final : public GlApi {
     ctx_.Vertex4f(x, y, z, w);
     if (passing_through_) FFL_ALSO("glVertex4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), x, y, z, w);
   }
+  void IndexedVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w, std::uint32_t element) override {
+    ctx_.IndexedVertex4f(x, y, z, w, element);
+    if (passing_through_) FFL_ALSO("glVertex4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), x, y, z, w);
+  }
 
   // Evaluators and queries are ffl's alone: it emits the evaluated vertices itself.
   void Map1f(GLenum t, GLfloat u1, GLfloat u2, GLint s, GLint o, const GLfloat* p) override { ctx_.Map1f(t, u1, u2, s, o, p); }

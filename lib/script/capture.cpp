@@ -18,7 +18,8 @@ void CaptureListener::on_vertex(const Context& ctx, const glm::vec4& object_posi
   }
   out_.vertices.push_back({object_position, ctx.current_normal(), ctx.current_color(), ctx.modelview(),
                            static_cast<std::uint32_t>(out_.states.size() - 1),
-                           static_cast<std::uint32_t>(out_.primitives.size() - 1), ctx.current_texcoord()});
+                           static_cast<std::uint32_t>(out_.primitives.size() - 1), ctx.current_texcoord(),
+                           ctx.vertex_element()});
   ++out_.primitives.back().count;
 }
 

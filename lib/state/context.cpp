@@ -528,6 +528,12 @@ void Context::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   if (inside_begin_end() && listener_) listener_->on_vertex(*this, glm::vec4(x, y, z, w));
 }
 
+void Context::IndexedVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w, std::uint32_t element) {
+  vertex_element_ = element;
+  Vertex4f(x, y, z, w);
+  vertex_element_ = kNoElement;
+}
+
 void Context::Normal3f(GLfloat x, GLfloat y, GLfloat z) { current_normal_ = glm::vec3(x, y, z); }
 void Context::TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) { current_texcoord_ = glm::vec4(s, t, r, q); }
 

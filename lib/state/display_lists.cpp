@@ -311,6 +311,11 @@ void DisplayListApi::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
     if (drawing_) gl.Vertex4f(x, y, z, w);
   });
 }
+void DisplayListApi::IndexedVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w, std::uint32_t element) {
+  issue([=, this](GlApi& gl) {
+    if (drawing_) gl.IndexedVertex4f(x, y, z, w, element);
+  });
+}
 void DisplayListApi::Normal3f(GLfloat x, GLfloat y, GLfloat z) { issue([=](GlApi& gl) { gl.Normal3f(x, y, z); }); }
 void DisplayListApi::TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
   issue([=](GlApi& gl) { gl.TexCoord4f(s, t, r, q); });

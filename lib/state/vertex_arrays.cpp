@@ -192,7 +192,7 @@ std::string VertexArrays::check_extent(std::int64_t lowest, std::int64_t highest
   return {};
 }
 
-void VertexArrays::element(DisplayListApi& gl, std::int64_t index) const {
+void VertexArrays::element(DisplayListApi& gl, std::int64_t index, bool indexed) const {
   auto at = [&](const Array& a) { return a.data + index * stride_of(a); };
   if (normal_.enabled && normal_.data) {
     const unsigned char* p = at(normal_);
@@ -221,7 +221,10 @@ void VertexArrays::element(DisplayListApi& gl, std::int64_t index) const {
     const int b = type_bytes(vertex_.type);
     std::array<float, 4> v{0, 0, 0, 1};
     for (int k = 0; k < vertex_.size; ++k) v[k] = component(vertex_.type, p + k * b, Conversion::AsIs);
-    gl.Vertex4f(v[0], v[1], v[2], v[3]);
+    if (indexed && index >= 0 && index < std::int64_t(UINT32_MAX))
+      gl.IndexedVertex4f(v[0], v[1], v[2], v[3], static_cast<std::uint32_t>(index));
+    else
+      gl.Vertex4f(v[0], v[1], v[2], v[3]);
   }
 }
 
@@ -299,12 +302,12 @@ std::string VertexArrays::DrawElements(DisplayListApi& gl, GLenum mode, GLsizei 
   if (mode == gl::QUADS && polygon_mode[0] == GLfloat(gl::FILL) && polygon_mode[1] == GLfloat(gl::FILL)) {
     gl.Begin(gl::TRIANGLES);
     for (std::size_t q = 0; q + 4 <= list.size(); q += 4)
-      for (std::size_t k : {0, 1, 3, 1, 2, 3}) element(gl, list[q + k]);
+      for (std::size_t k : {0, 1, 3, 1, 2, 3}) element(gl, list[q + k], true);
     gl.End();
     return {};
   }
   gl.Begin(mode);
-  for (std::int64_t i : list) element(gl, i);
+  for (std::int64_t i : list) element(gl, i, true);
   gl.End();
   return {};
 }
