@@ -19,6 +19,7 @@ set(FFL_CORE_SOURCES
   lib/state/evaluators.cpp
   lib/key/key.cpp
   lib/glsl/generator.cpp
+  lib/glsl/pass_through.cpp
   lib/glsl/uniforms.cpp
   lib/glsl/sweep.cpp
   lib/capi/gl.cpp

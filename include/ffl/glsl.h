@@ -117,6 +117,23 @@ struct GlslProgram {
 
 GlslProgram generate_glsl(const ShadingKey& key, const GlslOptions& options = {});
 
+// A program that draws colours lit already (ffl's CPU path on a GPU): attributes, at the
+// locations of their order in kLitPassThroughAttributes, the object position, the front and
+// back colours and secondary colours, and texture unit 0's coordinates; uniform
+// ffl_modelview_projection. `flat`: GLSL 3.30 and ES take the colours from the provoking vertex
+// (GLSL 1.20 has no `flat`: its caller sets glShadeModel). `fixed_fragment` (GLSL 1.20): a
+// vertex stage alone, for GL's fixed fragment stage, as GlslOptions::fixed_fragment writes it
+// (with ffl_modelview for the eye position). `texture0`: GL_MODULATE with unit 0, as
+// GlslOptions::texture0 (ffl_texture_matrix0, ffl_texture0).
+struct LitPassThroughOptions {
+  GlslDialect dialect = GlslDialect::Glsl330;
+  bool flat = false;
+  bool fixed_fragment = false;
+  bool texture0 = false;
+};
+extern const char* const kLitPassThroughAttributes[6];
+GlslProgram lit_pass_through(const LitPassThroughOptions& options);
+
 // Values the programs read, computed from the state the way Mesa's fixed-function programs
 // precompute them: products of light and material colours where colour material does not
 // replace the material term (one float multiply either way, so the result is the same), unit

@@ -21,45 +21,6 @@ namespace {
 constexpr int kVertexFloats = 11;  // position, normal, colour; then texture coordinates, where read
 constexpr int kLitFloats = 22;     // position, front, back, front and back secondary, texcoord 0 (CPU path)
 
-// The CPU path's programs: colours lit already, passed through, with texture unit 0's
-// coordinates (attribute 5). A compatibility context keeps its fixed fragment stage (a vertex
-// shader alone); a core or ES one chooses the face's colours, textures them in GL_MODULATE when
-// `textured`, and sums them in a fragment shader.
-GlslProgram lit_pass_through(Profile profile, bool flat, bool textured) {
-  if (profile == Profile::Compatibility) {
-    std::string v =
-        "#version 120\nattribute vec4 ffl_position; attribute vec4 ffl_lit_front, ffl_lit_back;\n"
-        "attribute vec3 ffl_lit_front_secondary, ffl_lit_back_secondary; attribute vec4 ffl_texcoord0;\n"
-        "uniform mat4 ffl_modelview; uniform mat4 ffl_modelview_projection;\nvoid main() {\n"
-        "  vec4 eye = ffl_modelview * ffl_position;\n  gl_Position = ffl_modelview_projection * ffl_position;\n"
-        "  gl_FrontColor = ffl_lit_front; gl_BackColor = ffl_lit_back;\n"
-        "  gl_FrontSecondaryColor = vec4(ffl_lit_front_secondary, 0.0); gl_BackSecondaryColor = vec4(ffl_lit_back_secondary, 0.0);\n";
-    for (int unit = 0; unit < 4; ++unit) {
-      const std::string u = std::to_string(unit);
-      v += "  gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * " + (unit == 0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u) + ";\n";
-    }
-    v += "  gl_FogFragCoord = abs(eye.z);\n  gl_ClipVertex = eye;\n}\n";
-    return {v, "", {}};
-  }
-  const std::string version = profile == Profile::Es ? "#version 300 es\nprecision highp float;\n" : "#version 330 core\n";
-  const std::string q = flat ? "flat " : "";
-  const std::string v = version +
-                        "layout(location = 0) in vec4 ffl_position;\nlayout(location = 1) in vec4 ffl_lit_front;\n"
-                        "layout(location = 2) in vec4 ffl_lit_back;\nlayout(location = 3) in vec3 ffl_lit_front_secondary;\n"
-                        "layout(location = 4) in vec3 ffl_lit_back_secondary;\nlayout(location = 5) in vec4 ffl_texcoord0;\n"
-                        "uniform mat4 ffl_modelview_projection; uniform mat4 ffl_texture_matrix0;\n" +
-                        q + "out vec4 f; " + q + "out vec4 b; " + q + "out vec3 fs; " + q + "out vec3 bs; out vec4 tc;\n"
-                        "void main() {\n  gl_Position = ffl_modelview_projection * ffl_position;\n"
-                        "  f = ffl_lit_front; b = ffl_lit_back; fs = ffl_lit_front_secondary; bs = ffl_lit_back_secondary;\n"
-                        "  tc = ffl_texture_matrix0 * ffl_texcoord0;\n}\n";
-  const std::string f = version + q + "in vec4 f; " + q + "in vec4 b; " + q + "in vec3 fs; " + q + "in vec3 bs; in vec4 tc;\n"
-                        "uniform sampler2D ffl_texture0;\n"
-                        "layout(location = 0) out vec4 color;\nvoid main() {\n  vec4 p = gl_FrontFacing ? f : b;\n" +
-                        (textured ? "  p *= textureProj(ffl_texture0, tc);\n" : "") +
-                        "  color = clamp(vec4(p.rgb + (gl_FrontFacing ? fs : bs), p.a), 0.0, 1.0);\n}\n";
-  return {v, f, {}};
-}
-
 // What the drawer changes in the program's context, read before and put back after.
 struct SavedBindings {
   GLint program = 0, vertex_array = 0, array_buffer = 0;
@@ -103,7 +64,7 @@ struct LiveDrawer::Impl {
     d.BufferSubData(target, 0, bytes, values.data());
   }
 
-  GLuint build(const GlslProgram& source, Program& p, const char* attributes[], int count) {
+  GLuint build(const GlslProgram& source, Program& p, const char* const attributes[], int count) {
     if (p.id || p.failed) return p.id;
     const Driver& d = driver();
     std::string log;
@@ -358,10 +319,11 @@ struct LiveDrawer::Impl {
     const bool compat = profile == Profile::Compatibility;
     const bool textured = !compat && texture.enabled;
     auto& [source, program] = pass_through[{flat && !compat, textured}];
-    if (source.vertex.empty()) source = lit_pass_through(profile, flat, textured);
-    const char* names[] = {"ffl_position", "ffl_lit_front", "ffl_lit_back", "ffl_lit_front_secondary", "ffl_lit_back_secondary",
-                           "ffl_texcoord0"};
-    if (!build(source, program, names, 6)) return;
+    // A compatibility context keeps its fixed fragment stage, which textures by itself.
+    if (source.vertex.empty())
+      source = lit_pass_through({compat ? GlslDialect::Glsl120 : profile == Profile::Core ? GlslDialect::Glsl330 : GlslDialect::Es300,
+                                 flat && !compat, compat, textured});
+    if (!build(source, program, kLitPassThroughAttributes, 6)) return;
     data.clear();
     for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
       const CapturedVertex& v = capture.vertices[i];

@@ -675,28 +675,9 @@ class GlslDrawer {
   GLuint pass_through(bool legacy, bool flat, std::string& error) {
     GLuint& program = pass_through_[legacy ? 2 : flat ? 1 : 0];
     if (program) return program;
-    const std::string q = flat ? "flat " : "";
-    const std::string vertex =
-        legacy ? "#version 120\nattribute vec4 ffl_position; attribute vec4 ffl_lit_front, ffl_lit_back;\n"
-                 "attribute vec3 ffl_lit_front_secondary, ffl_lit_back_secondary;\nuniform mat4 ffl_modelview_projection;\n"
-                 "void main() {\n  gl_Position = ffl_modelview_projection * ffl_position;\n"
-                 "  gl_FrontColor = ffl_lit_front; gl_BackColor = ffl_lit_back;\n"
-                 "  gl_FrontSecondaryColor = vec4(ffl_lit_front_secondary, 0.0); gl_BackSecondaryColor = vec4(ffl_lit_back_secondary, 0.0);\n}\n"
-               : "#version 330 core\nlayout(location = 0) in vec4 ffl_position;\nlayout(location = 1) in vec4 ffl_lit_front;\n"
-                 "layout(location = 2) in vec4 ffl_lit_back;\nlayout(location = 3) in vec3 ffl_lit_front_secondary;\n"
-                 "layout(location = 4) in vec3 ffl_lit_back_secondary;\nuniform mat4 ffl_modelview_projection;\n" +
-                     q + "out vec4 f; " + q + "out vec4 b; " + q + "out vec3 fs; " + q + "out vec3 bs;\n"
-                 "void main() {\n  gl_Position = ffl_modelview_projection * ffl_position;\n"
-                 "  f = ffl_lit_front; b = ffl_lit_back; fs = ffl_lit_front_secondary; bs = ffl_lit_back_secondary;\n}\n";
-    const std::string fragment =
-        legacy ? "#version 120\nvoid main() { gl_FragColor = clamp(vec4(gl_Color.rgb + gl_SecondaryColor.rgb, gl_Color.a), 0.0, 1.0); }\n"
-               : "#version 330 core\n" + q + "in vec4 f; " + q + "in vec4 b; " + q + "in vec3 fs; " + q + "in vec3 bs;\n"
-                 "layout(location = 0) out vec4 color;\nvoid main() {\n  vec4 p = gl_FrontFacing ? f : b;\n"
-                 "  color = clamp(vec4(p.rgb + (gl_FrontFacing ? fs : bs), p.a), 0.0, 1.0);\n}\n";
-    const GlslProgram source{vertex, fragment, {}};
+    const GlslProgram source = lit_pass_through({legacy ? GlslDialect::Glsl120 : GlslDialect::Glsl330, flat, false, false});
     program = build_program(gl_, source, false, error);
-    const char* names[] = {"ffl_position", "ffl_lit_front", "ffl_lit_back", "ffl_lit_front_secondary", "ffl_lit_back_secondary"};
-    for (GLuint a = 0; a < 5; ++a) gl_.BindAttribLocation(program, a, names[a]);
+    for (GLuint a = 0; a < 5; ++a) gl_.BindAttribLocation(program, a, kLitPassThroughAttributes[a]);
     gl_.LinkProgram(program);  // again, with the locations bound
     return program;
   }
