@@ -58,6 +58,10 @@ class DisplayListApi final : public GlApi {
   // Records a GL error of the front end's own (a null pointer, a bad count), merged with the
   // target's as one GL error flag: the first error stays until GetError.
   void record_error(GLenum error);
+  // A call of another API that belongs in the list as GL would keep it (the live libGL's driver
+  // calls that ffl does not model: glBindTexture, glTexParameter, ...): recorded while
+  // compiling, and run as the list runs; run at once otherwise.
+  void foreign(std::function<void()> call);
 
   // --- GlApi: recorded while compiling, passed to the target while executing. ---
   void Enable(GLenum cap) override;

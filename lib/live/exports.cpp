@@ -6,6 +6,8 @@
 // them too. The version script (exports.map) exports only these.
 #include <dlfcn.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -215,21 +217,78 @@ FFL_EXPORT void glClientActiveTexture(GLenum texture) {
   FFL_FORWARD(void, glClientActiveTexture, (GLenum), (texture))
 }
 FFL_EXPORT void glClientActiveTextureARB(GLenum texture) { glClientActiveTexture(texture); }
-FFL_EXPORT void glTexEnvi(GLenum target, GLenum pname, GLint param) {
-  if (!take_tex_env(target, pname, static_cast<GLfloat>(param))) return;
-  FFL_FORWARD(void, glTexEnvi, (GLenum, GLenum, GLint), (target, pname, param))
+// Driver calls that programs put in display lists: ffl's list keeps them in their place, so that
+// they run when the list is called, not when it is compiled (DisplayListApi::foreign). Arrays
+// are copied: four values for the colours (and the swizzle), one for every other name.
+template <class Call>
+void in_list_or_now(Call call) {
+  if (LiveContext* c = current()) {
+    ffl::DisplayListApi& lists = ffl::capi_lists(c->capi());
+    if (lists.compiling()) return lists.foreign(call);
+  }
+  call();
 }
-FFL_EXPORT void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
-  if (!take_tex_env(target, pname, param)) return;
-  FFL_FORWARD(void, glTexEnvf, (GLenum, GLenum, GLfloat), (target, pname, param))
+template <class T>
+std::array<T, 4> copied(GLenum pname, const T* values) {
+  const bool four = pname == GL_FOG_COLOR || pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_ENV_COLOR ||
+                    pname == 0x8E46 /* GL_TEXTURE_SWIZZLE_RGBA */;
+  std::array<T, 4> v{};
+  if (values) std::copy(values, values + (four ? 4 : 1), v.begin());
+  return v;
 }
+#define FFL_LIST_AWARE(name, params, args)                      \
+  FFL_EXPORT void name params {                                 \
+    static Forward forward{#name};                              \
+    auto* fn = forward.get<void(*) params>();                   \
+    if (fn) in_list_or_now([=] { fn args; });                   \
+  }
+#define FFL_LIST_AWARE_V(name, T, params_head, head)             \
+  FFL_EXPORT void name(FFL_UNPAREN params_head, const T* v) {    \
+    static Forward forward{#name};                              \
+    auto* fn = forward.get<void (*)(FFL_UNPAREN params_head, const T*)>(); \
+    const std::array<T, 4> copy = copied(pname, v);             \
+    if (fn) in_list_or_now([=] { fn(FFL_UNPAREN head, copy.data()); }); \
+  }
+#define FFL_UNPAREN(...) __VA_ARGS__
+FFL_LIST_AWARE(glBindTexture, (GLenum target, GLuint texture), (target, texture))
+FFL_LIST_AWARE(glTexParameteri, (GLenum target, GLenum pname, GLint param), (target, pname, param))
+FFL_LIST_AWARE(glTexParameterf, (GLenum target, GLenum pname, GLfloat param), (target, pname, param))
+FFL_LIST_AWARE_V(glTexParameteriv, GLint, (GLenum target, GLenum pname), (target, pname))
+FFL_LIST_AWARE_V(glTexParameterfv, GLfloat, (GLenum target, GLenum pname), (target, pname))
+FFL_LIST_AWARE(glBlendFunc, (GLenum sfactor, GLenum dfactor), (sfactor, dfactor))
+FFL_LIST_AWARE(glAlphaFunc, (GLenum func, GLclampf ref), (func, ref))
+FFL_LIST_AWARE(glFogf, (GLenum pname, GLfloat param), (pname, param))
+FFL_LIST_AWARE(glFogi, (GLenum pname, GLint param), (pname, param))
+FFL_LIST_AWARE_V(glFogfv, GLfloat, (GLenum pname), (pname))
+FFL_LIST_AWARE_V(glFogiv, GLint, (GLenum pname), (pname))
+
+// glTexEnv, in lists too: unit 0's mode is taken as the call runs (take_tex_env).
+#define FFL_TEX_ENV(name, T, value)                                                           \
+  FFL_EXPORT void name(GLenum target, GLenum pname, T param) {                                 \
+    static Forward forward{#name};                                                            \
+    auto* fn = forward.get<void (*)(GLenum, GLenum, T)>();                                    \
+    in_list_or_now([=] {                                                                      \
+      if (take_tex_env(target, pname, static_cast<GLfloat>(value)) && fn) fn(target, pname, param); \
+    });                                                                                       \
+  }
+FFL_TEX_ENV(glTexEnvi, GLint, param)
+FFL_TEX_ENV(glTexEnvf, GLfloat, param)
+#undef FFL_TEX_ENV
 FFL_EXPORT void glTexEnviv(GLenum target, GLenum pname, const GLint* params) {
-  if (!take_tex_env(target, pname, static_cast<GLfloat>(params[0]))) return;
-  FFL_FORWARD(void, glTexEnviv, (GLenum, GLenum, const GLint*), (target, pname, params))
+  static Forward forward{"glTexEnviv"};
+  auto* fn = forward.get<void (*)(GLenum, GLenum, const GLint*)>();
+  const std::array<GLint, 4> copy = copied(pname, params);
+  in_list_or_now([=] {
+    if (take_tex_env(target, pname, static_cast<GLfloat>(copy[0])) && fn) fn(target, pname, copy.data());
+  });
 }
 FFL_EXPORT void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
-  if (!take_tex_env(target, pname, params[0])) return;
-  FFL_FORWARD(void, glTexEnvfv, (GLenum, GLenum, const GLfloat*), (target, pname, params))
+  static Forward forward{"glTexEnvfv"};
+  auto* fn = forward.get<void (*)(GLenum, GLenum, const GLfloat*)>();
+  const std::array<GLfloat, 4> copy = copied(pname, params);
+  in_list_or_now([=] {
+    if (take_tex_env(target, pname, copy[0]) && fn) fn(target, pname, copy.data());
+  });
 }
 FFL_EXPORT void glUseProgramObjectARB(GLhandleARB program) { glUseProgram(program); }
 
@@ -293,7 +352,9 @@ const std::unordered_map<std::string, void*>& own_functions() {
       FFL_OWN_NAMED(eglMakeCurrent) FFL_OWN_NAMED(eglDestroyContext) FFL_OWN_NAMED(eglSwapBuffers)
       FFL_OWN_NAMED(glActiveTexture) FFL_OWN_NAMED(glActiveTextureARB) FFL_OWN_NAMED(glClientActiveTexture)
       FFL_OWN_NAMED(glClientActiveTextureARB) FFL_OWN_NAMED(glTexEnvi) FFL_OWN_NAMED(glTexEnvf) FFL_OWN_NAMED(glTexEnviv)
-      FFL_OWN_NAMED(glTexEnvfv)};
+      FFL_OWN_NAMED(glTexEnvfv) FFL_OWN_NAMED(glBindTexture) FFL_OWN_NAMED(glTexParameteri) FFL_OWN_NAMED(glTexParameterf)
+      FFL_OWN_NAMED(glTexParameteriv) FFL_OWN_NAMED(glTexParameterfv) FFL_OWN_NAMED(glBlendFunc) FFL_OWN_NAMED(glAlphaFunc)
+      FFL_OWN_NAMED(glFogf) FFL_OWN_NAMED(glFogi) FFL_OWN_NAMED(glFogfv) FFL_OWN_NAMED(glFogiv)};
   return *table;
 }
 void* own_function(const char* name) {

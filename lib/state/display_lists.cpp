@@ -101,6 +101,10 @@ void DisplayListApi::issue(F&& command) {
   command(target_);
 }
 
+void DisplayListApi::foreign(std::function<void()> call) {
+  issue([call = std::move(call)](GlApi&) { call(); });
+}
+
 // ---------------------------------------------------------------- the list calls
 
 GLuint DisplayListApi::GenLists(GLsizei range) {
