@@ -1,6 +1,7 @@
 // [arrays]: client vertex arrays (GL 2.1 section 2.8): every pointer type and its conversion,
 // strides, the draws as the immediate-mode calls they stand for, interleaved formats, arrays in
-// display lists, the client attribute stack, and errors (GL's, and reads past a script's bytes).
+// display lists, the client attribute stack, and errors (GL's, and reads past a script's bytes);
+// texture unit 0's coordinates, and the elements glDrawElements's vertices name.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -307,4 +308,105 @@ TEST_CASE("vertex arrays through the C API, and glIsEnabled of the arrays", "[ar
   CHECK(fflIsEnabled(GL_VERTEX_ARRAY));
   CHECK(fflGetError() == GL_NO_ERROR);
   fflDestroyContext(context);
+}
+
+TEST_CASE("texture unit 0's coordinates go with each vertex: glTexCoord, the array, lists, GL_CURRENT_BIT", "[arrays]") {
+  Rig r;
+  GLfloat t[4];
+  r.gl.TexCoord4f(0.5f, 0.25f, 0, 1);
+  r.ctx.GetFloatv(GL_CURRENT_TEXTURE_COORDS, t);
+  CHECK(glm::vec4(t[0], t[1], t[2], t[3]) == glm::vec4(0.5f, 0.25f, 0, 1));
+  // glPushAttrib(GL_CURRENT_BIT) keeps them; other groups do not.
+  r.gl.PushAttrib(GL_CURRENT_BIT);
+  r.gl.TexCoord4f(9, 9, 9, 9);
+  r.gl.PopAttrib();
+  r.ctx.GetFloatv(GL_CURRENT_TEXTURE_COORDS, t);
+  CHECK(t[0] == 0.5f);
+  r.gl.PushAttrib(GL_LIGHTING_BIT);
+  r.gl.TexCoord4f(2, 3, 0, 1);
+  r.gl.PopAttrib();
+  r.ctx.GetFloatv(GL_CURRENT_TEXTURE_COORDS, t);
+  CHECK(t[0] == 2.0f);
+
+  // Immediate mode: each vertex takes the coordinates current at its glVertex.
+  r.gl.Begin(GL_TRIANGLES);
+  for (int i = 0; i < 3; ++i) {
+    r.gl.TexCoord4f(float(i), 1, 0, 1);
+    r.gl.Vertex4f(float(i), 0, 0, 1);
+  }
+  r.gl.End();
+  REQUIRE(r.capture.vertices.size() == 3);
+  for (int i = 0; i < 3; ++i) CHECK(r.capture.vertices[i].texcoord == glm::vec4(float(i), 1, 0, 1));
+
+  // The array, two components of shorts; after glDrawArrays the current coordinates are the
+  // ones from before the draw, as for normals and colours.
+  r.capture = {};
+  const GLfloat positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::int16_t coordinates[] = {0, 0, 4, 0, 0, 4};
+  r.va().EnableClientState(r.gl, GL_VERTEX_ARRAY, true);
+  r.va().EnableClientState(r.gl, GL_TEXTURE_COORD_ARRAY, true);
+  CHECK(r.va().IsEnabled(GL_TEXTURE_COORD_ARRAY));
+  r.va().VertexPointer(r.gl, 3, GL_FLOAT, 0, positions);
+  r.va().TexCoordPointer(r.gl, 2, GL_SHORT, 0, coordinates);
+  REQUIRE(r.va().DrawArrays(r.gl, GL_TRIANGLES, 0, 3).empty());
+  REQUIRE(r.capture.vertices.size() == 3);
+  CHECK(r.capture.vertices[1].texcoord == glm::vec4(4, 0, 0, 1));
+  CHECK(r.capture.vertices[2].texcoord == glm::vec4(0, 4, 0, 1));
+  CHECK(r.capture.vertices[1].element == Context::kNoElement);  // glDrawArrays names no elements
+  r.ctx.GetFloatv(GL_CURRENT_TEXTURE_COORDS, t);
+  CHECK(t[0] == 2.0f);
+  r.va().TexCoordPointer(r.gl, 5, GL_FLOAT, 0, coordinates);
+  CHECK(r.gl.GetError() == GL_INVALID_VALUE);
+  r.va().TexCoordPointer(r.gl, 2, GL_UNSIGNED_BYTE, 0, coordinates);
+  CHECK(r.gl.GetError() == GL_INVALID_ENUM);
+
+  // Compiled into a list with the array's values, replayed when called.
+  r.capture = {};
+  const GLuint list = r.gl.GenLists(1);
+  r.gl.NewList(list, GL_COMPILE);
+  REQUIRE(r.va().DrawArrays(r.gl, GL_TRIANGLES, 0, 3).empty());
+  r.gl.EndList();
+  r.va().EnableClientState(r.gl, GL_TEXTURE_COORD_ARRAY, false);
+  CHECK(r.capture.vertices.empty());
+  r.gl.CallList(list);
+  REQUIRE(r.capture.vertices.size() == 3);
+  CHECK(r.capture.vertices[2].texcoord == glm::vec4(0, 4, 0, 1));
+
+  // Interleaved T2F_N3F_V3F enables the coordinates at the front of each element.
+  r.capture = {};
+  const GLfloat interleaved[] = {0.5f, 0.75f, 0, 0, 1, 7, 8, 9};
+  r.va().InterleavedArrays(r.gl, GL_T2F_N3F_V3F, 0, interleaved);
+  REQUIRE(r.va().DrawArrays(r.gl, GL_POINTS, 0, 1).empty());
+  REQUIRE(r.capture.vertices.size() == 1);
+  CHECK(r.capture.vertices[0].texcoord == glm::vec4(0.5f, 0.75f, 0, 1));
+  CHECK(r.capture.vertices[0].position == glm::vec4(7, 8, 9, 1));
+}
+
+TEST_CASE("glDrawElements's vertices name their element, in lists too", "[arrays]") {
+  Rig r;
+  const GLfloat positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
+  const GLushort indices[] = {0, 1, 2, 2, 1, 3};
+  r.va().EnableClientState(r.gl, GL_VERTEX_ARRAY, true);
+  r.va().VertexPointer(r.gl, 3, GL_FLOAT, 0, positions);
+  const GLuint list = r.gl.GenLists(1);
+  r.gl.NewList(list, GL_COMPILE);
+  REQUIRE(r.va().DrawElements(r.gl, GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, indices).empty());
+  r.gl.EndList();
+  for (int pass = 0; pass < 2; ++pass) {
+    r.capture = {};
+    if (pass == 0) REQUIRE(r.va().DrawElements(r.gl, GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, indices).empty());
+    else r.gl.CallList(list);
+    REQUIRE(r.capture.vertices.size() == 6);
+    for (int i = 0; i < 6; ++i) {
+      CHECK(r.capture.vertices[i].element == indices[i]);
+      CHECK(r.capture.vertices[i].position == glm::vec4(positions[3 * indices[i]], positions[3 * indices[i] + 1], 0, 1));
+    }
+  }
+  // A glVertex after the draw names none.
+  r.capture = {};
+  r.gl.Begin(GL_POINTS);
+  r.gl.Vertex4f(0, 0, 0, 1);
+  r.gl.End();
+  REQUIRE(r.capture.vertices.size() == 1);
+  CHECK(r.capture.vertices[0].element == Context::kNoElement);
 }
