@@ -189,6 +189,12 @@
 #define glTexCoord2d fflTexCoord2d
 #define glTexCoord2fv fflTexCoord2fv
 #define glTexCoord3f fflTexCoord3f
+#define glTexCoord2i fflTexCoord2i
+#define glTexCoord2s fflTexCoord2s
+#define glTexCoord4f fflTexCoord4f
+#define glTexCoord2dv fflTexCoord2dv
+#define glTexCoord3fv fflTexCoord3fv
+#define glTexCoord4fv fflTexCoord4fv
 #define glEdgeFlag fflEdgeFlag
 #define glRasterPos2f fflRasterPos2f
 #define glRasterPos2i fflRasterPos2i

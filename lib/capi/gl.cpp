@@ -445,6 +445,12 @@ void fflTexCoord2f(GLfloat s, GLfloat t) { tex_coord("glTexCoord2f", s, t, 0, 1)
 void fflTexCoord2d(GLdouble s, GLdouble t) { tex_coord("glTexCoord2d", GLfloat(s), GLfloat(t), 0, 1); }
 void fflTexCoord2fv(const GLfloat* v) { tex_coord("glTexCoord2fv", v[0], v[1], 0, 1); }
 void fflTexCoord3f(GLfloat s, GLfloat t, GLfloat r) { tex_coord("glTexCoord3f", s, t, r, 1); }
+void fflTexCoord2i(GLint s, GLint t) { tex_coord("glTexCoord2i", GLfloat(s), GLfloat(t), 0, 1); }
+void fflTexCoord2s(GLshort s, GLshort t) { tex_coord("glTexCoord2s", GLfloat(s), GLfloat(t), 0, 1); }
+void fflTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) { tex_coord("glTexCoord4f", s, t, r, q); }
+void fflTexCoord2dv(const GLdouble* v) { tex_coord("glTexCoord2dv", GLfloat(v[0]), GLfloat(v[1]), 0, 1); }
+void fflTexCoord3fv(const GLfloat* v) { tex_coord("glTexCoord3fv", v[0], v[1], v[2], 1); }
+void fflTexCoord4fv(const GLfloat* v) { tex_coord("glTexCoord4fv", v[0], v[1], v[2], v[3]); }
 void fflEdgeFlag(GLboolean) { accepted("glEdgeFlag"); }
 void fflRasterPos2f(GLfloat, GLfloat) { accepted("glRasterPos2f"); }
 void fflRasterPos2i(GLint, GLint) { accepted("glRasterPos2i"); }
