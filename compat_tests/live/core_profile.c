@@ -217,6 +217,16 @@ static void check_bad_input(void) {
   expect_error("glEnable of an unknown capability (the driver's error)", GL_INVALID_ENUM);
   glPopMatrix();
   expect_error("glPopMatrix of an empty stack", GL_STACK_UNDERFLOW);
+  /* Errors in call order, the driver's and ffl's: one flag each, the earlier returned first. */
+  glEnable(0x9999);
+  glPopMatrix();
+  expect_error("a driver error before one of ffl's", GL_INVALID_ENUM);
+  expect_error("ffl's error after the driver's", GL_STACK_UNDERFLOW);
+  glPopMatrix();
+  glEnable(0x9999);
+  expect_error("an error of ffl's before the driver's", GL_STACK_UNDERFLOW);
+  expect_error("the driver's error after ffl's", GL_INVALID_ENUM);
+  expect_error("both flags read", GL_NO_ERROR);
   glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, (const GLfloat[]){0.8f, 0.8f, 0.8f, 1});
 }
 

@@ -58,6 +58,7 @@ class DisplayListApi final : public GlApi {
   // Records a GL error of the front end's own (a null pointer, a bad count), merged with the
   // target's as one GL error flag: the first error stays until GetError.
   void record_error(GLenum error);
+  std::uint64_t errors_recorded() const { return errors_recorded_; }  // how many record_error saw
   // A call of another API that belongs in the list as GL would keep it (the live libGL's driver
   // calls that ffl does not model: glBindTexture, glTexParameter, ...): recorded while
   // compiling, and run as the list runs; run at once otherwise.
@@ -157,6 +158,7 @@ class DisplayListApi final : public GlApi {
   bool inside_begin_end_ = false;
   bool drawing_ = true;
   GLenum error_ = gl::NO_ERROR;
+  std::uint64_t errors_recorded_ = 0;
 };
 
 }  // namespace ffl

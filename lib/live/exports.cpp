@@ -83,6 +83,20 @@ bool ffl_query(LiveContext* c, GLenum pname) {
 
 const std::unordered_map<std::string, void*>& own_functions();
 
+// A call that ffl handles, with the errors it records put in call order (LiveContext::note_errors).
+template <class Call>
+auto through_ffl(LiveContext* c, Call call) {
+  const std::uint64_t before = c->errors_recorded();
+  if constexpr (std::is_void_v<decltype(call())>) {
+    call();
+    c->note_errors(before);
+  } else {
+    auto result = call();
+    c->note_errors(before);
+    return result;
+  }
+}
+
 // An array call for a texture unit other than the one ffl reads (glClientActiveTexture): the
 // texture-coordinate pointer and its enable. Called with the entry point's arguments.
 auto for_another_texture_unit(const LiveContext& c, const char* name) {
@@ -114,10 +128,10 @@ bool take_tex_env(GLenum target, GLenum pname, GLfloat value) {
   if (auto fn_ = forward_##name.get<R(*) params>()) return fn_ args; \
   return none<R>();
 
-#define FFL_ENTRY(R, name, ffl_name, params, args) \
-  FFL_EXPORT R name params {                       \
-    if (current()) return ffl_name args;           \
-    FFL_FORWARD(R, name, params, args)             \
+#define FFL_ENTRY(R, name, ffl_name, params, args)                            \
+  FFL_EXPORT R name params {                                                  \
+    if (LiveContext* c = current()) return through_ffl(c, [&] { return ffl_name args; }); \
+    FFL_FORWARD(R, name, params, args)                                        \
   }
 // Client-array state: ffl reads arrays in client memory; one in a buffer object is the driver's
 // alone. A compatibility driver gets every call as well, for the draws that stay its own.
@@ -131,7 +145,7 @@ bool take_tex_env(GLenum target, GLenum pname, GLfloat value) {
     if (c) {                                                                               \
       const int slot = array_slot(#name);                                                  \
       if (slot >= 0) c->array_in_buffer[slot] = c->app_array_buffer != 0;                 \
-      if (slot < 0 || !c->array_in_buffer[slot]) ffl_name args;                            \
+      if (slot < 0 || !c->array_in_buffer[slot]) through_ffl(c, [&] { ffl_name args; });  \
       if (c->profile() != ffl::live::Profile::Compatibility) return none<R>();             \
     }                                                                                      \
     FFL_FORWARD(R, name, params, args)                                                     \
@@ -142,7 +156,7 @@ bool take_tex_env(GLenum target, GLenum pname, GLfloat value) {
   FFL_EXPORT R name params {                                                                     \
     LiveContext* c = current();                                                                  \
     if (c && !c->arrays_need_driver() && !(uses_indices(#name) && c->app_element_buffer != 0))  \
-      return ffl_name args;                                                                      \
+      return through_ffl(c, [&] { return ffl_name args; });                                      \
     if (c) ++ffl::live::stats().driver_draws;                                                    \
     FFL_FORWARD(R, name, params, args)                                                           \
   }
@@ -162,11 +176,11 @@ bool uses_indices(const char* name) { return std::strstr(name, "Elements") != nu
 
 // Capabilities and queries: ffl's answer for what it models, the driver's for the rest.
 FFL_EXPORT void glEnable(GLenum cap) {
-  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return fflEnable(cap);
+  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return through_ffl(c, [&] { fflEnable(cap); });
   FFL_FORWARD(void, glEnable, (GLenum), (cap))
 }
 FFL_EXPORT void glDisable(GLenum cap) {
-  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return fflDisable(cap);
+  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return through_ffl(c, [&] { fflDisable(cap); });
   FFL_FORWARD(void, glDisable, (GLenum), (cap))
 }
 FFL_EXPORT GLboolean glIsEnabled(GLenum cap) {
@@ -181,9 +195,12 @@ FFL_EXPORT void glGetIntegerv(GLenum pname, GLint* v) {
   if (LiveContext* c = current(); c && ffl_query(c, pname)) return fflGetIntegerv(pname, v);
   FFL_FORWARD(void, glGetIntegerv, (GLenum, GLint*), (pname, v))
 }
-// GL's one error flag over both: ffl's error came first when it has one.
+// GL's error flags over both, in call order: a driver error from before ffl's first, then
+// ffl's, then the driver's (GL 2.1 section 2.5 lets each flag be returned in turn).
 FFL_EXPORT GLenum glGetError(void) {
-  if (current()) {
+  if (LiveContext* c = current()) {
+    if (const GLenum e = c->take_earlier_driver_error(); e != GL_NO_ERROR) return e;
+    c->ffl_error_taken();
     if (const GLenum e = fflGetError(); e != GL_NO_ERROR) return e;
   }
   FFL_FORWARD(GLenum, glGetError, (), ())

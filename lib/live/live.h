@@ -67,6 +67,15 @@ class LiveContext final : public VertexListener {
   GLenum texture_env_mode0 = 0x2100;                     // GL_MODULATE
   bool arrays_need_driver() const;
 
+  // glGetError in call order over ffl's flag and the driver's: when a call through ffl makes
+  // ffl's flag go from clear to set, an error the driver already held came first, and is kept
+  // to be returned before ffl's. `before` is errors_recorded() from before the call.
+  std::uint64_t errors_recorded();
+  void note_errors(std::uint64_t before);
+  // The driver's error that came before ffl's (then cleared), or GL_NO_ERROR.
+  GLenum take_earlier_driver_error();
+  void ffl_error_taken() { ffl_error_pending_ = false; }
+
   // VertexListener: a primitive is drawn as soon as it ends.
   void on_begin(const Context& ctx, GLenum mode) override;
   void on_vertex(const Context& ctx, const glm::vec4& object_position) override;
@@ -78,6 +87,8 @@ class LiveContext final : public VertexListener {
   CaptureListener recorder_{capture_};
   std::unique_ptr<LiveDrawer> drawer_;
   LiveApi* api_ = nullptr;  // owned by capi_
+  bool ffl_error_pending_ = false;
+  GLenum earlier_driver_error_ = 0;
   FflContext* capi_ = nullptr;
 };
 

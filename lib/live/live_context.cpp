@@ -260,6 +260,21 @@ LiveContext::~LiveContext() { fflDestroyContext(capi_); }
 
 Context& LiveContext::context() { return capi_context(capi_); }
 
+std::uint64_t LiveContext::errors_recorded() { return context().errors_recorded() + capi_lists(capi_).errors_recorded(); }
+
+void LiveContext::note_errors(std::uint64_t before) {
+  if (ffl_error_pending_ || errors_recorded() == before) return;
+  ffl_error_pending_ = true;
+  static const auto driver_get_error = reinterpret_cast<GLenum (*)()>(real_symbol("glGetError"));
+  if (driver_get_error && earlier_driver_error_ == GL_NO_ERROR) earlier_driver_error_ = driver_get_error();
+}
+
+GLenum LiveContext::take_earlier_driver_error() {
+  const GLenum e = earlier_driver_error_;
+  earlier_driver_error_ = GL_NO_ERROR;
+  return e;
+}
+
 bool LiveContext::arrays_need_driver() const {
   return app_program != 0 || array_in_buffer[0] || array_in_buffer[1] || array_in_buffer[2] || array_in_buffer[3];
 }

@@ -73,6 +73,7 @@ std::vector<GLuint> list_names(GLsizei n, GLenum type, const void* data) {
 }  // namespace
 
 void DisplayListApi::record_error(GLenum error) {
+  ++errors_recorded_;
   if (error_ != gl::NO_ERROR) return;
   // One flag over both: an error the target already holds came first.
   error_ = target_.GetError();
