@@ -65,6 +65,9 @@ float component(GLenum type, const unsigned char* p, Conversion conversion) {
   return static_cast<float>(is_signed ? (2.0 * v + 1.0) / scale : v / scale);
 }
 
+// The types GL takes for positions and texture coordinates.
+bool coordinate_type(GLenum type) { return type == gl::SHORT || type == gl::INT || type == gl::FLOAT || type == kDouble; }
+
 GLsizei stride_of(const VertexArrays::Array& a) {
   return a.stride != 0 ? a.stride : static_cast<GLsizei>(a.size * type_bytes(a.type));
 }
@@ -120,7 +123,7 @@ GLboolean VertexArrays::IsEnabled(GLenum array) const {
 void VertexArrays::VertexPointer(DisplayListApi& gl, GLint size, GLenum type, GLsizei stride, const void* pointer,
                                  Bytes owned) {
   if (size < 2 || size > 4 || stride < 0) return gl.record_error(gl::INVALID_VALUE);
-  if (type != gl::SHORT && type != gl::INT && type != gl::FLOAT && type != kDouble) return gl.record_error(gl::INVALID_ENUM);
+  if (!coordinate_type(type)) return gl.record_error(gl::INVALID_ENUM);
   vertex_ = {vertex_.enabled, size, type, stride, static_cast<const unsigned char*>(pointer), std::move(owned)};
 }
 
@@ -141,7 +144,7 @@ void VertexArrays::ColorPointer(DisplayListApi& gl, GLint size, GLenum type, GLs
 void VertexArrays::TexCoordPointer(DisplayListApi& gl, GLint size, GLenum type, GLsizei stride, const void* pointer,
                                    Bytes owned) {
   if (size < 1 || size > 4 || stride < 0) return gl.record_error(gl::INVALID_VALUE);
-  if (type != gl::SHORT && type != gl::INT && type != gl::FLOAT && type != kDouble) return gl.record_error(gl::INVALID_ENUM);
+  if (!coordinate_type(type)) return gl.record_error(gl::INVALID_ENUM);
   texcoord_ = {texcoord_.enabled, size, type, stride, static_cast<const unsigned char*>(pointer), std::move(owned)};
 }
 
@@ -202,25 +205,24 @@ void VertexArrays::element(DisplayListApi& gl, std::int64_t index, bool indexed)
                                                                               : Conversion::SignedNormalized;
     gl.Normal3f(component(normal_.type, p, c), component(normal_.type, p + b, c), component(normal_.type, p + 2 * b, c));
   }
+  // An element of size components, the rest as GL fills them: (0, 0, 0, 1).
+  auto four = [&](const Array& a, Conversion conversion) {
+    const unsigned char* p = at(a);
+    const int b = type_bytes(a.type);
+    std::array<float, 4> v{0, 0, 0, 1};
+    for (int k = 0; k < a.size; ++k) v[k] = component(a.type, p + k * b, conversion);
+    return v;
+  };
   if (color_.enabled && color_.data) {
-    const unsigned char* p = at(color_);
-    const int b = type_bytes(color_.type);
-    std::array<float, 4> c{0, 0, 0, 1};
-    for (int k = 0; k < color_.size; ++k) c[k] = component(color_.type, p + k * b, Conversion::ColorNormalized);
+    const std::array<float, 4> c = four(color_, Conversion::ColorNormalized);
     gl.Color4f(c[0], c[1], c[2], c[3]);
   }
   if (texcoord_.enabled && texcoord_.data) {
-    const unsigned char* p = at(texcoord_);
-    const int b = type_bytes(texcoord_.type);
-    std::array<float, 4> t{0, 0, 0, 1};
-    for (int k = 0; k < texcoord_.size; ++k) t[k] = component(texcoord_.type, p + k * b, Conversion::AsIs);
+    const std::array<float, 4> t = four(texcoord_, Conversion::AsIs);
     gl.TexCoord4f(t[0], t[1], t[2], t[3]);
   }
   if (vertex_.enabled && vertex_.data) {
-    const unsigned char* p = at(vertex_);
-    const int b = type_bytes(vertex_.type);
-    std::array<float, 4> v{0, 0, 0, 1};
-    for (int k = 0; k < vertex_.size; ++k) v[k] = component(vertex_.type, p + k * b, Conversion::AsIs);
+    const std::array<float, 4> v = four(vertex_, Conversion::AsIs);
     if (indexed && index >= 0 && index < std::int64_t(UINT32_MAX))
       gl.IndexedVertex4f(v[0], v[1], v[2], v[3], static_cast<std::uint32_t>(index));
     else
