@@ -214,14 +214,13 @@ struct LiveDrawer::Impl {
     std::vector<std::uint32_t> tris =
         profile == Profile::Compatibility ? std::vector<std::uint32_t>{}
                                           : triangles_for(prim.mode, 0, prim.count, flat, needs_clipping(capture, prim));
-    GLenum mode = tris.empty() ? prim.mode : GL_TRIANGLES;
-    if (shared) {
-      if (tris.empty()) tris = indices;
-      else for (std::uint32_t& t : tris) t = indices[t];
-    }
-    if (tris.empty()) return d.DrawArrays(prim.mode, 0, static_cast<GLsizei>(prim.count));
-    fill(GL_ELEMENT_ARRAY_BUFFER, ibo, tris);
-    d.DrawElements(mode, static_cast<GLsizei>(tris.size()), GL_UNSIGNED_INT, nullptr);
+    const GLenum mode = tris.empty() ? prim.mode : GL_TRIANGLES;
+    if (shared && !tris.empty())
+      for (std::uint32_t& t : tris) t = indices[t];
+    const std::vector<std::uint32_t>& order = shared && tris.empty() ? indices : tris;
+    if (order.empty()) return d.DrawArrays(prim.mode, 0, static_cast<GLsizei>(prim.count));
+    fill(GL_ELEMENT_ARRAY_BUFFER, ibo, order);
+    d.DrawElements(mode, static_cast<GLsizei>(order.size()), GL_UNSIGNED_INT, nullptr);
   }
 
   // One attribute of the interleaved vertices in `data`: location, floats, offset in floats.
