@@ -11,8 +11,29 @@
 
 namespace {
 
-// Captures the first kKept vertices only: display lists that call each other can replay
-// millions, and only a bounded number is lit below.
+// A script of a few kilobytes can ask for billions of vertices (a GLUT sphere of 4096 slices and
+// stacks, lists that call lists), which is correct and only slow. The fuzzer looks for faults,
+// not for slow inputs, so the replay stops at a work budget: this many vertices, and a bounded
+// number of calls per glCallList. GLUT shapes build their rings before they draw, so their
+// valid tessellation counts are cut to kMaxFuzzedTessellation first.
+constexpr std::size_t kVertexBudget = std::size_t(1) << 18;
+constexpr std::uint64_t kListCallBudget = std::uint64_t(1) << 16;
+constexpr double kMaxFuzzedTessellation = 256;
+struct BudgetSpent {};
+
+void cut_tessellations(ffl::Script& script) {
+  for (ffl::ScriptCall& call : script.calls) {
+    const std::string_view name = call.name;
+    if (!name.starts_with("glut")) continue;
+    const std::size_t first = name.ends_with("Sphere") ? 1 : name.ends_with("Cone") || name.ends_with("Cylinder") || name.ends_with("Torus") ? 2 : 0;
+    for (std::size_t i = first; first > 0 && i < first + 2 && i < call.args.size(); ++i)
+      for (double& v : call.args[i].values)
+        if (v > kMaxFuzzedTessellation && v <= 4096) v = kMaxFuzzedTessellation;  // larger ones stay errors
+  }
+}
+
+// Captures the first kKept vertices only, and ends the replay (throws BudgetSpent) after
+// kVertexBudget.
 class BoundedCapture final : public ffl::VertexListener {
  public:
   static constexpr std::size_t kKept = 512;
@@ -21,12 +42,14 @@ class BoundedCapture final : public ffl::VertexListener {
     if (out_.vertices.size() < kKept) inner_.on_begin(c, mode);
   }
   void on_vertex(const ffl::Context& c, const glm::vec4& p) override {
+    if (++seen_ > kVertexBudget) throw BudgetSpent{};
     if (out_.vertices.size() < kKept) inner_.on_vertex(c, p);
   }
 
  private:
   ffl::CaptureListener inner_;
   ffl::Capture& out_;
+  std::size_t seen_ = 0;
 };
 
 }  // namespace
@@ -34,18 +57,23 @@ class BoundedCapture final : public ffl::VertexListener {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 1 << 16) return 0;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  const ffl::ParseResult parsed = ffl::parse_script(text, "fuzz.glc");
+  ffl::ParseResult parsed = ffl::parse_script(text, "fuzz.glc");
   for (const ffl::Diagnostic& n : parsed.notes) (void)n.format();
   if (parsed.error) {
     if (parsed.error->format().empty()) __builtin_trap();
     return 0;
   }
+  cut_tessellations(parsed.script);
   ffl::Context ctx;
   ffl::Capture capture;
   BoundedCapture listener(capture);
   ctx.set_vertex_listener(&listener);
-  const ffl::ReplayResult replayed = ffl::replay(parsed.script, ctx);
-  for (const ffl::Diagnostic& w : replayed.warnings) (void)w.format();
+  try {
+    const ffl::ReplayResult replayed = ffl::replay(parsed.script, ctx, {.list_call_limit = kListCallBudget});
+    for (const ffl::Diagnostic& w : replayed.warnings) (void)w.format();
+  } catch (const BudgetSpent&) {
+    // The vertices captured so far are lit below all the same.
+  }
   // Light a bounded number of vertices in every precision and tier.
   const std::size_t n = std::min<std::size_t>(capture.vertices.size(), BoundedCapture::kKept);
   for (std::size_t i = 0; i < n; ++i) {

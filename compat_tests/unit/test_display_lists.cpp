@@ -367,3 +367,25 @@ TEST_CASE("lists that multiply stop at the call budget with GL_OUT_OF_MEMORY, ne
   r.gl.CallLists(0, 0x140A /* GL_DOUBLE */, nullptr);
   CHECK(r.gl.GetError() == gl::INVALID_ENUM);
 }
+
+TEST_CASE("a replay's list call limit stops each outermost glCallList after that many calls", "[lists]") {
+  const char* text = R"(
+    glNewList(1, GL_COMPILE); glBegin(GL_POINTS); glVertex3f(1, 2, 3); glEnd(); glCallList(1); glCallList(1); glEndList();
+    glCallList(1);
+    glCallList(1);
+  )";
+  const ParseResult parsed = parse_script(text, "limit.glc");
+  REQUIRE_FALSE(parsed.error);
+  Context ctx;
+  Capture capture;
+  CaptureListener listener(capture);
+  ctx.set_vertex_listener(&listener);
+  const ReplayResult replayed = replay(parsed.script, ctx, {.list_call_limit = 100});
+  REQUIRE_FALSE(replayed.error);
+  // Depth first, each nested run of list 1 starts with glBegin, glVertex, glEnd and glCallList:
+  // the 100 calls of an outermost call draw the points of 25 nested runs, then it stops with
+  // GL_OUT_OF_MEMORY (before the nesting limit of 64 is reached).
+  CHECK(capture.vertices.size() == 50);
+  REQUIRE(replayed.warnings.size() == 2);
+  CHECK(replayed.warnings[0].message.find("GL_OUT_OF_MEMORY") != std::string::npos);
+}

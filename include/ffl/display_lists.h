@@ -26,6 +26,8 @@ class DisplayListApi final : public GlApi {
   // 2^64 calls. GL sets no bound; ffl stops an outermost glCallList after this many recorded
   // calls with GL_OUT_OF_MEMORY (the state is then undefined, as GL says of that error).
   static constexpr std::uint64_t kMaxExecutedCalls = std::uint64_t(1) << 24;
+  // A caller that must finish quickly (a fuzzer) lowers the bound; the default is the above.
+  void set_executed_call_limit(std::uint64_t limit) { executed_call_limit_ = limit; }
   // glCallLists copies its names: more than this many is GL_OUT_OF_MEMORY.
   static constexpr GLsizei kMaxCallListsNames = GLsizei(1) << 26;
 
@@ -155,6 +157,7 @@ class DisplayListApi final : public GlApi {
   GLuint list_base_ = 0;
   int depth_ = 0;                   // glCallList nesting now executing
   std::uint64_t executed_ = 0;      // recorded calls run by the outermost glCallList so far
+  std::uint64_t executed_call_limit_ = kMaxExecutedCalls;
   bool inside_begin_end_ = false;
   bool drawing_ = true;
   GLenum error_ = gl::NO_ERROR;

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "ffl/display_lists.h"
 #include "ffl/gl_api.h"
 
 namespace ffl {
@@ -88,6 +90,8 @@ struct ReplayOptions {
   // Convert signed integer normal arrays as Mesa does (docs/MESA_DIFFERENCES.md, case 7); the
   // Context's own departures are Context::set_match_mesa's.
   bool match_mesa = false;
+  // Recorded calls one outermost glCallList may run (DisplayListApi::set_executed_call_limit).
+  std::uint64_t list_call_limit = DisplayListApi::kMaxExecutedCalls;
 };
 ReplayResult replay(const Script& script, GlApi& api, const ReplayOptions& options = {});
 

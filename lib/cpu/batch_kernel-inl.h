@@ -1166,8 +1166,9 @@ void run_block(const BatchPlanData& p, const BatchInput& in, std::size_t first, 
     }
     // A loop of its own: folded into the one above, GCC 12 vectorises neither (-fopt-info-vec).
     for (std::size_t i = 0; i < n; ++i) {
-      const bool bad = out_of_safe_range(bvx[i], bvy[i], bvz[i], position_nonzero[i] != T(0)) |
-                       out_of_safe_range(bnx[i], bny[i], bnz[i], normal_nonzero[i] != T(0));
+      // Bitwise, not ||: both sides are evaluated and the loop stays free of branches.
+      const bool bad = (int(out_of_safe_range(bvx[i], bvy[i], bvz[i], position_nonzero[i] != T(0))) |
+                        int(out_of_safe_range(bnx[i], bny[i], bnz[i], normal_nonzero[i] != T(0)))) != 0;
       relight[i] = bad ? 1 : 0;
       relight_count += bad ? 1 : 0;
     }

@@ -593,6 +593,7 @@ ReplayResult replay(const Script& script, GlApi& target, const ReplayOptions& op
   ReplayResult result;
   DisplayListApi api(target);
   api.arrays().set_match_mesa(options.match_mesa);
+  api.set_executed_call_limit(options.list_call_limit);
   // Hand-written scripts have always been drawn depth-tested (GL_LESS); a traced program sets
   // its own depth state.
   if (!script.from_trace) api.Enable(gl::DEPTH_TEST);

@@ -150,8 +150,8 @@ void DisplayListApi::execute(GLuint list) {
   if (depth_ == 0) executed_ = 0;  // an outermost call: a fresh budget
   ++depth_;
   for (const Command& command : it->second) {
-    if (++executed_ > kMaxExecutedCalls) {
-      if (executed_ == kMaxExecutedCalls + 1) record_error(gl::OUT_OF_MEMORY);
+    if (++executed_ > executed_call_limit_) {
+      if (executed_ == executed_call_limit_ + 1) record_error(gl::OUT_OF_MEMORY);
       break;
     }
     command(target_);
