@@ -50,6 +50,17 @@ struct GlslOptions {
   // through the texture matrices, the fog coordinate and the clip vertex, so that texturing,
   // fog, colour sum and user clip planes work unchanged.
   bool fixed_fragment = false;
+  // With fixed_fragment: the built-in outputs the fixed fragment stage will read. One it does
+  // not read is left unwritten, as GL allows, because a rasteriser pays for every output of
+  // every vertex (the eye position too is then only formed where fog or a clip plane needs it).
+  // By default all are written.
+  struct FixedFragmentReads {
+    bool back_colors = true;           // GL_VERTEX_PROGRAM_TWO_SIDE is on
+    bool secondary_colors = true;      // GL_COLOR_SUM is on
+    std::uint8_t texture_units = 0xF;  // bit u: unit u textures, and reads gl_TexCoord[u] (0..3)
+    bool fog = true;                   // GL_FOG: gl_FogFragCoord
+    bool clip_vertex = true;           // a user clip plane: gl_ClipVertex
+  } fixed_fragment_reads{};
   // Texture unit 0 in GL_MODULATE, the first of GL's texture environments: the program reads
   // vec4 ffl_texcoord0 (GlslAttributes::kTexCoord0), takes it through ffl_texture_matrix0, and
   // multiplies the primary colour by sampler2D ffl_texture0 (unit 0 unless set otherwise) at the

@@ -530,7 +530,8 @@ class Generator {
     Writer body;
     body.open("void main()");
     // The eye position is needed by positional lights, a local viewer and per-fragment lighting.
-    bool needs_eye = opt_.uber || per_fragment() || key_.local_viewer || fixed_fragment();
+    const GlslOptions::FixedFragmentReads& reads = opt_.fixed_fragment_reads;
+    bool needs_eye = opt_.uber || per_fragment() || key_.local_viewer || (fixed_fragment() && (reads.fog || reads.clip_vertex));
     for (const LightKey& l : key_.lights) needs_eye |= l.positional;
     if (needs_eye) body.line("vec4 eye = " + global("ffl_modelview", UniformField::Modelview, UniformType::Mat4) + " * ffl_position;");
     // The clip position from the combined matrix, as Mesa's fixed function forms it, so that
@@ -561,7 +562,7 @@ class Generator {
       emit_shading(body, "ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary", true);
       outputs = varying(false, "vec4", "ffl_v_front", true) + varying(false, "vec4", "ffl_v_back", true) +
                 (sec ? varying(false, "vec3", "ffl_v_front_secondary", true) + varying(false, "vec3", "ffl_v_back_secondary", true) : "");
-      if (fixed_fragment()) emit_fixed_fragment_outputs(body, sec, texture0());
+      if (fixed_fragment()) emit_fixed_fragment_outputs(body, sec, texture0(), reads);
     }
     if (texture0() && !fixed_fragment()) {
       body.line("ffl_v_texcoord0 = " + global("ffl_texture_matrix0", UniformField::TextureMatrix0, UniformType::Mat4) +
@@ -582,18 +583,22 @@ class Generator {
   // GL's built-in vertex outputs, read by the fixed fragment stage (GlslOptions::fixed_fragment).
   // GL adds the secondary colour only under GL_COLOR_SUM while a vertex shader runs (section
   // 3.9): the caller enables it. Fog's coordinate is the eye distance GL approximates by |z_e|.
-  static void emit_fixed_fragment_outputs(Writer& body, bool secondary, bool texcoord0) {
+  static void emit_fixed_fragment_outputs(Writer& body, bool secondary, bool texcoord0, const GlslOptions::FixedFragmentReads& reads) {
     body.line("gl_FrontColor = ffl_v_front;");
-    body.line("gl_BackColor = ffl_v_back;");
-    body.line(std::string("gl_FrontSecondaryColor = ") + (secondary ? "vec4(ffl_v_front_secondary, 0.0)" : "vec4(0.0)") + ";");
-    body.line(std::string("gl_BackSecondaryColor = ") + (secondary ? "vec4(ffl_v_back_secondary, 0.0)" : "vec4(0.0)") + ";");
+    if (reads.back_colors) body.line("gl_BackColor = ffl_v_back;");
+    if (reads.secondary_colors) {
+      body.line(std::string("gl_FrontSecondaryColor = ") + (secondary ? "vec4(ffl_v_front_secondary, 0.0)" : "vec4(0.0)") + ";");
+      if (reads.back_colors)
+        body.line(std::string("gl_BackSecondaryColor = ") + (secondary ? "vec4(ffl_v_back_secondary, 0.0)" : "vec4(0.0)") + ";");
+    }
     for (int unit = 0; unit < 4; ++unit) {
+      if (!(reads.texture_units & (1u << unit))) continue;
       const std::string u = std::to_string(unit);
       const std::string coordinate = unit == 0 && texcoord0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u;
       body.line("gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * " + coordinate + ";");
     }
-    body.line("gl_FogFragCoord = abs(eye.z);");
-    body.line("gl_ClipVertex = eye;");
+    if (reads.fog) body.line("gl_FogFragCoord = abs(eye.z);");
+    if (reads.clip_vertex) body.line("gl_ClipVertex = eye;");
   }
 
   std::string helpers_if(bool used, const std::string& helpers) const { return used ? helpers : ""; }
@@ -688,6 +693,11 @@ const GlslProgram& GlslCache::get(const ShadingKey& key, const GlslOptions& opti
                std::uint64_t(options.uber ? options.max_lights : 0) << 16 | std::uint64_t(options.debug) << 32 |
                std::uint64_t(options.vertex_materials) << 40 | std::uint64_t(options.fixed_fragment) << 41 |
                std::uint64_t(options.texture0) << 42);
+  if (options.fixed_fragment) {
+    const GlslOptions::FixedFragmentReads& r = options.fixed_fragment_reads;
+    id.push_back(std::uint64_t(r.back_colors) | std::uint64_t(r.secondary_colors) << 1 | std::uint64_t(r.fog) << 2 |
+                 std::uint64_t(r.clip_vertex) << 3 | std::uint64_t(r.texture_units) << 8);
+  }
   auto it = entries_.find(id);
   if (it == entries_.end()) it = entries_.emplace(std::move(id), generate_glsl(key, options)).first;
   return it->second;

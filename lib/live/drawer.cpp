@@ -115,16 +115,24 @@ struct LiveDrawer::Impl {
     return p.id = program;
   }
 
-  GlslOptions options_for(const LightingState& state, bool vertex_materials, const TextureUnit0& texture) const {
+  GlslOptions options_for(const LightingState& state, const ShadingKey& key, bool vertex_materials, const TextureUnit0& texture,
+                          const GlslOptions::FixedFragmentReads& reads) const {
     GlslOptions go;
     go.dialect = profile == Profile::Compatibility ? GlslDialect::Glsl120 : profile == Profile::Core ? GlslDialect::Glsl330 : GlslDialect::Es300;
     go.mode = mode == LiveMode::PerFragment ? LightingMode::PerFragment : LightingMode::PerVertex;
     go.max_lights = static_cast<int>(state.lights.size());
     go.vertex_materials = vertex_materials;
     go.fixed_fragment = profile == Profile::Compatibility && go.mode == LightingMode::PerVertex;
-    // The fixed fragment stage textures by itself: unit 0's coordinates go with every vertex.
-    // Elsewhere ffl's fragment shader textures unit 0's 2D texture, in GL_MODULATE.
-    go.texture0 = go.fixed_fragment || texture.enabled;
+    // The fixed fragment stage textures by itself: unit 0's coordinates go with every vertex
+    // while it textures. Elsewhere ffl's fragment shader textures unit 0's 2D texture, in
+    // GL_MODULATE. The back and secondary colours are written where the drawer turns on
+    // GL_VERTEX_PROGRAM_TWO_SIDE and GL_COLOR_SUM (stream_and_draw).
+    if (go.fixed_fragment) {
+      go.fixed_fragment_reads = reads;
+      go.fixed_fragment_reads.back_colors = key.lighting && key.two_side;
+      go.fixed_fragment_reads.secondary_colors = key.lighting && key.separate_specular;
+    }
+    go.texture0 = go.fixed_fragment ? (reads.texture_units & 1) != 0 : texture.enabled;
     if (texture.enabled && !go.fixed_fragment && texture.env_mode != GL_MODULATE && !warned_env_mode) {
       std::fprintf(stderr, "libffl_gl: GL_TEXTURE_ENV_MODE 0x%04x is drawn as GL_MODULATE, the one mode ffl's shaders have\n",
                    texture.env_mode);
@@ -234,8 +242,8 @@ struct LiveDrawer::Impl {
   // use the program and set its uniforms, draw, and put the program's own bindings back.
   template <class SetUniforms>
   void stream_and_draw(const Capture& capture, const CapturedPrimitive& prim, GLuint program, int floats_per_vertex,
-                       std::initializer_list<Attribute> layout, bool vertex_materials, bool two_side, bool flat,
-                       bool shared, SetUniforms set_uniforms) {
+                       std::initializer_list<Attribute> layout, bool vertex_materials, bool two_side, bool color_sum,
+                       bool flat, bool shared, SetUniforms set_uniforms) {
     const Driver& d = driver();
     const bool compat = profile == Profile::Compatibility;
     const SavedBindings saved = save(compat);
@@ -262,21 +270,22 @@ struct LiveDrawer::Impl {
     if (compat) {
       // With a vertex shader GL applies two-sided colour and the colour sum only when asked.
       two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
-      d.Enable(GL_COLOR_SUM);
+      color_sum ? d.Enable(GL_COLOR_SUM) : d.Disable(GL_COLOR_SUM);
     }
     issue(prim, capture, flat, shared);
     restore(saved, compat);
   }
 
-  void draw_generated(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture) {
+  void draw_generated(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
+                      const GlslOptions::FixedFragmentReads& reads) {
     const LightingState& state = capture.states[capture.vertices[prim.first].state];
     bool several = false;
     for (std::uint32_t i = prim.first + 1; i < prim.first + prim.count && !several; ++i) {
       const std::uint32_t s = capture.vertices[i].state;
       several = s != capture.vertices[prim.first].state && !lit_alike(state, capture.states[s]);
     }
-    const GlslOptions go = options_for(state, several, texture);
     const ShadingKey key = make_key(state);
+    const GlslOptions go = options_for(state, key, several, texture, reads);
     stats().key(key);
     const GlslProgram& generated = cache.get(key, go);
     Program& program = programs[&generated];
@@ -304,7 +313,7 @@ struct LiveDrawer::Impl {
     const std::initializer_list<Attribute> textured = {{GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4},
                                                        {GlslAttributes::kColor, 4, 7}, {GlslAttributes::kTexCoord0, 4, 11}};
     stream_and_draw(capture, prim, program.id, kVertexFloats + (go.texture0 ? 4 : 0), go.texture0 ? textured : plain, several,
-                    key.lighting && key.two_side, key.flat, shared, [&] {
+                    key.lighting && key.two_side, go.fixed_fragment_reads.secondary_colors, key.flat, shared, [&] {
                       GlslUniforms u = make_uniforms(state, key, capture.vertices[prim.first].modelview, prim.projection, go);
                       if (go.texture0 && !go.fixed_fragment) u.texture_matrix0 = texture.matrix;
                       upload(program, generated, u);
@@ -335,7 +344,7 @@ struct LiveDrawer::Impl {
     }
     const glm::mat4& modelview = capture.vertices[prim.first].modelview;
     stream_and_draw(capture, prim, program.id, kLitFloats, {{0, 4, 0}, {1, 4, 4}, {2, 4, 8}, {3, 3, 12}, {4, 3, 15}, {5, 4, 18}}, false,
-                    first_state.lighting && first_state.model.two_side, flat, false, [&] {
+                    first_state.lighting && first_state.model.two_side, true, flat, false, [&] {
                       const glm::mat4 mvp = prim.projection * modelview;
                       d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview_projection"), 1, GL_FALSE, glm::value_ptr(mvp));
                       if (compat)
@@ -354,12 +363,13 @@ LiveDrawer::LiveDrawer(Profile profile, LiveMode mode) : impl_(std::make_unique<
 // The GL objects are left to the context: it may not be current when this runs.
 LiveDrawer::~LiveDrawer() = default;
 
-void LiveDrawer::draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture) {
+void LiveDrawer::draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
+                      const GlslOptions::FixedFragmentReads& reads) {
   if (!driver().UseProgram) return;
   ++stats().draws;
   stats().vertices += prim.count;
   if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim, texture);
-  else impl_->draw_generated(capture, prim, texture);
+  else impl_->draw_generated(capture, prim, texture, reads);
 }
 
 }  // namespace ffl::live

@@ -33,6 +33,7 @@ struct Driver {
   const GLubyte* (*GetString)(GLenum);
   void (*DrawArrays)(GLenum, GLint, GLsizei);
   void (*DrawElements)(GLenum, GLsizei, GLenum, const void*);
+  PFNGLACTIVETEXTUREPROC ActiveTexture;
   PFNGLUSEPROGRAMPROC UseProgram;
   PFNGLGENVERTEXARRAYSPROC GenVertexArrays;
   PFNGLBINDVERTEXARRAYPROC BindVertexArray;

@@ -176,11 +176,15 @@ bool uses_indices(const char* name) { return std::strstr(name, "Elements") != nu
 
 // Capabilities and queries: ffl's answer for what it models, the driver's for the rest.
 FFL_EXPORT void glEnable(GLenum cap) {
-  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return through_ffl(c, [&] { fflEnable(cap); });
+  LiveContext* c = current();
+  if (c && LiveContext::read_by_fragment_stage(cap)) c->fragment_reads_changed();
+  if (c && ffl_capability(c, cap)) return through_ffl(c, [&] { fflEnable(cap); });
   FFL_FORWARD(void, glEnable, (GLenum), (cap))
 }
 FFL_EXPORT void glDisable(GLenum cap) {
-  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return through_ffl(c, [&] { fflDisable(cap); });
+  LiveContext* c = current();
+  if (c && LiveContext::read_by_fragment_stage(cap)) c->fragment_reads_changed();
+  if (c && ffl_capability(c, cap)) return through_ffl(c, [&] { fflDisable(cap); });
   FFL_FORWARD(void, glDisable, (GLenum), (cap))
 }
 FFL_EXPORT GLboolean glIsEnabled(GLenum cap) {

@@ -67,6 +67,14 @@ class LiveContext final : public VertexListener {
   GLenum texture_env_mode0 = 0x2100;                     // GL_MODULATE
   bool arrays_need_driver() const;
 
+  // Compatibility contexts: what GL's fixed fragment stage reads of ffl's vertex outputs (the
+  // texture units enabled, fog, user clip planes), from the driver's enables. Asked again only
+  // after a call that may change them has called fragment_reads_changed.
+  const GlslOptions::FixedFragmentReads& fixed_fragment_reads();
+  void fragment_reads_changed() { fragment_reads_known_ = false; }
+  // GL_FOG, a clip plane or a texture target: an enable that fixed_fragment_reads depends on.
+  static bool read_by_fragment_stage(GLenum cap);
+
   // glGetError in call order over ffl's flag and the driver's: when a call through ffl makes
   // ffl's flag go from clear to set, an error the driver already held came first, and is kept
   // to be returned before ffl's. `before` is errors_recorded() from before the call.
@@ -88,6 +96,8 @@ class LiveContext final : public VertexListener {
   std::unique_ptr<LiveDrawer> drawer_;
   LiveApi* api_ = nullptr;  // owned by capi_
   bool ffl_error_pending_ = false;
+  bool fragment_reads_known_ = false;
+  GlslOptions::FixedFragmentReads fragment_reads_;
   GLenum earlier_driver_error_ = 0;
   FflContext* capi_ = nullptr;
 };
@@ -110,7 +120,9 @@ class LiveDrawer {
  public:
   LiveDrawer(Profile profile, LiveMode mode);
   ~LiveDrawer();
-  void draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture);
+  // `reads`: compatibility contexts, what the fixed fragment stage reads (LiveContext).
+  void draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
+            const GlslOptions::FixedFragmentReads& reads);
 
  private:
   struct Impl;

@@ -1,6 +1,7 @@
 // The live libGL's per-context state: LiveApi stands between ffl's display lists and its
 // Context, passing each accepted call on to the driver as well where the driver needs it, and
 // LiveContext draws each primitive as it ends.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -68,7 +69,7 @@ bool core_capability(GLenum cap) {
 // context only what it has (depth, culling, scissor, viewport, offsets, clears).
 class LiveApi final : public GlApi {
  public:
-  LiveApi(Context& ctx, Profile profile, const LiveContext& owner)
+  LiveApi(Context& ctx, Profile profile, LiveContext& owner)
       : ctx_(ctx), compat_(profile == Profile::Compatibility), es_(profile == Profile::Es), owner_(owner) {}
 
   // True between glBegin and glEnd of a primitive the driver draws (the program's own shader
@@ -152,6 +153,7 @@ class LiveApi final : public GlApi {
   }
   // A core or ES driver has no attribute stack: the raster state ffl popped is set again.
   void PopAttrib() override {
+    owner_.fragment_reads_changed();
     both([&] { ctx_.PopAttrib(); }, true, [&] {
       if (compat_) FFL_ALSO("glPopAttrib", void (*)());
       else sync_raster();
@@ -201,6 +203,7 @@ class LiveApi final : public GlApi {
   // A texture target's enable belongs to the active unit: ffl keeps unit 0's, and a
   // compatibility driver every unit's; a core or ES driver has none.
   void enable(GLenum cap, bool on) {
+    if (LiveContext::read_by_fragment_stage(cap)) owner_.fragment_reads_changed();
     const bool texture_target = cap == GL_TEXTURE_1D || cap == GL_TEXTURE_2D || cap == GL_TEXTURE_3D || cap == GL_TEXTURE_CUBE_MAP;
     auto driver = [&] {
       if (on) FFL_ALSO("glEnable", void (*)(GLenum), cap);
@@ -241,7 +244,7 @@ class LiveApi final : public GlApi {
 
   Context& ctx_;
   bool compat_, es_;
-  const LiveContext& owner_;
+  LiveContext& owner_;
   bool passing_through_ = false;
 };
 
@@ -279,6 +282,34 @@ bool LiveContext::arrays_need_driver() const {
   return app_program != 0 || array_in_buffer[0] || array_in_buffer[1] || array_in_buffer[2] || array_in_buffer[3];
 }
 
+bool LiveContext::read_by_fragment_stage(GLenum cap) {
+  return cap == GL_FOG || (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 8) || cap == GL_TEXTURE_1D || cap == GL_TEXTURE_2D ||
+         cap == GL_TEXTURE_3D || cap == GL_TEXTURE_CUBE_MAP;
+}
+
+// Queries that are valid in any compatibility context, so that none sets the driver's error.
+const GlslOptions::FixedFragmentReads& LiveContext::fixed_fragment_reads() {
+  if (fragment_reads_known_) return fragment_reads_;
+  const Driver& d = driver();
+  GlslOptions::FixedFragmentReads r;
+  GLint units = 1, planes = 6;
+  d.GetIntegerv(GL_MAX_TEXTURE_UNITS, &units);
+  d.GetIntegerv(GL_MAX_CLIP_PLANES, &planes);
+  r.texture_units = 0;
+  for (GLint u = 0; u < std::min<GLint>(units, 4); ++u) {
+    d.ActiveTexture(GL_TEXTURE0 + u);
+    for (GLenum target : {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP})
+      if (d.IsEnabled(target)) r.texture_units |= std::uint8_t(1u << u);
+  }
+  d.ActiveTexture(GL_TEXTURE0 + active_texture);
+  r.fog = d.IsEnabled(GL_FOG);
+  r.clip_vertex = false;
+  for (GLint p = 0; p < planes; ++p) r.clip_vertex = r.clip_vertex || d.IsEnabled(GL_CLIP_PLANE0 + p);
+  fragment_reads_ = r;
+  fragment_reads_known_ = true;
+  return fragment_reads_;
+}
+
 void LiveContext::on_begin(const Context& ctx, GLenum mode) { recorder_.on_begin(ctx, mode); }
 void LiveContext::on_vertex(const Context& ctx, const glm::vec4& p) { recorder_.on_vertex(ctx, p); }
 void LiveContext::on_end(const Context& ctx) {
@@ -286,7 +317,8 @@ void LiveContext::on_end(const Context& ctx) {
     ++stats().driver_draws;
   } else if (!capture_.primitives.empty() && capture_.primitives.back().count > 0) {
     const TextureUnit0 texture{context().IsEnabled(GL_TEXTURE_2D) == GL_TRUE, texture_env_mode0, ctx.texture_matrix()};
-    drawer_->draw(capture_, capture_.primitives.back(), texture);
+    static const GlslOptions::FixedFragmentReads kNone;
+    drawer_->draw(capture_, capture_.primitives.back(), texture, profile_ == Profile::Compatibility ? fixed_fragment_reads() : kNone);
   }
   capture_.vertices.clear();
   capture_.primitives.clear();
