@@ -204,11 +204,15 @@ if(FFL_BUILD_GLUT_CORPUS AND FFL_BUILD_TOOLS AND FFL_FREEGLUT_FOUND)
   add_executable(bench_teapots_freeglut bench/glut/teapots.c)
   target_include_directories(bench_teapots_freeglut PRIVATE ${FFL_FREEGLUT_INCLUDE_DIRS})
   target_link_libraries(bench_teapots_freeglut PRIVATE ${FFL_FREEGLUT_LIBRARIES} m)
-  # And the live libGL's own GLUT programs, freeglut builds only (check_live.sh): textures.
-  add_executable(live_textured_freeglut compat_tests/live/textured.c)
-  target_include_directories(live_textured_freeglut PRIVATE ${FFL_FREEGLUT_INCLUDE_DIRS})
-  target_link_libraries(live_textured_freeglut PRIVATE ${FFL_FREEGLUT_LIBRARIES} m)
-  set_target_properties(bench_teapots_freeglut live_textured_freeglut PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut)
+  # And the live libGL's own GLUT programs, freeglut builds only (check_live.sh): textures, and
+  # fog, a clip plane and two-sided lighting switched within a frame.
+  foreach(name textured fog_clip)
+    add_executable(live_${name}_freeglut compat_tests/live/${name}.c)
+    target_include_directories(live_${name}_freeglut PRIVATE ${FFL_FREEGLUT_INCLUDE_DIRS})
+    target_link_libraries(live_${name}_freeglut PRIVATE ${FFL_FREEGLUT_LIBRARIES} m)
+    set_target_properties(live_${name}_freeglut PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut)
+  endforeach()
+  set_target_properties(bench_teapots_freeglut PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/glut)
   # Preloaded into the freeglut builds: reads each frame back from the window before it is
   # swapped. And the image diff that compares it with ffl's frame.
   add_library(ffl_grab_frame SHARED compat_tests/glut/grab_frame.c)

@@ -175,18 +175,6 @@ bool uses_indices(const char* name) { return std::strstr(name, "Elements") != nu
 #include "live/entry_points.inc"
 
 // Capabilities and queries: ffl's answer for what it models, the driver's for the rest.
-FFL_EXPORT void glEnable(GLenum cap) {
-  LiveContext* c = current();
-  if (c && LiveContext::read_by_fragment_stage(cap)) c->fragment_reads_changed();
-  if (c && ffl_capability(c, cap)) return through_ffl(c, [&] { fflEnable(cap); });
-  FFL_FORWARD(void, glEnable, (GLenum), (cap))
-}
-FFL_EXPORT void glDisable(GLenum cap) {
-  LiveContext* c = current();
-  if (c && LiveContext::read_by_fragment_stage(cap)) c->fragment_reads_changed();
-  if (c && ffl_capability(c, cap)) return through_ffl(c, [&] { fflDisable(cap); });
-  FFL_FORWARD(void, glDisable, (GLenum), (cap))
-}
 FFL_EXPORT GLboolean glIsEnabled(GLenum cap) {
   if (LiveContext* c = current(); c && ffl_capability(c, cap)) return fflIsEnabled(cap);
   FFL_FORWARD(GLboolean, glIsEnabled, (GLenum), (cap))
@@ -283,6 +271,35 @@ FFL_LIST_AWARE(glFogi, (GLenum pname, GLint param), (pname, param))
 FFL_LIST_AWARE_V(glFogfv, GLfloat, (GLenum pname), (pname))
 FFL_LIST_AWARE_V(glFogiv, GLint, (GLenum pname), (pname))
 
+// Capabilities ffl does not model (GL_FOG, GL_CLIP_PLANEi, GL_BLEND, ...) go to the driver, in
+// their place in a display list; the fixed fragment stage's reads are asked again after them.
+void driver_enable(GLenum cap, bool on) {
+  static Forward enable{"glEnable"}, disable{"glDisable"};
+  auto* fn = (on ? enable : disable).get<void (*)(GLenum)>();
+  if (!fn) return;
+  in_list_or_now([=] {
+    if (LiveContext* c = current(); c && LiveContext::read_by_fragment_stage(cap)) c->fragment_reads_changed();
+    fn(cap);
+  });
+}
+FFL_EXPORT void glEnable(GLenum cap) {
+  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return through_ffl(c, [&] { fflEnable(cap); });
+  driver_enable(cap, true);
+}
+FFL_EXPORT void glDisable(GLenum cap) {
+  if (LiveContext* c = current(); c && ffl_capability(c, cap)) return through_ffl(c, [&] { fflDisable(cap); });
+  driver_enable(cap, false);
+}
+// A clip plane takes the modelview current when the call runs: in a list, when the list runs.
+FFL_EXPORT void glClipPlane(GLenum plane, const GLdouble* equation) {
+  static Forward forward{"glClipPlane"};
+  auto* fn = forward.get<void (*)(GLenum, const GLdouble*)>();
+  std::array<GLdouble, 4> copy{};
+  if (equation) std::copy(equation, equation + 4, copy.begin());
+  const bool given = equation != nullptr;
+  if (fn) in_list_or_now([=] { fn(plane, given ? copy.data() : nullptr); });
+}
+
 // glTexEnv, in lists too: unit 0's mode is taken as the call runs (take_tex_env).
 #define FFL_TEX_ENV(name, T, value)                                                           \
   FFL_EXPORT void name(GLenum target, GLenum pname, T param) {                                 \
@@ -375,7 +392,7 @@ const std::unordered_map<std::string, void*>& own_functions() {
       FFL_OWN_NAMED(glClientActiveTextureARB) FFL_OWN_NAMED(glTexEnvi) FFL_OWN_NAMED(glTexEnvf) FFL_OWN_NAMED(glTexEnviv)
       FFL_OWN_NAMED(glTexEnvfv) FFL_OWN_NAMED(glBindTexture) FFL_OWN_NAMED(glTexParameteri) FFL_OWN_NAMED(glTexParameterf)
       FFL_OWN_NAMED(glTexParameteriv) FFL_OWN_NAMED(glTexParameterfv) FFL_OWN_NAMED(glBlendFunc) FFL_OWN_NAMED(glAlphaFunc)
-      FFL_OWN_NAMED(glFogf) FFL_OWN_NAMED(glFogi) FFL_OWN_NAMED(glFogfv) FFL_OWN_NAMED(glFogiv)};
+      FFL_OWN_NAMED(glFogf) FFL_OWN_NAMED(glFogi) FFL_OWN_NAMED(glFogfv) FFL_OWN_NAMED(glFogiv) FFL_OWN_NAMED(glClipPlane)};
   return *table;
 }
 void* own_function(const char* name) {
