@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The live libGL on the GLUT corpus (and compat_tests/live's textured program): each program's
 # freeglut build, unmodified, runs in a real window on Xvfb plain (Mesa's fixed function) and
-# with libffl_gl.so preloaded, and its first frame is read back from the window (grab_frame.c).
+# with libffl_gl.so preloaded, and its second frame is read back from the window (grab_frame.c):
+# by then libffl_gl draws each display list's primitives from the buffers it kept in the first.
 # Checked, on every pixel, within one 8-bit level of the plain frame: FFL_LIGHTING=per-vertex and
 # cpu; identical: off (every call passed on). Per fragment must differ somewhere, which shows
 # that ffl drew. FFL_LOG must report that ffl drew every primitive and left none to the driver,
@@ -20,6 +21,7 @@ live=$(realpath "$build/libffl_gl.so")
 # shellcheck source=compat_tests/glut/xvfb.sh
 source "$(dirname "$0")/xvfb.sh"
 start_xvfb "$work" || exit 1
+export FFL_GRAB_FRAMES=2
 
 failures=0 programs=0 linked_runs=0
 fail() { echo "FAIL $*"; failures=$((failures + 1)); }

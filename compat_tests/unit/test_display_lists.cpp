@@ -389,3 +389,98 @@ TEST_CASE("a replay's list call limit stops each outermost glCallList after that
   REQUIRE(replayed.warnings.size() == 2);
   CHECK(replayed.warnings[0].message.find("GL_OUT_OF_MEMORY") != std::string::npos);
 }
+
+namespace {
+
+// Keeps every list primitive after its first run, as the live libGL does, and records the calls.
+struct KeepingHandler final : ListPrimitiveHandler {
+  std::vector<ListPrimitive> asked;
+  std::vector<std::uint64_t> forgotten;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> kept;
+  bool draw_kept(const ListPrimitive& p) override {
+    asked.push_back(p);
+    for (const auto& k : kept)
+      if (k == std::pair{p.list, p.index}) return true;
+    kept.emplace_back(p.list, p.index);
+    return false;
+  }
+  void forget(std::uint64_t list) override { forgotten.push_back(list); }
+};
+
+}  // namespace
+
+TEST_CASE("a list primitive of attributes and vertices only can be drawn by a handler, which the list then skips", "[lists]") {
+  Rig r;
+  KeepingHandler handler;
+  r.gl.set_primitive_handler(&handler);
+  r.gl.NewList(1, gl::COMPILE);
+  // Kept: the colour is set before the first vertex, the normal and texture coordinates inherited.
+  r.gl.Begin(gl::TRIANGLES);
+  r.gl.Color4f(1, 0, 0, 1);
+  r.gl.Vertex4f(1, 0, 0, 1);
+  r.gl.Normal3f(0, 1, 0);
+  r.gl.Vertex4f(2, 0, 0, 1);
+  r.gl.Color4f(0, 0, 1, 1);
+  r.gl.Vertex4f(3, 0, 0, 1);
+  r.gl.End();
+  // Not kept: a glMaterial between glBegin and glEnd; and a primitive with no vertex.
+  r.gl.Begin(gl::POINTS);
+  r.gl.Vertex4f(4, 0, 0, 1);
+  r.gl.Materialf(gl::FRONT, gl::SHININESS, 10);
+  r.gl.Vertex4f(5, 0, 0, 1);
+  r.gl.End();
+  r.gl.Begin(gl::POINTS);
+  r.gl.End();
+  // Kept: the second primitive of this list that can be.
+  r.point(6);
+  r.gl.EndList();
+  REQUIRE(handler.asked.empty());
+
+  r.gl.CallList(1);  // the first run: the handler keeps both, the list's calls all run
+  CHECK(r.xs() == std::vector<float>{1, 2, 3, 4, 5, 6});
+  REQUIRE(handler.asked.size() == 2);
+  const ListPrimitive first = handler.asked[0];
+  CHECK(first.index == 0);
+  CHECK(first.mode == gl::TRIANGLES);
+  CHECK(first.vertices == 3);
+  CHECK_FALSE(first.inherits_color);
+  CHECK(first.inherits_normal);
+  CHECK(first.inherits_texcoord);
+  CHECK(handler.asked[1].index == 1);
+  CHECK(handler.asked[1].list == first.list);
+  CHECK(handler.asked[1].vertices == 1);
+
+  r.gl.Normal3f(1, 0, 0);
+  r.gl.Color4f(0.5f, 0.5f, 0.5f, 1);
+  r.capture.vertices.clear();
+  r.gl.CallList(1);  // the second: the handler draws both, the list draws only what it did not keep
+  CHECK(r.xs() == std::vector<float>{4, 5});
+  CHECK(handler.asked.size() == 4);
+  // The current attributes are what the skipped calls would have left: the last normal and colour
+  // they set; the texture coordinates, which they do not set, stay.
+  CHECK(r.ctx.current_normal() == glm::vec3(0, 1, 0));
+  CHECK(r.ctx.current_color() == glm::vec4(0, 0, 1, 1));
+  CHECK(r.ctx.current_texcoord() == glm::vec4(0, 0, 0, 1));
+  CHECK(r.gl.GetError() == gl::NO_ERROR);
+
+  // Inside glBegin and glEnd the list's first glBegin is GL's error and the handler is not asked
+  // for it; the list's glEnd then ends the primitive, and the handler is asked for the next.
+  r.gl.Begin(gl::POINTS);
+  r.gl.CallList(1);
+  r.gl.End();
+  CHECK(handler.asked.size() == 5);
+  CHECK(handler.asked.back().index == 1);
+  CHECK(r.gl.GetError() == gl::INVALID_OPERATION);
+
+  // A definition compiled anew, or deleted, is forgotten; a list with nothing kept is not reported.
+  r.gl.NewList(1, gl::COMPILE);
+  r.point(7);
+  r.gl.EndList();
+  REQUIRE(handler.forgotten == std::vector<std::uint64_t>{first.list});
+  r.gl.NewList(2, gl::COMPILE);
+  r.gl.Enable(gl::LIGHTING);
+  r.gl.EndList();
+  r.gl.DeleteLists(1, 2);
+  REQUIRE(handler.forgotten.size() == 2);
+  CHECK(handler.forgotten[1] != first.list);
+}

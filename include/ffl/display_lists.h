@@ -10,12 +10,38 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
+
+#include <glm/vec4.hpp>
 
 #include "ffl/gl_api.h"
 #include "ffl/vertex_arrays.h"
 
 namespace ffl {
+
+// A primitive of a display list whose calls between glBegin and glEnd only set the current
+// normal, colour or texture coordinates and emit vertices: each run of the list draws the same
+// vertices, but for the attributes its first vertex takes from before the glBegin.
+struct ListPrimitive {
+  std::uint64_t list = 0;   // the list's definition: a new number at each glNewList
+  std::uint32_t index = 0;  // which such primitive of the list it is, from 0
+  GLenum mode = 0;
+  std::uint32_t vertices = 0;
+  // Set by no call before its first vertex.
+  bool inherits_normal = false, inherits_color = false, inherits_texcoord = false;
+};
+
+// A front end that keeps list primitives drawn (the live libGL keeps each one's vertex buffer):
+// when a list reaches one, draw_kept may draw it itself, and the list then skips its calls.
+class ListPrimitiveHandler {
+ public:
+  virtual ~ListPrimitiveHandler() = default;
+  // True when the handler drew `p`. False: the primitive's calls run, into the target.
+  virtual bool draw_kept(const ListPrimitive& p) = 0;
+  // The list definition `list` is gone (deleted, or compiled anew).
+  virtual void forget(std::uint64_t list) = 0;
+};
 
 class DisplayListApi final : public GlApi {
  public:
@@ -65,6 +91,9 @@ class DisplayListApi final : public GlApi {
   // calls that ffl does not model: glBindTexture, glTexParameter, ...): recorded while
   // compiling, and run as the list runs; run at once otherwise.
   void foreign(std::function<void()> call);
+  // Null (the default): every call of a list runs. A skipped primitive leaves the current
+  // normal, colour and texture coordinates as its calls would.
+  void set_primitive_handler(ListPrimitiveHandler* handler) { handler_ = handler; }
 
   // --- GlApi: recorded while compiling, passed to the target while executing. ---
   void Enable(GLenum cap) override;
@@ -134,12 +163,27 @@ class DisplayListApi final : public GlApi {
 
  private:
   using Command = std::function<void(GlApi&)>;
-  using List = std::vector<Command>;
+  // A ListPrimitive with where its calls are in the list, and what its attribute calls leave.
+  struct KeptPrimitive {
+    ListPrimitive primitive;
+    std::size_t begin, end;  // the glBegin and glEnd commands
+    glm::vec4 last_normal{0.0f}, last_color{0.0f}, last_texcoord{0.0f};  // the last value each call set
+    bool sets_normal = false, sets_color = false, sets_texcoord = false;
+  };
+  struct List {
+    std::vector<Command> commands;
+    std::vector<KeptPrimitive> primitives;  // in the order of their glBegin
+    std::uint64_t id = 0;
+  };
+  // What a recorded call is, for finding the list's kept primitives while it is compiled.
+  enum class CallKind { Other, Begin, End, Vertex, Normal, Color, TexCoord };
 
   // Records `command` into the list being compiled, and runs it on the target unless the list
-  // is GL_COMPILE.
+  // is GL_COMPILE. `kind` and `value` (an attribute call's values) describe it.
   template <class F>
-  void issue(F&& command);
+  void issue(F&& command, CallKind kind = CallKind::Other, glm::vec4 value = glm::vec4(0.0f));
+  void note_compiled(CallKind kind, const glm::vec4& value);
+  void forget(const List& list);
   void execute(GLuint list);
   void call_lists(const std::vector<GLuint>& offsets);
   // GL rejects the list calls between glBegin and glEnd; this mirrors the target's own rule
@@ -158,6 +202,10 @@ class DisplayListApi final : public GlApi {
   int depth_ = 0;                   // glCallList nesting now executing
   std::uint64_t executed_ = 0;      // recorded calls run by the outermost glCallList so far
   std::uint64_t executed_call_limit_ = kMaxExecutedCalls;
+  ListPrimitiveHandler* handler_ = nullptr;
+  std::uint64_t next_list_id_ = 1;
+  std::optional<KeptPrimitive> open_;  // the primitive being compiled, while it can be kept
+  bool open_vertex_seen_ = false;
   bool inside_begin_end_ = false;
   bool drawing_ = true;
   GLenum error_ = gl::NO_ERROR;

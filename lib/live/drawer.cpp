@@ -49,6 +49,18 @@ struct LiveDrawer::Impl {
     GLsizeiptr capacity = 0;
   } vbo, ibo, material_vbo;
   std::vector<float> data, materials;
+  // Display-list primitives (ListPrimitive) drawn from buffers of their own, filled once: by the
+  // list definition and the primitive's number in it.
+  struct Kept {
+    GLuint vertices = 0, indices = 0;
+    GLsizei vertex_count = 0, index_count = 0;  // no indices: glDrawArrays
+    GLenum mode = 0;
+    bool texture0 = false;  // the layout: texture coordinates after the colour
+    // What the first vertex took from before glBegin, where ListPrimitive says it inherits.
+    glm::vec3 normal{0.0f};
+    glm::vec4 color{0.0f}, texcoord{0.0f};
+  };
+  std::map<std::pair<std::uint64_t, std::uint32_t>, Kept> kept;
   // A glDrawElements primitive's vertices, each recurring element once (share_elements).
   std::vector<std::uint32_t> streamed, indices, element_slot;
 
@@ -237,19 +249,19 @@ struct LiveDrawer::Impl {
     int size, offset;
   };
 
-  // Both paths once the program is built and `data` (and `materials`, with vertex materials) hold
-  // the primitive: save what the drawer changes, stream the vertices through ffl's vertex array,
-  // use the program and set its uniforms, draw, and put the program's own bindings back.
-  template <class SetUniforms>
-  void stream_and_draw(const Capture& capture, const CapturedPrimitive& prim, GLuint program, int floats_per_vertex,
-                       std::initializer_list<Attribute> layout, bool vertex_materials, bool two_side, bool color_sum,
-                       bool flat, bool shared, SetUniforms set_uniforms) {
+  // Every path once the program is built: save what the drawer changes, bind ffl's vertex array,
+  // let `vertices` bind (and fill) the buffer the layout's attributes read, fill the materials
+  // from `materials` (with vertex materials), use the program and set its uniforms, `draw`, and
+  // put the program's own bindings back.
+  template <class Vertices, class SetUniforms, class Draw>
+  void draw_with(GLuint program, int floats_per_vertex, std::initializer_list<Attribute> layout, bool vertex_materials,
+                 bool two_side, bool color_sum, Vertices vertices, SetUniforms set_uniforms, Draw draw) {
     const Driver& d = driver();
     const bool compat = profile == Profile::Compatibility;
     const SavedBindings saved = save(compat);
     ensure_buffers();
     d.BindVertexArray(vao);
-    fill(GL_ARRAY_BUFFER, vbo, data);
+    vertices();
     const GLsizei stride = floats_per_vertex * static_cast<GLsizei>(sizeof(float));
     std::uint32_t enabled = 0;
     for (const Attribute& a : layout) {
@@ -264,7 +276,6 @@ struct LiveDrawer::Impl {
     }
     for (GLuint a = 0; a <= GlslAttributes::kTexCoord0; ++a)
       enabled & (1u << a) ? d.EnableVertexAttribArray(a) : d.DisableVertexAttribArray(a);
-    d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.id);
     d.UseProgram(program);
     set_uniforms();
     if (compat) {
@@ -272,12 +283,86 @@ struct LiveDrawer::Impl {
       two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
       color_sum ? d.Enable(GL_COLOR_SUM) : d.Disable(GL_COLOR_SUM);
     }
-    issue(prim, capture, flat, shared);
+    draw();
     restore(saved, compat);
   }
 
+  // The vertices streamed through ffl's buffers, from `data`, and the primitive issued.
+  template <class SetUniforms>
+  void stream_and_draw(const Capture& capture, const CapturedPrimitive& prim, GLuint program, int floats_per_vertex,
+                       std::initializer_list<Attribute> layout, bool vertex_materials, bool two_side, bool color_sum,
+                       bool flat, bool shared, SetUniforms set_uniforms) {
+    const Driver& d = driver();
+    draw_with(
+        program, floats_per_vertex, layout, vertex_materials, two_side, color_sum, [&] { fill(GL_ARRAY_BUFFER, vbo, data); },
+        set_uniforms,
+        [&] {
+          d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.id);
+          issue(prim, capture, flat, shared);
+        });
+  }
+
+  static void draw_kept_buffers(const Kept& k) {
+    const Driver& d = driver();
+    d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, k.indices);
+    if (k.index_count > 0) d.DrawElements(k.mode, k.index_count, GL_UNSIGNED_INT, nullptr);
+    else d.DrawArrays(k.mode, 0, k.vertex_count);
+  }
+
+  // The program for the key, built once; null if it does not build.
+  Program* program_for(const ShadingKey& key, const GlslOptions& go, const GlslProgram*& generated) {
+    stats().key(key);
+    generated = &cache.get(key, go);
+    Program& program = programs[generated];
+    return build(*generated, program, nullptr, 0) ? &program : nullptr;
+  }
+
+  static constexpr std::initializer_list<Attribute> kPlainLayout = {
+      {GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4}, {GlslAttributes::kColor, 4, 7}};
+  static constexpr std::initializer_list<Attribute> kTexturedLayout = {
+      {GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4}, {GlslAttributes::kColor, 4, 7},
+      {GlslAttributes::kTexCoord0, 4, 11}};
+
+  // A list primitive kept before (LiveDrawer::draw_kept).
+  bool draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture, const GlslOptions::FixedFragmentReads& reads) {
+    const auto it = kept.find({p.list, p.index});
+    if (it == kept.end()) return false;
+    const Kept& k = it->second;
+    if ((p.inherits_normal && k.normal != ctx.current_normal()) || (p.inherits_color && k.color != ctx.current_color()) ||
+        (p.inherits_texcoord && k.texcoord != ctx.current_texcoord()))
+      return false;
+    const LightingState& state = ctx.state();
+    const ShadingKey key = make_key(state);
+    const GlslOptions go = options_for(state, key, false, texture, reads);
+    if (go.texture0 != k.texture0) return false;
+    const GlslProgram* generated = nullptr;
+    Program* program = program_for(key, go, generated);
+    if (!program) return true;  // not drawn, as a primitive whose program failed
+    ++stats().draws;
+    stats().vertices += p.vertices;
+    const Driver& d = driver();
+    draw_with(
+        program->id, kVertexFloats + (go.texture0 ? 4 : 0), go.texture0 ? kTexturedLayout : kPlainLayout, false,
+        key.lighting && key.two_side, go.fixed_fragment_reads.secondary_colors, [&] { d.BindBuffer(GL_ARRAY_BUFFER, k.vertices); },
+        [&] {
+          GlslUniforms u = make_uniforms(state, key, ctx.modelview(), ctx.projection(), go);
+          if (go.texture0 && !go.fixed_fragment) u.texture_matrix0 = texture.matrix;
+          upload(*program, *generated, u);
+        },
+        [&] { draw_kept_buffers(k); });
+    return true;
+  }
+
+  void forget(std::uint64_t list) {
+    const Driver& d = driver();
+    for (auto it = kept.lower_bound({list, 0}); it != kept.end() && it->first.first == list; it = kept.erase(it)) {
+      const GLuint buffers[] = {it->second.vertices, it->second.indices};
+      d.DeleteBuffers(2, buffers);
+    }
+  }
+
   void draw_generated(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-                      const GlslOptions::FixedFragmentReads& reads) {
+                      const GlslOptions::FixedFragmentReads& reads, const ListPrimitive* keep) {
     const LightingState& state = capture.states[capture.vertices[prim.first].state];
     bool several = false;
     for (std::uint32_t i = prim.first + 1; i < prim.first + prim.count && !several; ++i) {
@@ -286,10 +371,9 @@ struct LiveDrawer::Impl {
     }
     const ShadingKey key = make_key(state);
     const GlslOptions go = options_for(state, key, several, texture, reads);
-    stats().key(key);
-    const GlslProgram& generated = cache.get(key, go);
-    Program& program = programs[&generated];
-    if (!build(generated, program, nullptr, 0)) return;
+    const GlslProgram* generated = nullptr;
+    Program* program = program_for(key, go, generated);
+    if (!program) return;
 
     const bool shared = !several && share_elements(capture, prim);
     data.clear();
@@ -308,16 +392,51 @@ struct LiveDrawer::Impl {
       for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i)
         append_vertex_materials(capture.states[capture.vertices[i].state], materials);
     }
-    const std::initializer_list<Attribute> plain = {
-        {GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4}, {GlslAttributes::kColor, 4, 7}};
-    const std::initializer_list<Attribute> textured = {{GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4},
-                                                       {GlslAttributes::kColor, 4, 7}, {GlslAttributes::kTexCoord0, 4, 11}};
-    stream_and_draw(capture, prim, program.id, kVertexFloats + (go.texture0 ? 4 : 0), go.texture0 ? textured : plain, several,
-                    key.lighting && key.two_side, go.fixed_fragment_reads.secondary_colors, key.flat, shared, [&] {
-                      GlslUniforms u = make_uniforms(state, key, capture.vertices[prim.first].modelview, prim.projection, go);
-                      if (go.texture0 && !go.fixed_fragment) u.texture_matrix0 = texture.matrix;
-                      upload(program, generated, u);
-                    });
+    const auto set_uniforms = [&] {
+      GlslUniforms u = make_uniforms(state, key, capture.vertices[prim.first].modelview, prim.projection, go);
+      if (go.texture0 && !go.fixed_fragment) u.texture_matrix0 = texture.matrix;
+      upload(*program, *generated, u);
+    };
+    const int floats = kVertexFloats + (go.texture0 ? 4 : 0);
+    const std::initializer_list<Attribute> layout = go.texture0 ? kTexturedLayout : kPlainLayout;
+    const bool two_side = key.lighting && key.two_side, color_sum = go.fixed_fragment_reads.secondary_colors;
+    // A list primitive (a compatibility context's: the driver takes its mode as it is) gets
+    // buffers of its own, drawn from again while the list and what it inherits stay the same.
+    if (keep && !several && profile == Profile::Compatibility) {
+      const Driver& d = driver();
+      Kept& k = kept[{keep->list, keep->index}];
+      if (!k.vertices) {
+        GLuint ids[2];
+        d.GenBuffers(2, ids);
+        k.vertices = ids[0];
+        k.indices = ids[1];
+      }
+      const CapturedVertex& first = capture.vertices[prim.first];
+      k.mode = prim.mode;
+      k.texture0 = go.texture0;
+      k.normal = first.normal;
+      k.color = first.color;
+      k.texcoord = first.texcoord;
+      k.vertex_count = static_cast<GLsizei>(data.size() / static_cast<std::size_t>(floats));
+      k.index_count = shared ? static_cast<GLsizei>(indices.size()) : 0;
+      draw_with(
+          program->id, floats, layout, false, two_side, color_sum,
+          [&] {
+            d.BindBuffer(GL_ARRAY_BUFFER, k.vertices);
+            d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+          },
+          set_uniforms,
+          [&] {
+            if (shared) {
+              d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, k.indices);
+              d.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                           GL_STATIC_DRAW);
+            }
+            draw_kept_buffers(k);
+          });
+      return;
+    }
+    stream_and_draw(capture, prim, program->id, floats, layout, several, two_side, color_sum, key.flat, shared, set_uniforms);
   }
 
   void draw_cpu(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture) {
@@ -364,12 +483,22 @@ LiveDrawer::LiveDrawer(Profile profile, LiveMode mode) : impl_(std::make_unique<
 LiveDrawer::~LiveDrawer() = default;
 
 void LiveDrawer::draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-                      const GlslOptions::FixedFragmentReads& reads) {
+                      const GlslOptions::FixedFragmentReads& reads, const ListPrimitive* keep) {
   if (!driver().UseProgram) return;
   ++stats().draws;
   stats().vertices += prim.count;
   if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim, texture);
-  else impl_->draw_generated(capture, prim, texture, reads);
+  else impl_->draw_generated(capture, prim, texture, reads, keep);
+}
+
+bool LiveDrawer::draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture,
+                           const GlslOptions::FixedFragmentReads& reads) {
+  if (!driver().UseProgram || impl_->mode == LiveMode::Cpu) return false;
+  return impl_->draw_kept(p, ctx, texture, reads);
+}
+
+void LiveDrawer::forget(std::uint64_t list) {
+  if (driver().DeleteBuffers) impl_->forget(list);
 }
 
 }  // namespace ffl::live

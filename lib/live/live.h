@@ -9,11 +9,13 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "ffl/capture.h"
+#include "ffl/display_lists.h"
 #include "ffl/gl.h"
 #include "ffl/glsl.h"
 
@@ -44,7 +46,7 @@ class LiveApi;
 class LiveDrawer;
 
 // ffl's state for one GL context, with what it tracks of the program's own GL use.
-class LiveContext final : public VertexListener {
+class LiveContext final : public VertexListener, public ListPrimitiveHandler {
  public:
   explicit LiveContext(Profile profile);
   ~LiveContext() override;
@@ -88,6 +90,10 @@ class LiveContext final : public VertexListener {
   void on_begin(const Context& ctx, GLenum mode) override;
   void on_vertex(const Context& ctx, const glm::vec4& object_position) override;
   void on_end(const Context& ctx) override;
+  // ListPrimitiveHandler (compatibility contexts, lit by ffl's programs): a display list's
+  // primitive is drawn from buffers of its own after its first run.
+  bool draw_kept(const ListPrimitive& p) override;
+  void forget(std::uint64_t list) override;
 
  private:
   Profile profile_;
@@ -97,6 +103,7 @@ class LiveContext final : public VertexListener {
   LiveApi* api_ = nullptr;  // owned by capi_
   bool ffl_error_pending_ = false;
   bool fragment_reads_known_ = false;
+  std::optional<ListPrimitive> keeping_;  // the list primitive whose calls run now, kept at its end
   GlslOptions::FixedFragmentReads fragment_reads_;
   GLenum earlier_driver_error_ = 0;
   FflContext* capi_ = nullptr;
@@ -120,9 +127,15 @@ class LiveDrawer {
  public:
   LiveDrawer(Profile profile, LiveMode mode);
   ~LiveDrawer();
-  // `reads`: compatibility contexts, what the fixed fragment stage reads (LiveContext).
+  // `reads`: compatibility contexts, what the fixed fragment stage reads (LiveContext). `keep`:
+  // the display-list primitive that `prim` is, to be drawn from buffers of its own from now on.
   void draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-            const GlslOptions::FixedFragmentReads& reads);
+            const GlslOptions::FixedFragmentReads& reads, const ListPrimitive* keep);
+  // Draws the list primitive `p` from its own buffers under `ctx`'s state, if it was kept and
+  // inherits the same attributes from `ctx` as then; false if the list must run its calls.
+  bool draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture,
+                 const GlslOptions::FixedFragmentReads& reads);
+  void forget(std::uint64_t list);  // the list's kept primitives and their buffers
 
  private:
   struct Impl;

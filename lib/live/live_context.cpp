@@ -257,6 +257,9 @@ LiveContext::LiveContext(Profile profile) : profile_(profile), drawer_(std::make
   };
   front_end.listener = this;
   capi_ = create_capi_context(kDefaultMaxLights, std::move(front_end));
+  // The CPU path lights on the CPU under each draw's state, so it keeps nothing; core and ES
+  // contexts split quads and polygons by what the clipper will do, which a draw's matrices decide.
+  if (profile_ == Profile::Compatibility && live_mode() != LiveMode::Cpu) capi_lists(capi_).set_primitive_handler(this);
 }
 
 LiveContext::~LiveContext() { fflDestroyContext(capi_); }
@@ -318,13 +321,28 @@ void LiveContext::on_end(const Context& ctx) {
   } else if (!capture_.primitives.empty() && capture_.primitives.back().count > 0) {
     const TextureUnit0 texture{context().IsEnabled(GL_TEXTURE_2D) == GL_TRUE, texture_env_mode0, ctx.texture_matrix()};
     static const GlslOptions::FixedFragmentReads kNone;
-    drawer_->draw(capture_, capture_.primitives.back(), texture, profile_ == Profile::Compatibility ? fixed_fragment_reads() : kNone);
+    drawer_->draw(capture_, capture_.primitives.back(), texture, profile_ == Profile::Compatibility ? fixed_fragment_reads() : kNone,
+                  keeping_ ? &*keeping_ : nullptr);
   }
+  keeping_.reset();
   capture_.vertices.clear();
   capture_.primitives.clear();
   // The state snapshots are kept while few, so that an unchanged state is not copied again.
   if (capture_.states.size() > 64) capture_.states.clear();
 }
+
+bool LiveContext::draw_kept(const ListPrimitive& p) {
+  keeping_.reset();
+  // The program's own shader program draws immediate mode itself (LiveApi::Begin).
+  Context& ctx = context();
+  if (app_program != 0 || ctx.inside_begin_end()) return false;
+  const TextureUnit0 texture{ctx.IsEnabled(GL_TEXTURE_2D) == GL_TRUE, texture_env_mode0, ctx.texture_matrix()};
+  if (drawer_->draw_kept(p, ctx, texture, fixed_fragment_reads())) return true;
+  keeping_ = p;
+  return false;
+}
+
+void LiveContext::forget(std::uint64_t list) { drawer_->forget(list); }
 
 namespace {
 

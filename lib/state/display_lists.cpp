@@ -94,12 +94,66 @@ bool DisplayListApi::reject_inside_begin_end() {
 }
 
 template <class F>
-void DisplayListApi::issue(F&& command) {
+void DisplayListApi::issue(F&& command, CallKind kind, glm::vec4 value) {
   if (compiling_) {
-    compiling_->emplace_back(command);
+    note_compiled(kind, value);
+    compiling_->commands.emplace_back(command);
     if (!compile_and_execute_) return;
   }
   command(target_);
+}
+
+// Follows the list being compiled for primitives that can be kept (ListPrimitive): a glBegin of
+// a valid mode opens one, any call but an attribute or a vertex spoils it, and its glEnd keeps it
+// if it has vertices. Called before the command is appended.
+void DisplayListApi::note_compiled(CallKind kind, const glm::vec4& value) {
+  const std::size_t at = compiling_->commands.size();
+  switch (kind) {
+    case CallKind::Begin:
+      open_.reset();
+      if (value.x <= gl::POLYGON) {
+        open_.emplace();
+        open_->primitive.list = compiling_->id;
+        open_->primitive.mode = static_cast<GLenum>(value.x);
+        open_->begin = at;
+        open_vertex_seen_ = false;
+      }
+      return;
+    case CallKind::End:
+      if (open_ && open_->primitive.vertices > 0) {
+        open_->end = at;
+        open_->primitive.index = static_cast<std::uint32_t>(compiling_->primitives.size());
+        compiling_->primitives.push_back(*open_);
+      }
+      open_.reset();
+      return;
+    case CallKind::Vertex:
+      if (!open_) return;
+      if (!open_vertex_seen_) {
+        open_->primitive.inherits_normal = !open_->sets_normal;
+        open_->primitive.inherits_color = !open_->sets_color;
+        open_->primitive.inherits_texcoord = !open_->sets_texcoord;
+        open_vertex_seen_ = true;
+      }
+      ++open_->primitive.vertices;
+      return;
+    case CallKind::Normal:
+      if (open_) open_->last_normal = value, open_->sets_normal = true;
+      return;
+    case CallKind::Color:
+      if (open_) open_->last_color = value, open_->sets_color = true;
+      return;
+    case CallKind::TexCoord:
+      if (open_) open_->last_texcoord = value, open_->sets_texcoord = true;
+      return;
+    case CallKind::Other:
+      open_.reset();
+      return;
+  }
+}
+
+void DisplayListApi::forget(const List& list) {
+  if (handler_ && !list.primitives.empty()) handler_->forget(list.id);
 }
 
 void DisplayListApi::foreign(std::function<void()> call) {
@@ -130,6 +184,8 @@ void DisplayListApi::NewList(GLuint list, GLenum mode) {
   if (mode != gl::COMPILE && mode != gl::COMPILE_AND_EXECUTE) return record_error(gl::INVALID_ENUM);
   if (compiling_ || reject_inside_begin_end()) return record_error(gl::INVALID_OPERATION);
   compiling_ = std::make_unique<List>();
+  compiling_->id = next_list_id_++;
+  open_.reset();
   compiling_name_ = list;
   compile_and_execute_ = mode == gl::COMPILE_AND_EXECUTE;
 }
@@ -137,7 +193,9 @@ void DisplayListApi::NewList(GLuint list, GLenum mode) {
 void DisplayListApi::EndList() {
   if (!compiling_ || reject_inside_begin_end()) return record_error(gl::INVALID_OPERATION);
   // The old contents stay callable until here: the list being compiled may call its own name.
-  lists_[compiling_name_] = std::move(*compiling_);
+  List& replaced = lists_[compiling_name_];
+  forget(replaced);
+  replaced = std::move(*compiling_);
   highest_name_ = std::max(highest_name_, compiling_name_);
   compiling_.reset();
   compiling_name_ = 0;
@@ -149,12 +207,28 @@ void DisplayListApi::execute(GLuint list) {
   if (it == lists_.end()) return;  // GL: calling an unused name does nothing
   if (depth_ == 0) executed_ = 0;  // an outermost call: a fresh budget
   ++depth_;
-  for (const Command& command : it->second) {
+  const List& l = it->second;
+  std::size_t next_kept = 0;
+  for (std::size_t i = 0; i < l.commands.size(); ++i) {
     if (++executed_ > executed_call_limit_) {
       if (executed_ == executed_call_limit_ + 1) record_error(gl::OUT_OF_MEMORY);
       break;
     }
-    command(target_);
+    if (next_kept < l.primitives.size() && l.primitives[next_kept].begin == i) {
+      const KeptPrimitive& k = l.primitives[next_kept++];
+      // A kept primitive counts all its calls against the budget, drawn or not.
+      const std::uint64_t calls = k.end - k.begin + 1;
+      if (handler_ && drawing_ && !inside_begin_end_ && executed_ - 1 + calls <= executed_call_limit_ &&
+          handler_->draw_kept(k.primitive)) {
+        executed_ += calls - 1;
+        i = k.end;
+        if (k.sets_normal) target_.Normal3f(k.last_normal.x, k.last_normal.y, k.last_normal.z);
+        if (k.sets_color) target_.Color4f(k.last_color.r, k.last_color.g, k.last_color.b, k.last_color.a);
+        if (k.sets_texcoord) target_.TexCoord4f(k.last_texcoord.s, k.last_texcoord.t, k.last_texcoord.p, k.last_texcoord.q);
+        continue;
+      }
+    }
+    l.commands[i](target_);
   }
   --depth_;
 }
@@ -186,7 +260,9 @@ void DisplayListApi::DeleteLists(GLuint list, GLsizei range) {
   // Names past GLuint's end do not exist; an unused name in the range is ignored.
   const GLuint span = static_cast<GLuint>(range) - 1;
   const GLuint last = list > ~GLuint(0) - span ? ~GLuint(0) : list + span;
-  lists_.erase(lists_.lower_bound(list), lists_.upper_bound(last));
+  const auto first = lists_.lower_bound(list), end = lists_.upper_bound(last);
+  for (auto i = first; i != end; ++i) forget(i->second);
+  lists_.erase(first, end);
 }
 
 GLboolean DisplayListApi::IsList(GLuint list) {
@@ -300,33 +376,43 @@ void DisplayListApi::Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdou
 }
 
 void DisplayListApi::Begin(GLenum mode) {
-  issue([this, mode](GlApi& gl) {
-    track_begin(mode);
-    gl.Begin(mode);
-  });
+  issue(
+      [this, mode](GlApi& gl) {
+        track_begin(mode);
+        gl.Begin(mode);
+      },
+      CallKind::Begin, glm::vec4(static_cast<float>(mode), 0, 0, 0));
 }
 void DisplayListApi::End() {
-  issue([this](GlApi& gl) {
-    inside_begin_end_ = false;
-    gl.End();
-  });
+  issue(
+      [this](GlApi& gl) {
+        inside_begin_end_ = false;
+        gl.End();
+      },
+      CallKind::End);
 }
 void DisplayListApi::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
-  issue([=, this](GlApi& gl) {
-    if (drawing_) gl.Vertex4f(x, y, z, w);
-  });
+  issue(
+      [=, this](GlApi& gl) {
+        if (drawing_) gl.Vertex4f(x, y, z, w);
+      },
+      CallKind::Vertex);
 }
 void DisplayListApi::IndexedVertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w, std::uint32_t element) {
-  issue([=, this](GlApi& gl) {
-    if (drawing_) gl.IndexedVertex4f(x, y, z, w, element);
-  });
+  issue(
+      [=, this](GlApi& gl) {
+        if (drawing_) gl.IndexedVertex4f(x, y, z, w, element);
+      },
+      CallKind::Vertex);
 }
-void DisplayListApi::Normal3f(GLfloat x, GLfloat y, GLfloat z) { issue([=](GlApi& gl) { gl.Normal3f(x, y, z); }); }
+void DisplayListApi::Normal3f(GLfloat x, GLfloat y, GLfloat z) {
+  issue([=](GlApi& gl) { gl.Normal3f(x, y, z); }, CallKind::Normal, glm::vec4(x, y, z, 0));
+}
 void DisplayListApi::TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
-  issue([=](GlApi& gl) { gl.TexCoord4f(s, t, r, q); });
+  issue([=](GlApi& gl) { gl.TexCoord4f(s, t, r, q); }, CallKind::TexCoord, glm::vec4(s, t, r, q));
 }
 void DisplayListApi::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
-  issue([=](GlApi& gl) { gl.Color4f(r, g, b, a); });
+  issue([=](GlApi& gl) { gl.Color4f(r, g, b, a); }, CallKind::Color, glm::vec4(r, g, b, a));
 }
 
 void DisplayListApi::PushAttrib(GLbitfield mask) { issue([=](GlApi& gl) { gl.PushAttrib(mask); }); }
