@@ -203,10 +203,20 @@ struct GlUniformFunctions {
   void (*UniformMatrix4fv)(int location, int count, unsigned char transpose, const float* v) = nullptr;
 };
 
+// What one program object holds, for uploads that send only what changed: its uniforms'
+// locations, found at the first upload, and the values each was last given.
+struct UploadedUniforms {
+  std::vector<int> locations;  // one per GlslProgram::uniforms slot; -1: removed by the linker
+  std::vector<std::vector<float>> floats;
+  std::vector<std::vector<int>> ints;
+};
+
 // Sets every uniform that `generated` declares in `program` (GL's program object linked from
 // generated's sources). Uniforms the linker removed are skipped. The program must be current.
+// With `held` (kept by the caller for this program object, empty at first), the locations are
+// looked up once and a uniform is sent only when its value differs from the last one sent.
 void upload_uniforms(const GlUniformFunctions& gl, unsigned program, const GlslProgram& generated,
-                     const GlslUniforms& uniforms);
+                     const GlslUniforms& uniforms, UploadedUniforms* held = nullptr);
 
 // The keys that ffl's shader validation sweeps compile (glslangValidator in the tests, ANGLE in
 // the browser): lighting off; with lighting on, every global decision (two_side, local_viewer,

@@ -145,16 +145,32 @@ void gather(const GlslUniforms& u, const UniformSlot& slot, int element, std::ve
 }  // namespace
 
 void upload_uniforms(const GlUniformFunctions& gl, unsigned program, const GlslProgram& generated,
-                     const GlslUniforms& uniforms) {
+                     const GlslUniforms& uniforms, UploadedUniforms* held) {
+  const std::size_t slots = generated.uniforms.size();
+  auto location_of = [&](const UniformSlot& slot) {
+    return gl.GetUniformLocation(program, (slot.count ? slot.name + "[0]" : slot.name).c_str());
+  };
+  if (held && held->locations.size() != slots) {
+    held->locations.clear();
+    for (const UniformSlot& slot : generated.uniforms) held->locations.push_back(location_of(slot));
+    held->floats.assign(slots, {});
+    held->ints.assign(slots, {});
+  }
   std::vector<float> f;
   std::vector<int> ints;
-  for (const UniformSlot& slot : generated.uniforms) {
-    const int location = gl.GetUniformLocation(program, (slot.count ? slot.name + "[0]" : slot.name).c_str());
+  for (std::size_t k = 0; k < slots; ++k) {
+    const UniformSlot& slot = generated.uniforms[k];
+    const int location = held ? held->locations[k] : location_of(slot);
     if (location < 0) continue;
     f.clear();
     ints.clear();
     const int n = std::max(slot.count, 1);
     for (int e = 0; e < n; ++e) gather(uniforms, slot, e, f, ints);
+    if (held) {
+      if (held->floats[k] == f && held->ints[k] == ints) continue;
+      held->floats[k] = f;
+      held->ints[k] = ints;
+    }
     switch (slot.type) {
       case UniformType::Int: gl.Uniform1iv(location, n, ints.data()); break;
       case UniformType::Float: gl.Uniform1fv(location, n, f.data()); break;

@@ -38,6 +38,7 @@ struct LiveDrawer::Impl {
     bool failed = false;
     bool uploaded = false;
     GlslUniforms last;  // what the program holds: uploads only when this changes
+    UploadedUniforms held;  // and then only the uniforms that changed
   };
   std::map<const GlslProgram*, Program> programs;  // cache entries never move
   std::map<std::pair<bool, bool>, std::pair<GlslProgram, Program>> pass_through;  // by GL_FLAT, textured
@@ -194,7 +195,7 @@ struct LiveDrawer::Impl {
     table.Uniform4fv = d.Uniform4fv;
     table.UniformMatrix3fv = d.UniformMatrix3fv;
     table.UniformMatrix4fv = d.UniformMatrix4fv;
-    upload_uniforms(table, p.id, generated, u);
+    upload_uniforms(table, p.id, generated, u, &p.held);
     p.last = u;
     p.uploaded = true;
     ++stats().uniform_uploads;
