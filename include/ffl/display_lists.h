@@ -3,7 +3,8 @@
 // or as well as (GL_COMPILE_AND_EXECUTE) reaching the target; glCallList replays the recorded
 // calls into the target, so state calls in a list take effect when it is called, under the state
 // current then. ffl's Context, the C API and the call-script replayer (into Context or Mesa) all
-// draw through one of these.
+// draw through one of these. A front end that keeps a list's vertices drawn, as a GL driver keeps
+// them in buffers, may draw a list's plain primitives itself (ListPrimitiveHandler).
 #pragma once
 
 #include <cstdint>
