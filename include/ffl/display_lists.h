@@ -11,7 +11,6 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -167,7 +166,7 @@ class DisplayListApi final : public GlApi {
   // A ListPrimitive with where its calls are in the list, and what its attribute calls leave.
   struct KeptPrimitive {
     ListPrimitive primitive;
-    std::size_t begin, end;  // the glBegin and glEnd commands
+    std::size_t begin = 0, end = 0;  // the glBegin and glEnd commands
     glm::vec4 last_normal{0.0f}, last_color{0.0f}, last_texcoord{0.0f};  // the last value each call set
     bool sets_normal = false, sets_color = false, sets_texcoord = false;
   };
@@ -205,7 +204,8 @@ class DisplayListApi final : public GlApi {
   std::uint64_t executed_call_limit_ = kMaxExecutedCalls;
   ListPrimitiveHandler* handler_ = nullptr;
   std::uint64_t next_list_id_ = 1;
-  std::optional<KeptPrimitive> open_;  // the primitive being compiled, while it can be kept
+  KeptPrimitive open_;                 // the primitive being compiled, while open_valid_:
+  bool open_valid_ = false;            // it can still be kept
   bool open_vertex_seen_ = false;
   bool inside_begin_end_ = false;
   bool drawing_ = true;

@@ -110,44 +110,45 @@ void DisplayListApi::note_compiled(CallKind kind, const glm::vec4& value) {
   const std::size_t at = compiling_->commands.size();
   switch (kind) {
     case CallKind::Begin:
-      open_.reset();
+      open_valid_ = false;
       if (value.x <= gl::POLYGON) {
-        open_.emplace();
-        open_->primitive.list = compiling_->id;
-        open_->primitive.mode = static_cast<GLenum>(value.x);
-        open_->begin = at;
+        open_ = KeptPrimitive{};
+        open_valid_ = true;
+        open_.primitive.list = compiling_->id;
+        open_.primitive.mode = static_cast<GLenum>(value.x);
+        open_.begin = at;
         open_vertex_seen_ = false;
       }
       return;
     case CallKind::End:
-      if (open_ && open_->primitive.vertices > 0) {
-        open_->end = at;
-        open_->primitive.index = static_cast<std::uint32_t>(compiling_->primitives.size());
-        compiling_->primitives.push_back(*open_);
+      if (open_valid_ && open_.primitive.vertices > 0) {
+        open_.end = at;
+        open_.primitive.index = static_cast<std::uint32_t>(compiling_->primitives.size());
+        compiling_->primitives.push_back(open_);
       }
-      open_.reset();
+      open_valid_ = false;
       return;
     case CallKind::Vertex:
-      if (!open_) return;
+      if (!open_valid_) return;
       if (!open_vertex_seen_) {
-        open_->primitive.inherits_normal = !open_->sets_normal;
-        open_->primitive.inherits_color = !open_->sets_color;
-        open_->primitive.inherits_texcoord = !open_->sets_texcoord;
+        open_.primitive.inherits_normal = !open_.sets_normal;
+        open_.primitive.inherits_color = !open_.sets_color;
+        open_.primitive.inherits_texcoord = !open_.sets_texcoord;
         open_vertex_seen_ = true;
       }
-      ++open_->primitive.vertices;
+      ++open_.primitive.vertices;
       return;
     case CallKind::Normal:
-      if (open_) open_->last_normal = value, open_->sets_normal = true;
+      if (open_valid_) open_.last_normal = value, open_.sets_normal = true;
       return;
     case CallKind::Color:
-      if (open_) open_->last_color = value, open_->sets_color = true;
+      if (open_valid_) open_.last_color = value, open_.sets_color = true;
       return;
     case CallKind::TexCoord:
-      if (open_) open_->last_texcoord = value, open_->sets_texcoord = true;
+      if (open_valid_) open_.last_texcoord = value, open_.sets_texcoord = true;
       return;
     case CallKind::Other:
-      open_.reset();
+      open_valid_ = false;
       return;
   }
 }
@@ -185,7 +186,7 @@ void DisplayListApi::NewList(GLuint list, GLenum mode) {
   if (compiling_ || reject_inside_begin_end()) return record_error(gl::INVALID_OPERATION);
   compiling_ = std::make_unique<List>();
   compiling_->id = next_list_id_++;
-  open_.reset();
+  open_valid_ = false;
   compiling_name_ = list;
   compile_and_execute_ = mode == gl::COMPILE_AND_EXECUTE;
 }
