@@ -324,6 +324,15 @@ struct LiveDrawer::Impl {
       {GlslAttributes::kPosition, 4, 0}, {GlslAttributes::kNormal, 3, 4}, {GlslAttributes::kColor, 4, 7},
       {GlslAttributes::kTexCoord0, 4, 11}};
 
+  // The generated program's uniforms for the state, and ffl's texture matrix where its own
+  // fragment shader textures.
+  void set_state_uniforms(Program& program, const GlslProgram& generated, const LightingState& state, const ShadingKey& key,
+                    const glm::mat4& modelview, const glm::mat4& projection, const GlslOptions& go, const TextureUnit0& texture) {
+    GlslUniforms u = make_uniforms(state, key, modelview, projection, go);
+    if (go.texture0 && !go.fixed_fragment) u.texture_matrix0 = texture.matrix;
+    upload(program, generated, u);
+  }
+
   // A list primitive kept before (LiveDrawer::draw_kept).
   bool draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture, const GlslOptions::FixedFragmentReads& reads) {
     const auto it = kept.find({p.list, p.index});
@@ -345,11 +354,7 @@ struct LiveDrawer::Impl {
     draw_with(
         program->id, kVertexFloats + (go.texture0 ? 4 : 0), go.texture0 ? kTexturedLayout : kPlainLayout, false,
         key.lighting && key.two_side, go.fixed_fragment_reads.secondary_colors, [&] { d.BindBuffer(GL_ARRAY_BUFFER, k.vertices); },
-        [&] {
-          GlslUniforms u = make_uniforms(state, key, ctx.modelview(), ctx.projection(), go);
-          if (go.texture0 && !go.fixed_fragment) u.texture_matrix0 = texture.matrix;
-          upload(*program, *generated, u);
-        },
+        [&] { set_state_uniforms(*program, *generated, state, key, ctx.modelview(), ctx.projection(), go, texture); },
         [&] { draw_kept_buffers(k); });
     return true;
   }
@@ -393,10 +398,8 @@ struct LiveDrawer::Impl {
       for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i)
         append_vertex_materials(capture.states[capture.vertices[i].state], materials);
     }
-    const auto set_uniforms = [&] {
-      GlslUniforms u = make_uniforms(state, key, capture.vertices[prim.first].modelview, prim.projection, go);
-      if (go.texture0 && !go.fixed_fragment) u.texture_matrix0 = texture.matrix;
-      upload(*program, *generated, u);
+    const auto uniforms = [&] {
+      set_state_uniforms(*program, *generated, state, key, capture.vertices[prim.first].modelview, prim.projection, go, texture);
     };
     const int floats = kVertexFloats + (go.texture0 ? 4 : 0);
     const std::initializer_list<Attribute> layout = go.texture0 ? kTexturedLayout : kPlainLayout;
@@ -426,7 +429,7 @@ struct LiveDrawer::Impl {
             d.BindBuffer(GL_ARRAY_BUFFER, k.vertices);
             d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
           },
-          set_uniforms,
+          uniforms,
           [&] {
             if (shared) {
               d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, k.indices);
@@ -437,7 +440,7 @@ struct LiveDrawer::Impl {
           });
       return;
     }
-    stream_and_draw(capture, prim, program->id, floats, layout, several, two_side, color_sum, key.flat, shared, set_uniforms);
+    stream_and_draw(capture, prim, program->id, floats, layout, several, two_side, color_sum, key.flat, shared, uniforms);
   }
 
   void draw_cpu(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture) {
