@@ -44,6 +44,7 @@ LiveStats& stats();
 
 class LiveApi;
 class LiveDrawer;
+struct TextureUnit0;
 
 // ffl's state for one GL context, with what it tracks of the program's own GL use.
 class LiveContext final : public VertexListener, public ListPrimitiveHandler {
@@ -103,6 +104,7 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
   LiveApi* api_ = nullptr;  // owned by capi_
   bool ffl_error_pending_ = false;
   bool fragment_reads_known_ = false;
+  TextureUnit0 texture_unit0();  // unit 0 as a draw takes it now
   std::optional<ListPrimitive> keeping_;  // the list primitive whose calls run now, kept at its end
   GlslOptions::FixedFragmentReads fragment_reads_;
   GLenum earlier_driver_error_ = 0;

@@ -51,6 +51,10 @@ namespace {
     if (auto fn_ = FFL_DRIVER(name, F)) fn_(__VA_ARGS__); \
   } while (0)
 
+bool texture_target(GLenum cap) {
+  return cap == GL_TEXTURE_1D || cap == GL_TEXTURE_2D || cap == GL_TEXTURE_3D || cap == GL_TEXTURE_CUBE_MAP;
+}
+
 bool core_capability(GLenum cap) {
   switch (cap) {
     case GL_DEPTH_TEST: case GL_CULL_FACE: case GL_SCISSOR_TEST: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE:
@@ -204,12 +208,11 @@ class LiveApi final : public GlApi {
   // compatibility driver every unit's; a core or ES driver has none.
   void enable(GLenum cap, bool on) {
     if (LiveContext::read_by_fragment_stage(cap)) owner_.fragment_reads_changed();
-    const bool texture_target = cap == GL_TEXTURE_1D || cap == GL_TEXTURE_2D || cap == GL_TEXTURE_3D || cap == GL_TEXTURE_CUBE_MAP;
     auto driver = [&] {
       if (on) FFL_ALSO("glEnable", void (*)(GLenum), cap);
       else FFL_ALSO("glDisable", void (*)(GLenum), cap);
     };
-    if (texture_target && owner_.active_texture != 0) {
+    if (texture_target(cap) && owner_.active_texture != 0) {
       if (compat_) driver();
       return;
     }
@@ -286,8 +289,7 @@ bool LiveContext::arrays_need_driver() const {
 }
 
 bool LiveContext::read_by_fragment_stage(GLenum cap) {
-  return cap == GL_FOG || (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 8) || cap == GL_TEXTURE_1D || cap == GL_TEXTURE_2D ||
-         cap == GL_TEXTURE_3D || cap == GL_TEXTURE_CUBE_MAP;
+  return cap == GL_FOG || (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 8) || texture_target(cap);
 }
 
 // Queries that are valid in any compatibility context, so that none sets the driver's error.
@@ -319,9 +321,8 @@ void LiveContext::on_end(const Context& ctx) {
   if (api_->passing_through()) {
     ++stats().driver_draws;
   } else if (!capture_.primitives.empty() && capture_.primitives.back().count > 0) {
-    const TextureUnit0 texture{context().IsEnabled(GL_TEXTURE_2D) == GL_TRUE, texture_env_mode0, ctx.texture_matrix()};
     static const GlslOptions::FixedFragmentReads kNone;
-    drawer_->draw(capture_, capture_.primitives.back(), texture, profile_ == Profile::Compatibility ? fixed_fragment_reads() : kNone,
+    drawer_->draw(capture_, capture_.primitives.back(), texture_unit0(), profile_ == Profile::Compatibility ? fixed_fragment_reads() : kNone,
                   keeping_ ? &*keeping_ : nullptr);
   }
   keeping_.reset();
@@ -331,13 +332,17 @@ void LiveContext::on_end(const Context& ctx) {
   if (capture_.states.size() > 64) capture_.states.clear();
 }
 
+TextureUnit0 LiveContext::texture_unit0() {
+  Context& ctx = context();
+  return {ctx.IsEnabled(GL_TEXTURE_2D) == GL_TRUE, texture_env_mode0, ctx.texture_matrix()};
+}
+
 bool LiveContext::draw_kept(const ListPrimitive& p) {
   keeping_.reset();
   // The program's own shader program draws immediate mode itself (LiveApi::Begin).
   Context& ctx = context();
   if (app_program != 0 || ctx.inside_begin_end()) return false;
-  const TextureUnit0 texture{ctx.IsEnabled(GL_TEXTURE_2D) == GL_TRUE, texture_env_mode0, ctx.texture_matrix()};
-  if (drawer_->draw_kept(p, ctx, texture, fixed_fragment_reads())) return true;
+  if (drawer_->draw_kept(p, ctx, texture_unit0(), fixed_fragment_reads())) return true;
   keeping_ = p;
   return false;
 }
