@@ -405,6 +405,13 @@ struct KeepingHandler final : ListPrimitiveHandler {
     return false;
   }
   void forget(std::uint64_t list) override { forgotten.push_back(list); }
+  // Runs: recorded, and drawn when draw_runs is set.
+  std::vector<std::vector<ListPrimitive>> runs;
+  bool draw_runs = false;
+  bool draw_kept_run(std::span<const ListPrimitive> members) override {
+    runs.emplace_back(members.begin(), members.end());
+    return draw_runs;
+  }
 };
 
 }  // namespace
@@ -483,4 +490,73 @@ TEST_CASE("a list primitive of attributes and vertices only can be drawn by a ha
   r.gl.DeleteLists(1, 2);
   REQUIRE(handler.forgotten.size() == 2);
   CHECK(handler.forgotten[1] != first.list);
+}
+
+TEST_CASE("kept list primitives with only attribute calls between them form a run, which a handler may draw at once", "[lists]") {
+  Rig r;
+  KeepingHandler handler;
+  r.gl.set_primitive_handler(&handler);
+  r.gl.NewList(1, gl::COMPILE);
+  r.gl.Normal3f(0, 0, 1);  // before the run: its first two members take this normal from before it
+  r.gl.Begin(gl::QUAD_STRIP);
+  for (float x : {1, 2, 3, 4}) r.gl.Vertex4f(x, 0, 0, 1);
+  r.gl.End();
+  r.gl.Begin(gl::TRIANGLES);
+  for (float x : {5, 6, 7}) r.gl.Vertex4f(x, 0, 0, 1);
+  r.gl.End();
+  r.gl.Normal3f(0, 0, -1);  // between members: the third member's normal is the list's own
+  r.gl.Color4f(1, 0, 0, 1);
+  r.gl.Begin(gl::QUADS);
+  for (float x : {8, 9, 10, 11}) r.gl.Vertex4f(x, 0, 0, 1);
+  r.gl.End();
+  r.gl.TexCoord4f(1, 1, 0, 1);   // after the last member: not the run's
+  r.gl.ShadeModel(gl::FLAT);     // a state call ends the run
+  r.point(12);
+  r.gl.Begin(gl::POINTS);        // and the next one is a run of one, which the handler is not asked for
+  r.gl.End();
+  r.point(13);
+  r.gl.EndList();
+
+  r.gl.CallList(1);  // the first run: the run is offered, then each primitive, whose calls run
+  REQUIRE(handler.runs.size() == 1);
+  const std::vector<ListPrimitive>& run = handler.runs[0];
+  REQUIRE(run.size() == 3);
+  CHECK(run[0].index == 0);
+  CHECK(run[1].index == 1);
+  CHECK(run[2].index == 2);
+  CHECK(run[2].vertices == 4);
+  // Inherited from before the run: the normal by the first two, the colour by none but the
+  // first two, the texture coordinates by all.
+  CHECK(run[0].inherits_normal);
+  CHECK(run[1].inherits_normal);
+  CHECK_FALSE(run[2].inherits_normal);
+  CHECK(run[1].inherits_color);
+  CHECK_FALSE(run[2].inherits_color);
+  CHECK(run[2].inherits_texcoord);
+  CHECK(r.xs().size() == 13);
+  CHECK(handler.asked.size() == 5);
+
+  r.gl.Color4f(0, 1, 0, 1);
+  r.gl.TexCoord4f(0, 0, 0, 1);
+  r.capture.vertices.clear();
+  handler.draw_runs = true;
+  r.gl.CallList(1);  // the run is drawn at once; the primitives after it as before
+  CHECK(handler.runs.size() == 2);
+  CHECK(r.xs() == std::vector<float>{});  // the two kept points were drawn by the handler too
+  CHECK(handler.asked.size() == 7);
+  CHECK(handler.asked[5].index == 3);
+  // The current attributes are what the run's calls and those after it left.
+  CHECK(r.ctx.current_normal() == glm::vec3(0, 0, -1));
+  CHECK(r.ctx.current_color() == glm::vec4(1, 0, 0, 1));
+  CHECK(r.ctx.current_texcoord() == glm::vec4(1, 1, 0, 1));
+  CHECK(r.ctx.state().shade_model == gl::FLAT);
+
+  // Declined, the run's primitives go one by one, each kept by now.
+  handler.draw_runs = false;
+  r.gl.ShadeModel(gl::SMOOTH);
+  r.gl.CallList(1);
+  CHECK(handler.runs.size() == 3);
+  CHECK(handler.asked.size() == 12);
+  CHECK(r.xs().empty());
+  CHECK(r.gl.GetError() == gl::NO_ERROR);
 }

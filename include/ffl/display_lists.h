@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -39,6 +40,15 @@ class ListPrimitiveHandler {
   virtual ~ListPrimitiveHandler() = default;
   // True when the handler drew `p`. False: the primitive's calls run, into the target.
   virtual bool draw_kept(const ListPrimitive& p) = 0;
+  // A run of two or more list primitives with only attribute calls between them (no state
+  // changes), as a list reaches it. Here each member's inherits_* flags say what its first
+  // vertex takes from before the run's first glBegin (an attribute set earlier in the run is
+  // the list's own). True when the handler drew them all, in one draw if it likes; false: the
+  // list goes on primitive by primitive (draw_kept for each).
+  virtual bool draw_kept_run(std::span<const ListPrimitive> members) {
+    (void)members;
+    return false;
+  }
   // The list definition `list` is gone (deleted, or compiled anew).
   virtual void forget(std::uint64_t list) = 0;
 };
@@ -163,16 +173,31 @@ class DisplayListApi final : public GlApi {
 
  private:
   using Command = std::function<void(GlApi&)>;
+  // What a stretch of a list's attribute calls leaves current: the last value each kind set.
+  struct LastAttributes {
+    glm::vec4 normal{0.0f}, color{0.0f}, texcoord{0.0f};
+    bool normal_set = false, color_set = false, texcoord_set = false;
+    void take(const LastAttributes& later);  // `later` follows this stretch
+    void apply(GlApi& gl) const;
+  };
   // A ListPrimitive with where its calls are in the list, and what its attribute calls leave.
   struct KeptPrimitive {
     ListPrimitive primitive;
     std::size_t begin = 0, end = 0;  // the glBegin and glEnd commands
-    glm::vec4 last_normal{0.0f}, last_color{0.0f}, last_texcoord{0.0f};  // the last value each call set
-    bool sets_normal = false, sets_color = false, sets_texcoord = false;
+    LastAttributes last;
+  };
+  // Kept primitives that follow each other with only attribute calls between: the commands
+  // from the first one's glBegin to the last one's glEnd, and what their attribute calls leave.
+  struct KeptRun {
+    std::vector<ListPrimitive> members;  // inherits_*: from before the run
+    std::size_t begin = 0, end = 0;
+    LastAttributes last;
+    LastAttributes pending;  // set since the last member's glEnd: the run's once a member follows
   };
   struct List {
     std::vector<Command> commands;
     std::vector<KeptPrimitive> primitives;  // in the order of their glBegin
+    std::vector<KeptRun> runs;              // in order; each of two or more primitives
     std::uint64_t id = 0;
   };
   // What a recorded call is, for finding the list's kept primitives while it is compiled.
@@ -183,6 +208,8 @@ class DisplayListApi final : public GlApi {
   template <class F>
   void issue(F&& command, CallKind kind = CallKind::Other, glm::vec4 value = glm::vec4(0.0f));
   void note_compiled(CallKind kind, const glm::vec4& value);
+  void extend_run(const KeptPrimitive& kept);
+  void close_run();
   void forget(const List& list);
   void execute(GLuint list);
   void call_lists(const std::vector<GLuint>& offsets);
@@ -207,6 +234,9 @@ class DisplayListApi final : public GlApi {
   KeptPrimitive open_;                 // the primitive being compiled, while open_valid_:
   bool open_valid_ = false;            // it can still be kept
   bool open_vertex_seen_ = false;
+  KeptRun run_;                        // the run being compiled, while run_open_: its last
+  bool run_open_ = false;              // command is a kept glEnd or an attribute call
+  bool compiling_inside_ = false;      // between a compiled glBegin and glEnd
   bool inside_begin_end_ = false;
   bool drawing_ = true;
   GLenum error_ = gl::NO_ERROR;

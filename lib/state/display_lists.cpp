@@ -103,54 +103,104 @@ void DisplayListApi::issue(F&& command, CallKind kind, glm::vec4 value) {
   command(target_);
 }
 
+void DisplayListApi::LastAttributes::take(const LastAttributes& later) {
+  if (later.normal_set) normal = later.normal, normal_set = true;
+  if (later.color_set) color = later.color, color_set = true;
+  if (later.texcoord_set) texcoord = later.texcoord, texcoord_set = true;
+}
+
+void DisplayListApi::LastAttributes::apply(GlApi& gl) const {
+  if (normal_set) gl.Normal3f(normal.x, normal.y, normal.z);
+  if (color_set) gl.Color4f(color.r, color.g, color.b, color.a);
+  if (texcoord_set) gl.TexCoord4f(texcoord.s, texcoord.t, texcoord.p, texcoord.q);
+}
+
 // Follows the list being compiled for primitives that can be kept (ListPrimitive): a glBegin of
 // a valid mode opens one, any call but an attribute or a vertex spoils it, and its glEnd keeps it
-// if it has vertices. Called before the command is appended.
+// if it has vertices. Kept primitives with only attribute calls between them form a run. Called
+// before the command is appended.
 void DisplayListApi::note_compiled(CallKind kind, const glm::vec4& value) {
   const std::size_t at = compiling_->commands.size();
+  auto note_attribute = [&](LastAttributes& a) {
+    if (kind == CallKind::Normal) a.normal = value, a.normal_set = true;
+    if (kind == CallKind::Color) a.color = value, a.color_set = true;
+    if (kind == CallKind::TexCoord) a.texcoord = value, a.texcoord_set = true;
+  };
   switch (kind) {
     case CallKind::Begin:
       open_valid_ = false;
-      if (value.x <= gl::POLYGON) {
+      if (value.x <= gl::POLYGON && !compiling_inside_) {
         open_ = KeptPrimitive{};
         open_valid_ = true;
         open_.primitive.list = compiling_->id;
         open_.primitive.mode = static_cast<GLenum>(value.x);
         open_.begin = at;
         open_vertex_seen_ = false;
+      } else {
+        close_run();
       }
+      compiling_inside_ = true;
       return;
     case CallKind::End:
       if (open_valid_ && open_.primitive.vertices > 0) {
         open_.end = at;
         open_.primitive.index = static_cast<std::uint32_t>(compiling_->primitives.size());
         compiling_->primitives.push_back(open_);
+        extend_run(open_);
+      } else {
+        close_run();
       }
       open_valid_ = false;
+      compiling_inside_ = false;
       return;
     case CallKind::Vertex:
-      if (!open_valid_) return;
+      if (!open_valid_) {
+        if (!compiling_inside_) close_run();
+        return;
+      }
       if (!open_vertex_seen_) {
-        open_.primitive.inherits_normal = !open_.sets_normal;
-        open_.primitive.inherits_color = !open_.sets_color;
-        open_.primitive.inherits_texcoord = !open_.sets_texcoord;
+        open_.primitive.inherits_normal = !open_.last.normal_set;
+        open_.primitive.inherits_color = !open_.last.color_set;
+        open_.primitive.inherits_texcoord = !open_.last.texcoord_set;
         open_vertex_seen_ = true;
       }
       ++open_.primitive.vertices;
       return;
     case CallKind::Normal:
-      if (open_valid_) open_.last_normal = value, open_.sets_normal = true;
-      return;
     case CallKind::Color:
-      if (open_valid_) open_.last_color = value, open_.sets_color = true;
-      return;
     case CallKind::TexCoord:
-      if (open_valid_) open_.last_texcoord = value, open_.sets_texcoord = true;
+      if (open_valid_) note_attribute(open_.last);
+      else if (run_open_ && !compiling_inside_) note_attribute(run_.pending);
       return;
     case CallKind::Other:
       open_valid_ = false;
+      close_run();
       return;
   }
+}
+
+// A kept primitive just ended: it joins the open run (its attribute calls since then are the
+// run's), or starts one.
+void DisplayListApi::extend_run(const KeptPrimitive& kept) {
+  if (!run_open_) {
+    run_ = KeptRun{};
+    run_.begin = kept.begin;
+    run_open_ = true;
+  }
+  run_.last.take(run_.pending);
+  ListPrimitive member = kept.primitive;
+  member.inherits_normal = member.inherits_normal && !run_.last.normal_set;
+  member.inherits_color = member.inherits_color && !run_.last.color_set;
+  member.inherits_texcoord = member.inherits_texcoord && !run_.last.texcoord_set;
+  run_.members.push_back(member);
+  run_.last.take(kept.last);
+  run_.pending = LastAttributes{};
+  run_.end = kept.end;
+}
+
+void DisplayListApi::close_run() {
+  if (run_open_ && run_.members.size() >= 2) compiling_->runs.push_back(std::move(run_));
+  run_open_ = false;
 }
 
 void DisplayListApi::forget(const List& list) {
@@ -187,12 +237,15 @@ void DisplayListApi::NewList(GLuint list, GLenum mode) {
   compiling_ = std::make_unique<List>();
   compiling_->id = next_list_id_++;
   open_valid_ = false;
+  run_open_ = false;
+  compiling_inside_ = false;
   compiling_name_ = list;
   compile_and_execute_ = mode == gl::COMPILE_AND_EXECUTE;
 }
 
 void DisplayListApi::EndList() {
   if (!compiling_ || reject_inside_begin_end()) return record_error(gl::INVALID_OPERATION);
+  close_run();
   // The old contents stay callable until here: the list being compiled may call its own name.
   List& replaced = lists_[compiling_name_];
   forget(replaced);
@@ -209,25 +262,38 @@ void DisplayListApi::execute(GLuint list) {
   if (depth_ == 0) executed_ = 0;  // an outermost call: a fresh budget
   ++depth_;
   const List& l = it->second;
-  std::size_t next_kept = 0;
+  std::size_t next_kept = 0, next_run = 0;
+  // The handler may draw a run of kept primitives, or one, if the whole of it fits the budget.
+  auto handler_may_draw = [&](std::size_t begin, std::size_t end) {
+    return handler_ && drawing_ && !inside_begin_end_ && executed_ - 1 + (end - begin + 1) <= executed_call_limit_;
+  };
+  // The calls from `begin` to `end` were drawn by the handler: they count against the budget,
+  // and the current attributes are left as they would have.
+  auto skip = [&](std::size_t& i, std::size_t end, const LastAttributes& last) {
+    executed_ += end - i;
+    i = end;
+    while (next_kept < l.primitives.size() && l.primitives[next_kept].begin <= end) ++next_kept;
+    last.apply(target_);
+  };
   for (std::size_t i = 0; i < l.commands.size(); ++i) {
     if (++executed_ > executed_call_limit_) {
       if (executed_ == executed_call_limit_ + 1) record_error(gl::OUT_OF_MEMORY);
       break;
     }
-    if (next_kept < l.primitives.size() && l.primitives[next_kept].begin == i) {
-      const KeptPrimitive& k = l.primitives[next_kept++];
-      // A kept primitive counts all its calls against the budget, drawn or not.
-      const std::uint64_t calls = k.end - k.begin + 1;
-      if (handler_ && drawing_ && !inside_begin_end_ && executed_ - 1 + calls <= executed_call_limit_ &&
-          handler_->draw_kept(k.primitive)) {
-        executed_ += calls - 1;
-        i = k.end;
-        if (k.sets_normal) target_.Normal3f(k.last_normal.x, k.last_normal.y, k.last_normal.z);
-        if (k.sets_color) target_.Color4f(k.last_color.r, k.last_color.g, k.last_color.b, k.last_color.a);
-        if (k.sets_texcoord) target_.TexCoord4f(k.last_texcoord.s, k.last_texcoord.t, k.last_texcoord.p, k.last_texcoord.q);
+    if (next_run < l.runs.size() && l.runs[next_run].begin == i) {
+      const KeptRun& run = l.runs[next_run++];
+      if (handler_may_draw(run.begin, run.end) && handler_->draw_kept_run(run.members)) {
+        skip(i, run.end, run.last);
         continue;
       }
+    }
+    if (next_kept < l.primitives.size() && l.primitives[next_kept].begin == i) {
+      const KeptPrimitive& k = l.primitives[next_kept];
+      if (handler_may_draw(k.begin, k.end) && handler_->draw_kept(k.primitive)) {
+        skip(i, k.end, k.last);
+        continue;
+      }
+      ++next_kept;
     }
     l.commands[i](target_);
   }
