@@ -53,15 +53,30 @@ struct LiveDrawer::Impl {
   // Display-list primitives (ListPrimitive) drawn from buffers of their own, filled once: by the
   // list definition and the primitive's number in it.
   struct Kept {
-    GLuint vertices = 0, indices = 0;
+    GLuint vertex_array = 0, vertices = 0, indices = 0;  // the array holds the buffers and the layout
     GLsizei vertex_count = 0, index_count = 0;  // no indices: glDrawArrays
     GLenum mode = 0;
     bool texture0 = false;  // the layout: texture coordinates after the colour
     // What the first vertex took from before glBegin, where ListPrimitive says it inherits.
     glm::vec3 normal{0.0f};
     glm::vec4 color{0.0f}, texcoord{0.0f};
+    // The buffers' contents, for merging a run (MergedRun); the generation counts keepings.
+    std::vector<float> data;
+    std::vector<std::uint32_t> indices_data;
+    std::uint64_t generation = 0;
   };
   std::map<std::pair<std::uint64_t, std::uint32_t>, Kept> kept;
+  // A run of kept primitives (DisplayListApi's runs of primitives with only attribute calls
+  // between) drawn as one list of triangles, by the list and its first member; built from the
+  // members' generations, and built again when one of them is kept anew.
+  struct MergedRun {
+    GLuint vertex_array = 0, vertices = 0, indices = 0;
+    GLsizei index_count = 0;
+    std::vector<std::uint64_t> generations;
+  };
+  std::map<std::pair<std::uint64_t, std::uint32_t>, MergedRun> merged;
+  std::vector<const Kept*> run_parts;
+  std::uint64_t next_generation = 1;
   // A glDrawElements primitive's vertices, each recurring element once (share_elements).
   std::vector<std::uint32_t> streamed, indices, element_slot;
 
@@ -250,19 +265,10 @@ struct LiveDrawer::Impl {
     int size, offset;
   };
 
-  // Every path once the program is built: save what the drawer changes, bind ffl's vertex array,
-  // let `vertices` bind (and fill) the buffer the layout's attributes read, fill the materials
-  // from `materials` (with vertex materials), use the program and set its uniforms, `draw`, and
-  // put the program's own bindings back.
-  template <class Vertices, class SetUniforms, class Draw>
-  void draw_with(GLuint program, int floats_per_vertex, std::initializer_list<Attribute> layout, bool vertex_materials,
-                 bool two_side, bool color_sum, Vertices vertices, SetUniforms set_uniforms, Draw draw) {
+  // Points the bound vertex array's attributes into the bound array buffer (interleaved, as
+  // `layout` says), and with vertex materials into ffl's material buffer, filled from `materials`.
+  void point_attributes(int floats_per_vertex, std::initializer_list<Attribute> layout, bool vertex_materials) {
     const Driver& d = driver();
-    const bool compat = profile == Profile::Compatibility;
-    const SavedBindings saved = save(compat);
-    ensure_buffers();
-    d.BindVertexArray(vao);
-    vertices();
     const GLsizei stride = floats_per_vertex * static_cast<GLsizei>(sizeof(float));
     std::uint32_t enabled = 0;
     for (const Attribute& a : layout) {
@@ -277,6 +283,19 @@ struct LiveDrawer::Impl {
     }
     for (GLuint a = 0; a <= GlslAttributes::kTexCoord0; ++a)
       enabled & (1u << a) ? d.EnableVertexAttribArray(a) : d.DisableVertexAttribArray(a);
+  }
+
+  // Every path once the program is built: save what the drawer changes, bind `vertex_array`
+  // and let `vertices` fill and point it (a kept primitive's array is pointed once, when kept),
+  // use the program and set its uniforms, `draw`, and put the program's own bindings back.
+  template <class Vertices, class SetUniforms, class Draw>
+  void draw_with(GLuint program, GLuint vertex_array, bool two_side, bool color_sum, Vertices vertices, SetUniforms set_uniforms,
+                 Draw draw) {
+    const Driver& d = driver();
+    const bool compat = profile == Profile::Compatibility;
+    const SavedBindings saved = save(compat);
+    d.BindVertexArray(vertex_array);
+    vertices();
     d.UseProgram(program);
     set_uniforms();
     if (compat) {
@@ -293,28 +312,28 @@ struct LiveDrawer::Impl {
   void stream_and_draw(const Capture& capture, const CapturedPrimitive& prim, GLuint program, int floats_per_vertex,
                        std::initializer_list<Attribute> layout, bool vertex_materials, bool two_side, bool color_sum,
                        bool flat, bool shared, SetUniforms set_uniforms) {
-    const Driver& d = driver();
+    ensure_buffers();
     draw_with(
-        program, floats_per_vertex, layout, vertex_materials, two_side, color_sum, [&] { fill(GL_ARRAY_BUFFER, vbo, data); },
-        set_uniforms,
+        program, vao, two_side, color_sum,
         [&] {
-          d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.id);
-          issue(prim, capture, flat, shared);
-        });
+          fill(GL_ARRAY_BUFFER, vbo, data);
+          point_attributes(floats_per_vertex, layout, vertex_materials);
+          driver().BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.id);
+        },
+        set_uniforms, [&] { issue(prim, capture, flat, shared); });
   }
 
   static void draw_kept_buffers(const Kept& k) {
     const Driver& d = driver();
-    d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, k.indices);
     if (k.index_count > 0) d.DrawElements(k.mode, k.index_count, GL_UNSIGNED_INT, nullptr);
     else d.DrawArrays(k.mode, 0, k.vertex_count);
   }
 
   // The program for the key, built once; null if it does not build.
   Program* program_for(const ShadingKey& key, const GlslOptions& go, const GlslProgram*& generated) {
-    stats().key(key);
     generated = &cache.get(key, go);
     Program& program = programs[generated];
+    if (!program.id && !program.failed) stats().key(key);  // each key drawn builds a program first
     return build(*generated, program, nullptr, 0) ? &program : nullptr;
   }
 
@@ -333,30 +352,184 @@ struct LiveDrawer::Impl {
     upload(program, generated, u);
   }
 
-  // A list primitive kept before (LiveDrawer::draw_kept).
-  bool draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture, const GlslOptions::FixedFragmentReads& reads) {
+  // What a kept draw's program and uniforms follow from. A kept primitive drawn under the same
+  // inputs as the kept draw before it (the primitives of one list, with only attributes between)
+  // uses that draw's program, whose uniforms are already set, without deriving them again.
+  struct KeptInputs {
+    const Context* context = nullptr;
+    std::uint64_t state_version = 0;
+    glm::mat4 modelview{0.0f}, projection{0.0f};
+    TextureUnit0 texture{false, 0, glm::mat4(0.0f)};
+    GlslOptions::FixedFragmentReads reads;
+    bool operator==(const KeptInputs& o) const {
+      return context == o.context && state_version == o.state_version && modelview == o.modelview && projection == o.projection &&
+             texture.enabled == o.texture.enabled && texture.env_mode == o.texture.env_mode && texture.matrix == o.texture.matrix &&
+             reads.back_colors == o.reads.back_colors && reads.secondary_colors == o.reads.secondary_colors &&
+             reads.texture_units == o.reads.texture_units && reads.fog == o.reads.fog && reads.clip_vertex == o.reads.clip_vertex;
+    }
+  };
+  struct LastKeptDraw {
+    KeptInputs inputs;
+    Program* program = nullptr;  // none: the next kept draw derives its own
+    bool texture0 = false, two_side = false, color_sum = false;
+  } last_kept;
+
+  // The program and uniforms for a kept draw under ctx's state: those of the kept draw before
+  // it when the inputs are the same (last_kept), else derived. False where the program failed.
+  // `upload` then sets the uniforms, with the program in use.
+  struct KeptDraw {
+    bool fresh = false;
+    ShadingKey key;
+    GlslOptions go;
+    const GlslProgram* generated = nullptr;
+  };
+  bool prepare_kept(const Context& ctx, const TextureUnit0& texture, const GlslOptions::FixedFragmentReads& reads, KeptDraw& out) {
+    const KeptInputs inputs{&ctx, ctx.state_version(), ctx.modelview(), ctx.projection(), texture, reads};
+    out.fresh = !(last_kept.program && last_kept.inputs == inputs);
+    if (!out.fresh) return true;
+    last_kept.program = nullptr;
+    out.key = make_key(ctx.state());
+    out.go = options_for(ctx.state(), out.key, false, texture, reads);
+    Program* program = program_for(out.key, out.go, out.generated);
+    if (!program) return false;
+    last_kept = {inputs, program, out.go.texture0, out.key.lighting && out.key.two_side, out.go.fixed_fragment_reads.secondary_colors};
+    return true;
+  }
+  template <class Vertices, class Draw>
+  void draw_prepared(const KeptDraw& prepared, const Context& ctx, const TextureUnit0& texture, GLuint vertex_array,
+                     Vertices vertices, Draw draw) {
+    draw_with(
+        last_kept.program->id, vertex_array, last_kept.two_side, last_kept.color_sum, vertices,
+        [&] {
+          if (prepared.fresh)
+            set_state_uniforms(*last_kept.program, *prepared.generated, ctx.state(), prepared.key, ctx.modelview(), ctx.projection(),
+                               prepared.go, texture);
+        },
+        draw);
+  }
+
+  // The kept primitive, if its first vertex would take the same attributes from ctx now as
+  // when it was kept (the flags: which it takes from before).
+  const Kept* find_kept(const ListPrimitive& p, const Context& ctx) const {
     const auto it = kept.find({p.list, p.index});
-    if (it == kept.end()) return false;
+    if (it == kept.end()) return nullptr;
     const Kept& k = it->second;
     if ((p.inherits_normal && k.normal != ctx.current_normal()) || (p.inherits_color && k.color != ctx.current_color()) ||
         (p.inherits_texcoord && k.texcoord != ctx.current_texcoord()))
+      return nullptr;
+    return &k;
+  }
+
+  // A list primitive kept before (LiveDrawer::draw_kept).
+  bool draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture, const GlslOptions::FixedFragmentReads& reads) {
+    const Kept* k = find_kept(p, ctx);
+    if (!k) return false;
+    KeptDraw prepared;
+    if (!prepare_kept(ctx, texture, reads, prepared)) return true;  // not drawn, as a primitive whose program failed
+    if (last_kept.texture0 != k->texture0) {
+      last_kept.program = nullptr;  // its uniforms were not set
       return false;
-    const LightingState& state = ctx.state();
-    const ShadingKey key = make_key(state);
-    const GlslOptions go = options_for(state, key, false, texture, reads);
-    if (go.texture0 != k.texture0) return false;
-    const GlslProgram* generated = nullptr;
-    Program* program = program_for(key, go, generated);
-    if (!program) return true;  // not drawn, as a primitive whose program failed
+    }
     ++stats().draws;
     stats().vertices += p.vertices;
-    const Driver& d = driver();
-    draw_with(
-        program->id, kVertexFloats + (go.texture0 ? 4 : 0), go.texture0 ? kTexturedLayout : kPlainLayout, false,
-        key.lighting && key.two_side, go.fixed_fragment_reads.secondary_colors, [&] { d.BindBuffer(GL_ARRAY_BUFFER, k.vertices); },
-        [&] { set_state_uniforms(*program, *generated, state, key, ctx.modelview(), ctx.projection(), go, texture); },
-        [&] { draw_kept_buffers(k); });
+    draw_prepared(prepared, ctx, texture, k->vertex_array, [] {}, [&] { draw_kept_buffers(*k); });
     return true;
+  }
+
+  // A run of kept primitives as one draw of triangles (LiveDrawer::draw_kept_run). Only where
+  // that draws what the primitives would: filled polygons, and quads and polygons flat, whose
+  // diagonals then do not show (smooth, Mesa splits them by whether the draw is clipped);
+  // flat under the last-vertex convention, which triangles_for keeps.
+  bool draw_kept_run(std::span<const ListPrimitive> members, const Context& ctx, const TextureUnit0& texture,
+                     const GlslOptions::FixedFragmentReads& reads, bool first_vertex_convention) {
+    const RasterState& raster = ctx.raster();
+    if (raster.polygon_mode[0] != gl::FILL || raster.polygon_mode[1] != gl::FILL) return false;
+    const bool flat = ctx.state().shade_model == gl::FLAT;
+    if (flat && first_vertex_convention) return false;
+    run_parts.clear();
+    for (const ListPrimitive& m : members) {
+      const bool polygonal = m.mode == gl::TRIANGLES || m.mode == gl::TRIANGLE_STRIP || m.mode == gl::TRIANGLE_FAN;
+      const bool split = m.mode == gl::QUADS || m.mode == gl::QUAD_STRIP || m.mode == gl::POLYGON;
+      if (!(polygonal || (split && flat))) return false;
+      const Kept* k = find_kept(m, ctx);
+      if (!k || (!run_parts.empty() && k->texture0 != run_parts.front()->texture0)) return false;
+      run_parts.push_back(k);
+    }
+    MergedRun& run = merged[{members.front().list, members.front().index}];
+    const bool rebuilt = !merged_is_current(run);
+    if (rebuilt) merge(run);
+    if (run.index_count == 0) return false;
+    KeptDraw prepared;
+    if (!prepare_kept(ctx, texture, reads, prepared)) return true;  // not drawn, as primitives whose program failed
+    if (last_kept.texture0 != run_parts.front()->texture0) {
+      last_kept.program = nullptr;  // its uniforms were not set
+      return false;
+    }
+    ++stats().draws;
+    for (const ListPrimitive& m : members) stats().vertices += m.vertices;
+    draw_prepared(
+        prepared, ctx, texture, run.vertex_array,
+        [&] {
+          if (rebuilt) upload_merged(run);
+        },
+        [&] { driver().DrawElements(GL_TRIANGLES, run.index_count, GL_UNSIGNED_INT, nullptr); });
+    return true;
+  }
+
+  bool merged_is_current(const MergedRun& run) const {
+    if (run.generations.size() != run_parts.size()) return false;
+    for (std::size_t i = 0; i < run_parts.size(); ++i)
+      if (run.generations[i] != run_parts[i]->generation) return false;
+    return true;
+  }
+
+  // The run's vertices and triangles from run_parts, into `data` and `indices` (upload_merged
+  // fills its buffers from them).
+  void merge(MergedRun& run) {
+    if (!run.vertex_array) driver().GenVertexArrays(1, &run.vertex_array);
+    run.generations.clear();
+    data.clear();
+    indices.clear();
+    const int floats = kVertexFloats + (run_parts.front()->texture0 ? 4 : 0);
+    for (const Kept* k : run_parts) {
+      run.generations.push_back(k->generation);
+      const auto base = static_cast<std::uint32_t>(data.size() / static_cast<std::size_t>(floats));
+      // The primitive's vertices in its order, over its own buffer: its indices, or each once.
+      const auto count = static_cast<std::uint32_t>(k->indices_data.empty() ? k->vertex_count : k->indices_data.size());
+      auto vertex = [&](std::uint32_t n) { return base + (k->indices_data.empty() ? n : k->indices_data[n]); };
+      if (k->mode == gl::TRIANGLES) {
+        for (std::uint32_t n = 0; n + 3 <= count; n += 3) indices.insert(indices.end(), {vertex(n), vertex(n + 1), vertex(n + 2)});
+      } else if (k->mode == gl::TRIANGLE_STRIP) {
+        // Triangle n is (n, n+1, n+2), its first two swapped for odd n to keep the winding; each
+        // ends with its provoking vertex.
+        for (std::uint32_t n = 0; n + 3 <= count; ++n)
+          indices.insert(indices.end(), {vertex(n % 2 ? n + 1 : n), vertex(n % 2 ? n : n + 1), vertex(n + 2)});
+      } else if (k->mode == gl::TRIANGLE_FAN) {
+        for (std::uint32_t n = 1; n + 2 <= count; ++n) indices.insert(indices.end(), {vertex(0), vertex(n), vertex(n + 1)});
+      } else {
+        for (std::uint32_t t : triangles_for(k->mode, 0, count, true, false)) indices.push_back(vertex(t));
+      }
+      data.insert(data.end(), k->data.begin(), k->data.end());
+    }
+    run.index_count = static_cast<GLsizei>(indices.size());
+  }
+
+  // With the run's vertex array bound: its buffers filled from merge's `data` and `indices`.
+  void upload_merged(MergedRun& run) {
+    const Driver& d = driver();
+    if (!run.vertices) {
+      GLuint ids[2];
+      d.GenBuffers(2, ids);
+      run.vertices = ids[0];
+      run.indices = ids[1];
+    }
+    d.BindBuffer(GL_ARRAY_BUFFER, run.vertices);
+    d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    const bool textured = run_parts.front()->texture0;
+    point_attributes(kVertexFloats + (textured ? 4 : 0), textured ? kTexturedLayout : kPlainLayout, false);
+    d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, run.indices);
+    d.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
   }
 
   void forget(std::uint64_t list) {
@@ -364,11 +537,18 @@ struct LiveDrawer::Impl {
     for (auto it = kept.lower_bound({list, 0}); it != kept.end() && it->first.first == list; it = kept.erase(it)) {
       const GLuint buffers[] = {it->second.vertices, it->second.indices};
       d.DeleteBuffers(2, buffers);
+      d.DeleteVertexArrays(1, &it->second.vertex_array);
+    }
+    for (auto it = merged.lower_bound({list, 0}); it != merged.end() && it->first.first == list; it = merged.erase(it)) {
+      const GLuint buffers[] = {it->second.vertices, it->second.indices};
+      d.DeleteBuffers(2, buffers);
+      d.DeleteVertexArrays(1, &it->second.vertex_array);
     }
   }
 
   void draw_generated(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
                       const GlslOptions::FixedFragmentReads& reads, const ListPrimitive* keep) {
+    last_kept.program = nullptr;  // this draw may set the uniforms of that program
     const LightingState& state = capture.states[capture.vertices[prim.first].state];
     bool several = false;
     for (std::uint32_t i = prim.first + 1; i < prim.first + prim.count && !several; ++i) {
@@ -414,6 +594,7 @@ struct LiveDrawer::Impl {
         d.GenBuffers(2, ids);
         k.vertices = ids[0];
         k.indices = ids[1];
+        d.GenVertexArrays(1, &k.vertex_array);
       }
       const CapturedVertex& first = capture.vertices[prim.first];
       k.mode = prim.mode;
@@ -423,21 +604,22 @@ struct LiveDrawer::Impl {
       k.texcoord = first.texcoord;
       k.vertex_count = static_cast<GLsizei>(data.size() / static_cast<std::size_t>(floats));
       k.index_count = shared ? static_cast<GLsizei>(indices.size()) : 0;
+      k.data = data;
+      if (shared) k.indices_data = indices;
+      else k.indices_data.clear();
+      k.generation = next_generation++;
       draw_with(
-          program->id, floats, layout, false, two_side, color_sum,
+          program->id, k.vertex_array, two_side, color_sum,
           [&] {
             d.BindBuffer(GL_ARRAY_BUFFER, k.vertices);
             d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
-          },
-          uniforms,
-          [&] {
-            if (shared) {
-              d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, k.indices);
+            point_attributes(floats, layout, false);
+            d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, k.indices);
+            if (shared)
               d.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                            GL_STATIC_DRAW);
-            }
-            draw_kept_buffers(k);
-          });
+          },
+          uniforms, [&] { draw_kept_buffers(k); });
       return;
     }
     stream_and_draw(capture, prim, program->id, floats, layout, several, two_side, color_sum, key.flat, shared, uniforms);
@@ -493,6 +675,12 @@ void LiveDrawer::draw(const Capture& capture, const CapturedPrimitive& prim, con
   stats().vertices += prim.count;
   if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim, texture);
   else impl_->draw_generated(capture, prim, texture, reads, keep);
+}
+
+bool LiveDrawer::draw_kept_run(std::span<const ListPrimitive> members, const Context& ctx, const TextureUnit0& texture,
+                               const GlslOptions::FixedFragmentReads& reads, bool first_vertex_convention) {
+  if (!driver().UseProgram || impl_->mode == LiveMode::Cpu || impl_->profile != Profile::Compatibility) return false;
+  return impl_->draw_kept_run(members, ctx, texture, reads, first_vertex_convention);
 }
 
 bool LiveDrawer::draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture,

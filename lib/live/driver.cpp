@@ -85,7 +85,7 @@ std::string Driver::load() {
 #define FFL_GL(name) one(name, "gl" #name)
   FFL_GL(GetIntegerv); FFL_GL(IsEnabled); FFL_GL(Enable); FFL_GL(Disable); FFL_GL(GetError); FFL_GL(GetString);
   FFL_GL(DrawArrays); FFL_GL(DrawElements); FFL_GL(ActiveTexture); FFL_GL(UseProgram); FFL_GL(GenVertexArrays); FFL_GL(BindVertexArray);
-  FFL_GL(GenBuffers); FFL_GL(DeleteBuffers); FFL_GL(BindBuffer); FFL_GL(BufferData); FFL_GL(BufferSubData);
+  FFL_GL(DeleteVertexArrays);  FFL_GL(GenBuffers); FFL_GL(DeleteBuffers); FFL_GL(BindBuffer); FFL_GL(BufferData); FFL_GL(BufferSubData);
   FFL_GL(VertexAttribPointer); FFL_GL(EnableVertexAttribArray);
   FFL_GL(DisableVertexAttribArray); FFL_GL(CreateShader); FFL_GL(ShaderSource); FFL_GL(CompileShader); FFL_GL(GetShaderiv);
   FFL_GL(GetShaderInfoLog); FFL_GL(CreateProgram); FFL_GL(AttachShader); FFL_GL(BindAttribLocation); FFL_GL(LinkProgram);

@@ -300,6 +300,22 @@ FFL_EXPORT void glClipPlane(GLenum plane, const GLdouble* equation) {
   if (fn) in_list_or_now([=] { fn(plane, given ? copy.data() : nullptr); });
 }
 
+// The provoking vertex convention, which decides how flat primitives may be merged into
+// triangles (LiveDrawer::draw_kept_run): noted as the call runs, in a list too.
+#define FFL_PROVOKING_VERTEX(name)                                                        \
+  FFL_EXPORT void name(GLenum mode) {                                                     \
+    static Forward forward{#name};                                                       \
+    auto* fn = forward.get<void (*)(GLenum)>();                                          \
+    in_list_or_now([=] {                                                                 \
+      if (LiveContext* c = current(); c && (mode == GL_FIRST_VERTEX_CONVENTION || mode == GL_LAST_VERTEX_CONVENTION)) \
+        c->first_vertex_convention = mode == GL_FIRST_VERTEX_CONVENTION;                 \
+      if (fn) fn(mode);                                                                  \
+    });                                                                                  \
+  }
+FFL_PROVOKING_VERTEX(glProvokingVertex)
+FFL_PROVOKING_VERTEX(glProvokingVertexEXT)
+#undef FFL_PROVOKING_VERTEX
+
 // glTexEnv, in lists too: unit 0's mode is taken as the call runs (take_tex_env).
 #define FFL_TEX_ENV(name, T, value)                                                           \
   FFL_EXPORT void name(GLenum target, GLenum pname, T param) {                                 \
@@ -392,7 +408,8 @@ const std::unordered_map<std::string, void*>& own_functions() {
       FFL_OWN_NAMED(glClientActiveTextureARB) FFL_OWN_NAMED(glTexEnvi) FFL_OWN_NAMED(glTexEnvf) FFL_OWN_NAMED(glTexEnviv)
       FFL_OWN_NAMED(glTexEnvfv) FFL_OWN_NAMED(glBindTexture) FFL_OWN_NAMED(glTexParameteri) FFL_OWN_NAMED(glTexParameterf)
       FFL_OWN_NAMED(glTexParameteriv) FFL_OWN_NAMED(glTexParameterfv) FFL_OWN_NAMED(glBlendFunc) FFL_OWN_NAMED(glAlphaFunc)
-      FFL_OWN_NAMED(glFogf) FFL_OWN_NAMED(glFogi) FFL_OWN_NAMED(glFogfv) FFL_OWN_NAMED(glFogiv) FFL_OWN_NAMED(glClipPlane)};
+      FFL_OWN_NAMED(glFogf) FFL_OWN_NAMED(glFogi) FFL_OWN_NAMED(glFogfv) FFL_OWN_NAMED(glFogiv) FFL_OWN_NAMED(glClipPlane)
+      FFL_OWN_NAMED(glProvokingVertex) FFL_OWN_NAMED(glProvokingVertexEXT)};
   return *table;
 }
 void* own_function(const char* name) {

@@ -68,6 +68,7 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
   // Context's (glEnable, display lists and glPushAttrib keep it).
   GLenum active_texture = 0, client_active_texture = 0;  // unit numbers, 0 for GL_TEXTURE0
   GLenum texture_env_mode0 = 0x2100;                     // GL_MODULATE
+  bool first_vertex_convention = false;                   // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)
   bool arrays_need_driver() const;
 
   // Compatibility contexts: what GL's fixed fragment stage reads of ffl's vertex outputs (the
@@ -94,6 +95,7 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
   // ListPrimitiveHandler (compatibility contexts, lit by ffl's programs): a display list's
   // primitive is drawn from buffers of its own after its first run.
   bool draw_kept(const ListPrimitive& p) override;
+  bool draw_kept_run(std::span<const ListPrimitive> members) override;
   void forget(std::uint64_t list) override;
 
  private:
@@ -137,6 +139,10 @@ class LiveDrawer {
   // inherits the same attributes from `ctx` as then; false if the list must run its calls.
   bool draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture,
                  const GlslOptions::FixedFragmentReads& reads);
+  // Draws a run of kept list primitives (ListPrimitiveHandler::draw_kept_run) in one draw of
+  // triangles, where that draws the same; false if the list must go primitive by primitive.
+  bool draw_kept_run(std::span<const ListPrimitive> members, const Context& ctx, const TextureUnit0& texture,
+                     const GlslOptions::FixedFragmentReads& reads, bool first_vertex_convention);
   void forget(std::uint64_t list);  // the list's kept primitives and their buffers
 
  private:

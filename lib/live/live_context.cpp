@@ -317,7 +317,7 @@ const GlslOptions::FixedFragmentReads& LiveContext::fixed_fragment_reads() {
 
 void LiveContext::on_begin(const Context& ctx, GLenum mode) { recorder_.on_begin(ctx, mode); }
 void LiveContext::on_vertex(const Context& ctx, const glm::vec4& p) { recorder_.on_vertex(ctx, p); }
-void LiveContext::on_end(const Context& ctx) {
+void LiveContext::on_end(const Context&) {
   if (api_->passing_through()) {
     ++stats().driver_draws;
   } else if (!capture_.primitives.empty() && capture_.primitives.back().count > 0) {
@@ -345,6 +345,13 @@ bool LiveContext::draw_kept(const ListPrimitive& p) {
   if (drawer_->draw_kept(p, ctx, texture_unit0(), fixed_fragment_reads())) return true;
   keeping_ = p;
   return false;
+}
+
+bool LiveContext::draw_kept_run(std::span<const ListPrimitive> members) {
+  keeping_.reset();
+  Context& ctx = context();
+  if (app_program != 0 || ctx.inside_begin_end()) return false;
+  return drawer_->draw_kept_run(members, ctx, texture_unit0(), fixed_fragment_reads(), first_vertex_convention);
 }
 
 void LiveContext::forget(std::uint64_t list) { drawer_->forget(list); }
