@@ -6,6 +6,8 @@
 #include <initializer_list>
 #include <map>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -176,26 +178,29 @@ struct LiveDrawer::Impl {
     for (StreamBuffer* b : {&vbo, &ibo, &material_vbo}) d.GenBuffers(1, &b->id);
   }
 
-  SavedBindings save(bool compat) const {
+  // `array_buffer`: whether the draw binds GL_ARRAY_BUFFER, which is not a vertex array's state
+  // (a kept primitive's draw only binds its vertex array).
+  SavedBindings save(bool compat, bool array_buffer) const {
     const Driver& d = driver();
     SavedBindings s;
     d.GetIntegerv(GL_CURRENT_PROGRAM, &s.program);
     d.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &s.vertex_array);
-    d.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &s.array_buffer);
+    if (array_buffer) d.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &s.array_buffer);
     if (compat) {
       s.two_side = d.IsEnabled(GL_VERTEX_PROGRAM_TWO_SIDE);
       s.color_sum = d.IsEnabled(GL_COLOR_SUM);
     }
     return s;
   }
-  void restore(const SavedBindings& s, bool compat) const {
+  // Puts back what save read; the enables only where the draw changed them.
+  void restore(const SavedBindings& s, bool compat, bool array_buffer, bool two_side, bool color_sum) const {
     const Driver& d = driver();
     d.UseProgram(static_cast<GLuint>(s.program));
     d.BindVertexArray(static_cast<GLuint>(s.vertex_array));
-    d.BindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(s.array_buffer));
+    if (array_buffer) d.BindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(s.array_buffer));
     if (compat) {
-      s.two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
-      s.color_sum ? d.Enable(GL_COLOR_SUM) : d.Disable(GL_COLOR_SUM);
+      if (two_side != s.two_side) s.two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
+      if (color_sum != s.color_sum) s.color_sum ? d.Enable(GL_COLOR_SUM) : d.Disable(GL_COLOR_SUM);
     }
   }
 
@@ -286,25 +291,26 @@ struct LiveDrawer::Impl {
   }
 
   // Every path once the program is built: save what the drawer changes, bind `vertex_array`
-  // and let `vertices` fill and point it (a kept primitive's array is pointed once, when kept),
-  // use the program and set its uniforms, `draw`, and put the program's own bindings back.
+  // and let `vertices` fill and point it (a kept primitive's array is pointed once, when kept;
+  // `array_buffer`: vertices binds GL_ARRAY_BUFFER), use the program and set its uniforms, `draw`,
+  // and put the program's own bindings back.
   template <class Vertices, class SetUniforms, class Draw>
-  void draw_with(GLuint program, GLuint vertex_array, bool two_side, bool color_sum, Vertices vertices, SetUniforms set_uniforms,
-                 Draw draw) {
+  void draw_with(GLuint program, GLuint vertex_array, bool array_buffer, bool two_side, bool color_sum, Vertices vertices,
+                 SetUniforms set_uniforms, Draw draw) {
     const Driver& d = driver();
     const bool compat = profile == Profile::Compatibility;
-    const SavedBindings saved = save(compat);
+    const SavedBindings saved = save(compat, array_buffer);
     d.BindVertexArray(vertex_array);
     vertices();
     d.UseProgram(program);
     set_uniforms();
     if (compat) {
       // With a vertex shader GL applies two-sided colour and the colour sum only when asked.
-      two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
-      color_sum ? d.Enable(GL_COLOR_SUM) : d.Disable(GL_COLOR_SUM);
+      if (two_side != saved.two_side) two_side ? d.Enable(GL_VERTEX_PROGRAM_TWO_SIDE) : d.Disable(GL_VERTEX_PROGRAM_TWO_SIDE);
+      if (color_sum != saved.color_sum) color_sum ? d.Enable(GL_COLOR_SUM) : d.Disable(GL_COLOR_SUM);
     }
     draw();
-    restore(saved, compat);
+    restore(saved, compat, array_buffer, two_side, color_sum);
   }
 
   // The vertices streamed through ffl's buffers, from `data`, and the primitive issued.
@@ -314,7 +320,7 @@ struct LiveDrawer::Impl {
                        bool flat, bool shared, SetUniforms set_uniforms) {
     ensure_buffers();
     draw_with(
-        program, vao, two_side, color_sum,
+        program, vao, true, two_side, color_sum,
         [&] {
           fill(GL_ARRAY_BUFFER, vbo, data);
           point_attributes(floats_per_vertex, layout, vertex_materials);
@@ -395,11 +401,12 @@ struct LiveDrawer::Impl {
     last_kept = {inputs, program, out.go.texture0, out.key.lighting && out.key.two_side, out.go.fixed_fragment_reads.secondary_colors};
     return true;
   }
+  // `array_buffer`: `vertices` binds GL_ARRAY_BUFFER (draw_with).
   template <class Vertices, class Draw>
   void draw_prepared(const KeptDraw& prepared, const Context& ctx, const TextureUnit0& texture, GLuint vertex_array,
-                     Vertices vertices, Draw draw) {
+                     bool array_buffer, Vertices vertices, Draw draw) {
     draw_with(
-        last_kept.program->id, vertex_array, last_kept.two_side, last_kept.color_sum, vertices,
+        last_kept.program->id, vertex_array, array_buffer, last_kept.two_side, last_kept.color_sum, vertices,
         [&] {
           if (prepared.fresh)
             set_state_uniforms(*last_kept.program, *prepared.generated, ctx.state(), prepared.key, ctx.modelview(), ctx.projection(),
@@ -432,7 +439,7 @@ struct LiveDrawer::Impl {
     }
     ++stats().draws;
     stats().vertices += p.vertices;
-    draw_prepared(prepared, ctx, texture, k->vertex_array, [] {}, [&] { draw_kept_buffers(*k); });
+    draw_prepared(prepared, ctx, texture, k->vertex_array, false, [] {}, [&] { draw_kept_buffers(*k); });
     return true;
   }
 
@@ -468,7 +475,7 @@ struct LiveDrawer::Impl {
     ++stats().draws;
     for (const ListPrimitive& m : members) stats().vertices += m.vertices;
     draw_prepared(
-        prepared, ctx, texture, run.vertex_array,
+        prepared, ctx, texture, run.vertex_array, rebuilt,
         [&] {
           if (rebuilt) upload_merged(run);
         },
@@ -511,7 +518,29 @@ struct LiveDrawer::Impl {
       }
       data.insert(data.end(), k->data.begin(), k->data.end());
     }
+    share_identical_vertices(floats);
     run.index_count = static_cast<GLsizei>(indices.size());
+  }
+
+  // Vertices with the same bits in `data` become one, which `indices` then name: the members
+  // of a run share positions where they meet (a gear's faces and teeth), and the driver shades
+  // each vertex once, as Mesa's own display lists do.
+  void share_identical_vertices(int floats) {
+    const std::size_t size = static_cast<std::size_t>(floats) * sizeof(float);
+    const auto count = static_cast<std::uint32_t>(data.size() / static_cast<std::size_t>(floats));
+    std::unordered_map<std::string_view, std::uint32_t> first_of;
+    first_of.reserve(count);
+    std::vector<std::uint32_t> renumbered(count);
+    std::vector<float> unique;
+    unique.reserve(data.size());
+    for (std::uint32_t v = 0; v < count; ++v) {
+      const std::string_view bits(reinterpret_cast<const char*>(data.data() + std::size_t(v) * floats), size);
+      const auto [it, fresh] = first_of.try_emplace(bits, static_cast<std::uint32_t>(unique.size() / floats));
+      if (fresh) unique.insert(unique.end(), data.begin() + std::ptrdiff_t(v) * floats, data.begin() + std::ptrdiff_t(v + 1) * floats);
+      renumbered[v] = it->second;
+    }
+    for (std::uint32_t& i : indices) i = renumbered[i];
+    data = std::move(unique);
   }
 
   // With the run's vertex array bound: its buffers filled from merge's `data` and `indices`.
@@ -609,7 +638,7 @@ struct LiveDrawer::Impl {
       else k.indices_data.clear();
       k.generation = next_generation++;
       draw_with(
-          program->id, k.vertex_array, two_side, color_sum,
+          program->id, k.vertex_array, true, two_side, color_sum,
           [&] {
             d.BindBuffer(GL_ARRAY_BUFFER, k.vertices);
             d.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
