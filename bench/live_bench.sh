@@ -6,7 +6,9 @@
 # Each run draws FRAMES frames and the frame grabber (FFL_GRAB_CLOCK) times those after the first,
 # whose compiles are counted apart (FFL_LOG). The runs go in rounds, the order of the modes reversed
 # every other round so that a busy spell on a shared machine does not always hit the same one; each
-# row keeps its best round. Before timing, each mode's first frame is held to the plain window's
+# row keeps its best round, and its ratio to plain is also given as the median over the rounds of
+# the ratio within each round, which a single fast or slow run moves least. The target is judged
+# on that median. Before timing, each mode's first frame is held to the plain window's
 # (within one 8-bit level per vertex), so that the rates are of the right picture.
 #
 # Prints one table and writes OUT_DIR/live_bench.csv. CPU time is the process's (the program,
@@ -24,7 +26,7 @@ work=$(mktemp -d)
 source "$(dirname "$0")/../compat_tests/glut/xvfb.sh"
 start_xvfb "$work" || exit 1
 
-programs=("gears:$glut/glut_gears_freeglut:400" "teapots:$glut/bench_teapots_freeglut:40")
+programs=("gears:$glut/glut_gears_freeglut:2000" "teapots:$glut/bench_teapots_freeglut:40")
 modes=(plain per-vertex per-fragment)
 for entry in "${programs[@]}"; do
   binary=${entry#*:}; binary=${binary%:*}
@@ -34,7 +36,7 @@ done
 preload_for() { [ "$1" = plain ] && echo "$glut/libffl_grab_frame.so" || echo "$live $glut/libffl_grab_frame.so"; }
 
 failures=0
-declare -A best_fps best_cpu after_first
+declare -A best_fps best_cpu after_first round_fps
 echo "live_bench: checking each mode's first frame against the plain window"
 for entry in "${programs[@]}"; do
   name=${entry%%:*}; binary=${entry#*:}; binary=${binary%:*}
@@ -62,6 +64,7 @@ for ((round = 1; round <= rounds; round++)); do
       fps=$(awk -v n="$n" -v w="$wall" 'BEGIN { printf "%.1f", n / w }')
       cpu_ms=$(awk -v n="$n" -v c="$cpu" 'BEGIN { printf "%.3f", 1000 * c / n }')
       key=$name.$mode
+      round_fps[$key.$round]=$fps
       if [ -z "${best_fps[$key]:-}" ] || awk -v a="$fps" -v b="${best_fps[$key]}" 'BEGIN { exit !(a > b) }'; then
         best_fps[$key]=$fps best_cpu[$key]=$cpu_ms
       fi
@@ -72,25 +75,37 @@ for ((round = 1; round <= rounds; round++)); do
   done
 done
 
+# The median over the rounds of the mode's frame rate over plain's in the same round.
+paired_median() {
+  local name=$1 mode=$2 r
+  for ((r = 1; r <= rounds; r++)); do
+    awk -v a="${round_fps[$name.$mode.$r]}" -v b="${round_fps[$name.plain.$r]}" 'BEGIN { printf "%.6f\n", a / b }'
+  done | sort -g | awk '{ v[NR] = $1 } END { printf "%.3f", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}
+
 csv="$out/live_bench.csv"
-echo "program,mode,frames_per_s,ratio_to_plain,cpu_ms_per_frame,cpu_ms_added_per_frame,programs_after_first_frame" >"$csv"
-printf '\n%-8s %-13s %10s %9s %14s %14s %s\n' program mode frames/s "x plain" "CPU ms/frame" "added ms" "compiles after frame 1"
+echo "program,mode,frames_per_s,ratio_to_plain,median_ratio_to_plain,cpu_ms_per_frame,cpu_ms_added_per_frame,programs_after_first_frame" >"$csv"
+printf '\n%-8s %-13s %10s %9s %15s %14s %14s %s\n' program mode frames/s "x plain" "x plain, median" "CPU ms/frame" "added ms" \
+  "compiles after frame 1"
+declare -A median_ratio
 for entry in "${programs[@]}"; do
   name=${entry%%:*}
   for mode in "${modes[@]}"; do
     key=$name.$mode
     ratio=$(awk -v a="${best_fps[$key]}" -v b="${best_fps[$name.plain]}" 'BEGIN { printf "%.2f", a / b }')
+    median_ratio[$key]=$(paired_median "$name" "$mode")
     added=$(awk -v a="${best_cpu[$key]}" -v b="${best_cpu[$name.plain]}" 'BEGIN { printf "%.3f", a - b }')
-    printf '%-8s %-13s %10s %8sx %14s %14s %s\n' "$name" "$mode" "${best_fps[$key]}" "$ratio" "${best_cpu[$key]}" "$added" "${after_first[$key]}"
-    echo "$name,$mode,${best_fps[$key]},$ratio,${best_cpu[$key]},$added,${after_first[$key]}" >>"$csv"
+    printf '%-8s %-13s %10s %8sx %14sx %14s %14s %s\n' "$name" "$mode" "${best_fps[$key]}" "$ratio" "${median_ratio[$key]}" \
+      "${best_cpu[$key]}" "$added" "${after_first[$key]}"
+    echo "$name,$mode,${best_fps[$key]},$ratio,${median_ratio[$key]},${best_cpu[$key]},$added,${after_first[$key]}" >>"$csv"
     [ "$mode" = plain ] || [ "${after_first[$key]}" = 0 ] || { echo "live_bench: FAIL $name ($mode) compiled programs after frame 1"; failures=$((failures + 1)); }
   done
 done
-echo "target: per vertex at 1.0x plain or more on both programs; 0 compiles after frame 1"
+echo "target: per vertex at 1.0x plain or more on both programs (the median ratio); 0 compiles after frame 1"
 for entry in "${programs[@]}"; do
   name=${entry%%:*}
-  awk -v a="${best_fps[$name.per-vertex]}" -v b="${best_fps[$name.plain]}" 'BEGIN { exit !(a >= b) }' &&
-    echo "  $name: met" || echo "  $name: not met"
+  awk -v a="${median_ratio[$name.per-vertex]}" 'BEGIN { exit !(a >= 1.0) }' &&
+    echo "  $name: met (median ${median_ratio[$name.per-vertex]}x)" || echo "  $name: not met (median ${median_ratio[$name.per-vertex]}x)"
 done
 echo "live_bench: wrote $csv"
 [ "$failures" -eq 0 ]

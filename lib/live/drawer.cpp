@@ -145,6 +145,14 @@ struct LiveDrawer::Impl {
     return p.id = program;
   }
 
+  // The key of the state's program. GLSL 1.20 has no `flat`: there GL_FLAT is the driver's
+  // (glShadeModel reaches it too) and the program is the same, so flat and smooth share one.
+  ShadingKey program_key(const LightingState& state) const {
+    ShadingKey key = make_key(state);
+    if (profile == Profile::Compatibility) key.flat = false;
+    return key;
+  }
+
   GlslOptions options_for(const LightingState& state, const ShadingKey& key, bool vertex_materials, const TextureUnit0& texture,
                           const GlslOptions::FixedFragmentReads& reads) const {
     GlslOptions go;
@@ -394,7 +402,7 @@ struct LiveDrawer::Impl {
     out.fresh = !(last_kept.program && last_kept.inputs == inputs);
     if (!out.fresh) return true;
     last_kept.program = nullptr;
-    out.key = make_key(ctx.state());
+    out.key = program_key(ctx.state());
     out.go = options_for(ctx.state(), out.key, false, texture, reads);
     Program* program = program_for(out.key, out.go, out.generated);
     if (!program) return false;
@@ -584,7 +592,7 @@ struct LiveDrawer::Impl {
       const std::uint32_t s = capture.vertices[i].state;
       several = s != capture.vertices[prim.first].state && !lit_alike(state, capture.states[s]);
     }
-    const ShadingKey key = make_key(state);
+    const ShadingKey key = program_key(state);
     const GlslOptions go = options_for(state, key, several, texture, reads);
     const GlslProgram* generated = nullptr;
     Program* program = program_for(key, go, generated);
@@ -651,7 +659,8 @@ struct LiveDrawer::Impl {
           uniforms, [&] { draw_kept_buffers(k); });
       return;
     }
-    stream_and_draw(capture, prim, program->id, floats, layout, several, two_side, color_sum, key.flat, shared, uniforms);
+    stream_and_draw(capture, prim, program->id, floats, layout, several, two_side, color_sum, state.shade_model == gl::FLAT, shared,
+                    uniforms);
   }
 
   void draw_cpu(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture) {
