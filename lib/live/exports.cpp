@@ -270,6 +270,26 @@ FFL_LIST_AWARE(glFogf, (GLenum pname, GLfloat param), (pname, param))
 FFL_LIST_AWARE(glFogi, (GLenum pname, GLint param), (pname, param))
 FFL_LIST_AWARE_V(glFogfv, GLfloat, (GLenum pname), (pname))
 FFL_LIST_AWARE_V(glFogiv, GLint, (GLenum pname), (pname))
+// Per-fragment state and masks.
+FFL_LIST_AWARE(glColorMask, (GLboolean r, GLboolean g, GLboolean b, GLboolean a), (r, g, b, a))
+FFL_LIST_AWARE(glDepthRange, (GLclampd near_value, GLclampd far_value), (near_value, far_value))
+FFL_LIST_AWARE(glStencilFunc, (GLenum func, GLint ref, GLuint mask), (func, ref, mask))
+FFL_LIST_AWARE(glStencilOp, (GLenum fail, GLenum zfail, GLenum zpass), (fail, zfail, zpass))
+FFL_LIST_AWARE(glStencilMask, (GLuint mask), (mask))
+FFL_LIST_AWARE(glClearStencil, (GLint s), (s))
+FFL_LIST_AWARE(glBlendColor, (GLclampf r, GLclampf g, GLclampf b, GLclampf a), (r, g, b, a))
+FFL_LIST_AWARE(glBlendEquation, (GLenum mode), (mode))
+FFL_LIST_AWARE(glLineStipple, (GLint factor, GLushort pattern), (factor, pattern))
+// The 32 x 32 stipple, copied as GL's default unpacking lays it out (128 bytes); a list that
+// runs under other pixel-store settings than it was compiled under unpacks it under those.
+FFL_EXPORT void glPolygonStipple(const GLubyte* mask) {
+  static Forward forward{"glPolygonStipple"};
+  auto* fn = forward.get<void (*)(const GLubyte*)>();
+  std::array<GLubyte, 128> copy{};
+  if (mask) std::copy(mask, mask + copy.size(), copy.begin());
+  const bool given = mask != nullptr;
+  if (fn) in_list_or_now([=] { fn(given ? copy.data() : nullptr); });
+}
 
 // Capabilities ffl does not model (GL_FOG, GL_CLIP_PLANEi, GL_BLEND, ...) go to the driver, in
 // their place in a display list; the fixed fragment stage's reads are asked again after them.
@@ -409,7 +429,10 @@ const std::unordered_map<std::string, void*>& own_functions() {
       FFL_OWN_NAMED(glTexEnvfv) FFL_OWN_NAMED(glBindTexture) FFL_OWN_NAMED(glTexParameteri) FFL_OWN_NAMED(glTexParameterf)
       FFL_OWN_NAMED(glTexParameteriv) FFL_OWN_NAMED(glTexParameterfv) FFL_OWN_NAMED(glBlendFunc) FFL_OWN_NAMED(glAlphaFunc)
       FFL_OWN_NAMED(glFogf) FFL_OWN_NAMED(glFogi) FFL_OWN_NAMED(glFogfv) FFL_OWN_NAMED(glFogiv) FFL_OWN_NAMED(glClipPlane)
-      FFL_OWN_NAMED(glProvokingVertex) FFL_OWN_NAMED(glProvokingVertexEXT)};
+      FFL_OWN_NAMED(glProvokingVertex) FFL_OWN_NAMED(glProvokingVertexEXT) FFL_OWN_NAMED(glColorMask)
+      FFL_OWN_NAMED(glDepthRange) FFL_OWN_NAMED(glStencilFunc) FFL_OWN_NAMED(glStencilOp) FFL_OWN_NAMED(glStencilMask)
+      FFL_OWN_NAMED(glClearStencil) FFL_OWN_NAMED(glBlendColor) FFL_OWN_NAMED(glBlendEquation) FFL_OWN_NAMED(glLineStipple)
+      FFL_OWN_NAMED(glPolygonStipple)};
   return *table;
 }
 void* own_function(const char* name) {
