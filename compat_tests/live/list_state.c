@@ -2,8 +2,9 @@
  * mask, the depth range, the stencil test, the line and polygon stipples, the blend colour and
  * equation. Each list sets the state, draws, and puts it back, so that a call run when the list
  * was compiled instead of when it is called leaves the list's draws under the state put back,
- * and the frame differs from Mesa's. Built against freeglut and run by check_live.sh plain and
- * with libffl_gl preloaded. */
+ * and the frame differs from Mesa's. A last list draws bitmaps at a raster position that its
+ * own glTranslatef moves, unpacked as they were when it was compiled (and GLUT's bitmap text).
+ * Built against freeglut and run by check_live.sh plain and with libffl_gl preloaded. */
 #include <GL/freeglut.h>
 
 static GLuint lists;
@@ -29,7 +30,7 @@ static void init(void) {
   glEnable(GL_LIGHT0);
   glEnable(GL_DEPTH_TEST);
 
-  lists = glGenLists(6);
+  lists = glGenLists(7);
   /* Green masked off. */
   glNewList(lists, GL_COMPILE);
   glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
@@ -108,6 +109,22 @@ static void init(void) {
   glDisable(GL_POLYGON_STIPPLE);
   glPolygonStipple(solid);
   glEndList();
+  /* Bitmaps of 16 x 8 pixels, two bytes a row: compiled with rows packed to one byte, drawn
+   * after the program has set rows of four bytes again. */
+  GLubyte arrow[16];
+  for (int r = 0; r < 8; ++r) {
+    arrow[2 * r] = (GLubyte)(0xFF >> r);
+    arrow[2 * r + 1] = (GLubyte)(0x0F << (r % 4));
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glNewList(lists + 6, GL_COMPILE);
+  glTranslatef(0.6f, 0.0f, 0.0f);
+  glRasterPos3f(-3.6f, -2.4f, 0.0f);
+  for (int i = 0; i < 3; ++i) glBitmap(16, 8, 0.0f, 0.0f, 20.0f, 2.0f, arrow);
+  glutBitmapString(GLUT_BITMAP_8_BY_13, (const unsigned char*)"ffl");
+  glTranslatef(-0.6f, 0.0f, 0.0f);
+  glEndList();
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 
 static void display(void) {
@@ -116,7 +133,7 @@ static void display(void) {
   at(0.0f, 1.2f, 0.0f); /* in front of the next list's sphere, which its depth range brings forward */
   glutSolidSphere(0.6, 24, 16);
   glPopMatrix();
-  for (GLuint i = 1; i < 6; ++i) glCallList(lists + i);
+  for (GLuint i = 1; i < 7; ++i) glCallList(lists + i);
   glutSwapBuffers();
 }
 

@@ -280,6 +280,94 @@ FFL_LIST_AWARE(glClearStencil, (GLint s), (s))
 FFL_LIST_AWARE(glBlendColor, (GLclampf r, GLclampf g, GLclampf b, GLclampf a), (r, g, b, a))
 FFL_LIST_AWARE(glBlendEquation, (GLenum mode), (mode))
 FFL_LIST_AWARE(glLineStipple, (GLint factor, GLushort pattern), (factor, pattern))
+// The raster position takes the modelview, projection and current colour of when it runs.
+#define FFL_LIST_AWARE_N(name, T, n)                                 \
+  FFL_EXPORT void name(const T* v) {                                 \
+    static Forward forward{#name};                                   \
+    auto* fn = forward.get<void (*)(const T*)>();                    \
+    std::array<T, n> copy{};                                         \
+    if (v) std::copy(v, v + n, copy.begin());                        \
+    const bool given = v != nullptr;                                 \
+    if (fn) in_list_or_now([=] { fn(given ? copy.data() : nullptr); }); \
+  }
+#define FFL_RASTER_POS(T, suffix)                                                                     \
+  FFL_LIST_AWARE(glRasterPos2##suffix, (T x, T y), (x, y))                                             \
+  FFL_LIST_AWARE(glRasterPos3##suffix, (T x, T y, T z), (x, y, z))                                    \
+  FFL_LIST_AWARE(glRasterPos4##suffix, (T x, T y, T z, T w), (x, y, z, w))                             \
+  FFL_LIST_AWARE_N(glRasterPos2##suffix##v, T, 2)                                                      \
+  FFL_LIST_AWARE_N(glRasterPos3##suffix##v, T, 3)                                                      \
+  FFL_LIST_AWARE_N(glRasterPos4##suffix##v, T, 4)
+FFL_RASTER_POS(GLfloat, f)
+FFL_RASTER_POS(GLdouble, d)
+FFL_RASTER_POS(GLint, i)
+FFL_RASTER_POS(GLshort, s)
+#undef FFL_RASTER_POS
+
+// A bitmap in a list is unpacked as GL says, under the pixel-store state of when it is
+// compiled: ffl copies it then into rows of whole bytes, first pixel in the high bit, and draws
+// it under that layout, putting the program's unpacking back after. A bitmap in a pixel
+// unpack buffer is an offset into it: that glBitmap runs at once.
+namespace {
+struct UnpackState {
+  GLint alignment = 4, row_length = 0, skip_rows = 0, skip_pixels = 0, lsb_first = 0;
+};
+constexpr GLenum kUnpackNames[] = {GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS,
+                                   GL_UNPACK_LSB_FIRST};
+UnpackState driver_unpack() {
+  UnpackState u;
+  GLint* fields[] = {&u.alignment, &u.row_length, &u.skip_rows, &u.skip_pixels, &u.lsb_first};
+  if (const auto get = ffl::live::driver().GetIntegerv)
+    for (int i = 0; i < 5; ++i) get(kUnpackNames[i], fields[i]);
+  return u;
+}
+void set_driver_unpack(const UnpackState& u) {
+  static Forward store{"glPixelStorei"};
+  auto* fn = store.get<void (*)(GLenum, GLint)>();
+  const GLint values[] = {u.alignment, u.row_length, u.skip_rows, u.skip_pixels, u.lsb_first};
+  if (fn)
+    for (int i = 0; i < 5; ++i) fn(kUnpackNames[i], values[i]);
+}
+// The bitmap's rows as `u` lays them out in `bitmap`, repacked whole bytes a row, high bit first.
+std::vector<GLubyte> tight_bitmap(GLsizei width, GLsizei height, const GLubyte* bitmap, const UnpackState& u) {
+  const std::size_t row_bytes = (static_cast<std::size_t>(width) + 7) / 8;
+  std::vector<GLubyte> out(row_bytes * static_cast<std::size_t>(height), 0);
+  if (!bitmap || width <= 0 || height <= 0) return out;
+  const std::size_t pixels = static_cast<std::size_t>(u.row_length > 0 ? u.row_length : width);
+  const std::size_t align = static_cast<std::size_t>(u.alignment == 1 || u.alignment == 2 || u.alignment == 8 ? u.alignment : 4);
+  const std::size_t stride = (pixels + 8 * align - 1) / (8 * align) * align;  // bytes a source row
+  for (std::size_t r = 0; r < static_cast<std::size_t>(height); ++r)
+    for (std::size_t c = 0; c < static_cast<std::size_t>(width); ++c) {
+      const std::size_t bit = static_cast<std::size_t>(u.skip_pixels) + c;
+      const GLubyte byte = bitmap[(static_cast<std::size_t>(u.skip_rows) + r) * stride + bit / 8];
+      const bool on = u.lsb_first ? (byte >> (bit % 8)) & 1 : (byte >> (7 - bit % 8)) & 1;
+      if (on) out[r * row_bytes + c / 8] |= static_cast<GLubyte>(0x80 >> (c % 8));
+    }
+  return out;
+}
+}  // namespace
+FFL_EXPORT void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
+                         const GLubyte* bitmap) {
+  static Forward forward{"glBitmap"};
+  auto* fn = forward.get<void (*)(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*)>();
+  if (!fn) return;
+  LiveContext* c = current();
+  GLint unpack_buffer = 0;
+  if (c && ffl::capi_lists(c->capi()).compiling() && ffl::live::driver().GetIntegerv)
+    ffl::live::driver().GetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &unpack_buffer);
+  if (!c || !ffl::capi_lists(c->capi()).compiling() || unpack_buffer != 0)
+    return fn(width, height, xorig, yorig, xmove, ymove, bitmap);
+  const bool given = bitmap != nullptr;
+  const std::vector<GLubyte> rows = tight_bitmap(width, height, bitmap, driver_unpack());
+  in_list_or_now([=] {
+    const UnpackState program = driver_unpack();
+    UnpackState tight;
+    tight.alignment = 1;
+    set_driver_unpack(tight);
+    fn(width, height, xorig, yorig, xmove, ymove, given ? rows.data() : nullptr);
+    set_driver_unpack(program);
+  });
+}
+
 // The 32 x 32 stipple, copied as GL's default unpacking lays it out (128 bytes); a list that
 // runs under other pixel-store settings than it was compiled under unpacks it under those.
 FFL_EXPORT void glPolygonStipple(const GLubyte* mask) {
@@ -432,7 +520,13 @@ const std::unordered_map<std::string, void*>& own_functions() {
       FFL_OWN_NAMED(glProvokingVertex) FFL_OWN_NAMED(glProvokingVertexEXT) FFL_OWN_NAMED(glColorMask)
       FFL_OWN_NAMED(glDepthRange) FFL_OWN_NAMED(glStencilFunc) FFL_OWN_NAMED(glStencilOp) FFL_OWN_NAMED(glStencilMask)
       FFL_OWN_NAMED(glClearStencil) FFL_OWN_NAMED(glBlendColor) FFL_OWN_NAMED(glBlendEquation) FFL_OWN_NAMED(glLineStipple)
-      FFL_OWN_NAMED(glPolygonStipple)};
+      FFL_OWN_NAMED(glPolygonStipple) FFL_OWN_NAMED(glBitmap)
+#define FFL_RASTER_POS_NAMED(suffix)                                                              \
+  FFL_OWN_NAMED(glRasterPos2##suffix) FFL_OWN_NAMED(glRasterPos3##suffix) FFL_OWN_NAMED(glRasterPos4##suffix) \
+  FFL_OWN_NAMED(glRasterPos2##suffix##v) FFL_OWN_NAMED(glRasterPos3##suffix##v) FFL_OWN_NAMED(glRasterPos4##suffix##v)
+      FFL_RASTER_POS_NAMED(f) FFL_RASTER_POS_NAMED(d) FFL_RASTER_POS_NAMED(i) FFL_RASTER_POS_NAMED(s)
+#undef FFL_RASTER_POS_NAMED
+  };
   return *table;
 }
 void* own_function(const char* name) {
