@@ -74,7 +74,8 @@ struct LiveDrawer::Impl {
   struct MergedRun {
     GLuint vertex_array = 0, vertices = 0, indices = 0;
     GLsizei index_count = 0;
-    std::vector<std::uint64_t> generations;
+    std::vector<std::uint64_t> generations;  // what the buffers hold
+    std::vector<std::uint64_t> merging;      // what merge put in `data`, until upload_merged
   };
   std::map<std::pair<std::uint64_t, std::uint32_t>, MergedRun> merged;
   std::vector<const Kept*> run_parts;
@@ -389,8 +390,8 @@ struct LiveDrawer::Impl {
   } last_kept;
 
   // The program and uniforms for a kept draw under ctx's state: those of the kept draw before
-  // it when the inputs are the same (last_kept), else derived. False where the program failed.
-  // `upload` then sets the uniforms, with the program in use.
+  // it when the inputs are the same (last_kept), else derived (`fresh`: draw_prepared then sets
+  // the uniforms, with the program in use). False where the program failed.
   struct KeptDraw {
     bool fresh = false;
     ShadingKey key;
@@ -502,12 +503,12 @@ struct LiveDrawer::Impl {
   // fills its buffers from them).
   void merge(MergedRun& run) {
     if (!run.vertex_array) driver().GenVertexArrays(1, &run.vertex_array);
-    run.generations.clear();
+    run.merging.clear();
     data.clear();
     indices.clear();
     const int floats = kVertexFloats + (run_parts.front()->texture0 ? 4 : 0);
     for (const Kept* k : run_parts) {
-      run.generations.push_back(k->generation);
+      run.merging.push_back(k->generation);
       const auto base = static_cast<std::uint32_t>(data.size() / static_cast<std::size_t>(floats));
       // The primitive's vertices in its order, over its own buffer: its indices, or each once.
       const auto count = static_cast<std::uint32_t>(k->indices_data.empty() ? k->vertex_count : k->indices_data.size());
@@ -567,6 +568,7 @@ struct LiveDrawer::Impl {
     d.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, run.indices);
     d.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                  GL_STATIC_DRAW);
+    run.generations = run.merging;
   }
 
   void forget(std::uint64_t list) {
