@@ -60,6 +60,7 @@ struct GlslOptions {
     std::uint8_t texture_units = 0xF;  // bit u: unit u textures, and reads gl_TexCoord[u] (0..3)
     bool fog = true;                   // GL_FOG: gl_FogFragCoord
     bool clip_vertex = true;           // a user clip plane: gl_ClipVertex
+    friend bool operator==(const FixedFragmentReads&, const FixedFragmentReads&) = default;
   } fixed_fragment_reads{};
   // Texture unit 0 in GL_MODULATE, the first of GL's texture environments: the program reads
   // vec4 ffl_texcoord0 (GlslAttributes::kTexCoord0), takes it through ffl_texture_matrix0, and

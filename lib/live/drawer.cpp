@@ -376,12 +376,7 @@ struct LiveDrawer::Impl {
     glm::mat4 modelview{0.0f}, projection{0.0f};
     TextureUnit0 texture{false, 0, glm::mat4(0.0f)};
     GlslOptions::FixedFragmentReads reads;
-    bool operator==(const KeptInputs& o) const {
-      return context == o.context && state_version == o.state_version && modelview == o.modelview && projection == o.projection &&
-             texture.enabled == o.texture.enabled && texture.env_mode == o.texture.env_mode && texture.matrix == o.texture.matrix &&
-             reads.back_colors == o.reads.back_colors && reads.secondary_colors == o.reads.secondary_colors &&
-             reads.texture_units == o.reads.texture_units && reads.fog == o.reads.fog && reads.clip_vertex == o.reads.clip_vertex;
-    }
+    friend bool operator==(const KeptInputs&, const KeptInputs&) = default;
   };
   struct LastKeptDraw {
     KeptInputs inputs;

@@ -124,6 +124,7 @@ struct TextureUnit0 {
   bool enabled;
   GLenum env_mode;
   glm::mat4 matrix;
+  friend bool operator==(const TextureUnit0&, const TextureUnit0&) = default;
 };
 
 // Draws captured primitives into the current GL context, restoring what it binds.
