@@ -105,7 +105,7 @@ enum class UniformField {
   // per face: arrays indexed 0 front, 1 back
   SceneColor, Emission, Ambient, Diffuse, Specular, Shininess, Alpha,
   TracksEmission, TracksAmbient, TracksDiffuse, TracksSpecular,
-  // per light: arrays indexed by the key's light order (uber: by light number)
+  // per light: arrays indexed by the key's light order (uber: the enabled lights, in GL's order)
   LightPosition, LightDirection, LightHalfVector, LightSpotDirection, LightSpotExponent, LightSpotCosCutoff,
   LightAttenuation, LightAmbient, LightDiffuse, LightSpecular,
   LightAmbientProduct, LightDiffuseProduct, LightSpecularProduct,  // per light and face
@@ -180,7 +180,7 @@ struct GlslUniforms {
   float rescale_length = 1;    // GL_RESCALE_NORMAL divides by this: 1/f of section 2.11.3
   glm::vec4 light_model_ambient{0};
   GlslFaceUniforms face[2];
-  std::vector<GlslLightUniforms> lights;  // the key's lights in order (uber: every light)
+  std::vector<GlslLightUniforms> lights;  // the key's lights in order (uber: the enabled ones)
   // Uber mode flags.
   int lighting = 0, two_side = 0, local_viewer = 0, separate_specular = 0, normalize = 0, rescale = 0;
   glm::mat4 texture_matrix0{1};  // GlslOptions::texture0: texture unit 0's matrix (not lighting state)

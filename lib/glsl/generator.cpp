@@ -296,7 +296,7 @@ class Generator {
     if (opt_.uber) {
       w.open("for (int i = 0; i < " + std::to_string(light_count_) + "; ++i)");
       w.when(Cond{Cond::Dynamic, "(" + light_uniform("enabled", UniformField::LightEnabled, UniformType::Int, "i") + " == 0)"},
-             [&] { w.line("continue;"); });
+             [&] { w.line("break;"); });  // the enabled lights come first (make_uniforms)
       LightKey all{0, true, true, true, true, true, true};
       emit_light(w, faces, "i", all, local_viewer);
       w.close();

@@ -72,8 +72,11 @@ GlslUniforms make_uniforms(const LightingState& s, const ShadingKey& key, const 
     face.tracks_specular = cm && t.specular;
   }
   if (options.uber) {
+    // The enabled lights first, in GL's order, so that the uber program's loop stops at the
+    // first disabled one instead of stepping over every light GL has.
     const size_t n = std::min<size_t>(s.lights.size(), static_cast<size_t>(std::max(1, options.max_lights)));
-    for (size_t i = 0; i < n; ++i) u.lights.push_back(light_uniforms(s, s.lights[i]));
+    for (size_t i = 0; i < s.lights.size() && u.lights.size() < n; ++i)
+      if (s.lights[i].enabled) u.lights.push_back(light_uniforms(s, s.lights[i]));
   } else {
     for (const LightKey& l : key.lights) u.lights.push_back(light_uniforms(s, s.lights[l.index]));
   }
