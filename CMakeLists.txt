@@ -291,6 +291,8 @@ if(FFL_BUILD_COMPAT_TESTS)
     add_test(NAME cli.help COMMAND ffl_cli help)
     # Bad input gets a located error and exit 2; --version names the Mesa found.
     add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/cli/check_errors.sh $<TARGET_FILE:ffl_cli>)
+    add_test(NAME cli.glsl_precompile COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compat_tests/cli/check_precompile.sh
+             $<TARGET_FILE:ffl_cli> ${CMAKE_CURRENT_SOURCE_DIR}/samples/scripts ${CMAKE_BINARY_DIR}/glsl_precompile)
     # Installed into a fresh prefix, the README's three examples build and agree (as a user builds
     # them). Not in sanitizer builds, whose libraries a user's plain compiler flags cannot link.
     if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
@@ -304,23 +306,26 @@ if(FFL_BUILD_COMPAT_TESTS)
     add_test(NAME cli.bench_json COMMAND bash -c
              "set -e; out=$('$<TARGET_FILE:ffl_cli>' bench --json --vertices 4096 --repetitions 1 --rounds 2 --out '${CMAKE_BINARY_DIR}/bench_smoke');
               for f in config tier threads mvertices_per_s osmesa_mvertices_per_s max_abs_error unit; do
-                test $(grep -c \"\\\"$f\\\": \" <<<\"$out\") -eq 60 || { echo \"field $f: not in 55 rows\"; exit 1; }; done;
+                test $(grep -c \"\\\"$f\\\": \" <<<\"$out\") -eq 64 || { echo \"field $f: not in 64 rows\"; exit 1; }; done;
               test $(grep -c '\"unit\": \"fragments\"' <<<\"$out\") -eq 4;
-              test $(grep -Ec '\"round_mvertices_per_s\": \\[[0-9.e+-]+, [0-9.e+-]+\\]' <<<\"$out\") -eq 60;
+              test $(grep -Ec '\"round_mvertices_per_s\": \\[[0-9.e+-]+, [0-9.e+-]+\\]' <<<\"$out\") -eq 64;
               ! grep -Eq 'nan|inf|\"max_abs_error\": -' <<<\"$out\";
-              test $(grep -o \"stroke='#999'\" '${CMAKE_BINARY_DIR}/bench_smoke/bench.svg' | wc -l) -eq 48;
-              test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 61")
+              test $(grep -o \"stroke='#999'\" '${CMAKE_BINARY_DIR}/bench_smoke/bench.svg' | wc -l) -eq 52;
+              test $(wc -l < '${CMAKE_BINARY_DIR}/bench_smoke/bench.csv') -eq 65")
     # The draw-by-draw configurations: their five rows each, every path within 1e-4 of long double
     # on the sampled draws (OSMesa's and the GLSL's read back per vertex under each draw's state).
     add_test(NAME cli.bench_draws COMMAND bash -c
              "set -e; out=$('$<TARGET_FILE:ffl_cli>' bench --json --config draws100,draws24,keys64,gears3 --vertices 6400 --repetitions 1 --rounds 1 --out '${CMAKE_BINARY_DIR}/bench_draws');
-              for t in osmesa osmesa-immediate exact capi glsl-vertex; do
+              for t in osmesa osmesa-immediate exact capi glsl-vertex glsl-vertex-uber; do
                 test $(grep -c \"\\\"tier\\\": \\\"$t\\\"\" <<<\"$out\") -eq 4 || { echo \"tier $t: not in 4 rows\"; exit 1; }; done;
-              test $(grep -c '\"config\": ' <<<\"$out\") -eq 20;
+              test $(grep -c '\"config\": ' <<<\"$out\") -eq 24;
               grep -o '\"max_abs_error\": [^,]*' <<<\"$out\" | awk '{ if (!($2 >= 0 && $2 <= 1e-4)) { print \"error \" $2; exit 1 } }';
               text=$('$<TARGET_FILE:ffl_cli>' bench --config draws100 --vertices 6400 --repetitions 1 --rounds 1 --out '${CMAKE_BINARY_DIR}/bench_draws');
               grep -Eq 'prepare\\(\\) after a material change <= 200 ns: +[0-9]+ ns' <<<\"$text\";
-              grep -q 'draws100: exact >= 8x OSMesa VBO draws' <<<\"$text\"")
+              grep -q 'draws100: exact >= 8x OSMesa VBO draws' <<<\"$text\";
+              grep -Eq \"draws100: glsl-vertex's first frame took [0-9.]+ ms .*, compiling 1 program;\" <<<\"$text\";
+              grep -Eq \"draws100: glsl-vertex-uber's first frame took [0-9.]+ ms .*, compiling 1 program;\" <<<\"$text\";
+              grep -q \"first frames: Mesa's shader cache off\" <<<\"$text\"")
     # --config picks configurations by name, spot8-frac among them (10 rows, a panel of its own);
     # a name it does not know is bad usage.
     add_test(NAME cli.bench_config COMMAND bash -c

@@ -36,8 +36,10 @@ struct Draw {
 
 struct DrawsTiming {
   double best_seconds = 0;     // all the draws, state changes included, best of the repetitions
-  double compile_seconds = 0;  // GLSL: the programs compiled before the timing (one per key)
-  int programs = 0;
+  // GLSL: the first frame, untimed: its programs generated, compiled and linked, then each draw
+  // made once (when llvmpipe generates a program's machine code, unless Mesa's shader cache has it).
+  double compile_seconds = 0;
+  int programs = 0;  // distinct programs: one per key, or one uber program for all
   std::string error;
 };
 
@@ -55,8 +57,9 @@ DrawsTiming osmesa_draws_throughput(const Script& setup, const std::vector<Draw>
 // ffl's per-vertex GLSL in OSMesa's context: for each draw, the program for its state's key
 // (generated and compiled once per key, before the timing: compile_seconds), its uniforms made
 // and uploaded, and glDrawArrays from one VBO. `states[i]` is the state draw i is lit with.
+// With `uber`, one uber program (options.uber) lights every draw, whatever its key.
 DrawsTiming glsl_draws_throughput(const std::vector<LightingState>& states, const glm::mat4& modelview,
                                   const std::vector<Draw>& draws, std::size_t count, const float* positions,
-                                  const float* normals, const float* colors, int repetitions);
+                                  const float* normals, const float* colors, int repetitions, bool uber = false);
 
 }  // namespace ffl

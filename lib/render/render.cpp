@@ -1033,7 +1033,7 @@ GlslThroughput glsl_throughput(LightingMode mode, const LightingState& state, co
 
 DrawsTiming glsl_draws_throughput(const std::vector<LightingState>& states, const glm::mat4& modelview,
                                   const std::vector<Draw>& draws, std::size_t count, const float* positions,
-                                  const float* normals, const float* colors, int repetitions) {
+                                  const float* normals, const float* colors, int repetitions, bool uber) {
   DrawsTiming result;
   setenv("LP_NUM_THREADS", "1", 0);
   GlslRenderOptions o;
@@ -1044,23 +1044,37 @@ DrawsTiming glsl_draws_throughput(const std::vector<LightingState>& states, cons
     GlslOptions go;
     go.dialect = o.dialect;
     go.mode = LightingMode::PerVertex;
+    go.uber = uber;
+    // The uber program is sized for the most lights any state has, so that one program serves
+    // every key.
+    std::size_t most_lights = 1;
+    for (const LightingState& state : states) most_lights = std::max(most_lights, state.lights.size());
+    auto options_for = [&](const LightingState& state) {
+      go.max_lights = static_cast<int>(uber ? most_lights : state.lights.size());
+      return go;
+    };
     struct Built {
       GlslProgram generated;
       GLuint program = 0;
     };
-    std::map<std::vector<std::uint64_t>, Built> programs;  // by key
+    std::map<std::string, Built> by_source;  // the uber program's source is the same for every key
+    std::map<std::vector<std::uint64_t>, const Built*> programs;  // by key
     std::string error;
-    // Every key's program, generated and compiled before the timing, and drawn once so that
-    // llvmpipe's machine code exists too.
+    // The first frame: every key's program generated, compiled and linked, then every draw made
+    // once, which is when llvmpipe generates the programs' machine code.
     const auto t0 = std::chrono::steady_clock::now();
     for (const LightingState& state : states) {
-      go.max_lights = static_cast<int>(state.lights.size());
       const ShadingKey key = make_key(state);
-      Built& b = programs[key.words()];
-      if (b.program) continue;
-      b.generated = generate_glsl(key, go);
-      b.program = build_program(gl, b.generated, false, error);
-      if (!error.empty()) return error;
+      const Built*& found = programs[key.words()];
+      if (found) continue;
+      GlslProgram generated = generate_glsl(key, options_for(state));
+      Built& b = by_source[generated.vertex + generated.fragment];
+      if (!b.program) {
+        b.generated = std::move(generated);
+        b.program = build_program(gl, b.generated, false, error);
+        if (!error.empty()) return error;
+      }
+      found = &b;
     }
     GLuint vao = 0;
     const GLuint vbo = attribute_buffer(gl, count, positions, normals, colors, vao);
@@ -1071,25 +1085,105 @@ DrawsTiming glsl_draws_throughput(const std::vector<LightingState>& states, cons
       for (std::size_t i = 0; i < draws.size(); ++i) {
         const LightingState& state = states[i];
         const ShadingKey key = make_key(state);
-        const Built& b = programs.find(key.words())->second;
+        const Built& b = *programs.find(key.words())->second;
         if (b.program != bound) gl.UseProgram(bound = b.program);
-        go.max_lights = static_cast<int>(state.lights.size());
-        upload_uniforms(gl.uniform_table(), b.program, b.generated, make_uniforms(state, key, modelview, glm::mat4(1), go));
+        upload_uniforms(gl.uniform_table(), b.program, b.generated, make_uniforms(state, key, modelview, glm::mat4(1), options_for(state)));
         gl.DrawArrays(GL_POINTS, static_cast<GLint>(draws[i].first), static_cast<GLsizei>(draws[i].count));
       }
       gl.Finish();
     };
     frame();
     result.compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    result.programs = static_cast<int>(programs.size());
+    result.programs = static_cast<int>(by_source.size());
     result.best_seconds = best_seconds_of(repetitions, frame);
     if (gl.GetError() != GL_NO_ERROR) error = "GL error while drawing";
     gl.Disable(GL_RASTERIZER_DISCARD);
     gl.DeleteBuffers(1, &vbo);
     gl.DeleteVertexArrays(1, &vao);
-    for (auto& [words, b] : programs) gl.DeleteProgram(b.program);
+    for (auto& [source, b] : by_source) gl.DeleteProgram(b.program);
     return error;
   });
+  return result;
+}
+
+PrecompileResult precompile_glsl(const Script& script, const GlslRenderOptions& o) {
+  PrecompileResult result;
+  Capture capture;
+  RenderResult replayed;
+  const bool captured = capture_script(script, capture, replayed);
+  result.warnings = std::move(replayed.warnings);
+  if (!captured) {
+    result.error = std::move(replayed.error);
+    return result;
+  }
+  // The programs the GLSL back end lights the draws with, in the order first drawn: per vertex,
+  // one for each vertex's key; per fragment, one for each primitive's first vertex, in its
+  // vertex-material variant where glMaterial changed inside the primitive.
+  GlslCache cache;
+  std::map<std::string, std::size_t> index;  // by source: the uber program is one for every key
+  auto use = [&](const LightingState& state, bool vertex_materials, std::size_t vertices) {
+    GlslOptions go;
+    go.dialect = o.dialect;
+    go.mode = o.mode;
+    go.uber = o.uber;
+    go.max_lights = static_cast<int>(state.lights.size());
+    go.vertex_materials = vertex_materials;
+    const ShadingKey key = make_key(state);
+    const GlslProgram& generated = cache.get(key, go);
+    auto [it, added] = index.emplace(generated.vertex + generated.fragment, result.programs.size());
+    if (added) result.programs.push_back({key, go, generated, state});
+    result.programs[it->second].vertices += vertices;
+  };
+  for (const CapturedPrimitive& prim : capture.primitives) {
+    if (prim.count == 0) continue;
+    const std::uint32_t first_state = capture.vertices[prim.first].state;
+    if (o.mode == LightingMode::PerFragment) {
+      bool several = false;
+      for (std::uint32_t i = prim.first; i < prim.first + prim.count && !several; ++i) {
+        const std::uint32_t s = capture.vertices[i].state;
+        several = s != first_state && !lit_alike(capture.states[first_state], capture.states[s]);
+      }
+      use(capture.states[first_state], several, prim.count);
+    } else {
+      for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) use(capture.states[capture.vertices[i].state], false, 1);
+    }
+  }
+  if (o.dialect == GlslDialect::Es300) return result;  // generated only: there is no ES context here
+
+  GlslRenderOptions target = o;
+  target.width = target.height = 1;
+  const std::string error = in_glsl_context(target, result.renderer, [&](GlFunctions& gl, auto) -> std::string {
+    GlFunctions::current = &gl;
+    // One vertex at the centre of the 1x1 target, drawn as a point with each program: the first
+    // draw is when llvmpipe generates a program's machine code.
+    const float position[3] = {0, 0, 0}, normal[3] = {0, 0, 1};
+    GLuint vao = 0;
+    const GLuint vbo = attribute_buffer(gl, 1, position, normal, nullptr, vao);
+    std::string failure;
+    for (PrecompiledProgram& p : result.programs) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const GLuint program = build_program(gl, p.generated, false, failure);
+      gl.Finish();
+      const auto t1 = std::chrono::steady_clock::now();
+      if (failure.empty()) {
+        gl.UseProgram(program);
+        upload_uniforms(gl.uniform_table(), program, p.generated, make_uniforms(p.state, p.key, glm::mat4(1), glm::mat4(1), p.options));
+        gl.DrawArrays(GL_POINTS, 0, 1);
+        gl.Finish();
+      }
+      const auto t2 = std::chrono::steady_clock::now();
+      p.compile_seconds = std::chrono::duration<double>(t1 - t0).count();
+      p.first_draw_seconds = std::chrono::duration<double>(t2 - t1).count();
+      gl.DeleteProgram(program);
+      if (!failure.empty()) return "program " + std::to_string(&p - result.programs.data() + 1) + ": " + failure;
+    }
+    if (gl.GetError() != GL_NO_ERROR) failure = "GL error while drawing";
+    gl.DeleteBuffers(1, &vbo);
+    gl.DeleteVertexArrays(1, &vao);
+    return failure;
+  });
+  if (!error.empty()) result.error = error_at(script.file, error);
+  result.compiled = !result.error;
   return result;
 }
 

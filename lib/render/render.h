@@ -81,6 +81,27 @@ GlslThroughput glsl_throughput(LightingMode mode, const LightingState& state, co
                                std::size_t count, const float* positions, const float* normals, const float* colors,
                                int repetitions, int size = 1024);
 
+// `ffl glsl --precompile`: every distinct program the GLSL back end lights the script's draws
+// with (all its frames), generated; for GLSL 1.20 and 3.30 also compiled, linked and drawn once
+// in OSMesa's context, so that a port can build them before its first frame.
+struct PrecompiledProgram {
+  ShadingKey key;
+  GlslOptions options;
+  GlslProgram generated;
+  LightingState state;                   // the first state it lights
+  std::size_t vertices = 0;              // the script's vertices it lights
+  double compile_seconds = 0;            // compile and link
+  double first_draw_seconds = 0;         // one point drawn: when llvmpipe generates its machine code
+};
+struct PrecompileResult {
+  std::vector<PrecompiledProgram> programs;  // in the order first drawn
+  std::string renderer;
+  bool compiled = false;  // false for ES 3.00 (no ES context here) and on an error
+  std::vector<Diagnostic> warnings;
+  std::optional<Diagnostic> error;
+};
+PrecompileResult precompile_glsl(const Script& script, const GlslRenderOptions& options);
+
 // Differences over the pixels that both images cover (alpha > 0 in both); pixels that only one
 // covers are counted apart, since they come from rasterisation, not lighting.
 struct ImageDiff {

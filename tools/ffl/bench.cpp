@@ -3,6 +3,7 @@
 #include "bench.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -332,7 +333,10 @@ int run_bench(const std::vector<std::string_view>& args) {
                    "  another material) and keys64 (64 draws, each another key). These time OSMesa\n"
                    "  from VBOs (the ratio's base) and in immediate mode (osmesa-immediate), the batch\n"
                    "  exact tier with prepare() before every draw, the C API (capi: captured, then\n"
-                   "  lit), and the per-vertex GLSL with its program switches and uniform uploads.\n"
+                   "  lit), and the per-vertex GLSL with its program switches and uniform uploads,\n"
+                   "  a program per key (glsl-vertex) and one uber program for all (glsl-vertex-uber);\n"
+                   "  each GLSL path's first frame, compiles included, is printed apart, timed with\n"
+                   "  Mesa's shader cache off unless MESA_SHADER_CACHE_DISABLE or _DIR is set.\n"
                    "  Also spot8-frac and full8-frac, with exponents that are not whole (shininess\n"
                    "  32.5, spot exponents 4.5 to 18.5), which show what the fast tier's pow buys over\n"
                    "  exact's; `all` runs the nine.\n"
@@ -351,6 +355,11 @@ int run_bench(const std::vector<std::string_view>& args) {
   std::vector<Config> selected;
   std::vector<std::string> draw_configs;
   if (!select_configs(config_list, selected, draw_configs)) return 2;
+  // The GLSL first frames are timed as a program's first run on a machine: without Mesa's on-disk
+  // shader cache, which would otherwise hand back machine code from an earlier run (64 keys:
+  // about 5 s cold, 50 ms cached). Left as it is where the caller set it.
+  const bool shader_cache_left = std::getenv("MESA_SHADER_CACHE_DISABLE") || std::getenv("MESA_SHADER_CACHE_DIR");
+  if (!shader_cache_left) setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   constexpr std::size_t kErrorSample = 20000, kSample = 400;
   std::vector<Row> rows;
   const bool with_dir1 = std::any_of(selected.begin(), selected.end(), [](const Config& c) { return c.name == std::string("dir1"); });
@@ -492,6 +501,11 @@ int run_bench(const std::vector<std::string_view>& args) {
               "draws; glsl-fragment: the colour sum; the draw-by-draw configurations: the first 25 vertices of their "
               "first 8 draws).\n", vertices, rounds, repetitions, std::min(kErrorSample, vertices), kSample);
   for (const std::string& line : notes.lines) std::printf("%s\n", line.c_str());
+  if (!draw_configs.empty() && with_osmesa)
+    std::printf("first frames: %s\n", shader_cache_left ? "Mesa's shader cache as MESA_SHADER_CACHE_DISABLE or "
+                                                          "MESA_SHADER_CACHE_DIR set it"
+                                                        : "Mesa's shader cache off (MESA_SHADER_CACHE_DISABLE), as on a "
+                                                          "program's first run");
   if (dir1_bytes_per_s > 0)
     std::printf("copy bandwidth, one core: %.1f GB/s; dir1 exact moves %.0f B/vertex (reads a 12-byte normal, writes "
                 "a 16-byte colour; a directional light's single-light pass reads no position): %.1f GB/s = %.0f%% of it\n",

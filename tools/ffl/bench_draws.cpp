@@ -358,16 +358,32 @@ bool run_draw_config(const std::string& name, std::size_t vertices, int repetiti
                      return sample_error(states, mv, c, [&](std::size_t, std::size_t i) { return &api_out[4 * i]; });
                    }});
 
-  DrawsTiming glsl_last;
+  // The per-vertex GLSL, a program for each key, and one uber program for every key. Each
+  // round's first frame (compiles and llvmpipe's code generation) is kept for the notes.
+  struct GlslPath {
+    const char* tier;
+    bool uber;
+    std::vector<double> first_frames;
+    int programs = 0;
+  };
+  std::vector<GlslPath> glsl_paths = {{"glsl-vertex", false, {}}, {"glsl-vertex-uber", true, {}}};
   if (with_osmesa)
-    timed.push_back({{c.name, "glsl-vertex", "llvmpipe", 1},
-                     [&] {
-                       glsl_last = glsl_draws_throughput(states, mv, c.draws, count, c.positions.data(),
-                                                         c.normals.data(), nullptr, repetitions);
-                       if (!glsl_last.error.empty()) failure = "GLSL: " + glsl_last.error;
-                       return glsl_last.error.empty() ? glsl_last.best_seconds : 1e30;
-                     },
-                     [&] { return sample_error(states, mv, c, rows_of(shade_glsl(sample, {}), c, glsl_rows)); }});
+    for (GlslPath& path : glsl_paths) {
+      GlslRenderOptions sample_options;
+      sample_options.uber = path.uber;
+      timed.push_back({{c.name, path.tier, "llvmpipe", 1},
+                       [&, p = &path] {
+                         const DrawsTiming t = glsl_draws_throughput(states, mv, c.draws, count, c.positions.data(),
+                                                                     c.normals.data(), nullptr, repetitions, p->uber);
+                         if (!t.error.empty()) failure = "GLSL: " + t.error;
+                         p->first_frames.push_back(t.compile_seconds);
+                         p->programs = t.programs;
+                         return t.error.empty() ? t.best_seconds : 1e30;
+                       },
+                       [&, sample_options] {
+                         return sample_error(states, mv, c, rows_of(shade_glsl(sample, sample_options), c, glsl_rows));
+                       }});
+    }
 
   run_rounds(timed, rounds, double(count));
   if (failure.empty()) {
@@ -390,9 +406,13 @@ bool run_draw_config(const std::string& name, std::size_t vertices, int repetiti
   std::snprintf(line, sizeof line, "%s: %zu draws, %zu vertices, %zu distinct keys", c.name.c_str(), c.draws.size(),
                 count, keys.size());
   notes.lines.push_back(line);
-  if (with_osmesa) {
-    std::snprintf(line, sizeof line, "%s: glsl-vertex's first frame took %.1f ms, compiling %d programs; the timed "
-                  "frames compiled none", c.name.c_str(), 1e3 * glsl_last.compile_seconds, glsl_last.programs);
+  for (const GlslPath& path : glsl_paths) {
+    if (path.first_frames.empty()) continue;
+    std::vector<double> ms;
+    for (double seconds : path.first_frames) ms.push_back(1e3 * seconds);
+    std::snprintf(line, sizeof line, "%s: %s's first frame took %.1f ms (rounds: %s), compiling %d program%s; the "
+                  "timed frames compiled none", c.name.c_str(), path.tier,
+                  *std::min_element(ms.begin(), ms.end()), joined(ms, "%.1f", ", ").c_str(), path.programs, path.programs == 1 ? "" : "s");
     notes.lines.push_back(line);
   }
   if (c.name == "draws100") {

@@ -3,6 +3,9 @@
 #include "glsl_commands.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -12,6 +15,7 @@
 #include "ffl/key.h"
 #include "ffl/script.h"
 #include "cli.h"
+#include "render/render.h"
 
 namespace ffl {
 namespace {
@@ -48,6 +52,8 @@ size_t count_lines(const std::string& s) { return static_cast<size_t>(std::count
 struct Parsed {
   std::string script;
   GlslOptions options;
+  bool precompile = false;
+  std::string out_dir;  // --precompile --out DIR
   bool ok = true;
 };
 
@@ -69,6 +75,12 @@ Parsed parse_glsl_args(const std::vector<std::string_view>& args, bool allow_sha
       else { status = usage_error("--dialect takes 120, 330 or es300"); p.ok = false; return p; }
     } else if (allow_shader_flags && a == "--uber") {
       p.options.uber = true;
+    } else if (allow_shader_flags && a == "--precompile") {
+      p.precompile = true;
+    } else if (allow_shader_flags && a == "--out") {
+      ++i;
+      if (v.empty()) { status = usage_error("--out takes a directory"); p.ok = false; return p; }
+      p.out_dir = v;
     } else if (!a.empty() && a[0] == '-') {
       status = usage_error("unknown option " + std::string(a));
       p.ok = false;
@@ -84,8 +96,86 @@ Parsed parse_glsl_args(const std::vector<std::string_view>& args, bool allow_sha
   if (p.script.empty()) {
     status = usage_error("a SCRIPT is needed");
     p.ok = false;
+  } else if (!p.out_dir.empty() && !p.precompile) {
+    status = usage_error("--out goes with --precompile");
+    p.ok = false;
   }
   return p;
+}
+
+const char* dialect_title(GlslDialect d) {
+  return d == GlslDialect::Glsl120 ? "GLSL 1.20" : d == GlslDialect::Glsl330 ? "GLSL 3.30" : "GLSL ES 3.00";
+}
+
+// Writes DIR/programN.vert and .frag for each program, and DIR/programs.txt: one line per
+// program, its number, the vertices it lights and its key. Returns an error, or empty.
+std::string write_programs(const std::string& dir, const std::vector<PrecompiledProgram>& programs) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return "cannot create " + dir + ": " + ec.message();
+  std::ofstream index(dir + "/programs.txt");
+  for (std::size_t i = 0; i < programs.size(); ++i) {
+    const std::string stem = dir + "/program" + std::to_string(i + 1);
+    std::ofstream(stem + ".vert") << programs[i].generated.vertex;
+    std::ofstream(stem + ".frag") << programs[i].generated.fragment;
+    index << "program" << i + 1 << " vertices=" << programs[i].vertices << " key=" << to_string(programs[i].key) << "\n";
+  }
+  index.close();
+  return index ? std::string() : "cannot write " + dir + "/programs.txt";
+}
+
+// `ffl glsl SCRIPT --precompile`: every program the script's draws use, built ahead of a frame.
+int run_precompile(const Parsed& p) {
+  const std::optional<Script> script = load_or_report(p.script);
+  if (!script) return kExitUsage;
+  GlslRenderOptions o;
+  o.mode = p.options.mode;
+  o.dialect = p.options.dialect;
+  o.uber = p.options.uber;
+  const PrecompileResult r = precompile_glsl(*script, o);
+  for (const Diagnostic& w : r.warnings) std::cerr << w.format() << "\n";
+  if (r.error) {
+    std::cerr << r.error->format() << "\n";
+    return kExitUsage;
+  }
+  std::size_t vertices = 0;
+  double compile = 0, first_draw = 0;
+  for (const PrecompiledProgram& program : r.programs) {
+    vertices += program.vertices;
+    compile += program.compile_seconds;
+    first_draw += program.first_draw_seconds;
+  }
+  std::printf("%zu program%s (%s, %s%s) light the script's %zu vertices\n", r.programs.size(),
+              r.programs.size() == 1 ? "" : "s", mode_name(o.mode), dialect_title(o.dialect), o.uber ? ", uber" : "",
+              vertices);
+  if (r.compiled) {
+    std::printf("built in %s\n%9s %9s %16s %14s  key\n", r.renderer.c_str(), "program", "vertices", "compile+link ms",
+                "first draw ms");
+  } else {
+    std::printf("generated only: there is no %s context here to compile them in\n%9s %9s  key\n", dialect_title(o.dialect),
+                "program", "vertices");
+  }
+  for (std::size_t i = 0; i < r.programs.size(); ++i) {
+    const PrecompiledProgram& program = r.programs[i];
+    if (r.compiled)
+      std::printf("%9zu %9zu %16.1f %14.1f  %s\n", i + 1, program.vertices, 1e3 * program.compile_seconds,
+                  1e3 * program.first_draw_seconds, to_string(program.key).c_str());
+    else
+      std::printf("%9zu %9zu  %s\n", i + 1, program.vertices, to_string(program.key).c_str());
+  }
+  if (r.compiled)
+    std::printf("total: %.1f ms to compile and link, %.1f ms in first draws (llvmpipe's code generation)\n", 1e3 * compile,
+                1e3 * first_draw);
+  if (!p.out_dir.empty()) {
+    const std::string error = write_programs(p.out_dir, r.programs);
+    if (!error.empty()) {
+      std::cerr << "ffl glsl: " << error << "\n";
+      return kExitUsage;
+    }
+    std::printf("wrote %s/program1..%zu.{vert,frag} and %s/programs.txt\n", p.out_dir.c_str(), r.programs.size(),
+                p.out_dir.c_str());
+  }
+  return kExitOk;
 }
 
 }  // namespace
@@ -94,6 +184,7 @@ int run_glsl(const std::vector<std::string_view>& args) {
   int status = kExitOk;
   Parsed p = parse_glsl_args(args, true, status);
   if (!p.ok) return status;
+  if (p.precompile) return run_precompile(p);
   const std::optional<LightingState> state = scene_state(p.script);
   if (!state) return kExitUsage;
   p.options.max_lights = static_cast<int>(state->lights.size());
