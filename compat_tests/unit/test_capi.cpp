@@ -180,6 +180,97 @@ TEST_CASE("the C API converts arguments as GL does", "[capi]") {
   CHECK(fflGetError() == GL_NO_ERROR);
 }
 
+TEST_CASE("C API: the other component types of glVertex, glColor and glTexCoord, and glRect", "[capi]") {
+  Current current;
+  GLfloat v[4];
+  // Colours: signed types by (2c + 1) / (2^b - 1), unsigned ones by c / (2^b - 1) (table 2.9).
+  fflColor3b(127, 0, -128);
+  fflGetFloatv(GL_CURRENT_COLOR, v);
+  CHECK(v[0] == 1.0f);
+  CHECK(v[1] == Approx(1.0 / 255));
+  CHECK(v[2] == -1.0f);
+  CHECK(v[3] == 1.0f);
+  const GLushort us[4] = {65535, 0, 13107, 32768};
+  fflColor4usv(us);
+  fflGetFloatv(GL_CURRENT_COLOR, v);
+  CHECK(v[0] == 1.0f);
+  CHECK(v[1] == 0.0f);
+  CHECK(v[2] == Approx(0.2));
+  CHECK(v[3] == Approx(32768.0 / 65535));
+  fflColor4i(2147483647, -2147483647 - 1, 0, 2147483647);
+  fflGetFloatv(GL_CURRENT_COLOR, v);
+  CHECK(v[0] == 1.0f);
+  CHECK(v[1] == -1.0f);
+  CHECK(v[2] == Approx(1.0 / 4294967295.0).margin(1e-12));
+  fflColor3ui(4294967295u, 0, 2147483648u);
+  fflGetFloatv(GL_CURRENT_COLOR, v);
+  CHECK(v[0] == 1.0f);
+  CHECK(v[2] == Approx(0.5));
+  fflColor4s(32767, -32768, 0, 32767);
+  fflGetFloatv(GL_CURRENT_COLOR, v);
+  CHECK(v[0] == 1.0f);
+  CHECK(v[1] == -1.0f);
+  // Texture coordinates convert directly; the missing ones are (0, 0, 1).
+  fflTexCoord1i(3);
+  fflGetFloatv(GL_CURRENT_TEXTURE_COORDS, v);
+  CHECK((v[0] == 3 && v[1] == 0 && v[2] == 0 && v[3] == 1));
+  const GLshort st[3] = {-2, 5, 7};
+  fflTexCoord3sv(st);
+  fflGetFloatv(GL_CURRENT_TEXTURE_COORDS, v);
+  CHECK((v[0] == -2 && v[1] == 5 && v[2] == 7 && v[3] == 1));
+  fflTexCoord4d(0.25, 0.5, 0.75, 2.0);
+  fflGetFloatv(GL_CURRENT_TEXTURE_COORDS, v);
+  CHECK((v[0] == 0.25f && v[1] == 0.5f && v[2] == 0.75f && v[3] == 2.0f));
+  CHECK(fflGetError() == GL_NO_ERROR);
+
+  // Vertices of integer types, and a rectangle, light exactly as the float calls that say the
+  // same: glRect is the polygon (x1, y1), (x2, y1), (x2, y2), (x1, y2).
+  const GLfloat position[4] = {0.5f, 1.0f, 2.0f, 1.0f};
+  fflLightfv(GL_LIGHT0, GL_POSITION, position);
+  fflEnable(GL_LIGHTING);
+  fflEnable(GL_LIGHT0);
+  fflNormal3f(0.0f, 0.6f, 0.8f);
+  fflBegin(GL_TRIANGLES);
+  fflVertex2i(1, 2);
+  fflVertex3s(-3, 4, 5);
+  const GLint corner[4] = {6, -7, 8, 2};
+  fflVertex4iv(corner);
+  fflEnd();
+  fflBegin(GL_TRIANGLES);
+  fflVertex2f(1, 2);
+  fflVertex3f(-3, 4, 5);
+  fflVertex4f(6, -7, 8, 2);
+  fflEnd();
+  fflRecti(-1, -2, 3, 4);
+  fflBegin(GL_POLYGON);
+  fflVertex2f(-1, -2);
+  fflVertex2f(3, -2);
+  fflVertex2f(3, 4);
+  fflVertex2f(-1, 4);
+  fflEnd();
+  const GLdouble from[2] = {0.5, 0.25}, to[2] = {-0.5, 1.5};
+  fflRectdv(from, to);
+  fflRectf(0.5f, 0.25f, -0.5f, 1.5f);
+  REQUIRE(fflCapturedVertexCount() == 3 + 3 + 4 + 4 + 4 + 4);
+  std::vector<GLfloat> lit(4 * 22);
+  fflLightCaptured(lit.data(), nullptr, nullptr, nullptr, 22);
+  auto same = [&](std::size_t a, std::size_t b, std::size_t n) {
+    for (std::size_t k = 0; k < 4 * n; ++k) CHECK(lit[4 * a + k] == lit[4 * b + k]);
+  };
+  same(0, 3, 3);
+  same(6, 10, 4);
+  same(14, 18, 4);
+  CHECK(lit[4 * 6] != lit[4 * 8]);  // the corners are lit apart: a positional light
+  CHECK(fflGetError() == GL_NO_ERROR);
+
+  // Between glBegin and glEnd a rectangle is an error and adds nothing.
+  fflBegin(GL_POINTS);
+  fflRects(0, 0, 1, 1);
+  CHECK(fflGetError() == GL_INVALID_OPERATION);
+  fflEnd();
+  CHECK(fflCapturedVertexCount() == 22);
+}
+
 TEST_CASE("C API: null pointers and out-of-range GLUT counts are errors that change nothing", "[capi]") {
   Current current;
   GLfloat before[4], after[4];

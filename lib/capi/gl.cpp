@@ -6,6 +6,7 @@
 #include "capi/capi_context.h"
 
 #include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <new>
 #include <set>
@@ -132,6 +133,31 @@ FflContext* create_capi_context(int max_lights, CapiFrontEnd front_end) {
 Context& capi_context(FflContext* context) { return context->context; }
 DisplayListApi& capi_lists(FflContext* context) { return context->gl; }
 }  // namespace ffl
+
+namespace {
+using ffl::signed_to_float;
+// GL 2.1 table 2.9: an unsigned integer colour component c maps to c / (2^bits - 1).
+float unsigned_to_float(double c, int bits) { return static_cast<float>(c / (std::ldexp(1.0, bits) - 1.0)); }
+template <class T>
+bool readable_v(const T* p) {
+  bool ok = false;
+  with_gl([&](ffl::DisplayListApi& c) { ok = readable(c, p); });
+  return ok;
+}
+// glRect: GL 2.1 section 2.10's polygon of the four corners, in a list as in immediate mode.
+// Between glBegin and glEnd it is GL_INVALID_OPERATION, and draws nothing.
+void rect(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
+  with_gl([&](ffl::DisplayListApi& c) {
+    if (!c.compiling() && g_current->context.inside_begin_end()) return c.record_error(ffl::gl::INVALID_OPERATION);
+    c.Begin(ffl::gl::POLYGON);
+    c.Vertex4f(x1, y1, 0, 1);
+    c.Vertex4f(x2, y1, 0, 1);
+    c.Vertex4f(x2, y2, 0, 1);
+    c.Vertex4f(x1, y2, 0, 1);
+    c.End();
+  });
+}
+}  // namespace
 
 extern "C" {
 
@@ -451,6 +477,68 @@ void fflTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) { tex_coord("glTe
 void fflTexCoord2dv(const GLdouble* v) { tex_coord("glTexCoord2dv", GLfloat(v[0]), GLfloat(v[1]), 0, 1); }
 void fflTexCoord3fv(const GLfloat* v) { tex_coord("glTexCoord3fv", v[0], v[1], v[2], 1); }
 void fflTexCoord4fv(const GLfloat* v) { tex_coord("glTexCoord4fv", v[0], v[1], v[2], v[3]); }
+// The other component types of glVertex, glColor and glTexCoord, and glRect.
+void fflVertex2s(GLshort x, GLshort y) { fflVertex4f(GLfloat(x), GLfloat(y), 0, 1); }
+void fflVertex2sv(const GLshort* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), 0, 1); }); }
+void fflVertex2i(GLint x, GLint y) { fflVertex4f(GLfloat(x), GLfloat(y), 0, 1); }
+void fflVertex2iv(const GLint* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), 0, 1); }); }
+void fflVertex3s(GLshort x, GLshort y, GLshort z) { fflVertex4f(GLfloat(x), GLfloat(y), GLfloat(z), 1); }
+void fflVertex3sv(const GLshort* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), 1); }); }
+void fflVertex3i(GLint x, GLint y, GLint z) { fflVertex4f(GLfloat(x), GLfloat(y), GLfloat(z), 1); }
+void fflVertex3iv(const GLint* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), 1); }); }
+void fflVertex4s(GLshort x, GLshort y, GLshort z, GLshort w) { fflVertex4f(GLfloat(x), GLfloat(y), GLfloat(z), GLfloat(w)); }
+void fflVertex4sv(const GLshort* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), GLfloat(v[3])); }); }
+void fflVertex4i(GLint x, GLint y, GLint z, GLint w) { fflVertex4f(GLfloat(x), GLfloat(y), GLfloat(z), GLfloat(w)); }
+void fflVertex4iv(const GLint* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), GLfloat(v[3])); }); }
+void fflColor3b(GLbyte r, GLbyte g, GLbyte b) { fflColor4f(signed_to_float(r, 8), signed_to_float(g, 8), signed_to_float(b, 8), 1); }
+void fflColor3bv(const GLbyte* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(signed_to_float(v[0], 8), signed_to_float(v[1], 8), signed_to_float(v[2], 8), 1); }); }
+void fflColor3s(GLshort r, GLshort g, GLshort b) { fflColor4f(signed_to_float(r, 16), signed_to_float(g, 16), signed_to_float(b, 16), 1); }
+void fflColor3sv(const GLshort* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(signed_to_float(v[0], 16), signed_to_float(v[1], 16), signed_to_float(v[2], 16), 1); }); }
+void fflColor3i(GLint r, GLint g, GLint b) { fflColor4f(signed_to_float(r, 32), signed_to_float(g, 32), signed_to_float(b, 32), 1); }
+void fflColor3iv(const GLint* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(signed_to_float(v[0], 32), signed_to_float(v[1], 32), signed_to_float(v[2], 32), 1); }); }
+void fflColor3us(GLushort r, GLushort g, GLushort b) { fflColor4f(unsigned_to_float(r, 16), unsigned_to_float(g, 16), unsigned_to_float(b, 16), 1); }
+void fflColor3usv(const GLushort* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(unsigned_to_float(v[0], 16), unsigned_to_float(v[1], 16), unsigned_to_float(v[2], 16), 1); }); }
+void fflColor3ui(GLuint r, GLuint g, GLuint b) { fflColor4f(unsigned_to_float(r, 32), unsigned_to_float(g, 32), unsigned_to_float(b, 32), 1); }
+void fflColor3uiv(const GLuint* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(unsigned_to_float(v[0], 32), unsigned_to_float(v[1], 32), unsigned_to_float(v[2], 32), 1); }); }
+void fflColor4b(GLbyte r, GLbyte g, GLbyte b, GLbyte a) { fflColor4f(signed_to_float(r, 8), signed_to_float(g, 8), signed_to_float(b, 8), signed_to_float(a, 8)); }
+void fflColor4bv(const GLbyte* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(signed_to_float(v[0], 8), signed_to_float(v[1], 8), signed_to_float(v[2], 8), signed_to_float(v[3], 8)); }); }
+void fflColor4s(GLshort r, GLshort g, GLshort b, GLshort a) { fflColor4f(signed_to_float(r, 16), signed_to_float(g, 16), signed_to_float(b, 16), signed_to_float(a, 16)); }
+void fflColor4sv(const GLshort* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(signed_to_float(v[0], 16), signed_to_float(v[1], 16), signed_to_float(v[2], 16), signed_to_float(v[3], 16)); }); }
+void fflColor4i(GLint r, GLint g, GLint b, GLint a) { fflColor4f(signed_to_float(r, 32), signed_to_float(g, 32), signed_to_float(b, 32), signed_to_float(a, 32)); }
+void fflColor4iv(const GLint* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(signed_to_float(v[0], 32), signed_to_float(v[1], 32), signed_to_float(v[2], 32), signed_to_float(v[3], 32)); }); }
+void fflColor4us(GLushort r, GLushort g, GLushort b, GLushort a) { fflColor4f(unsigned_to_float(r, 16), unsigned_to_float(g, 16), unsigned_to_float(b, 16), unsigned_to_float(a, 16)); }
+void fflColor4usv(const GLushort* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(unsigned_to_float(v[0], 16), unsigned_to_float(v[1], 16), unsigned_to_float(v[2], 16), unsigned_to_float(v[3], 16)); }); }
+void fflColor4ui(GLuint r, GLuint g, GLuint b, GLuint a) { fflColor4f(unsigned_to_float(r, 32), unsigned_to_float(g, 32), unsigned_to_float(b, 32), unsigned_to_float(a, 32)); }
+void fflColor4uiv(const GLuint* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Color4f(unsigned_to_float(v[0], 32), unsigned_to_float(v[1], 32), unsigned_to_float(v[2], 32), unsigned_to_float(v[3], 32)); }); }
+void fflTexCoord1s(GLshort s) { tex_coord("glTexCoord1s", GLfloat(s), 0, 0, 1); }
+void fflTexCoord1sv(const GLshort* v) { if (readable_v(v)) tex_coord("glTexCoord1sv", GLfloat(v[0]), 0, 0, 1); }
+void fflTexCoord1i(GLint s) { tex_coord("glTexCoord1i", GLfloat(s), 0, 0, 1); }
+void fflTexCoord1iv(const GLint* v) { if (readable_v(v)) tex_coord("glTexCoord1iv", GLfloat(v[0]), 0, 0, 1); }
+void fflTexCoord1fv(const GLfloat* v) { if (readable_v(v)) tex_coord("glTexCoord1fv", GLfloat(v[0]), 0, 0, 1); }
+void fflTexCoord1d(GLdouble s) { tex_coord("glTexCoord1d", GLfloat(s), 0, 0, 1); }
+void fflTexCoord1dv(const GLdouble* v) { if (readable_v(v)) tex_coord("glTexCoord1dv", GLfloat(v[0]), 0, 0, 1); }
+void fflTexCoord2sv(const GLshort* v) { if (readable_v(v)) tex_coord("glTexCoord2sv", GLfloat(v[0]), GLfloat(v[1]), 0, 1); }
+void fflTexCoord2iv(const GLint* v) { if (readable_v(v)) tex_coord("glTexCoord2iv", GLfloat(v[0]), GLfloat(v[1]), 0, 1); }
+void fflTexCoord3s(GLshort s, GLshort t, GLshort r) { tex_coord("glTexCoord3s", GLfloat(s), GLfloat(t), GLfloat(r), 1); }
+void fflTexCoord3sv(const GLshort* v) { if (readable_v(v)) tex_coord("glTexCoord3sv", GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), 1); }
+void fflTexCoord3i(GLint s, GLint t, GLint r) { tex_coord("glTexCoord3i", GLfloat(s), GLfloat(t), GLfloat(r), 1); }
+void fflTexCoord3iv(const GLint* v) { if (readable_v(v)) tex_coord("glTexCoord3iv", GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), 1); }
+void fflTexCoord3d(GLdouble s, GLdouble t, GLdouble r) { tex_coord("glTexCoord3d", GLfloat(s), GLfloat(t), GLfloat(r), 1); }
+void fflTexCoord3dv(const GLdouble* v) { if (readable_v(v)) tex_coord("glTexCoord3dv", GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), 1); }
+void fflTexCoord4s(GLshort s, GLshort t, GLshort r, GLshort q) { tex_coord("glTexCoord4s", GLfloat(s), GLfloat(t), GLfloat(r), GLfloat(q)); }
+void fflTexCoord4sv(const GLshort* v) { if (readable_v(v)) tex_coord("glTexCoord4sv", GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), GLfloat(v[3])); }
+void fflTexCoord4i(GLint s, GLint t, GLint r, GLint q) { tex_coord("glTexCoord4i", GLfloat(s), GLfloat(t), GLfloat(r), GLfloat(q)); }
+void fflTexCoord4iv(const GLint* v) { if (readable_v(v)) tex_coord("glTexCoord4iv", GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), GLfloat(v[3])); }
+void fflTexCoord4d(GLdouble s, GLdouble t, GLdouble r, GLdouble q) { tex_coord("glTexCoord4d", GLfloat(s), GLfloat(t), GLfloat(r), GLfloat(q)); }
+void fflTexCoord4dv(const GLdouble* v) { if (readable_v(v)) tex_coord("glTexCoord4dv", GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), GLfloat(v[3])); }
+void fflRects(GLshort x1, GLshort y1, GLshort x2, GLshort y2) { rect(GLfloat(x1), GLfloat(y1), GLfloat(x2), GLfloat(y2)); }
+void fflRectsv(const GLshort* v1, const GLshort* v2) { if (readable_v(v1) && readable_v(v2)) rect(GLfloat(v1[0]), GLfloat(v1[1]), GLfloat(v2[0]), GLfloat(v2[1])); }
+void fflRecti(GLint x1, GLint y1, GLint x2, GLint y2) { rect(GLfloat(x1), GLfloat(y1), GLfloat(x2), GLfloat(y2)); }
+void fflRectiv(const GLint* v1, const GLint* v2) { if (readable_v(v1) && readable_v(v2)) rect(GLfloat(v1[0]), GLfloat(v1[1]), GLfloat(v2[0]), GLfloat(v2[1])); }
+void fflRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) { rect(GLfloat(x1), GLfloat(y1), GLfloat(x2), GLfloat(y2)); }
+void fflRectfv(const GLfloat* v1, const GLfloat* v2) { if (readable_v(v1) && readable_v(v2)) rect(GLfloat(v1[0]), GLfloat(v1[1]), GLfloat(v2[0]), GLfloat(v2[1])); }
+void fflRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2) { rect(GLfloat(x1), GLfloat(y1), GLfloat(x2), GLfloat(y2)); }
+void fflRectdv(const GLdouble* v1, const GLdouble* v2) { if (readable_v(v1) && readable_v(v2)) rect(GLfloat(v1[0]), GLfloat(v1[1]), GLfloat(v2[0]), GLfloat(v2[1])); }
 void fflEdgeFlag(GLboolean) { accepted("glEdgeFlag"); }
 void fflRasterPos2f(GLfloat, GLfloat) { accepted("glRasterPos2f"); }
 void fflRasterPos2i(GLint, GLint) { accepted("glRasterPos2i"); }
