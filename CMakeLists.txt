@@ -127,7 +127,7 @@ option(FFL_BUILD_LIVE "Build libffl_gl.so, the live libGL (needs the GL, GLX and
 # Built with the drawing libraries (the fuzzing build leaves both out).
 if(FFL_BUILD_LIVE AND FFL_BUILD_DRAW)
   add_library(ffl_gl SHARED lib/live/driver.cpp lib/live/live_context.cpp lib/live/drawer.cpp lib/live/exports.cpp
-                            lib/live/forward.cpp)
+                            lib/live/forward.cpp lib/live/pixels.cpp)
   target_include_directories(ffl_gl PRIVATE lib)
   # A stub for every other function of the system's libGL, so that -lffl_gl can replace -lGL.
   find_library(FFL_SYSTEM_LIBGL NAMES libGL.so.1 GL)
@@ -206,7 +206,7 @@ if(FFL_BUILD_GLUT_CORPUS AND FFL_BUILD_TOOLS AND FFL_FREEGLUT_FOUND)
   target_link_libraries(bench_teapots_freeglut PRIVATE ${FFL_FREEGLUT_LIBRARIES} m)
   # And the live libGL's own GLUT programs, freeglut builds only (check_live.sh): textures; fog,
   # a clip plane and two-sided lighting switched within a frame; driver state set in lists.
-  foreach(name textured fog_clip list_state forms)
+  foreach(name textured fog_clip list_state list_pixels forms)
     add_executable(live_${name}_freeglut compat_tests/live/${name}.c)
     target_include_directories(live_${name}_freeglut PRIVATE ${FFL_FREEGLUT_INCLUDE_DIRS})
     target_link_libraries(live_${name}_freeglut PRIVATE ${FFL_FREEGLUT_LIBRARIES} m)

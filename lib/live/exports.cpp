@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "ffl/gl.h"
 #include "live/driver.h"
 #include "live/live.h"
+#include "live/pixels.h"
 
 // Last: X11's headers define None, Bool and Status as macros.
 #include <EGL/egl.h>
@@ -240,7 +242,7 @@ void in_list_or_now(Call call) {
 template <class T>
 std::array<T, 4> copied(GLenum pname, const T* values) {
   const bool four = pname == GL_FOG_COLOR || pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_ENV_COLOR ||
-                    pname == 0x8E46 /* GL_TEXTURE_SWIZZLE_RGBA */;
+                    pname == GL_OBJECT_PLANE || pname == GL_EYE_PLANE || pname == 0x8E46 /* GL_TEXTURE_SWIZZLE_RGBA */;
   std::array<T, 4> v{};
   if (values) std::copy(values, values + (four ? 4 : 1), v.begin());
   return v;
@@ -280,6 +282,48 @@ FFL_LIST_AWARE(glClearStencil, (GLint s), (s))
 FFL_LIST_AWARE(glBlendColor, (GLclampf r, GLclampf g, GLclampf b, GLclampf a), (r, g, b, a))
 FFL_LIST_AWARE(glBlendEquation, (GLenum mode), (mode))
 FFL_LIST_AWARE(glLineStipple, (GLint factor, GLushort pattern), (factor, pattern))
+FFL_LIST_AWARE(glLogicOp, (GLenum op), (op))
+FFL_LIST_AWARE(glHint, (GLenum target, GLenum mode), (target, mode))
+FFL_LIST_AWARE(glBlendFuncSeparate, (GLenum sr, GLenum dr, GLenum sa, GLenum da), (sr, dr, sa, da))
+FFL_LIST_AWARE(glBlendEquationSeparate, (GLenum rgb, GLenum alpha), (rgb, alpha))
+FFL_LIST_AWARE(glStencilFuncSeparate, (GLenum face, GLenum func, GLint ref, GLuint mask), (face, func, ref, mask))
+FFL_LIST_AWARE(glStencilOpSeparate, (GLenum face, GLenum fail, GLenum zfail, GLenum zpass), (face, fail, zfail, zpass))
+FFL_LIST_AWARE(glStencilMaskSeparate, (GLenum face, GLuint mask), (face, mask))
+FFL_LIST_AWARE(glSampleCoverage, (GLclampf value, GLboolean invert), (value, invert))
+// Buffers, the accumulation buffer, colour index and the selection name stack.
+FFL_LIST_AWARE(glDrawBuffer, (GLenum buffer), (buffer))
+FFL_LIST_AWARE(glReadBuffer, (GLenum buffer), (buffer))
+FFL_LIST_AWARE(glAccum, (GLenum op, GLfloat value), (op, value))
+FFL_LIST_AWARE(glClearAccum, (GLfloat r, GLfloat g, GLfloat b, GLfloat a), (r, g, b, a))
+FFL_LIST_AWARE(glClearIndex, (GLfloat c), (c))
+FFL_LIST_AWARE(glIndexMask, (GLuint mask), (mask))
+FFL_LIST_AWARE(glPassThrough, (GLfloat token), (token))
+FFL_LIST_AWARE(glInitNames, (), ())
+FFL_LIST_AWARE(glLoadName, (GLuint name), (name))
+FFL_LIST_AWARE(glPushName, (GLuint name), (name))
+FFL_LIST_AWARE(glPopName, (), ())
+// Pixel transfer and copies within GL.
+FFL_LIST_AWARE(glPixelZoom, (GLfloat x, GLfloat y), (x, y))
+FFL_LIST_AWARE(glPixelTransferf, (GLenum pname, GLfloat param), (pname, param))
+FFL_LIST_AWARE(glPixelTransferi, (GLenum pname, GLint param), (pname, param))
+FFL_LIST_AWARE(glCopyPixels, (GLint x, GLint y, GLsizei w, GLsizei h, GLenum type), (x, y, w, h, type))
+FFL_LIST_AWARE(glCopyTexImage1D, (GLenum target, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei w, GLint border),
+               (target, level, internal_format, x, y, w, border))
+FFL_LIST_AWARE(glCopyTexImage2D,
+               (GLenum target, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei w, GLsizei h, GLint border),
+               (target, level, internal_format, x, y, w, h, border))
+FFL_LIST_AWARE(glCopyTexSubImage1D, (GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei w),
+               (target, level, xoffset, x, y, w))
+FFL_LIST_AWARE(glCopyTexSubImage2D,
+               (GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei w, GLsizei h),
+               (target, level, xoffset, yoffset, x, y, w, h))
+// Texture coordinate generation (per fragment and on the CPU path it reaches the driver).
+FFL_LIST_AWARE(glTexGeni, (GLenum coord, GLenum pname, GLint param), (coord, pname, param))
+FFL_LIST_AWARE(glTexGenf, (GLenum coord, GLenum pname, GLfloat param), (coord, pname, param))
+FFL_LIST_AWARE(glTexGend, (GLenum coord, GLenum pname, GLdouble param), (coord, pname, param))
+FFL_LIST_AWARE_V(glTexGeniv, GLint, (GLenum coord, GLenum pname), (coord, pname))
+FFL_LIST_AWARE_V(glTexGenfv, GLfloat, (GLenum coord, GLenum pname), (coord, pname))
+FFL_LIST_AWARE_V(glTexGendv, GLdouble, (GLenum coord, GLenum pname), (coord, pname))
 // The raster position takes the modelview, projection and current colour of when it runs.
 #define FFL_LIST_AWARE_N(name, T, n)                                 \
   FFL_EXPORT void name(const T* v) {                                 \
@@ -303,70 +347,93 @@ FFL_RASTER_POS(GLint, i)
 FFL_RASTER_POS(GLshort, s)
 #undef FFL_RASTER_POS
 
-// A bitmap in a list is unpacked as GL says, under the pixel-store state of when it is
-// compiled: ffl copies it then into rows of whole bytes, first pixel in the high bit, and draws
-// it under that layout, putting the program's unpacking back after. A bitmap in a pixel
-// unpack buffer is an offset into it: that glBitmap runs at once.
-namespace {
-struct UnpackState {
-  GLint alignment = 4, row_length = 0, skip_rows = 0, skip_pixels = 0, lsb_first = 0;
-};
-constexpr GLenum kUnpackNames[] = {GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS,
-                                   GL_UNPACK_LSB_FIRST};
-UnpackState driver_unpack() {
-  UnpackState u;
-  GLint* fields[] = {&u.alignment, &u.row_length, &u.skip_rows, &u.skip_pixels, &u.lsb_first};
-  if (const auto get = ffl::live::driver().GetIntegerv)
-    for (int i = 0; i < 5; ++i) get(kUnpackNames[i], fields[i]);
-  return u;
-}
-void set_driver_unpack(const UnpackState& u) {
-  static Forward store{"glPixelStorei"};
-  auto* fn = store.get<void (*)(GLenum, GLint)>();
-  const GLint values[] = {u.alignment, u.row_length, u.skip_rows, u.skip_pixels, u.lsb_first};
-  if (fn)
-    for (int i = 0; i < 5; ++i) fn(kUnpackNames[i], values[i]);
-}
-// The bitmap's rows as `u` lays them out in `bitmap`, repacked whole bytes a row, high bit first.
-std::vector<GLubyte> tight_bitmap(GLsizei width, GLsizei height, const GLubyte* bitmap, const UnpackState& u) {
-  const std::size_t row_bytes = (static_cast<std::size_t>(width) + 7) / 8;
-  std::vector<GLubyte> out(row_bytes * static_cast<std::size_t>(height), 0);
-  if (!bitmap || width <= 0 || height <= 0) return out;
-  const std::size_t pixels = static_cast<std::size_t>(u.row_length > 0 ? u.row_length : width);
-  const std::size_t align = static_cast<std::size_t>(u.alignment == 1 || u.alignment == 2 || u.alignment == 8 ? u.alignment : 4);
-  const std::size_t stride = (pixels + 8 * align - 1) / (8 * align) * align;  // bytes a source row
-  for (std::size_t r = 0; r < static_cast<std::size_t>(height); ++r)
-    for (std::size_t c = 0; c < static_cast<std::size_t>(width); ++c) {
-      const std::size_t bit = static_cast<std::size_t>(u.skip_pixels) + c;
-      const GLubyte byte = bitmap[(static_cast<std::size_t>(u.skip_rows) + r) * stride + bit / 8];
-      const bool on = u.lsb_first ? (byte >> (bit % 8)) & 1 : (byte >> (7 - bit % 8)) & 1;
-      if (on) out[r * row_bytes + c / 8] |= static_cast<GLubyte>(0x80 >> (c % 8));
-    }
-  return out;
-}
-}  // namespace
+// Pixels in a list are unpacked as GL says, under the pixel-store state of when the call is
+// compiled: ffl copies them then into tight rows (pixels.h) and hands them over under that
+// layout, putting the program's unpacking back after. Pixels in a pixel unpack buffer are an
+// offset into it, and a proxy texture is only a question: those calls run at once.
 FFL_EXPORT void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
                          const GLubyte* bitmap) {
   static Forward forward{"glBitmap"};
   auto* fn = forward.get<void (*)(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*)>();
   if (!fn) return;
   LiveContext* c = current();
-  GLint unpack_buffer = 0;
-  if (c && ffl::capi_lists(c->capi()).compiling() && ffl::live::driver().GetIntegerv)
-    ffl::live::driver().GetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &unpack_buffer);
-  if (!c || !ffl::capi_lists(c->capi()).compiling() || unpack_buffer != 0)
+  if (!c || !ffl::capi_lists(c->capi()).compiling() || ffl::live::unpack_buffer_bound())
     return fn(width, height, xorig, yorig, xmove, ymove, bitmap);
   const bool given = bitmap != nullptr;
-  const std::vector<GLubyte> rows = tight_bitmap(width, height, bitmap, driver_unpack());
+  const std::vector<GLubyte> rows = ffl::live::tight_bitmap(width, height, bitmap, ffl::live::driver_unpack());
   in_list_or_now([=] {
-    const UnpackState program = driver_unpack();
-    UnpackState tight;
-    tight.alignment = 1;
-    set_driver_unpack(tight);
-    fn(width, height, xorig, yorig, xmove, ymove, given ? rows.data() : nullptr);
-    set_driver_unpack(program);
+    ffl::live::with_tight_unpack([&] { fn(width, height, xorig, yorig, xmove, ymove, given ? rows.data() : nullptr); });
   });
 }
+namespace {
+bool proxy_texture(GLenum target) {
+  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP ||
+         target == GL_PROXY_TEXTURE_1D_ARRAY || target == GL_PROXY_TEXTURE_RECTANGLE;
+}
+// `call(pixels)` in its place in a list being compiled, with a tight copy of the pixels; at
+// once where there is no list, the data is not client memory, or the layout is one ffl cannot
+// copy.
+template <class Call>
+void pixels_in_list_or_now(bool compiled, GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels,
+                           Call call) {
+  LiveContext* c = current();
+  if (!compiled || !c || !ffl::capi_lists(c->capi()).compiling() || ffl::live::unpack_buffer_bound()) return call(pixels);
+  std::optional<std::vector<GLubyte>> copy = ffl::live::tight_image(width, height, format, type, pixels, ffl::live::driver_unpack());
+  if (!copy) return call(pixels);
+  const bool given = pixels != nullptr;
+  in_list_or_now([=, rows = std::move(*copy)] { ffl::live::with_tight_unpack([&] { call(given ? rows.data() : nullptr); }); });
+}
+}  // namespace
+FFL_EXPORT void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels) {
+  static Forward forward{"glDrawPixels"};
+  auto* fn = forward.get<void (*)(GLsizei, GLsizei, GLenum, GLenum, const void*)>();
+  if (fn) pixels_in_list_or_now(true, width, height, format, type, pixels, [=](const void* p) { fn(width, height, format, type, p); });
+}
+FFL_EXPORT void glTexImage1D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLint border, GLenum format,
+                             GLenum type, const void* pixels) {
+  static Forward forward{"glTexImage1D"};
+  auto* fn = forward.get<void (*)(GLenum, GLint, GLint, GLsizei, GLint, GLenum, GLenum, const void*)>();
+  if (fn)
+    pixels_in_list_or_now(!proxy_texture(target), width, 1, format, type, pixels,
+                          [=](const void* p) { fn(target, level, internal_format, width, border, format, type, p); });
+}
+FFL_EXPORT void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
+                             GLint border, GLenum format, GLenum type, const void* pixels) {
+  static Forward forward{"glTexImage2D"};
+  auto* fn = forward.get<void (*)(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const void*)>();
+  if (fn)
+    pixels_in_list_or_now(!proxy_texture(target), width, height, format, type, pixels,
+                          [=](const void* p) { fn(target, level, internal_format, width, height, border, format, type, p); });
+}
+FFL_EXPORT void glTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei width, GLenum format, GLenum type,
+                                const void* pixels) {
+  static Forward forward{"glTexSubImage1D"};
+  auto* fn = forward.get<void (*)(GLenum, GLint, GLint, GLsizei, GLenum, GLenum, const void*)>();
+  if (fn)
+    pixels_in_list_or_now(true, width, 1, format, type, pixels, [=](const void* p) { fn(target, level, x, width, format, type, p); });
+}
+FFL_EXPORT void glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
+                                GLenum type, const void* pixels) {
+  static Forward forward{"glTexSubImage2D"};
+  auto* fn = forward.get<void (*)(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, const void*)>();
+  if (fn)
+    pixels_in_list_or_now(true, width, height, format, type, pixels,
+                          [=](const void* p) { fn(target, level, x, y, width, height, format, type, p); });
+}
+// A pixel map of `size` values, copied.
+#define FFL_PIXEL_MAP(name, T)                                                 \
+  FFL_EXPORT void name(GLenum map, GLsizei size, const T* values) {            \
+    static Forward forward{#name};                                             \
+    auto* fn = forward.get<void (*)(GLenum, GLsizei, const T*)>();             \
+    std::vector<T> copy;                                                       \
+    if (values && size > 0) copy.assign(values, values + size);                \
+    const bool given = values != nullptr;                                      \
+    if (fn) in_list_or_now([=] { fn(map, size, given ? copy.data() : nullptr); }); \
+  }
+FFL_PIXEL_MAP(glPixelMapfv, GLfloat)
+FFL_PIXEL_MAP(glPixelMapuiv, GLuint)
+FFL_PIXEL_MAP(glPixelMapusv, GLushort)
+#undef FFL_PIXEL_MAP
 
 // The 32 x 32 stipple, copied as GL's default unpacking lays it out (128 bytes); a list that
 // runs under other pixel-store settings than it was compiled under unpacks it under those.
@@ -520,7 +587,18 @@ const std::unordered_map<std::string, void*>& own_functions() {
       FFL_OWN_NAMED(glProvokingVertex) FFL_OWN_NAMED(glProvokingVertexEXT) FFL_OWN_NAMED(glColorMask)
       FFL_OWN_NAMED(glDepthRange) FFL_OWN_NAMED(glStencilFunc) FFL_OWN_NAMED(glStencilOp) FFL_OWN_NAMED(glStencilMask)
       FFL_OWN_NAMED(glClearStencil) FFL_OWN_NAMED(glBlendColor) FFL_OWN_NAMED(glBlendEquation) FFL_OWN_NAMED(glLineStipple)
-      FFL_OWN_NAMED(glPolygonStipple) FFL_OWN_NAMED(glBitmap)
+      FFL_OWN_NAMED(glPolygonStipple) FFL_OWN_NAMED(glBitmap) FFL_OWN_NAMED(glDrawPixels) FFL_OWN_NAMED(glTexImage1D)
+      FFL_OWN_NAMED(glTexImage2D) FFL_OWN_NAMED(glTexSubImage1D) FFL_OWN_NAMED(glTexSubImage2D) FFL_OWN_NAMED(glPixelMapfv)
+      FFL_OWN_NAMED(glPixelMapuiv) FFL_OWN_NAMED(glPixelMapusv) FFL_OWN_NAMED(glLogicOp) FFL_OWN_NAMED(glHint)
+      FFL_OWN_NAMED(glBlendFuncSeparate) FFL_OWN_NAMED(glBlendEquationSeparate) FFL_OWN_NAMED(glStencilFuncSeparate)
+      FFL_OWN_NAMED(glStencilOpSeparate) FFL_OWN_NAMED(glStencilMaskSeparate) FFL_OWN_NAMED(glSampleCoverage)
+      FFL_OWN_NAMED(glDrawBuffer) FFL_OWN_NAMED(glReadBuffer) FFL_OWN_NAMED(glAccum) FFL_OWN_NAMED(glClearAccum)
+      FFL_OWN_NAMED(glClearIndex) FFL_OWN_NAMED(glIndexMask) FFL_OWN_NAMED(glPassThrough) FFL_OWN_NAMED(glInitNames)
+      FFL_OWN_NAMED(glLoadName) FFL_OWN_NAMED(glPushName) FFL_OWN_NAMED(glPopName) FFL_OWN_NAMED(glPixelZoom)
+      FFL_OWN_NAMED(glPixelTransferf) FFL_OWN_NAMED(glPixelTransferi) FFL_OWN_NAMED(glCopyPixels)
+      FFL_OWN_NAMED(glCopyTexImage1D) FFL_OWN_NAMED(glCopyTexImage2D) FFL_OWN_NAMED(glCopyTexSubImage1D)
+      FFL_OWN_NAMED(glCopyTexSubImage2D) FFL_OWN_NAMED(glTexGeni) FFL_OWN_NAMED(glTexGenf) FFL_OWN_NAMED(glTexGend)
+      FFL_OWN_NAMED(glTexGeniv) FFL_OWN_NAMED(glTexGenfv) FFL_OWN_NAMED(glTexGendv)
 #define FFL_RASTER_POS_NAMED(suffix)                                                              \
   FFL_OWN_NAMED(glRasterPos2##suffix) FFL_OWN_NAMED(glRasterPos3##suffix) FFL_OWN_NAMED(glRasterPos4##suffix) \
   FFL_OWN_NAMED(glRasterPos2##suffix##v) FFL_OWN_NAMED(glRasterPos3##suffix##v) FFL_OWN_NAMED(glRasterPos4##suffix##v)
