@@ -37,7 +37,7 @@ check_summary() {
   [[ $summary == *" 0 left to the driver"* ]] || fail "$what: draws were left to the driver: $summary"
   [[ $summary == *"(0 after the first frame)"* ]] || fail "$what: programs compiled after frame 1: $summary"
 }
-printf '  %-14s %-13s %s\n' program FFL_LIGHTING "difference to the plain window"
+printf '  %-18s %-13s %s\n' program FFL_LIGHTING "difference to the plain window"
 # The corpus, and the live libGL's own GLUT programs (compat_tests/live/*.c: textures).
 for reference in "$glut"/glut_*_freeglut "$glut"/live_*_freeglut; do
   name=${reference##*/}
@@ -54,7 +54,7 @@ for reference in "$glut"/glut_*_freeglut "$glut"/live_*_freeglut; do
     fi
     result=$("$glut/ffl_image_diff" "$out/$name.plain.png" "$out/$name.$mode.png" 2>&1)
     status=$?
-    printf '  %-14s %-13s %s\n' "$name" "$mode" "$result"
+    printf '  %-18s %-13s %s\n' "$name" "$mode" "$result"
     summary=$(grep -m 1 "drawn by ffl" "$log")
     case $mode in
       per-fragment)
@@ -76,7 +76,7 @@ for reference in "$glut"/glut_*_freeglut "$glut"/live_*_freeglut; do
   fi
   result=$("$glut/ffl_image_diff" "$out/$name.plain.png" "$out/$name.linked.png" 2>&1) ||
     fail "$name: the build linked with -lffl_gl is more than one level from the plain window"
-  printf '  %-14s %-13s %s\n' "$name" "(linked)" "$result"
+  printf '  %-18s %-13s %s\n' "$name" "(linked)" "$result"
   check_summary "$name (linked)" per-vertex "$(grep -m 1 "drawn by ffl" "$log")"
 done
 echo "live libGL: $programs programs ($linked_runs also linked with -lffl_gl), $failures failures (frames and FFL_LOG output in $out)"

@@ -50,10 +50,11 @@ commands:
         Time the double, exact and fast tiers, a plain GLM loop, OSMesa's fixed function and
         the generated GLSL in llvmpipe (per vertex; per fragment, in fragments) on the same
         vertices (dir1, pos1, spot8, full8), and many small draws with state changes between
-        them (draws100, draws24, keys64: OSMesa from VBOs and in immediate mode, the batch
-        exact tier, the C API, the GLSL); --config also spot8-frac and full8-frac, whose
-        exponents are not whole. Alternating rounds, each row's largest error against long
-        double, the speed targets; writes DIR/bench.csv and DIR/bench.svg.
+        them (draws100, draws24, keys64, gears3: OSMesa from VBOs and in immediate mode, the
+        batch exact tier, the C API, the GLSL per key and uber, their first frames apart);
+        --config also spot8-frac and full8-frac, whose exponents are not whole. Alternating
+        rounds, each row's largest error against long double, the speed targets; writes
+        DIR/bench.csv and DIR/bench.svg.
   glsl SCRIPT [--mode per-vertex|per-fragment] [--dialect 120|330|es300] [--uber]
         Print the vertex and fragment shaders generated for the state at the script's
         first glVertex (or at its end). --uber: the one program for every key.
