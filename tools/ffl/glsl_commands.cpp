@@ -138,6 +138,10 @@ int run_precompile(const Parsed& p) {
     std::cerr << r.error->format() << "\n";
     return kExitUsage;
   }
+  if (r.programs.empty()) {
+    std::printf("the script draws nothing: there are no programs to build\n");
+    return kExitOk;
+  }
   std::size_t vertices = 0;
   double compile = 0, first_draw = 0;
   for (const PrecompiledProgram& program : r.programs) {

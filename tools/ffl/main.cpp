@@ -56,13 +56,13 @@ commands:
         rounds, each row's largest error against long double, the speed targets; writes
         DIR/bench.csv and DIR/bench.svg.
   glsl SCRIPT [--mode per-vertex|per-fragment] [--dialect 120|330|es300] [--uber]
+        [--precompile [--out DIR]]
         Print the vertex and fragment shaders generated for the state at the script's
         first glVertex (or at its end). --uber: the one program for every key.
-  glsl SCRIPT --precompile [--out DIR] [--mode ...] [--dialect ...] [--uber]
-        Every program the script's draws use (all frames, one per key), compiled, linked
-        and drawn once in llvmpipe, timed, so that a port can build them before its first
-        frame; --out DIR also writes them (programN.vert, .frag, programs.txt). ES 3.00
-        programs are generated, not compiled.
+        --precompile: every program the script's draws use instead (all frames, one per
+        key), compiled, linked and drawn once in llvmpipe, and timed, so that a port can
+        build them before its first frame; --out DIR also writes them (programN.vert,
+        programN.frag, programs.txt). ES 3.00 programs are generated, not compiled.
   explain SCRIPT
         Print the shading key for that state: lights, their kind, the terms kept, and the
         size of each generated program.
