@@ -1,6 +1,7 @@
 /* The other argument types of the immediate-mode calls, as old programs make them: vertices
  * as shorts and ints, colours as bytes, shorts, ints and their unsigned forms (which GL maps
- * onto [0, 1] or [-1, 1] by its table 2.9), texture coordinates of every type, and glRect,
+ * onto [0, 1] or [-1, 1] by its table 2.9), texture coordinates of every type (glMultiTexCoord
+ * for unit 0 among them), and glRect,
  * lit with colour material and textured, in immediate mode and from a display list; then a
  * 2D overlay in integer pixel coordinates with lighting off. A call that the live libGL left
  * to the driver inside ffl's glBegin/glEnd would lose its vertex or colour, and the frame
@@ -94,6 +95,20 @@ static void display(void) {
   glScalef(0.01f, 0.01f, 0.01f);
   integer_strip();
   glPopMatrix();
+  /* A quad whose unit 0 coordinates come by glMultiTexCoord (unit 1's, off, go to the driver). */
+  glBegin(GL_QUADS);
+  glNormal3f(0.0f, 0.0f, 1.0f);
+  glColor3f(0.9f, 0.8f, 0.7f);
+  glMultiTexCoord2f(GL_TEXTURE0, 0.0f, 0.0f);
+  glMultiTexCoord2f(GL_TEXTURE1, 5.0f, 5.0f);
+  glVertex2f(-0.6f, 1.6f);
+  glMultiTexCoord2sARB(GL_TEXTURE0_ARB, 3, 0);
+  glVertex2f(0.6f, 1.6f);
+  glMultiTexCoord3dv(GL_TEXTURE0, (const GLdouble[]){3.0, 2.0, 0.0});
+  glVertex2f(0.6f, 2.3f);
+  glMultiTexCoord4iARB(GL_TEXTURE0_ARB, 0, 2, 0, 1);
+  glVertex2f(-0.6f, 2.3f);
+  glEnd();
   glDisable(GL_TEXTURE_2D);
   glPushMatrix();
   glTranslatef(1.2f, 0.8f, 0.0f);

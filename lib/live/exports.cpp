@@ -519,6 +519,92 @@ FFL_EXPORT void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
     if (take_tex_env(target, pname, copy[0]) && fn) fn(target, pname, copy.data());
   });
 }
+// glMultiTexCoord: unit 0's coordinates are ffl's, as glTexCoord's; the other units' go to the
+// driver, in their place in a display list (between glBegin and glEnd the driver keeps only the
+// last of them: ffl carries unit 0's alone with each vertex).
+#define FFL_MULTI_TEX_COORD(name, ffl_name, params, args)                                \
+  FFL_EXPORT void name(GLenum target, FFL_UNPAREN params) {                              \
+    if (LiveContext* c = current(); c && target == GL_TEXTURE0) return through_ffl(c, [&] { ffl_name args; }); \
+    static Forward forward{#name};                                                       \
+    auto* fn = forward.get<void (*)(GLenum, FFL_UNPAREN params)>();                      \
+    if (fn) in_list_or_now([=] { fn(target, FFL_UNPAREN args); });                       \
+  }
+#define FFL_MULTI_TEX_COORD_V(name, ffl_name, T, n)                                      \
+  FFL_EXPORT void name(GLenum target, const T* v) {                                      \
+    if (LiveContext* c = current(); c && target == GL_TEXTURE0) return through_ffl(c, [&] { ffl_name(v); }); \
+    static Forward forward{#name};                                                       \
+    auto* fn = forward.get<void (*)(GLenum, const T*)>();                                \
+    std::array<T, n> copy{};                                                             \
+    if (v) std::copy(v, v + n, copy.begin());                                            \
+    const bool given = v != nullptr;                                                     \
+    if (fn) in_list_or_now([=] { fn(target, given ? copy.data() : nullptr); });          \
+  }
+FFL_MULTI_TEX_COORD(glMultiTexCoord1s, fflTexCoord1s, (GLshort s), (s))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord1sv, fflTexCoord1sv, GLshort, 1)
+FFL_MULTI_TEX_COORD(glMultiTexCoord1i, fflTexCoord1i, (GLint s), (s))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord1iv, fflTexCoord1iv, GLint, 1)
+FFL_MULTI_TEX_COORD(glMultiTexCoord1f, fflTexCoord1f, (GLfloat s), (s))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord1fv, fflTexCoord1fv, GLfloat, 1)
+FFL_MULTI_TEX_COORD(glMultiTexCoord1d, fflTexCoord1d, (GLdouble s), (s))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord1dv, fflTexCoord1dv, GLdouble, 1)
+FFL_MULTI_TEX_COORD(glMultiTexCoord2s, fflTexCoord2s, (GLshort s, GLshort t), (s, t))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord2sv, fflTexCoord2sv, GLshort, 2)
+FFL_MULTI_TEX_COORD(glMultiTexCoord2i, fflTexCoord2i, (GLint s, GLint t), (s, t))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord2iv, fflTexCoord2iv, GLint, 2)
+FFL_MULTI_TEX_COORD(glMultiTexCoord2f, fflTexCoord2f, (GLfloat s, GLfloat t), (s, t))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord2fv, fflTexCoord2fv, GLfloat, 2)
+FFL_MULTI_TEX_COORD(glMultiTexCoord2d, fflTexCoord2d, (GLdouble s, GLdouble t), (s, t))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord2dv, fflTexCoord2dv, GLdouble, 2)
+FFL_MULTI_TEX_COORD(glMultiTexCoord3s, fflTexCoord3s, (GLshort s, GLshort t, GLshort r), (s, t, r))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord3sv, fflTexCoord3sv, GLshort, 3)
+FFL_MULTI_TEX_COORD(glMultiTexCoord3i, fflTexCoord3i, (GLint s, GLint t, GLint r), (s, t, r))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord3iv, fflTexCoord3iv, GLint, 3)
+FFL_MULTI_TEX_COORD(glMultiTexCoord3f, fflTexCoord3f, (GLfloat s, GLfloat t, GLfloat r), (s, t, r))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord3fv, fflTexCoord3fv, GLfloat, 3)
+FFL_MULTI_TEX_COORD(glMultiTexCoord3d, fflTexCoord3d, (GLdouble s, GLdouble t, GLdouble r), (s, t, r))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord3dv, fflTexCoord3dv, GLdouble, 3)
+FFL_MULTI_TEX_COORD(glMultiTexCoord4s, fflTexCoord4s, (GLshort s, GLshort t, GLshort r, GLshort q), (s, t, r, q))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord4sv, fflTexCoord4sv, GLshort, 4)
+FFL_MULTI_TEX_COORD(glMultiTexCoord4i, fflTexCoord4i, (GLint s, GLint t, GLint r, GLint q), (s, t, r, q))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord4iv, fflTexCoord4iv, GLint, 4)
+FFL_MULTI_TEX_COORD(glMultiTexCoord4f, fflTexCoord4f, (GLfloat s, GLfloat t, GLfloat r, GLfloat q), (s, t, r, q))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord4fv, fflTexCoord4fv, GLfloat, 4)
+FFL_MULTI_TEX_COORD(glMultiTexCoord4d, fflTexCoord4d, (GLdouble s, GLdouble t, GLdouble r, GLdouble q), (s, t, r, q))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord4dv, fflTexCoord4dv, GLdouble, 4)
+FFL_MULTI_TEX_COORD(glMultiTexCoord1sARB, fflTexCoord1s, (GLshort s), (s))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord1svARB, fflTexCoord1sv, GLshort, 1)
+FFL_MULTI_TEX_COORD(glMultiTexCoord1iARB, fflTexCoord1i, (GLint s), (s))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord1ivARB, fflTexCoord1iv, GLint, 1)
+FFL_MULTI_TEX_COORD(glMultiTexCoord1fARB, fflTexCoord1f, (GLfloat s), (s))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord1fvARB, fflTexCoord1fv, GLfloat, 1)
+FFL_MULTI_TEX_COORD(glMultiTexCoord1dARB, fflTexCoord1d, (GLdouble s), (s))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord1dvARB, fflTexCoord1dv, GLdouble, 1)
+FFL_MULTI_TEX_COORD(glMultiTexCoord2sARB, fflTexCoord2s, (GLshort s, GLshort t), (s, t))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord2svARB, fflTexCoord2sv, GLshort, 2)
+FFL_MULTI_TEX_COORD(glMultiTexCoord2iARB, fflTexCoord2i, (GLint s, GLint t), (s, t))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord2ivARB, fflTexCoord2iv, GLint, 2)
+FFL_MULTI_TEX_COORD(glMultiTexCoord2fARB, fflTexCoord2f, (GLfloat s, GLfloat t), (s, t))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord2fvARB, fflTexCoord2fv, GLfloat, 2)
+FFL_MULTI_TEX_COORD(glMultiTexCoord2dARB, fflTexCoord2d, (GLdouble s, GLdouble t), (s, t))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord2dvARB, fflTexCoord2dv, GLdouble, 2)
+FFL_MULTI_TEX_COORD(glMultiTexCoord3sARB, fflTexCoord3s, (GLshort s, GLshort t, GLshort r), (s, t, r))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord3svARB, fflTexCoord3sv, GLshort, 3)
+FFL_MULTI_TEX_COORD(glMultiTexCoord3iARB, fflTexCoord3i, (GLint s, GLint t, GLint r), (s, t, r))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord3ivARB, fflTexCoord3iv, GLint, 3)
+FFL_MULTI_TEX_COORD(glMultiTexCoord3fARB, fflTexCoord3f, (GLfloat s, GLfloat t, GLfloat r), (s, t, r))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord3fvARB, fflTexCoord3fv, GLfloat, 3)
+FFL_MULTI_TEX_COORD(glMultiTexCoord3dARB, fflTexCoord3d, (GLdouble s, GLdouble t, GLdouble r), (s, t, r))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord3dvARB, fflTexCoord3dv, GLdouble, 3)
+FFL_MULTI_TEX_COORD(glMultiTexCoord4sARB, fflTexCoord4s, (GLshort s, GLshort t, GLshort r, GLshort q), (s, t, r, q))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord4svARB, fflTexCoord4sv, GLshort, 4)
+FFL_MULTI_TEX_COORD(glMultiTexCoord4iARB, fflTexCoord4i, (GLint s, GLint t, GLint r, GLint q), (s, t, r, q))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord4ivARB, fflTexCoord4iv, GLint, 4)
+FFL_MULTI_TEX_COORD(glMultiTexCoord4fARB, fflTexCoord4f, (GLfloat s, GLfloat t, GLfloat r, GLfloat q), (s, t, r, q))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord4fvARB, fflTexCoord4fv, GLfloat, 4)
+FFL_MULTI_TEX_COORD(glMultiTexCoord4dARB, fflTexCoord4d, (GLdouble s, GLdouble t, GLdouble r, GLdouble q), (s, t, r, q))
+FFL_MULTI_TEX_COORD_V(glMultiTexCoord4dvARB, fflTexCoord4dv, GLdouble, 4)
+#undef FFL_MULTI_TEX_COORD
+#undef FFL_MULTI_TEX_COORD_V
 FFL_EXPORT void glUseProgramObjectARB(GLhandleARB program) { glUseProgram(program); }
 
 // ---------------------------------------------------------------- contexts and frames
@@ -599,6 +685,22 @@ const std::unordered_map<std::string, void*>& own_functions() {
       FFL_OWN_NAMED(glCopyTexImage1D) FFL_OWN_NAMED(glCopyTexImage2D) FFL_OWN_NAMED(glCopyTexSubImage1D)
       FFL_OWN_NAMED(glCopyTexSubImage2D) FFL_OWN_NAMED(glTexGeni) FFL_OWN_NAMED(glTexGenf) FFL_OWN_NAMED(glTexGend)
       FFL_OWN_NAMED(glTexGeniv) FFL_OWN_NAMED(glTexGenfv) FFL_OWN_NAMED(glTexGendv)
+      FFL_OWN_NAMED(glMultiTexCoord1s) FFL_OWN_NAMED(glMultiTexCoord1sv) FFL_OWN_NAMED(glMultiTexCoord1i) FFL_OWN_NAMED(glMultiTexCoord1iv)
+      FFL_OWN_NAMED(glMultiTexCoord1f) FFL_OWN_NAMED(glMultiTexCoord1fv) FFL_OWN_NAMED(glMultiTexCoord1d) FFL_OWN_NAMED(glMultiTexCoord1dv)
+      FFL_OWN_NAMED(glMultiTexCoord2s) FFL_OWN_NAMED(glMultiTexCoord2sv) FFL_OWN_NAMED(glMultiTexCoord2i) FFL_OWN_NAMED(glMultiTexCoord2iv)
+      FFL_OWN_NAMED(glMultiTexCoord2f) FFL_OWN_NAMED(glMultiTexCoord2fv) FFL_OWN_NAMED(glMultiTexCoord2d) FFL_OWN_NAMED(glMultiTexCoord2dv)
+      FFL_OWN_NAMED(glMultiTexCoord3s) FFL_OWN_NAMED(glMultiTexCoord3sv) FFL_OWN_NAMED(glMultiTexCoord3i) FFL_OWN_NAMED(glMultiTexCoord3iv)
+      FFL_OWN_NAMED(glMultiTexCoord3f) FFL_OWN_NAMED(glMultiTexCoord3fv) FFL_OWN_NAMED(glMultiTexCoord3d) FFL_OWN_NAMED(glMultiTexCoord3dv)
+      FFL_OWN_NAMED(glMultiTexCoord4s) FFL_OWN_NAMED(glMultiTexCoord4sv) FFL_OWN_NAMED(glMultiTexCoord4i) FFL_OWN_NAMED(glMultiTexCoord4iv)
+      FFL_OWN_NAMED(glMultiTexCoord4f) FFL_OWN_NAMED(glMultiTexCoord4fv) FFL_OWN_NAMED(glMultiTexCoord4d) FFL_OWN_NAMED(glMultiTexCoord4dv)
+      FFL_OWN_NAMED(glMultiTexCoord1sARB) FFL_OWN_NAMED(glMultiTexCoord1svARB) FFL_OWN_NAMED(glMultiTexCoord1iARB) FFL_OWN_NAMED(glMultiTexCoord1ivARB)
+      FFL_OWN_NAMED(glMultiTexCoord1fARB) FFL_OWN_NAMED(glMultiTexCoord1fvARB) FFL_OWN_NAMED(glMultiTexCoord1dARB) FFL_OWN_NAMED(glMultiTexCoord1dvARB)
+      FFL_OWN_NAMED(glMultiTexCoord2sARB) FFL_OWN_NAMED(glMultiTexCoord2svARB) FFL_OWN_NAMED(glMultiTexCoord2iARB) FFL_OWN_NAMED(glMultiTexCoord2ivARB)
+      FFL_OWN_NAMED(glMultiTexCoord2fARB) FFL_OWN_NAMED(glMultiTexCoord2fvARB) FFL_OWN_NAMED(glMultiTexCoord2dARB) FFL_OWN_NAMED(glMultiTexCoord2dvARB)
+      FFL_OWN_NAMED(glMultiTexCoord3sARB) FFL_OWN_NAMED(glMultiTexCoord3svARB) FFL_OWN_NAMED(glMultiTexCoord3iARB) FFL_OWN_NAMED(glMultiTexCoord3ivARB)
+      FFL_OWN_NAMED(glMultiTexCoord3fARB) FFL_OWN_NAMED(glMultiTexCoord3fvARB) FFL_OWN_NAMED(glMultiTexCoord3dARB) FFL_OWN_NAMED(glMultiTexCoord3dvARB)
+      FFL_OWN_NAMED(glMultiTexCoord4sARB) FFL_OWN_NAMED(glMultiTexCoord4svARB) FFL_OWN_NAMED(glMultiTexCoord4iARB) FFL_OWN_NAMED(glMultiTexCoord4ivARB)
+      FFL_OWN_NAMED(glMultiTexCoord4fARB) FFL_OWN_NAMED(glMultiTexCoord4fvARB) FFL_OWN_NAMED(glMultiTexCoord4dARB) FFL_OWN_NAMED(glMultiTexCoord4dvARB)
 #define FFL_RASTER_POS_NAMED(suffix)                                                              \
   FFL_OWN_NAMED(glRasterPos2##suffix) FFL_OWN_NAMED(glRasterPos3##suffix) FFL_OWN_NAMED(glRasterPos4##suffix) \
   FFL_OWN_NAMED(glRasterPos2##suffix##v) FFL_OWN_NAMED(glRasterPos3##suffix##v) FFL_OWN_NAMED(glRasterPos4##suffix##v)
