@@ -81,7 +81,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // bytes' stride from it: the C API reads the caller's memory unchecked, as GL does.
     static double arrays[4096 / sizeof(double) + 8];
     const GLsizei stride = in.byte() % 65;
-    switch (op % 52) {
+    switch (op % 53) {
       case 0: fflLightfv(a, b, null ? nullptr : v); break;
       case 1: fflLightiv(a, b, null ? nullptr : iv); break;
       case 2: fflMaterialfv(a, b, null ? nullptr : v); break;
@@ -198,6 +198,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         compound = true;
         break;
       }
+      case 52: {  // the other component types of the vertex calls, and glRect
+        const GLushort usv[3] = {GLushort(iv[0]), GLushort(iv[1]), GLushort(iv[2])};
+        const GLuint uiv[4] = {GLuint(iv[0]), GLuint(iv[1]), GLuint(iv[2]), GLuint(iv[3])};
+        switch (uv[0] % 8) {
+          case 0: fflVertex3iv(null ? nullptr : iv); break;
+          case 1: fflVertex2sv(null ? nullptr : sv); break;
+          case 2: fflColor4iv(null ? nullptr : iv); break;
+          case 3: fflColor3usv(null ? nullptr : usv); break;
+          case 4: fflColor4uiv(null ? nullptr : uiv); break;
+          case 5: fflTexCoord3sv(null ? nullptr : sv); break;
+          case 6: fflRectiv(null ? nullptr : iv, iv + 2); break;
+          default: fflRectd(dv[0], dv[1], dv[2], dv[3]); break;
+        }
+        break;
+      }
       case 35:  // no current context: every call is a no-op, queries give 0
         fflMakeCurrent(nullptr);
         fflLightfv(GL_LIGHT0, GL_AMBIENT, v);
@@ -208,7 +223,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     const GLenum error = fflGetError();
     if (queries_ok && !compound && error != GL_NO_ERROR && !same_bits(before, snapshot())) {
-      std::fprintf(stderr, "call %d (case %d, args 0x%X 0x%X) raised 0x%X and changed the state\n", step, op % 52, a, b, error);
+      std::fprintf(stderr, "call %d (case %d, args 0x%X 0x%X) raised 0x%X and changed the state\n", step, op % 53, a, b, error);
       __builtin_trap();
     }
     if (fflCapturedVertexCount() > 200'000) fflClearCapture();  // keep one input's memory and time bounded
