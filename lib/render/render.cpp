@@ -1120,19 +1120,25 @@ PrecompileResult precompile_glsl(const Script& script, const GlslRenderOptions& 
   // one for each vertex's key; per fragment, one for each primitive's first vertex, in its
   // vertex-material variant where glMaterial changed inside the primitive.
   GlslCache cache;
-  std::map<std::string, std::size_t> index;  // by source: the uber program is one for every key
-  auto use = [&](const LightingState& state, bool vertex_materials, std::size_t vertices) {
-    GlslOptions go;
-    go.dialect = o.dialect;
-    go.mode = o.mode;
-    go.uber = o.uber;
-    go.max_lights = static_cast<int>(state.lights.size());
-    go.vertex_materials = vertex_materials;
-    const ShadingKey key = make_key(state);
-    const GlslProgram& generated = cache.get(key, go);
-    auto [it, added] = index.emplace(generated.vertex + generated.fragment, result.programs.size());
-    if (added) result.programs.push_back({key, go, generated, state});
-    result.programs[it->second].vertices += vertices;
+  std::map<std::string, std::size_t> by_source;  // the uber program is one for every key
+  std::map<std::pair<std::uint32_t, bool>, std::size_t> by_state;  // (captured state, vertex materials)
+  auto use = [&](std::uint32_t state_index, bool vertex_materials, std::size_t vertices) {
+    auto [known, first_use] = by_state.emplace(std::pair{state_index, vertex_materials}, 0);
+    if (first_use) {
+      const LightingState& state = capture.states[state_index];
+      GlslOptions go;
+      go.dialect = o.dialect;
+      go.mode = o.mode;
+      go.uber = o.uber;
+      go.max_lights = static_cast<int>(state.lights.size());
+      go.vertex_materials = vertex_materials;
+      const ShadingKey key = make_key(state);
+      const GlslProgram& generated = cache.get(key, go);
+      auto [it, added] = by_source.emplace(generated.vertex + generated.fragment, result.programs.size());
+      if (added) result.programs.push_back({key, go, generated, state});
+      known->second = it->second;
+    }
+    result.programs[known->second].vertices += vertices;
   };
   for (const CapturedPrimitive& prim : capture.primitives) {
     if (prim.count == 0) continue;
@@ -1143,9 +1149,9 @@ PrecompileResult precompile_glsl(const Script& script, const GlslRenderOptions& 
         const std::uint32_t s = capture.vertices[i].state;
         several = s != first_state && !lit_alike(capture.states[first_state], capture.states[s]);
       }
-      use(capture.states[first_state], several, prim.count);
+      use(first_state, several, prim.count);
     } else {
-      for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) use(capture.states[capture.vertices[i].state], false, 1);
+      for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) use(capture.vertices[i].state, false, 1);
     }
   }
   if (o.dialect == GlslDialect::Es300) return result;  // generated only: there is no ES context here
