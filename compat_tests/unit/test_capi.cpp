@@ -263,6 +263,15 @@ TEST_CASE("C API: the other component types of glVertex, glColor and glTexCoord,
   CHECK(lit[4 * 6] != lit[4 * 8]);  // the corners are lit apart: a positional light
   CHECK(fflGetError() == GL_NO_ERROR);
 
+  // A null array is GL_INVALID_VALUE, as for the other calls that read one.
+  fflTexCoord2fv(nullptr);
+  CHECK(fflGetError() == GL_INVALID_VALUE);
+  fflColor4uiv(nullptr);
+  CHECK(fflGetError() == GL_INVALID_VALUE);
+  fflRectsv(nullptr, nullptr);
+  CHECK(fflGetError() == GL_INVALID_VALUE);
+  CHECK(fflCapturedVertexCount() == 22);
+
   // Between glBegin and glEnd a rectangle is an error and adds nothing.
   fflBegin(GL_POINTS);
   fflRects(0, 0, 1, 1);

@@ -469,14 +469,14 @@ void tex_coord(const char* gl_name, GLfloat s, GLfloat t, GLfloat r, GLfloat q) 
 void fflTexCoord1f(GLfloat s) { tex_coord("glTexCoord1f", s, 0, 0, 1); }
 void fflTexCoord2f(GLfloat s, GLfloat t) { tex_coord("glTexCoord2f", s, t, 0, 1); }
 void fflTexCoord2d(GLdouble s, GLdouble t) { tex_coord("glTexCoord2d", GLfloat(s), GLfloat(t), 0, 1); }
-void fflTexCoord2fv(const GLfloat* v) { tex_coord("glTexCoord2fv", v[0], v[1], 0, 1); }
+void fflTexCoord2fv(const GLfloat* v) { if (readable_v(v)) tex_coord("glTexCoord2fv", v[0], v[1], 0, 1); }
 void fflTexCoord3f(GLfloat s, GLfloat t, GLfloat r) { tex_coord("glTexCoord3f", s, t, r, 1); }
 void fflTexCoord2i(GLint s, GLint t) { tex_coord("glTexCoord2i", GLfloat(s), GLfloat(t), 0, 1); }
 void fflTexCoord2s(GLshort s, GLshort t) { tex_coord("glTexCoord2s", GLfloat(s), GLfloat(t), 0, 1); }
 void fflTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) { tex_coord("glTexCoord4f", s, t, r, q); }
-void fflTexCoord2dv(const GLdouble* v) { tex_coord("glTexCoord2dv", GLfloat(v[0]), GLfloat(v[1]), 0, 1); }
-void fflTexCoord3fv(const GLfloat* v) { tex_coord("glTexCoord3fv", v[0], v[1], v[2], 1); }
-void fflTexCoord4fv(const GLfloat* v) { tex_coord("glTexCoord4fv", v[0], v[1], v[2], v[3]); }
+void fflTexCoord2dv(const GLdouble* v) { if (readable_v(v)) tex_coord("glTexCoord2dv", GLfloat(v[0]), GLfloat(v[1]), 0, 1); }
+void fflTexCoord3fv(const GLfloat* v) { if (readable_v(v)) tex_coord("glTexCoord3fv", v[0], v[1], v[2], 1); }
+void fflTexCoord4fv(const GLfloat* v) { if (readable_v(v)) tex_coord("glTexCoord4fv", v[0], v[1], v[2], v[3]); }
 // The other component types of glVertex, glColor and glTexCoord, and glRect.
 void fflVertex2s(GLshort x, GLshort y) { fflVertex4f(GLfloat(x), GLfloat(y), 0, 1); }
 void fflVertex2sv(const GLshort* v) { with_gl([&](ffl::DisplayListApi& c) { if (readable(c, v)) c.Vertex4f(GLfloat(v[0]), GLfloat(v[1]), 0, 1); }); }
