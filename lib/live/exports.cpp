@@ -351,50 +351,51 @@ FFL_RASTER_POS(GLshort, s)
 // compiled: ffl copies them then into tight rows (pixels.h) and hands them over under that
 // layout, putting the program's unpacking back after. Pixels in a pixel unpack buffer are an
 // offset into it, and a proxy texture is only a question: those calls run at once.
-FFL_EXPORT void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
-                         const GLubyte* bitmap) {
-  static Forward forward{"glBitmap"};
-  auto* fn = forward.get<void (*)(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*)>();
-  if (!fn) return;
-  LiveContext* c = current();
-  if (!c || !ffl::capi_lists(c->capi()).compiling() || ffl::live::unpack_buffer_bound())
-    return fn(width, height, xorig, yorig, xmove, ymove, bitmap);
-  const bool given = bitmap != nullptr;
-  const std::vector<GLubyte> rows = ffl::live::tight_bitmap(width, height, bitmap, ffl::live::driver_unpack());
-  in_list_or_now([=] {
-    ffl::live::with_tight_unpack([&] { fn(width, height, xorig, yorig, xmove, ymove, given ? rows.data() : nullptr); });
-  });
-}
 namespace {
 bool proxy_texture(GLenum target) {
   return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP ||
          target == GL_PROXY_TEXTURE_1D_ARRAY || target == GL_PROXY_TEXTURE_RECTANGLE;
 }
-// `call(pixels)` in its place in a list being compiled, with a tight copy of the pixels; at
-// once where there is no list, the data is not client memory, or the layout is one ffl cannot
-// copy.
-template <class Call>
-void pixels_in_list_or_now(bool compiled, GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels,
-                           Call call) {
+// `call(pixels)` in its place in a list being compiled, with `copy(unpacking)`'s tight copy of
+// the pixels; at once where there is no list, the data is not client memory, or the layout is
+// one ffl cannot copy (`copy` gives nullopt).
+template <class Copy, class Call>
+void pixels_in_list_or_now(bool compiled, const void* pixels, Copy copy, Call call) {
   LiveContext* c = current();
   if (!compiled || !c || !ffl::capi_lists(c->capi()).compiling() || ffl::live::unpack_buffer_bound()) return call(pixels);
-  std::optional<std::vector<GLubyte>> copy = ffl::live::tight_image(width, height, format, type, pixels, ffl::live::driver_unpack());
-  if (!copy) return call(pixels);
+  std::optional<std::vector<GLubyte>> rows = copy(ffl::live::driver_unpack());
+  if (!rows) return call(pixels);
   const bool given = pixels != nullptr;
-  in_list_or_now([=, rows = std::move(*copy)] { ffl::live::with_tight_unpack([&] { call(given ? rows.data() : nullptr); }); });
+  in_list_or_now([=, rows = std::move(*rows)] { ffl::live::with_tight_unpack([&] { call(given ? rows.data() : nullptr); }); });
+}
+// The copy of an image of `format` and `type`, for pixels_in_list_or_now.
+auto image_copy(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels) {
+  return [=](const ffl::live::UnpackState& u) { return ffl::live::tight_image(width, height, format, type, pixels, u); };
 }
 }  // namespace
+FFL_EXPORT void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
+                         const GLubyte* bitmap) {
+  static Forward forward{"glBitmap"};
+  auto* fn = forward.get<void (*)(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*)>();
+  if (!fn) return;
+  pixels_in_list_or_now(
+      true, bitmap,
+      [=](const ffl::live::UnpackState& u) { return std::optional(ffl::live::tight_bitmap(width, height, bitmap, u)); },
+      [=](const void* p) { fn(width, height, xorig, yorig, xmove, ymove, static_cast<const GLubyte*>(p)); });
+}
 FFL_EXPORT void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels) {
   static Forward forward{"glDrawPixels"};
   auto* fn = forward.get<void (*)(GLsizei, GLsizei, GLenum, GLenum, const void*)>();
-  if (fn) pixels_in_list_or_now(true, width, height, format, type, pixels, [=](const void* p) { fn(width, height, format, type, p); });
+  if (fn)
+    pixels_in_list_or_now(true, pixels, image_copy(width, height, format, type, pixels),
+                          [=](const void* p) { fn(width, height, format, type, p); });
 }
 FFL_EXPORT void glTexImage1D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLint border, GLenum format,
                              GLenum type, const void* pixels) {
   static Forward forward{"glTexImage1D"};
   auto* fn = forward.get<void (*)(GLenum, GLint, GLint, GLsizei, GLint, GLenum, GLenum, const void*)>();
   if (fn)
-    pixels_in_list_or_now(!proxy_texture(target), width, 1, format, type, pixels,
+    pixels_in_list_or_now(!proxy_texture(target), pixels, image_copy(width, 1, format, type, pixels),
                           [=](const void* p) { fn(target, level, internal_format, width, border, format, type, p); });
 }
 FFL_EXPORT void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
@@ -402,7 +403,7 @@ FFL_EXPORT void glTexImage2D(GLenum target, GLint level, GLint internal_format, 
   static Forward forward{"glTexImage2D"};
   auto* fn = forward.get<void (*)(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const void*)>();
   if (fn)
-    pixels_in_list_or_now(!proxy_texture(target), width, height, format, type, pixels,
+    pixels_in_list_or_now(!proxy_texture(target), pixels, image_copy(width, height, format, type, pixels),
                           [=](const void* p) { fn(target, level, internal_format, width, height, border, format, type, p); });
 }
 FFL_EXPORT void glTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei width, GLenum format, GLenum type,
@@ -410,14 +411,15 @@ FFL_EXPORT void glTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei wid
   static Forward forward{"glTexSubImage1D"};
   auto* fn = forward.get<void (*)(GLenum, GLint, GLint, GLsizei, GLenum, GLenum, const void*)>();
   if (fn)
-    pixels_in_list_or_now(true, width, 1, format, type, pixels, [=](const void* p) { fn(target, level, x, width, format, type, p); });
+    pixels_in_list_or_now(true, pixels, image_copy(width, 1, format, type, pixels),
+                          [=](const void* p) { fn(target, level, x, width, format, type, p); });
 }
 FFL_EXPORT void glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                                 GLenum type, const void* pixels) {
   static Forward forward{"glTexSubImage2D"};
   auto* fn = forward.get<void (*)(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, const void*)>();
   if (fn)
-    pixels_in_list_or_now(true, width, height, format, type, pixels,
+    pixels_in_list_or_now(true, pixels, image_copy(width, height, format, type, pixels),
                           [=](const void* p) { fn(target, level, x, y, width, height, format, type, p); });
 }
 // A pixel map of `size` values, copied.
@@ -539,70 +541,32 @@ FFL_EXPORT void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
     const bool given = v != nullptr;                                                     \
     if (fn) in_list_or_now([=] { fn(target, given ? copy.data() : nullptr); });          \
   }
-FFL_MULTI_TEX_COORD(glMultiTexCoord1s, fflTexCoord1s, (GLshort s), (s))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord1sv, fflTexCoord1sv, GLshort, 1)
-FFL_MULTI_TEX_COORD(glMultiTexCoord1i, fflTexCoord1i, (GLint s), (s))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord1iv, fflTexCoord1iv, GLint, 1)
-FFL_MULTI_TEX_COORD(glMultiTexCoord1f, fflTexCoord1f, (GLfloat s), (s))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord1fv, fflTexCoord1fv, GLfloat, 1)
-FFL_MULTI_TEX_COORD(glMultiTexCoord1d, fflTexCoord1d, (GLdouble s), (s))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord1dv, fflTexCoord1dv, GLdouble, 1)
-FFL_MULTI_TEX_COORD(glMultiTexCoord2s, fflTexCoord2s, (GLshort s, GLshort t), (s, t))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord2sv, fflTexCoord2sv, GLshort, 2)
-FFL_MULTI_TEX_COORD(glMultiTexCoord2i, fflTexCoord2i, (GLint s, GLint t), (s, t))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord2iv, fflTexCoord2iv, GLint, 2)
-FFL_MULTI_TEX_COORD(glMultiTexCoord2f, fflTexCoord2f, (GLfloat s, GLfloat t), (s, t))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord2fv, fflTexCoord2fv, GLfloat, 2)
-FFL_MULTI_TEX_COORD(glMultiTexCoord2d, fflTexCoord2d, (GLdouble s, GLdouble t), (s, t))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord2dv, fflTexCoord2dv, GLdouble, 2)
-FFL_MULTI_TEX_COORD(glMultiTexCoord3s, fflTexCoord3s, (GLshort s, GLshort t, GLshort r), (s, t, r))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord3sv, fflTexCoord3sv, GLshort, 3)
-FFL_MULTI_TEX_COORD(glMultiTexCoord3i, fflTexCoord3i, (GLint s, GLint t, GLint r), (s, t, r))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord3iv, fflTexCoord3iv, GLint, 3)
-FFL_MULTI_TEX_COORD(glMultiTexCoord3f, fflTexCoord3f, (GLfloat s, GLfloat t, GLfloat r), (s, t, r))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord3fv, fflTexCoord3fv, GLfloat, 3)
-FFL_MULTI_TEX_COORD(glMultiTexCoord3d, fflTexCoord3d, (GLdouble s, GLdouble t, GLdouble r), (s, t, r))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord3dv, fflTexCoord3dv, GLdouble, 3)
-FFL_MULTI_TEX_COORD(glMultiTexCoord4s, fflTexCoord4s, (GLshort s, GLshort t, GLshort r, GLshort q), (s, t, r, q))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord4sv, fflTexCoord4sv, GLshort, 4)
-FFL_MULTI_TEX_COORD(glMultiTexCoord4i, fflTexCoord4i, (GLint s, GLint t, GLint r, GLint q), (s, t, r, q))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord4iv, fflTexCoord4iv, GLint, 4)
-FFL_MULTI_TEX_COORD(glMultiTexCoord4f, fflTexCoord4f, (GLfloat s, GLfloat t, GLfloat r, GLfloat q), (s, t, r, q))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord4fv, fflTexCoord4fv, GLfloat, 4)
-FFL_MULTI_TEX_COORD(glMultiTexCoord4d, fflTexCoord4d, (GLdouble s, GLdouble t, GLdouble r, GLdouble q), (s, t, r, q))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord4dv, fflTexCoord4dv, GLdouble, 4)
-FFL_MULTI_TEX_COORD(glMultiTexCoord1sARB, fflTexCoord1s, (GLshort s), (s))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord1svARB, fflTexCoord1sv, GLshort, 1)
-FFL_MULTI_TEX_COORD(glMultiTexCoord1iARB, fflTexCoord1i, (GLint s), (s))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord1ivARB, fflTexCoord1iv, GLint, 1)
-FFL_MULTI_TEX_COORD(glMultiTexCoord1fARB, fflTexCoord1f, (GLfloat s), (s))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord1fvARB, fflTexCoord1fv, GLfloat, 1)
-FFL_MULTI_TEX_COORD(glMultiTexCoord1dARB, fflTexCoord1d, (GLdouble s), (s))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord1dvARB, fflTexCoord1dv, GLdouble, 1)
-FFL_MULTI_TEX_COORD(glMultiTexCoord2sARB, fflTexCoord2s, (GLshort s, GLshort t), (s, t))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord2svARB, fflTexCoord2sv, GLshort, 2)
-FFL_MULTI_TEX_COORD(glMultiTexCoord2iARB, fflTexCoord2i, (GLint s, GLint t), (s, t))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord2ivARB, fflTexCoord2iv, GLint, 2)
-FFL_MULTI_TEX_COORD(glMultiTexCoord2fARB, fflTexCoord2f, (GLfloat s, GLfloat t), (s, t))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord2fvARB, fflTexCoord2fv, GLfloat, 2)
-FFL_MULTI_TEX_COORD(glMultiTexCoord2dARB, fflTexCoord2d, (GLdouble s, GLdouble t), (s, t))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord2dvARB, fflTexCoord2dv, GLdouble, 2)
-FFL_MULTI_TEX_COORD(glMultiTexCoord3sARB, fflTexCoord3s, (GLshort s, GLshort t, GLshort r), (s, t, r))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord3svARB, fflTexCoord3sv, GLshort, 3)
-FFL_MULTI_TEX_COORD(glMultiTexCoord3iARB, fflTexCoord3i, (GLint s, GLint t, GLint r), (s, t, r))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord3ivARB, fflTexCoord3iv, GLint, 3)
-FFL_MULTI_TEX_COORD(glMultiTexCoord3fARB, fflTexCoord3f, (GLfloat s, GLfloat t, GLfloat r), (s, t, r))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord3fvARB, fflTexCoord3fv, GLfloat, 3)
-FFL_MULTI_TEX_COORD(glMultiTexCoord3dARB, fflTexCoord3d, (GLdouble s, GLdouble t, GLdouble r), (s, t, r))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord3dvARB, fflTexCoord3dv, GLdouble, 3)
-FFL_MULTI_TEX_COORD(glMultiTexCoord4sARB, fflTexCoord4s, (GLshort s, GLshort t, GLshort r, GLshort q), (s, t, r, q))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord4svARB, fflTexCoord4sv, GLshort, 4)
-FFL_MULTI_TEX_COORD(glMultiTexCoord4iARB, fflTexCoord4i, (GLint s, GLint t, GLint r, GLint q), (s, t, r, q))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord4ivARB, fflTexCoord4iv, GLint, 4)
-FFL_MULTI_TEX_COORD(glMultiTexCoord4fARB, fflTexCoord4f, (GLfloat s, GLfloat t, GLfloat r, GLfloat q), (s, t, r, q))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord4fvARB, fflTexCoord4fv, GLfloat, 4)
-FFL_MULTI_TEX_COORD(glMultiTexCoord4dARB, fflTexCoord4d, (GLdouble s, GLdouble t, GLdouble r, GLdouble q), (s, t, r, q))
-FFL_MULTI_TEX_COORD_V(glMultiTexCoord4dvARB, fflTexCoord4dv, GLdouble, 4)
+// Each form of glMultiTexCoord: its suffix, component type and count, parameters and arguments.
+#define FFL_MULTI_TEX_COORD_FORMS(X)                                                                   \
+  X(1s, GLshort, 1, (GLshort s), (s))                                                                  \
+  X(1i, GLint, 1, (GLint s), (s))                                                                      \
+  X(1f, GLfloat, 1, (GLfloat s), (s))                                                                  \
+  X(1d, GLdouble, 1, (GLdouble s), (s))                                                                \
+  X(2s, GLshort, 2, (GLshort s, GLshort t), (s, t))                                                    \
+  X(2i, GLint, 2, (GLint s, GLint t), (s, t))                                                          \
+  X(2f, GLfloat, 2, (GLfloat s, GLfloat t), (s, t))                                                    \
+  X(2d, GLdouble, 2, (GLdouble s, GLdouble t), (s, t))                                                 \
+  X(3s, GLshort, 3, (GLshort s, GLshort t, GLshort r), (s, t, r))                                      \
+  X(3i, GLint, 3, (GLint s, GLint t, GLint r), (s, t, r))                                              \
+  X(3f, GLfloat, 3, (GLfloat s, GLfloat t, GLfloat r), (s, t, r))                                      \
+  X(3d, GLdouble, 3, (GLdouble s, GLdouble t, GLdouble r), (s, t, r))                                  \
+  X(4s, GLshort, 4, (GLshort s, GLshort t, GLshort r, GLshort q), (s, t, r, q))                        \
+  X(4i, GLint, 4, (GLint s, GLint t, GLint r, GLint q), (s, t, r, q))                                  \
+  X(4f, GLfloat, 4, (GLfloat s, GLfloat t, GLfloat r, GLfloat q), (s, t, r, q))                        \
+  X(4d, GLdouble, 4, (GLdouble s, GLdouble t, GLdouble r, GLdouble q), (s, t, r, q))
+// The four names of a form: with and without v, with and without ARB.
+#define FFL_MULTI_TEX_COORD_ALL(suffix, T, n, params, args)                                   \
+  FFL_MULTI_TEX_COORD(glMultiTexCoord##suffix, fflTexCoord##suffix, params, args)              \
+  FFL_MULTI_TEX_COORD(glMultiTexCoord##suffix##ARB, fflTexCoord##suffix, params, args)         \
+  FFL_MULTI_TEX_COORD_V(glMultiTexCoord##suffix##v, fflTexCoord##suffix##v, T, n)             \
+  FFL_MULTI_TEX_COORD_V(glMultiTexCoord##suffix##vARB, fflTexCoord##suffix##v, T, n)
+FFL_MULTI_TEX_COORD_FORMS(FFL_MULTI_TEX_COORD_ALL)
+#undef FFL_MULTI_TEX_COORD_ALL
 #undef FFL_MULTI_TEX_COORD
 #undef FFL_MULTI_TEX_COORD_V
 FFL_EXPORT void glUseProgramObjectARB(GLhandleARB program) { glUseProgram(program); }
@@ -685,22 +649,12 @@ const std::unordered_map<std::string, void*>& own_functions() {
       FFL_OWN_NAMED(glCopyTexImage1D) FFL_OWN_NAMED(glCopyTexImage2D) FFL_OWN_NAMED(glCopyTexSubImage1D)
       FFL_OWN_NAMED(glCopyTexSubImage2D) FFL_OWN_NAMED(glTexGeni) FFL_OWN_NAMED(glTexGenf) FFL_OWN_NAMED(glTexGend)
       FFL_OWN_NAMED(glTexGeniv) FFL_OWN_NAMED(glTexGenfv) FFL_OWN_NAMED(glTexGendv)
-      FFL_OWN_NAMED(glMultiTexCoord1s) FFL_OWN_NAMED(glMultiTexCoord1sv) FFL_OWN_NAMED(glMultiTexCoord1i) FFL_OWN_NAMED(glMultiTexCoord1iv)
-      FFL_OWN_NAMED(glMultiTexCoord1f) FFL_OWN_NAMED(glMultiTexCoord1fv) FFL_OWN_NAMED(glMultiTexCoord1d) FFL_OWN_NAMED(glMultiTexCoord1dv)
-      FFL_OWN_NAMED(glMultiTexCoord2s) FFL_OWN_NAMED(glMultiTexCoord2sv) FFL_OWN_NAMED(glMultiTexCoord2i) FFL_OWN_NAMED(glMultiTexCoord2iv)
-      FFL_OWN_NAMED(glMultiTexCoord2f) FFL_OWN_NAMED(glMultiTexCoord2fv) FFL_OWN_NAMED(glMultiTexCoord2d) FFL_OWN_NAMED(glMultiTexCoord2dv)
-      FFL_OWN_NAMED(glMultiTexCoord3s) FFL_OWN_NAMED(glMultiTexCoord3sv) FFL_OWN_NAMED(glMultiTexCoord3i) FFL_OWN_NAMED(glMultiTexCoord3iv)
-      FFL_OWN_NAMED(glMultiTexCoord3f) FFL_OWN_NAMED(glMultiTexCoord3fv) FFL_OWN_NAMED(glMultiTexCoord3d) FFL_OWN_NAMED(glMultiTexCoord3dv)
-      FFL_OWN_NAMED(glMultiTexCoord4s) FFL_OWN_NAMED(glMultiTexCoord4sv) FFL_OWN_NAMED(glMultiTexCoord4i) FFL_OWN_NAMED(glMultiTexCoord4iv)
-      FFL_OWN_NAMED(glMultiTexCoord4f) FFL_OWN_NAMED(glMultiTexCoord4fv) FFL_OWN_NAMED(glMultiTexCoord4d) FFL_OWN_NAMED(glMultiTexCoord4dv)
-      FFL_OWN_NAMED(glMultiTexCoord1sARB) FFL_OWN_NAMED(glMultiTexCoord1svARB) FFL_OWN_NAMED(glMultiTexCoord1iARB) FFL_OWN_NAMED(glMultiTexCoord1ivARB)
-      FFL_OWN_NAMED(glMultiTexCoord1fARB) FFL_OWN_NAMED(glMultiTexCoord1fvARB) FFL_OWN_NAMED(glMultiTexCoord1dARB) FFL_OWN_NAMED(glMultiTexCoord1dvARB)
-      FFL_OWN_NAMED(glMultiTexCoord2sARB) FFL_OWN_NAMED(glMultiTexCoord2svARB) FFL_OWN_NAMED(glMultiTexCoord2iARB) FFL_OWN_NAMED(glMultiTexCoord2ivARB)
-      FFL_OWN_NAMED(glMultiTexCoord2fARB) FFL_OWN_NAMED(glMultiTexCoord2fvARB) FFL_OWN_NAMED(glMultiTexCoord2dARB) FFL_OWN_NAMED(glMultiTexCoord2dvARB)
-      FFL_OWN_NAMED(glMultiTexCoord3sARB) FFL_OWN_NAMED(glMultiTexCoord3svARB) FFL_OWN_NAMED(glMultiTexCoord3iARB) FFL_OWN_NAMED(glMultiTexCoord3ivARB)
-      FFL_OWN_NAMED(glMultiTexCoord3fARB) FFL_OWN_NAMED(glMultiTexCoord3fvARB) FFL_OWN_NAMED(glMultiTexCoord3dARB) FFL_OWN_NAMED(glMultiTexCoord3dvARB)
-      FFL_OWN_NAMED(glMultiTexCoord4sARB) FFL_OWN_NAMED(glMultiTexCoord4svARB) FFL_OWN_NAMED(glMultiTexCoord4iARB) FFL_OWN_NAMED(glMultiTexCoord4ivARB)
-      FFL_OWN_NAMED(glMultiTexCoord4fARB) FFL_OWN_NAMED(glMultiTexCoord4fvARB) FFL_OWN_NAMED(glMultiTexCoord4dARB) FFL_OWN_NAMED(glMultiTexCoord4dvARB)
+#define FFL_MULTI_TEX_COORD_NAMED(suffix, T, n, params, args)                                              \
+  FFL_OWN_NAMED(glMultiTexCoord##suffix) FFL_OWN_NAMED(glMultiTexCoord##suffix##ARB)                         \
+  FFL_OWN_NAMED(glMultiTexCoord##suffix##v) FFL_OWN_NAMED(glMultiTexCoord##suffix##vARB)
+      FFL_MULTI_TEX_COORD_FORMS(FFL_MULTI_TEX_COORD_NAMED)
+#undef FFL_MULTI_TEX_COORD_NAMED
+#undef FFL_MULTI_TEX_COORD_FORMS
 #define FFL_RASTER_POS_NAMED(suffix)                                                              \
   FFL_OWN_NAMED(glRasterPos2##suffix) FFL_OWN_NAMED(glRasterPos3##suffix) FFL_OWN_NAMED(glRasterPos4##suffix) \
   FFL_OWN_NAMED(glRasterPos2##suffix##v) FFL_OWN_NAMED(glRasterPos3##suffix##v) FFL_OWN_NAMED(glRasterPos4##suffix##v)
