@@ -269,3 +269,71 @@ TEST_CASE("texture0 programs modulate the primary colour by unit 0's texel, and 
   CHECK(std::system(cmd.c_str()) == 0);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("texture generation: each mode in each unit, lit and unlit, compiles and reads what it needs", "[glsl]") {
+  REQUIRE(std::system("command -v glslangValidator >/dev/null 2>&1") == 0);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ffl_glsl_texgen_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::vector<ShadingKey> keys = glsl_sweep_keys();
+  ShadingKey unlit = keys[1];
+  unlit.lighting = false;
+  const TexGen kModes[] = {TexGen::ObjectLinear, TexGen::EyeLinear, TexGen::SphereMap, TexGen::ReflectionMap, TexGen::NormalMap};
+  std::string files;
+  int count = 0;
+  auto keep = [&](const std::string& source, const char* suffix) {
+    const std::string name = std::to_string(count++) + suffix;
+    std::ofstream(dir / name) << source;
+    files += " " + name;
+  };
+  for (TexGen mode : kModes) {
+    // Each unit generates some of its coordinates with `mode`, another set in each; the sphere
+    // map only s and t, as GL allows.
+    std::array<UnitTexGen, 4> generation{};
+    const int generated = mode == TexGen::SphereMap ? 2 : 4;
+    for (int u = 0; u < 4; ++u)
+      for (int c = u % generated; c < generated; ++c) generation[u][c] = mode;
+    const bool normal = mode == TexGen::SphereMap || mode == TexGen::ReflectionMap || mode == TexGen::NormalMap;
+    for (const ShadingKey& key : {keys[3], unlit}) {
+      GlslOptions o;
+      o.dialect = GlslDialect::Glsl120;
+      o.fixed_fragment = true;
+      o.texture0 = true;
+      o.fixed_fragment_reads.texture_generation = generation;
+      const GlslProgram p = generate_glsl(key, o);
+      INFO(p.vertex);
+      CHECK(p.vertex.find("gl_TexCoord[0] = gl_TextureMatrix[0] * ffl_tc0;") != std::string::npos);
+      CHECK(p.vertex.find("gl_TexCoord[3] = gl_TextureMatrix[3] * ffl_tc3;") != std::string::npos);
+      CHECK((p.vertex.find("attribute vec3 ffl_normal") != std::string::npos) == (key.lighting || normal));
+      if (mode == TexGen::ObjectLinear) CHECK(p.vertex.find("dot(gl_ObjectPlaneS[0], ffl_position)") != std::string::npos);
+      if (mode == TexGen::EyeLinear) CHECK(p.vertex.find("dot(gl_EyePlaneQ[3], eye)") != std::string::npos);
+      keep(p.vertex, ".vert");
+      // Per fragment in GLSL 1.20, unit 0's coordinate feeds ffl's own texturing.
+      GlslOptions f = o;
+      f.fixed_fragment = false;
+      f.mode = LightingMode::PerFragment;
+      const GlslProgram pf = generate_glsl(key, f);
+      CHECK(pf.vertex.find("ffl_v_texcoord0 = ffl_texture_matrix0 * ffl_tc0;") != std::string::npos);
+      keep(pf.vertex, ".vert");
+      keep(pf.fragment, ".frag");
+    }
+    LitPassThroughOptions pt{GlslDialect::Glsl120, false, true, false};
+    pt.texture_generation = generation;
+    const GlslProgram p = lit_pass_through(pt);
+    CHECK(p.vertex.find("gl_TexCoord[2] = gl_TextureMatrix[2] * ffl_tc2;") != std::string::npos);
+    CHECK((p.vertex.find("ffl_eye_normal)") != std::string::npos || p.vertex.find("ffl_eye_normal.") != std::string::npos) == normal);
+    keep(p.vertex, ".vert");
+  }
+  // Without generation nothing of it is written, and the core dialects never read GLSL 1.20's planes.
+  GlslOptions plain;
+  plain.dialect = GlslDialect::Glsl120;
+  plain.fixed_fragment = true;
+  CHECK(generate_glsl(keys[3], plain).vertex.find("gl_ObjectPlane") == std::string::npos);
+  GlslOptions core;
+  core.texture0 = true;
+  core.fixed_fragment_reads.texture_generation[0] = {TexGen::SphereMap, TexGen::SphereMap, TexGen::Off, TexGen::Off};
+  CHECK(generate_glsl(keys[3], core).vertex.find("ffl_tc0") == std::string::npos);
+  const std::string cmd = "cd '" + dir.string() + "' && glslangValidator" + files + " > compile.txt 2>&1 || { grep -B1 -A4 ERROR compile.txt | head -n 40; exit 1; }";
+  CHECK(std::system(cmd.c_str()) == 0);
+  std::filesystem::remove_all(dir);
+}

@@ -3,6 +3,7 @@
 // through a table of GL entry points that the caller supplies, so nothing here links GL.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -30,6 +31,11 @@ enum class DebugOutput {
   EyeNormal,    // (renormalised n, 1 front-facing or 0.5 back-facing)
   Color,        // the interpolated vertex colour
 };
+
+// Texture coordinate generation for one coordinate of one unit (glTexGen, GL 2.1 section
+// 2.11.4): what GL's fixed vertex stage puts in its place before the texture matrix.
+enum class TexGen : std::uint8_t { Off, ObjectLinear, EyeLinear, SphereMap, ReflectionMap, NormalMap };
+using UnitTexGen = std::array<TexGen, 4>;  // s, t, r, q
 
 struct GlslOptions {
   GlslDialect dialect = GlslDialect::Glsl330;
@@ -60,6 +66,10 @@ struct GlslOptions {
     std::uint8_t texture_units = 0xF;  // bit u: unit u textures, and reads gl_TexCoord[u] (0..3)
     bool fog = true;                   // GL_FOG: gl_FogFragCoord
     bool clip_vertex = true;           // a user clip plane: gl_ClipVertex
+    // Each unit's coordinate generation, which a vertex shader replaces, so the program does it
+    // from GLSL 1.20's built-in planes (gl_ObjectPlaneS, gl_EyePlaneS, ...). Also read per
+    // fragment in GLSL 1.20 for unit 0's coordinate where texture0 is set.
+    std::array<UnitTexGen, 4> texture_generation{};
     friend bool operator==(const FixedFragmentReads&, const FixedFragmentReads&) = default;
   } fixed_fragment_reads{};
   // Texture unit 0 in GL_MODULATE, the first of GL's texture environments: the program reads
@@ -142,8 +152,11 @@ struct LitPassThroughOptions {
   bool flat = false;
   bool fixed_fragment = false;
   bool texture0 = false;
+  // With fixed_fragment: each unit's coordinate generation, done in the vertex shader; sphere,
+  // reflection and normal maps read the eye normal from attribute 6 (vec3 ffl_eye_normal).
+  std::array<UnitTexGen, 4> texture_generation{};
 };
-extern const char* const kLitPassThroughAttributes[6];
+extern const char* const kLitPassThroughAttributes[7];
 GlslProgram lit_pass_through(const LitPassThroughOptions& options);
 
 // Values the programs read, computed from the state the way Mesa's fixed-function programs

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ffl/glsl.h"
+#include "texture_generation.h"
 
 namespace ffl {
 namespace {
@@ -147,6 +148,18 @@ class Generator {
   // time, so it keeps a function per face.
   bool shades_faces_together() const { return !per_fragment() && !opt_.uber && key_.lighting && key_.two_side; }
   bool lit() const { return opt_.uber || key_.lighting; }
+  // Whether a unit whose coordinates the program writes generates one with a mode that `reads`
+  // (generation_reads_eye, generation_reads_normal): every unit the fixed fragment stage reads,
+  // or unit 0 where the program textures it in GLSL 1.20.
+  bool generation_reads(bool (*reads)(const UnitTexGen&)) const {
+    const GlslOptions::FixedFragmentReads& r = opt_.fixed_fragment_reads;
+    if (fixed_fragment()) {
+      for (int unit = 0; unit < 4; ++unit)
+        if ((r.texture_units & (1u << unit)) && reads(r.texture_generation[unit])) return true;
+      return false;
+    }
+    return legacy() && texture0() && reads(r.texture_generation[0]);
+  }
   Cond lighting() { return opt_.uber ? Cond::flag(global("ffl_lighting", UniformField::Lighting)) : Cond::known(key_.lighting); }
   Cond two_side() { return opt_.uber ? Cond::flag(global("ffl_two_side", UniformField::TwoSide)) : Cond::known(key_.two_side); }
   Cond separate_specular() {
@@ -533,6 +546,7 @@ class Generator {
     const GlslOptions::FixedFragmentReads& reads = opt_.fixed_fragment_reads;
     bool needs_eye = opt_.uber || per_fragment() || key_.local_viewer || (fixed_fragment() && (reads.fog || reads.clip_vertex));
     for (const LightKey& l : key_.lights) needs_eye |= l.positional;
+    needs_eye |= generation_reads(generation_reads_eye);
     if (needs_eye) body.line("vec4 eye = " + global("ffl_modelview", UniformField::Modelview, UniformType::Mat4) + " * ffl_position;");
     // The clip position from the combined matrix, as Mesa's fixed function forms it, so that
     // both rasterise the same pixels.
@@ -547,6 +561,7 @@ class Generator {
         emit_eye_normal(body);
         body.line("ffl_v_normal = n;");
       } else {
+        if (generation_reads(generation_reads_normal)) emit_eye_normal(body);
         body.line("ffl_v_normal = vec3(0.0, 0.0, 1.0);");
       }
       if (needs_color()) body.line("ffl_v_color = ffl_color;");
@@ -558,20 +573,27 @@ class Generator {
       const bool color = needs_color();
       body.line(needs_eye ? "vec3 V = eye.xyz / eye.w;" : "vec3 V = vec3(0.0);  // not read: directional lights, infinite viewer");
       body.line(std::string("vec4 color = ") + (color ? "ffl_color" : "vec4(1.0)") + ";");
-      if (lit()) emit_eye_normal(body);
+      if (lit() || generation_reads(generation_reads_normal)) emit_eye_normal(body);
       emit_shading(body, "ffl_v_front", "ffl_v_back", "ffl_v_front_secondary", "ffl_v_back_secondary", true);
       outputs = varying(false, "vec4", "ffl_v_front", true) + varying(false, "vec4", "ffl_v_back", true) +
                 (sec ? varying(false, "vec3", "ffl_v_front_secondary", true) + varying(false, "vec3", "ffl_v_back_secondary", true) : "");
       if (fixed_fragment()) emit_fixed_fragment_outputs(body, sec, texture0(), reads);
     }
     if (texture0() && !fixed_fragment()) {
-      body.line("ffl_v_texcoord0 = " + global("ffl_texture_matrix0", UniformField::TextureMatrix0, UniformType::Mat4) +
-                " * ffl_texcoord0;");
+      const UnitTexGen& generation = legacy() ? reads.texture_generation[0] : UnitTexGen{};
+      std::string coordinate = "ffl_texcoord0";
+      if (generates_any(generation)) {
+        coordinate = "ffl_tc0";
+        for (const std::string& s : generated_coordinate(0, generation, coordinate, "ffl_texcoord0", "ffl_position", "eye", "n"))
+          body.line(s);
+      }
+      body.line("ffl_v_texcoord0 = " + global("ffl_texture_matrix0", UniformField::TextureMatrix0, UniformType::Mat4) + " * " +
+                coordinate + ";");
       outputs += varying(false, "vec4", "ffl_v_texcoord0");
     }
     body.close();
     std::string inputs = attribute(GlslAttributes::kPosition, "vec4", "ffl_position");
-    if (lit()) inputs += attribute(GlslAttributes::kNormal, "vec3", "ffl_normal");
+    if (lit() || generation_reads(generation_reads_normal)) inputs += attribute(GlslAttributes::kNormal, "vec3", "ffl_normal");
     if (needs_color()) inputs += attribute(GlslAttributes::kColor, "vec4", "ffl_color");
     if (vertex_materials()) inputs += material_attributes();
     if (texture0()) inputs += attribute(GlslAttributes::kTexCoord0, "vec4", "ffl_texcoord0");
@@ -594,7 +616,13 @@ class Generator {
     for (int unit = 0; unit < 4; ++unit) {
       if (!(reads.texture_units & (1u << unit))) continue;
       const std::string u = std::to_string(unit);
-      const std::string coordinate = unit == 0 && texcoord0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u;
+      std::string coordinate = unit == 0 && texcoord0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u;
+      if (generates_any(reads.texture_generation[unit])) {
+        const std::string name = "ffl_tc" + u;
+        for (const std::string& s : generated_coordinate(unit, reads.texture_generation[unit], name, coordinate, "ffl_position", "eye", "n"))
+          body.line(s);
+        coordinate = name;
+      }
       body.line("gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * " + coordinate + ";");
     }
     if (reads.fog) body.line("gl_FogFragCoord = abs(eye.z);");
@@ -693,11 +721,14 @@ const GlslProgram& GlslCache::get(const ShadingKey& key, const GlslOptions& opti
                std::uint64_t(options.uber ? options.max_lights : 0) << 16 | std::uint64_t(options.debug) << 32 |
                std::uint64_t(options.vertex_materials) << 40 | std::uint64_t(options.fixed_fragment) << 41 |
                std::uint64_t(options.texture0) << 42);
-  if (options.fixed_fragment) {
-    const GlslOptions::FixedFragmentReads& r = options.fixed_fragment_reads;
+  const GlslOptions::FixedFragmentReads& r = options.fixed_fragment_reads;
+  if (options.fixed_fragment)
     id.push_back(std::uint64_t(r.back_colors) | std::uint64_t(r.secondary_colors) << 1 | std::uint64_t(r.fog) << 2 |
                  std::uint64_t(r.clip_vertex) << 3 | std::uint64_t(r.texture_units) << 8);
-  }
+  std::uint64_t generation = 0;  // 3 bits a coordinate, 12 a unit
+  for (int unit = 0; unit < 4; ++unit)
+    for (int c = 0; c < 4; ++c) generation |= std::uint64_t(r.texture_generation[unit][c]) << (12 * unit + 3 * c);
+  id.push_back(generation);
   auto it = entries_.find(id);
   if (it == entries_.end()) it = entries_.emplace(std::move(id), generate_glsl(key, options)).first;
   return it->second;

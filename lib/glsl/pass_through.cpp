@@ -3,17 +3,20 @@
 #include <string>
 
 #include "ffl/glsl.h"
+#include "texture_generation.h"
 
 namespace ffl {
 
-const char* const kLitPassThroughAttributes[6] = {"ffl_position",           "ffl_lit_front",          "ffl_lit_back",
-                                                  "ffl_lit_front_secondary", "ffl_lit_back_secondary", "ffl_texcoord0"};
+const char* const kLitPassThroughAttributes[7] = {"ffl_position",           "ffl_lit_front",          "ffl_lit_back",
+                                                  "ffl_lit_front_secondary", "ffl_lit_back_secondary", "ffl_texcoord0",
+                                                  "ffl_eye_normal"};
 
 GlslProgram lit_pass_through(const LitPassThroughOptions& o) {
   if (o.dialect == GlslDialect::Glsl120) {
     std::string v =
         "#version 120\nattribute vec4 ffl_position; attribute vec4 ffl_lit_front, ffl_lit_back;\n"
         "attribute vec3 ffl_lit_front_secondary, ffl_lit_back_secondary; attribute vec4 ffl_texcoord0;\n"
+        "attribute vec3 ffl_eye_normal;  // read by texture generation alone\n"
         "uniform mat4 ffl_modelview; uniform mat4 ffl_modelview_projection; uniform mat4 ffl_texture_matrix0;\nvoid main() {\n"
         "  gl_Position = ffl_modelview_projection * ffl_position;\n"
         "  gl_FrontColor = ffl_lit_front; gl_BackColor = ffl_lit_back;\n"
@@ -22,7 +25,14 @@ GlslProgram lit_pass_through(const LitPassThroughOptions& o) {
       v += "  vec4 eye = ffl_modelview * ffl_position;\n";
       for (int unit = 0; unit < 4; ++unit) {
         const std::string u = std::to_string(unit);
-        v += "  gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * " + (unit == 0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u) + ";\n";
+        std::string coordinate = unit == 0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u;
+        if (generates_any(o.texture_generation[unit])) {
+          for (const std::string& line :
+               generated_coordinate(unit, o.texture_generation[unit], "ffl_tc" + u, coordinate, "ffl_position", "eye", "ffl_eye_normal"))
+            v += "  " + line + "\n";
+          coordinate = "ffl_tc" + u;
+        }
+        v += "  gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * " + coordinate + ";\n";
       }
       v += "  gl_FogFragCoord = abs(eye.z);\n  gl_ClipVertex = eye;\n}\n";
       return {v, "", {}};

@@ -2,11 +2,13 @@
 // with the generated program of its key (compiled once per key), its vertices streamed through
 // ffl's own vertex array and buffers, and every binding and enable it changes put back after.
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <initializer_list>
 #include <map>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -14,6 +16,7 @@
 
 #include "ffl/cpu.h"
 #include "ffl/key.h"
+#include "glsl/texture_generation.h"
 #include "live/driver.h"
 #include "live/live.h"
 
@@ -43,7 +46,8 @@ struct LiveDrawer::Impl {
     UploadedUniforms held;  // and then only the uniforms that changed
   };
   std::map<const GlslProgram*, Program> programs;  // cache entries never move
-  std::map<std::pair<bool, bool>, std::pair<GlslProgram, Program>> pass_through;  // by GL_FLAT, textured
+  // The CPU path's programs, by GL_FLAT, textured and the units' coordinate generation.
+  std::map<std::tuple<bool, bool, std::array<UnitTexGen, 4>>, std::pair<GlslProgram, Program>> pass_through;
   GLuint vao = 0;
   mutable bool warned_env_mode = false;
   // ffl's buffers keep their storage: a primitive that fits is copied in, not reallocated.
@@ -148,9 +152,15 @@ struct LiveDrawer::Impl {
 
   // The key of the state's program. GLSL 1.20 has no `flat`: there GL_FLAT is the driver's
   // (glShadeModel reaches it too) and the program is the same, so flat and smooth share one.
+  // Unlit, the key keeps GL_NORMALIZE and GL_RESCALE_NORMAL, which texture generation's
+  // normal-reading modes take the eye normal under, as lighting would.
   ShadingKey program_key(const LightingState& state) const {
     ShadingKey key = make_key(state);
     if (profile == Profile::Compatibility) key.flat = false;
+    if (!key.lighting) {
+      key.normalize = state.normalize;
+      key.rescale_normal = state.rescale_normal && !state.normalize;
+    }
     return key;
   }
 
@@ -170,6 +180,8 @@ struct LiveDrawer::Impl {
       go.fixed_fragment_reads = reads;
       go.fixed_fragment_reads.back_colors = key.lighting && key.two_side;
       go.fixed_fragment_reads.secondary_colors = key.lighting && key.separate_specular;
+    } else if (profile == Profile::Compatibility) {
+      go.fixed_fragment_reads.texture_generation[0] = reads.texture_generation[0];  // ffl's fragment shader textures unit 0
     }
     go.texture0 = go.fixed_fragment ? (reads.texture_units & 1) != 0 : texture.enabled;
     if (texture.enabled && !go.fixed_fragment && texture.env_mode != GL_MODULATE && !warned_env_mode) {
@@ -660,30 +672,54 @@ struct LiveDrawer::Impl {
                     uniforms);
   }
 
-  void draw_cpu(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture) {
+  // The CPU path's vertices (kLitPassThroughAttributes), with the eye normal after them where
+  // texture generation reads it.
+  static constexpr std::initializer_list<Attribute> kLitLayout = {{0, 4, 0},  {1, 4, 4},  {2, 4, 8},
+                                                                  {3, 3, 12}, {4, 3, 15}, {5, 4, 18}};
+  static constexpr std::initializer_list<Attribute> kLitWithNormalLayout = {{0, 4, 0},  {1, 4, 4},  {2, 4, 8},          {3, 3, 12},
+                                                                            {4, 3, 15}, {5, 4, 18}, {6, 3, kLitFloats}};
+
+  void draw_cpu(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
+                const GlslOptions::FixedFragmentReads& reads) {
     const Driver& d = driver();
     const LightingState& first_state = capture.states[capture.vertices[prim.first].state];
     const bool flat = first_state.shade_model == gl::FLAT;
     const bool compat = profile == Profile::Compatibility;
     const bool textured = !compat && texture.enabled;
-    auto& [source, program] = pass_through[{flat && !compat, textured}];
-    // A compatibility context keeps its fixed fragment stage, which textures by itself.
-    if (source.vertex.empty())
-      source = lit_pass_through({compat ? GlslDialect::Glsl120 : profile == Profile::Core ? GlslDialect::Glsl330 : GlslDialect::Es300,
-                                 flat && !compat, compat, textured});
-    if (!build(source, program, kLitPassThroughAttributes, 6)) return;
+    // A compatibility context keeps its fixed fragment stage, which textures by itself; the
+    // program generates the coordinates of the units it reads, some from the eye normal.
+    std::array<UnitTexGen, 4> generation{};
+    bool eye_normals = false;
+    for (int unit = 0; compat && unit < 4; ++unit) {
+      if (!(reads.texture_units & (1u << unit))) continue;
+      generation[unit] = reads.texture_generation[unit];
+      eye_normals |= generation_reads_normal(generation[unit]);
+    }
+    auto& [source, program] = pass_through[{flat && !compat, textured, generation}];
+    if (source.vertex.empty()) {
+      LitPassThroughOptions o{compat ? GlslDialect::Glsl120 : profile == Profile::Core ? GlslDialect::Glsl330 : GlslDialect::Es300,
+                              flat && !compat, compat, textured};
+      o.texture_generation = generation;
+      source = lit_pass_through(o);
+    }
+    if (!build(source, program, kLitPassThroughAttributes, 7)) return;
     data.clear();
     for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) {
       const CapturedVertex& v = capture.vertices[i];
-      const LitColors<float> c = light_vertex(capture.states[v.state], VertexInput<float>{v.position, v.normal, v.color, v.modelview});
+      const LightingState& state = capture.states[v.state];
+      const LitColors<float> c = light_vertex(state, VertexInput<float>{v.position, v.normal, v.color, v.modelview});
       data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.position.w, c.front_primary.r, c.front_primary.g,
                                c.front_primary.b, c.front_primary.a, c.back_primary.r, c.back_primary.g, c.back_primary.b,
                                c.back_primary.a, c.front_secondary.r, c.front_secondary.g, c.front_secondary.b,
                                c.back_secondary.r, c.back_secondary.g, c.back_secondary.b, v.texcoord.s, v.texcoord.t,
                                v.texcoord.p, v.texcoord.q});
+      if (eye_normals) {
+        const glm::vec3 n = eye_normal(state, v.modelview, v.normal);
+        data.insert(data.end(), {n.x, n.y, n.z});
+      }
     }
     const glm::mat4& modelview = capture.vertices[prim.first].modelview;
-    stream_and_draw(capture, prim, program.id, kLitFloats, {{0, 4, 0}, {1, 4, 4}, {2, 4, 8}, {3, 3, 12}, {4, 3, 15}, {5, 4, 18}}, false,
+    stream_and_draw(capture, prim, program.id, kLitFloats + (eye_normals ? 3 : 0), eye_normals ? kLitWithNormalLayout : kLitLayout, false,
                     first_state.lighting && first_state.model.two_side, true, flat, false, [&] {
                       const glm::mat4 mvp = prim.projection * modelview;
                       d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview_projection"), 1, GL_FALSE, glm::value_ptr(mvp));
@@ -708,7 +744,7 @@ void LiveDrawer::draw(const Capture& capture, const CapturedPrimitive& prim, con
   if (!driver().UseProgram) return;
   ++stats().draws;
   stats().vertices += prim.count;
-  if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim, texture);
+  if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim, texture, reads);
   else impl_->draw_generated(capture, prim, texture, reads, keep);
 }
 

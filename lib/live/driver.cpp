@@ -92,6 +92,7 @@ std::string Driver::load() {
   FFL_GL(GetProgramiv); FFL_GL(GetProgramInfoLog); FFL_GL(DeleteShader); FFL_GL(GetUniformLocation); FFL_GL(Uniform1iv);
   FFL_GL(Uniform1fv); FFL_GL(Uniform3fv); FFL_GL(Uniform4fv); FFL_GL(UniformMatrix3fv); FFL_GL(UniformMatrix4fv);
 #undef FFL_GL
+  GetTexGeniv = reinterpret_cast<decltype(GetTexGeniv)>(real_symbol("glGetTexGeniv"));
   return missing;
 }
 

@@ -66,6 +66,8 @@ struct Driver {
   PFNGLUNIFORM4FVPROC Uniform4fv;
   PFNGLUNIFORMMATRIX3FVPROC UniformMatrix3fv;
   PFNGLUNIFORMMATRIX4FVPROC UniformMatrix4fv;
+  // Compatibility contexts only: null where the driver has none.
+  void (*GetTexGeniv)(GLenum, GLenum, GLint*);
 
   // Fills every pointer; returns the first name the driver lacks, or empty.
   std::string load();

@@ -317,13 +317,28 @@ FFL_LIST_AWARE(glCopyTexSubImage1D, (GLenum target, GLint level, GLint xoffset, 
 FFL_LIST_AWARE(glCopyTexSubImage2D,
                (GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei w, GLsizei h),
                (target, level, xoffset, yoffset, x, y, w, h))
-// Texture coordinate generation (per fragment and on the CPU path it reaches the driver).
-FFL_LIST_AWARE(glTexGeni, (GLenum coord, GLenum pname, GLint param), (coord, pname, param))
-FFL_LIST_AWARE(glTexGenf, (GLenum coord, GLenum pname, GLfloat param), (coord, pname, param))
-FFL_LIST_AWARE(glTexGend, (GLenum coord, GLenum pname, GLdouble param), (coord, pname, param))
-FFL_LIST_AWARE_V(glTexGeniv, GLint, (GLenum coord, GLenum pname), (coord, pname))
-FFL_LIST_AWARE_V(glTexGenfv, GLfloat, (GLenum coord, GLenum pname), (coord, pname))
-FFL_LIST_AWARE_V(glTexGendv, GLdouble, (GLenum coord, GLenum pname), (coord, pname))
+// Texture coordinate generation reaches the driver, in its place in a list, and ffl's vertex
+// stages do it from the driver's state (GLSL 1.20's planes): a change of mode, when it runs, has
+// the context ask for the modes again.
+void tex_gen_set(GLenum pname) {
+  if (LiveContext* c = current(); c && pname == GL_TEXTURE_GEN_MODE) c->fragment_reads_changed();
+}
+#define FFL_TEX_GEN(name, T)                                                                  \
+  FFL_EXPORT void name(GLenum coord, GLenum pname, T param) {                                 \
+    static Forward forward{#name};                                                            \
+    auto* fn = forward.get<void (*)(GLenum, GLenum, T)>();                                    \
+    if (fn) in_list_or_now([=] { tex_gen_set(pname); fn(coord, pname, param); });             \
+  }                                                                                           \
+  FFL_EXPORT void name##v(GLenum coord, GLenum pname, const T* v) {                           \
+    static Forward forward{#name "v"};                                                        \
+    auto* fn = forward.get<void (*)(GLenum, GLenum, const T*)>();                             \
+    const std::array<T, 4> copy = copied(pname, v);                                           \
+    if (fn) in_list_or_now([=] { tex_gen_set(pname); fn(coord, pname, copy.data()); });       \
+  }
+FFL_TEX_GEN(glTexGeni, GLint)
+FFL_TEX_GEN(glTexGenf, GLfloat)
+FFL_TEX_GEN(glTexGend, GLdouble)
+#undef FFL_TEX_GEN
 // The raster position takes the modelview, projection and current colour of when it runs.
 #define FFL_LIST_AWARE_N(name, T, n)                                 \
   FFL_EXPORT void name(const T* v) {                                 \

@@ -289,8 +289,24 @@ bool LiveContext::arrays_need_driver() const {
 }
 
 bool LiveContext::read_by_fragment_stage(GLenum cap) {
-  return cap == GL_FOG || (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 8) || texture_target(cap);
+  return cap == GL_FOG || (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 8) || texture_target(cap) ||
+         (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q);
 }
+
+namespace {
+
+TexGen tex_gen_of(GLint mode) {
+  switch (mode) {
+    case GL_OBJECT_LINEAR: return TexGen::ObjectLinear;
+    case GL_EYE_LINEAR: return TexGen::EyeLinear;
+    case GL_SPHERE_MAP: return TexGen::SphereMap;
+    case GL_REFLECTION_MAP: return TexGen::ReflectionMap;
+    case GL_NORMAL_MAP: return TexGen::NormalMap;
+    default: return TexGen::Off;
+  }
+}
+
+}  // namespace
 
 // Queries that are valid in any compatibility context, so that none sets the driver's error.
 const GlslOptions::FixedFragmentReads& LiveContext::fixed_fragment_reads() {
@@ -305,6 +321,14 @@ const GlslOptions::FixedFragmentReads& LiveContext::fixed_fragment_reads() {
     d.ActiveTexture(GL_TEXTURE0 + u);
     for (GLenum target : {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP})
       if (d.IsEnabled(target)) r.texture_units |= std::uint8_t(1u << u);
+    // The unit's coordinate generation, which the vertex stage ffl supplies must do itself.
+    if (!(r.texture_units & (1u << u)) || !d.GetTexGeniv) continue;
+    for (GLenum c = 0; c < 4; ++c) {
+      if (!d.IsEnabled(GL_TEXTURE_GEN_S + c)) continue;
+      GLint mode = 0;
+      d.GetTexGeniv(GL_S + c, GL_TEXTURE_GEN_MODE, &mode);
+      r.texture_generation[u][c] = tex_gen_of(mode);
+    }
   }
   d.ActiveTexture(GL_TEXTURE0 + active_texture);
   r.fog = d.IsEnabled(GL_FOG);
