@@ -1,8 +1,9 @@
 /* Texture coordinate generation under the live libGL, whose vertex stage replaces GL's and so
  * must generate them itself: a lit, scaled teapot sphere-mapped (GL_NORMALIZE on), a lit torus
- * with an object-linear s and an eye-linear t set up inside its display list, and an unlit
- * sphere whose s and t come from the reflection map. Texture unit 0, GL_MODULATE, over a smooth
- * periodic texture filtered linearly, so that coordinates a rounding apart stay a level apart.
+ * with an object-linear s and an eye-linear t set up inside its display list, and a lit sphere
+ * whose s comes from the reflection map and t from the normal map. Texture unit 0, GL_MODULATE,
+ * over a smooth periodic texture filtered linearly, so that coordinates a rounding apart stay a
+ * level apart.
  * Built against freeglut and run by check_live.sh plain and with libffl_gl preloaded. */
 #include <GL/freeglut.h>
 #include <math.h>
@@ -83,11 +84,8 @@ static void display(void) {
   glCallList(torus);
   glPopMatrix();
 
-  /* Unlit: the reflection map still reads the eye normal. */
-  glDisable(GL_LIGHTING);
-  glColor3f(0.9f, 0.8f, 1.0f);
   glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
-  glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+  glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
   glEnable(GL_TEXTURE_GEN_S);
   glEnable(GL_TEXTURE_GEN_T);
   glPushMatrix();
@@ -96,6 +94,7 @@ static void display(void) {
   glPopMatrix();
   glDisable(GL_TEXTURE_GEN_S);
   glDisable(GL_TEXTURE_GEN_T);
+  glDisable(GL_LIGHTING);
   glDisable(GL_TEXTURE_2D);
   glutSwapBuffers();
 }

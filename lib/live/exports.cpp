@@ -153,13 +153,16 @@ bool take_tex_env(GLenum target, GLenum pname, GLfloat value) {
     FFL_FORWARD(R, name, params, args)                                                     \
   }
 // Array draws: ffl's while it can read the arrays, the driver's otherwise (the program's own
-// shader program, arrays or indices in buffer objects).
+// shader program, arrays or indices in buffer objects), and unlit ones the driver's as
+// LiveContext::driver_draws says, but while a list is compiled, which keeps their vertices.
 #define FFL_DRAW_ENTRY(R, name, ffl_name, params, args)                                          \
   FFL_EXPORT R name params {                                                                     \
     LiveContext* c = current();                                                                  \
-    if (c && !c->arrays_need_driver() && !(uses_indices(#name) && c->app_element_buffer != 0))  \
+    const bool unlit = c && unlit_for_driver(*c);                                                \
+    if (c && !unlit && !c->arrays_need_driver() && !(uses_indices(#name) && c->app_element_buffer != 0)) \
       return through_ffl(c, [&] { return ffl_name args; });                                      \
-    if (c) ++ffl::live::stats().driver_draws;                                                    \
+    if (c && std::strcmp(#name, "glArrayElement") != 0)                                          \
+      ++(unlit ? ffl::live::stats().unlit_driver_draws : ffl::live::stats().driver_draws);       \
     FFL_FORWARD(R, name, params, args)                                                           \
   }
 
@@ -172,6 +175,9 @@ int array_slot(const char* name) {
   return -1;
 }
 bool uses_indices(const char* name) { return std::strstr(name, "Elements") != nullptr; }
+bool unlit_for_driver(LiveContext& c) {
+  return c.app_program == 0 && c.driver_draws(c.context()) && !ffl::capi_lists(c.capi()).compiling();
+}
 }  // namespace
 
 #include "live/entry_points.inc"
@@ -725,10 +731,12 @@ const char* mode_label() {
 void print_log() {
   ffl::live::LiveStats& s = ffl::live::stats();
   std::fprintf(stderr,
-               "libffl_gl: FFL_LIGHTING=%s, %llu frames: %llu draws (%llu vertices) drawn by ffl, %llu left to the driver; "
+               "libffl_gl: FFL_LIGHTING=%s, %llu frames: %llu draws (%llu vertices) drawn by ffl, %llu left to the driver "
+               "(and %llu unlit, by its fixed function); "
                "%llu programs compiled (%llu after the first frame) for %zu keys; %llu uniform uploads\n",
                mode_label(), static_cast<unsigned long long>(s.frames.load()), static_cast<unsigned long long>(s.draws.load()),
                static_cast<unsigned long long>(s.vertices.load()), static_cast<unsigned long long>(s.driver_draws.load()),
+               static_cast<unsigned long long>(s.unlit_driver_draws.load()),
                static_cast<unsigned long long>(s.programs.load()), static_cast<unsigned long long>(s.programs_after_first_frame.load()),
                s.keys.size(), static_cast<unsigned long long>(s.uniform_uploads.load()));
   std::string line;

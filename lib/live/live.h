@@ -32,7 +32,9 @@ enum class Profile { Compatibility, Core, Es };
 
 // What FFL_LOG=1 prints at exit.
 struct LiveStats {
-  std::atomic<std::uint64_t> draws{0}, vertices{0}, driver_draws{0}, programs{0}, uniform_uploads{0};
+  // driver_draws: lit primitives left to the driver (LiveContext::driver_draws); unlit ones
+  // apart, which a compatibility driver's fixed function draws as ffl would.
+  std::atomic<std::uint64_t> draws{0}, vertices{0}, driver_draws{0}, unlit_driver_draws{0}, programs{0}, uniform_uploads{0};
   std::atomic<std::uint64_t> frames{0}, programs_after_first_frame{0};  // frames: buffer swaps
   std::mutex mutex;
   std::set<std::vector<std::uint64_t>> keys;       // distinct keys drawn
@@ -70,6 +72,12 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
   GLenum texture_env_mode0 = 0x2100;                     // GL_MODULATE
   bool first_vertex_convention = false;                   // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)
   bool arrays_need_driver() const;
+  // Whether the driver draws a primitive begun now, whole, in a compatibility context: while the
+  // program's own shader program is in use (it lights and shades), and with lighting off,
+  // where GL's fixed function is all there is to draw and the driver has every attribute ffl
+  // does not keep (the other texture units' coordinates, secondary colours, fog coordinates,
+  // edge flags).
+  bool driver_draws(const Context& ctx) const;
 
   // Compatibility contexts: what GL's fixed fragment stage reads of ffl's vertex outputs (the
   // texture units enabled, fog, user clip planes), from the driver's enables. Asked again only

@@ -76,8 +76,8 @@ class LiveApi final : public GlApi {
   LiveApi(Context& ctx, Profile profile, LiveContext& owner)
       : ctx_(ctx), compat_(profile == Profile::Compatibility), es_(profile == Profile::Es), owner_(owner) {}
 
-  // True between glBegin and glEnd of a primitive the driver draws (the program's own shader
-  // program is in use): its vertices go to the driver, and ffl does not draw it.
+  // True between glBegin and glEnd of a primitive the driver draws (LiveContext::driver_draws):
+  // its vertices go to the driver, and ffl does not draw it.
   bool passing_through() const { return passing_through_; }
 
   void Enable(GLenum cap) override { enable(cap, true); }
@@ -164,9 +164,10 @@ class LiveApi final : public GlApi {
     });
   }
 
-  // The program's own shader program draws immediate mode itself: the driver gets the vertices.
+  // A primitive the driver draws itself (LiveContext::driver_draws) gets its vertices, each
+  // as it comes, after the current attributes shadowed to it.
   void Begin(GLenum mode) override {
-    const bool driver_draws = compat_ && owner_.app_program != 0 && !ctx_.inside_begin_end();
+    const bool driver_draws = owner_.driver_draws(ctx_) && !ctx_.inside_begin_end();
     ctx_.Begin(mode);
     passing_through_ = driver_draws && ctx_.inside_begin_end();
     if (passing_through_) FFL_ALSO("glBegin", void (*)(GLenum), mode);
@@ -284,6 +285,10 @@ GLenum LiveContext::take_earlier_driver_error() {
   return e;
 }
 
+bool LiveContext::driver_draws(const Context& ctx) const {
+  return profile_ == Profile::Compatibility && (app_program != 0 || !ctx.state().lighting);
+}
+
 bool LiveContext::arrays_need_driver() const {
   return app_program != 0 || array_in_buffer[0] || array_in_buffer[1] || array_in_buffer[2] || array_in_buffer[3];
 }
@@ -343,7 +348,7 @@ void LiveContext::on_begin(const Context& ctx, GLenum mode) { recorder_.on_begin
 void LiveContext::on_vertex(const Context& ctx, const glm::vec4& p) { recorder_.on_vertex(ctx, p); }
 void LiveContext::on_end(const Context&) {
   if (api_->passing_through()) {
-    ++stats().driver_draws;
+    ++(app_program != 0 ? stats().driver_draws : stats().unlit_driver_draws);
   } else if (!capture_.primitives.empty() && capture_.primitives.back().count > 0) {
     static const GlslOptions::FixedFragmentReads kNone;
     drawer_->draw(capture_, capture_.primitives.back(), texture_unit0(), profile_ == Profile::Compatibility ? fixed_fragment_reads() : kNone,
@@ -363,9 +368,9 @@ TextureUnit0 LiveContext::texture_unit0() {
 
 bool LiveContext::draw_kept(const ListPrimitive& p) {
   keeping_.reset();
-  // The program's own shader program draws immediate mode itself (LiveApi::Begin).
+  // A primitive the driver draws runs its calls (LiveApi::Begin).
   Context& ctx = context();
-  if (app_program != 0 || ctx.inside_begin_end()) return false;
+  if (driver_draws(ctx) || ctx.inside_begin_end()) return false;
   if (drawer_->draw_kept(p, ctx, texture_unit0(), fixed_fragment_reads())) return true;
   keeping_ = p;
   return false;
@@ -374,7 +379,7 @@ bool LiveContext::draw_kept(const ListPrimitive& p) {
 bool LiveContext::draw_kept_run(std::span<const ListPrimitive> members) {
   keeping_.reset();
   Context& ctx = context();
-  if (app_program != 0 || ctx.inside_begin_end()) return false;
+  if (driver_draws(ctx) || ctx.inside_begin_end()) return false;
   return drawer_->draw_kept_run(members, ctx, texture_unit0(), fixed_fragment_reads(), first_vertex_convention);
 }
 

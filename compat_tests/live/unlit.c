@@ -1,0 +1,173 @@
+/* Unlit drawing between lit drawing, with the attributes that only GL's fixed function keeps:
+ * a wall with a base texture on unit 0 and a light map on unit 1, each vertex with both units'
+ * coordinates (glMultiTexCoord, a game's way), in immediate mode and again from a display list;
+ * quads with a secondary colour added by GL_COLOR_SUM and fogged by their own fog coordinates
+ * (GL_FOG_COORD_SRC); a polygon outlined with some edges hidden by glEdgeFlag; and a lit
+ * teapot drawn between them. Built against freeglut and run by check_live.sh plain and with
+ * libffl_gl preloaded. */
+#define GL_GLEXT_PROTOTYPES
+#include <GL/freeglut.h>
+#include <GL/glext.h>
+
+static GLuint textures[2], wall;
+
+static void wall_quads(void) {
+  glBegin(GL_QUADS);
+  for (int i = 0; i < 3; ++i) {
+    const float x = -1.5f + (float)i, s = (float)i / 3.0f;
+    glMultiTexCoord2f(GL_TEXTURE0, 0.0f, 0.0f);
+    glMultiTexCoord2f(GL_TEXTURE1, s, 0.0f);
+    glVertex2f(x, -0.5f);
+    glMultiTexCoord2f(GL_TEXTURE0, 2.0f, 0.0f);
+    glMultiTexCoord2f(GL_TEXTURE1, s + 1.0f / 3.0f, 0.0f);
+    glVertex2f(x + 1.0f, -0.5f);
+    glMultiTexCoord2f(GL_TEXTURE0, 2.0f, 1.0f);
+    glMultiTexCoord2f(GL_TEXTURE1, s + 1.0f / 3.0f, 1.0f);
+    glVertex2f(x + 1.0f, 0.5f);
+    glMultiTexCoord2f(GL_TEXTURE0, 0.0f, 1.0f);
+    glMultiTexCoord2f(GL_TEXTURE1, s, 1.0f);
+    glVertex2f(x, 0.5f);
+  }
+  glEnd();
+}
+
+static void init(void) {
+  static unsigned char bricks[16 * 16 * 3], light[16 * 16];
+  const GLfloat position[] = {1.0f, 2.0f, 3.0f, 0.0f}, white[] = {1, 1, 1, 1};
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) {
+      const int mortar = j % 4 == 0 || (i + (j / 4) % 2 * 4) % 8 == 0;
+      unsigned char* b = bricks + 3 * (16 * j + i);
+      b[0] = mortar ? 200 : 170;
+      b[1] = mortar ? 200 : 70;
+      b[2] = mortar ? 190 : 50;
+      const int di = i - 8, dj = j - 8;
+      const int v = 255 - 3 * (di * di + dj * dj);
+      light[16 * j + i] = (unsigned char)(v < 40 ? 40 : v);
+    }
+  glGenTextures(2, textures);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glBindTexture(GL_TEXTURE_2D, textures[0]);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 16, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, bricks);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, textures[1]);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 16, 16, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, light);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glActiveTexture(GL_TEXTURE0);
+
+  wall = glGenLists(1);
+  glNewList(wall, GL_COMPILE);
+  wall_quads();
+  glEndList();
+
+  glClearColor(0.1f, 0.12f, 0.15f, 1.0f);
+  glLightfv(GL_LIGHT0, GL_POSITION, position);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40.0f);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_DEPTH_TEST);
+  const GLfloat fog[] = {0.5f, 0.6f, 0.7f, 1.0f};
+  glFogfv(GL_FOG_COLOR, fog);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  glFogf(GL_FOG_START, 0.0f);
+  glFogf(GL_FOG_END, 1.0f);
+  glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
+}
+
+static void both_units(int on) {
+  for (int unit = 1; unit >= 0; --unit) {
+    glActiveTexture(GL_TEXTURE0 + unit);
+    if (on) glEnable(GL_TEXTURE_2D);
+    else glDisable(GL_TEXTURE_2D);
+  }
+}
+
+static void display(void) {
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glColor3f(1.0f, 1.0f, 1.0f);
+  both_units(1);
+  glPushMatrix();
+  glTranslatef(0.0f, 1.4f, 0.0f);
+  wall_quads();
+  glTranslatef(0.0f, -1.1f, 0.0f);
+  glCallList(wall);
+  glPopMatrix();
+  both_units(0);
+
+  /* Lit, by ffl, between the unlit draws. */
+  glEnable(GL_LIGHTING);
+  glPushMatrix();
+  glTranslatef(1.3f, -1.2f, 0.0f);
+  glRotatef(20.0f, 1.0f, 0.0f, 0.0f);
+  glFrontFace(GL_CW); /* freeglut's teapot winds clockwise */
+  glutSolidTeapot(0.5);
+  glFrontFace(GL_CCW);
+  glPopMatrix();
+  glDisable(GL_LIGHTING);
+
+  /* A secondary colour summed in, and fog by each vertex's own coordinate. */
+  glEnable(GL_COLOR_SUM);
+  glEnable(GL_FOG);
+  glBegin(GL_QUADS);
+  glColor3f(0.2f, 0.3f, 0.6f);
+  glSecondaryColor3f(0.5f, 0.1f, 0.0f);
+  glFogCoordf(0.0f);
+  glVertex2f(-2.2f, -2.0f);
+  glFogCoordf(0.3f);
+  glVertex2f(-0.8f, -2.0f);
+  glSecondaryColor3f(0.0f, 0.4f, 0.1f);
+  glFogCoordf(0.9f);
+  glVertex2f(-0.8f, -0.8f);
+  glFogCoordf(0.5f);
+  glVertex2f(-2.2f, -0.8f);
+  glEnd();
+  glDisable(GL_FOG);
+  glDisable(GL_COLOR_SUM);
+
+  /* A pentagon's outline with two edges hidden. */
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  glColor3f(1.0f, 0.9f, 0.3f);
+  glBegin(GL_POLYGON);
+  glEdgeFlag(GL_TRUE);
+  glVertex2f(-0.4f, -2.0f);
+  glVertex2f(0.4f, -2.0f);
+  glEdgeFlag(GL_FALSE);
+  glVertex2f(0.6f, -1.3f);
+  glEdgeFlag(GL_TRUE);
+  glVertex2f(0.0f, -0.9f);
+  glEdgeFlag(GL_FALSE);
+  glVertex2f(-0.6f, -1.3f);
+  glEnd();
+  glEdgeFlag(GL_TRUE);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glutSwapBuffers();
+}
+
+static void reshape(int w, int h) {
+  glViewport(0, 0, w, h);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  gluPerspective(40.0, (double)w / (double)h, 1.0, 20.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(0.0f, 0.0f, -7.0f);
+}
+
+int main(int argc, char** argv) {
+  glutInit(&argc, argv);
+  glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH);
+  glutInitWindowSize(320, 240);
+  glutCreateWindow("unlit");
+  init();
+  glutDisplayFunc(display);
+  glutReshapeFunc(reshape);
+  glutMainLoop();
+  return 0;
+}
