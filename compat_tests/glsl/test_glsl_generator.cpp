@@ -337,3 +337,53 @@ TEST_CASE("texture generation: each mode in each unit, lit and unlit, compiles a
   CHECK(std::system(cmd.c_str()) == 0);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("the fixed fragment stage's fog and alpha test, per fragment in GLSL 1.20, compile and come after the colour sum", "[glsl]") {
+  REQUIRE(std::system("command -v glslangValidator >/dev/null 2>&1") == 0);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ffl_glsl_fog_alpha_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::vector<ShadingKey> keys = glsl_sweep_keys();
+  std::string files;
+  int count = 0;
+  const char* const kFactor[] = {"", "(gl_Fog.end - ffl_fog_c) * gl_Fog.scale", "exp(-gl_Fog.density * ffl_fog_c)",
+                                 "exp(-(gl_Fog.density * ffl_fog_c) * (gl_Fog.density * ffl_fog_c))"};
+  const char* const kTest[] = {"discard;", "gl_FragColor.a < 0.25", "gl_FragColor.a == 0.25", "gl_FragColor.a <= 0.25",
+                               "gl_FragColor.a > 0.25", "gl_FragColor.a != 0.25", "gl_FragColor.a >= 0.25", ""};
+  for (int fog = 0; fog < 4; ++fog) {
+    for (int func = 0; func < 8; ++func) {
+      GlslOptions o;
+      o.dialect = GlslDialect::Glsl120;
+      o.mode = LightingMode::PerFragment;
+      o.fixed_fragment_stage = {static_cast<FogMode>(fog), static_cast<AlphaFunc>(func), 0.25f};
+      const GlslProgram p = generate_glsl(keys[(fog * 8 + func) * 13 % keys.size()], o);
+      INFO(p.fragment);
+      const std::size_t sum = p.fragment.find("gl_FragColor = clamp(vec4(primary.rgb + secondary");
+      REQUIRE(sum != std::string::npos);
+      const std::size_t factor = fog ? p.fragment.find(kFactor[fog]) : std::string::npos;
+      CHECK((factor != std::string::npos) == (fog != 0));
+      if (fog) CHECK(factor > sum);
+      const std::size_t test = *kTest[func] ? p.fragment.find(kTest[func]) : std::string::npos;
+      CHECK((test != std::string::npos) == (func != 7));
+      if (fog && func != 7) CHECK(test > factor);
+      CHECK((p.fragment.find("discard") != std::string::npos) == (func != 7));
+      const std::string name = std::to_string(count++);
+      std::ofstream(dir / (name + ".vert")) << p.vertex;
+      std::ofstream(dir / (name + ".frag")) << p.fragment;
+      files += " " + name + ".vert " + name + ".frag";
+    }
+  }
+  // The stage is ffl's only per fragment in GLSL 1.20: per vertex GL's fixed stage does it, and
+  // the core dialects have no gl_Fog.
+  GlslOptions vertex;
+  vertex.dialect = GlslDialect::Glsl120;
+  vertex.fixed_fragment_stage = {FogMode::Exp, AlphaFunc::Greater, 0.5f};
+  CHECK(generate_glsl(keys[2], vertex).fragment.find("gl_Fog") == std::string::npos);
+  GlslOptions core = vertex;
+  core.dialect = GlslDialect::Glsl330;
+  core.mode = LightingMode::PerFragment;
+  CHECK(generate_glsl(keys[2], core).fragment.find("discard") == std::string::npos);
+  const std::string cmd = "cd '" + dir.string() + "' && glslangValidator" + files + " > compile.txt 2>&1 || { grep -B1 -A4 ERROR compile.txt | head -n 40; exit 1; }";
+  CHECK(std::system(cmd.c_str()) == 0);
+  std::filesystem::remove_all(dir);
+}

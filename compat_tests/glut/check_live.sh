@@ -5,7 +5,8 @@
 # by then libffl_gl draws each display list's primitives from the buffers it kept in the first.
 # Checked, on every pixel, within one 8-bit level of the plain frame: FFL_LIGHTING=per-vertex and
 # cpu; identical: off (every call passed on). Per fragment must differ somewhere, which shows
-# that ffl drew. FFL_LOG must report that ffl drew every primitive and left none to the driver,
+# that ffl drew, but for the programs lit alike at every fragment of a primitive (alike below):
+# there per fragment too must be within one level, fog and alpha test done by ffl's shader. FFL_LOG must report that ffl drew every primitive and left none to the driver,
 # and compiled nothing after frame 1.
 # Where the build has it, the program's build linked with -lffl_gl in place of -lGL (libffl_gl's
 # forwarding stubs) runs too, per vertex, with nothing preloaded but the grabber: its executable
@@ -24,6 +25,7 @@ start_xvfb "$work" || exit 1
 export FFL_GRAB_FRAMES=2
 
 failures=0 programs=0 linked_runs=0
+alike=" live_fog_alpha "
 fail() { echo "FAIL $*"; failures=$((failures + 1)); }
 # FFL_LOG's summary of one run: ffl drew every primitive (none under off), left none to the
 # driver, and compiled nothing after the first frame.
@@ -58,7 +60,11 @@ for reference in "$glut"/glut_*_freeglut "$glut"/live_*_freeglut; do
     summary=$(grep -m 1 "drawn by ffl" "$log")
     case $mode in
       per-fragment)
-        [ "$status" -ne 0 ] || fail "$name: per fragment draws what Mesa's per-vertex lighting draws (did ffl draw?)" ;;
+        if [[ $alike == *" $name "* ]]; then
+          [ "$status" -eq 0 ] || fail "$name: per fragment is more than one level from the plain window, where both light alike"
+        else
+          [ "$status" -ne 0 ] || fail "$name: per fragment draws what Mesa's per-vertex lighting draws (did ffl draw?)"
+        fi ;;
       off)
         [[ $result == "max 0 levels"* ]] || fail "$name: with FFL_LIGHTING=off the frame differs" ;;
       *)

@@ -36,6 +36,10 @@ enum class DebugOutput {
 // 2.11.4): what GL's fixed vertex stage puts in its place before the texture matrix.
 enum class TexGen : std::uint8_t { Off, ObjectLinear, EyeLinear, SphereMap, ReflectionMap, NormalMap };
 using UnitTexGen = std::array<TexGen, 4>;  // s, t, r, q
+// GL_FOG_MODE (Off: GL_FOG disabled) and GL_ALPHA_TEST_FUNC (Always: the test disabled), in GL's
+// order (GL_NEVER + n).
+enum class FogMode : std::uint8_t { Off, Linear, Exp, Exp2 };
+enum class AlphaFunc : std::uint8_t { Never, Less, Equal, Lequal, Greater, Notequal, Gequal, Always };
 
 struct GlslOptions {
   GlslDialect dialect = GlslDialect::Glsl330;
@@ -72,6 +76,16 @@ struct GlslOptions {
     std::array<UnitTexGen, 4> texture_generation{};
     friend bool operator==(const FixedFragmentReads&, const FixedFragmentReads&) = default;
   } fixed_fragment_reads{};
+  // GLSL 1.20 per fragment, for a compatibility context whose fixed fragment stage ffl's fragment
+  // shader replaces: the steps of that stage after the colour sum that the program then takes
+  // on, fog (GL 2.1 section 3.10, the coordinate the eye distance |z_e|, the parameters GLSL's
+  // gl_Fog) and the alpha test (section 4.1.4, the reference a constant of the program).
+  struct FixedFragmentStage {
+    FogMode fog = FogMode::Off;
+    AlphaFunc alpha_func = AlphaFunc::Always;
+    float alpha_ref = 0.0f;  // clamped to [0, 1], as GL stores it
+    friend bool operator==(const FixedFragmentStage&, const FixedFragmentStage&) = default;
+  } fixed_fragment_stage{};
   // Texture unit 0 in GL_MODULATE, the first of GL's texture environments: the program reads
   // vec4 ffl_texcoord0 (GlslAttributes::kTexCoord0), takes it through ffl_texture_matrix0, and
   // multiplies the primary colour by sampler2D ffl_texture0 (unit 0 unless set otherwise) at the

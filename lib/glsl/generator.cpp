@@ -4,6 +4,7 @@
 // lib/cpu/reference.cpp so that float rounding matches it as closely as a GLSL compiler allows.
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -629,6 +630,34 @@ class Generator {
     if (reads.clip_vertex) body.line("gl_ClipVertex = eye;");
   }
 
+  // GlslOptions::FixedFragmentStage: fog blends the colour towards gl_Fog.color by the factor
+  // f of the fog mode, clamped (alpha unchanged), then the alpha test discards the fragment.
+  void emit_fixed_fragment_stage(Writer& body, const std::string& out) const {
+    const GlslOptions::FixedFragmentStage& stage = opt_.fixed_fragment_stage;
+    if (stage.fog != FogMode::Off) {
+      body.line("float ffl_fog_c = abs(ffl_v_eye.z);");
+      switch (stage.fog) {
+        case FogMode::Linear: body.line("float ffl_fog = (gl_Fog.end - ffl_fog_c) * gl_Fog.scale;"); break;
+        case FogMode::Exp: body.line("float ffl_fog = exp(-gl_Fog.density * ffl_fog_c);"); break;
+        case FogMode::Exp2: body.line("float ffl_fog = exp(-(gl_Fog.density * ffl_fog_c) * (gl_Fog.density * ffl_fog_c));"); break;
+        case FogMode::Off: break;
+      }
+      body.line(out + ".rgb = mix(gl_Fog.color.rgb, " + out + ".rgb, clamp(ffl_fog, 0.0, 1.0));");
+    }
+    static const char* const kPasses[] = {"false", "<", "==", "<=", ">", "!=", ">=", "true"};
+    if (stage.alpha_func == AlphaFunc::Always) return;
+    const char* passes = kPasses[static_cast<int>(stage.alpha_func)];
+    if (stage.alpha_func == AlphaFunc::Never) {
+      body.line("discard;");
+      return;
+    }
+    char ref[32];
+    std::snprintf(ref, sizeof ref, "%.9g", static_cast<double>(stage.alpha_ref));
+    std::string literal = ref;
+    if (literal.find_first_of(".e") == std::string::npos) literal += ".0";
+    body.line("if (!(" + out + ".a " + passes + " " + literal + ")) discard;");
+  }
+
   std::string helpers_if(bool used, const std::string& helpers) const { return used ? helpers : ""; }
 
   std::string fragment_shader(const std::string& helpers, const std::string& lighting_code) {
@@ -665,7 +694,10 @@ class Generator {
       body.line(std::string("primary *= ") + (legacy() ? "texture2DProj" : "textureProj") + "(ffl_texture0, ffl_v_texcoord0);");
     // GL's colour sum (section 3.9): primary + secondary, then clamped.
     switch (per_fragment() ? opt_.debug : DebugOutput::None) {
-      case DebugOutput::None: body.line(out + " = clamp(vec4(primary.rgb + secondary, primary.a), 0.0, 1.0);"); break;
+      case DebugOutput::None:
+        body.line(out + " = clamp(vec4(primary.rgb + secondary, primary.a), 0.0, 1.0);");
+        if (legacy() && per_fragment()) emit_fixed_fragment_stage(body, out);
+        break;
       case DebugOutput::EyePosition: body.line(out + " = vec4(V, 1.0);"); break;
       case DebugOutput::EyeNormal: body.line(out + " = vec4(n, gl_FrontFacing ? 1.0 : 0.5);"); break;
       case DebugOutput::Color: body.line(out + " = color;"); break;
@@ -725,6 +757,10 @@ const GlslProgram& GlslCache::get(const ShadingKey& key, const GlslOptions& opti
   if (options.fixed_fragment)
     id.push_back(std::uint64_t(r.back_colors) | std::uint64_t(r.secondary_colors) << 1 | std::uint64_t(r.fog) << 2 |
                  std::uint64_t(r.clip_vertex) << 3 | std::uint64_t(r.texture_units) << 8);
+  const GlslOptions::FixedFragmentStage& stage = options.fixed_fragment_stage;
+  std::uint32_t ref_bits;
+  std::memcpy(&ref_bits, &stage.alpha_ref, sizeof ref_bits);
+  id.push_back(std::uint64_t(stage.fog) | std::uint64_t(stage.alpha_func) << 4 | std::uint64_t(ref_bits) << 32);
   std::uint64_t generation = 0;  // 3 bits a coordinate, 12 a unit
   for (int unit = 0; unit < 4; ++unit)
     for (int c = 0; c < 4; ++c) generation |= std::uint64_t(r.texture_generation[unit][c]) << (12 * unit + 3 * c);

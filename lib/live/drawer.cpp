@@ -165,7 +165,7 @@ struct LiveDrawer::Impl {
   }
 
   GlslOptions options_for(const LightingState& state, const ShadingKey& key, bool vertex_materials, const TextureUnit0& texture,
-                          const GlslOptions::FixedFragmentReads& reads) const {
+                          const DriverFixedFunction& fixed) const {
     GlslOptions go;
     go.dialect = profile == Profile::Compatibility ? GlslDialect::Glsl120 : profile == Profile::Core ? GlslDialect::Glsl330 : GlslDialect::Es300;
     go.mode = mode == LiveMode::PerFragment ? LightingMode::PerFragment : LightingMode::PerVertex;
@@ -177,13 +177,15 @@ struct LiveDrawer::Impl {
     // GL_MODULATE. The back and secondary colours are written where the drawer turns on
     // GL_VERTEX_PROGRAM_TWO_SIDE and GL_COLOR_SUM (stream_and_draw).
     if (go.fixed_fragment) {
-      go.fixed_fragment_reads = reads;
+      go.fixed_fragment_reads = fixed.reads;
       go.fixed_fragment_reads.back_colors = key.lighting && key.two_side;
       go.fixed_fragment_reads.secondary_colors = key.lighting && key.separate_specular;
     } else if (profile == Profile::Compatibility) {
-      go.fixed_fragment_reads.texture_generation[0] = reads.texture_generation[0];  // ffl's fragment shader textures unit 0
+      // ffl's fragment shader textures unit 0, and fogs and alpha-tests as the fixed stage would.
+      go.fixed_fragment_reads.texture_generation[0] = fixed.reads.texture_generation[0];
+      go.fixed_fragment_stage = fixed.stage;
     }
-    go.texture0 = go.fixed_fragment ? (reads.texture_units & 1) != 0 : texture.enabled;
+    go.texture0 = go.fixed_fragment ? (fixed.reads.texture_units & 1) != 0 : texture.enabled;
     if (texture.enabled && !go.fixed_fragment && texture.env_mode != GL_MODULATE && !warned_env_mode) {
       std::fprintf(stderr, "libffl_gl: GL_TEXTURE_ENV_MODE 0x%04x is drawn as GL_MODULATE, the one mode ffl's shaders have\n",
                    texture.env_mode);
@@ -387,7 +389,7 @@ struct LiveDrawer::Impl {
     std::uint64_t state_version = 0;
     glm::mat4 modelview{0.0f}, projection{0.0f};
     TextureUnit0 texture{false, 0, glm::mat4(0.0f)};
-    GlslOptions::FixedFragmentReads reads;
+    DriverFixedFunction fixed;
     friend bool operator==(const KeptInputs&, const KeptInputs&) = default;
   };
   struct LastKeptDraw {
@@ -405,13 +407,13 @@ struct LiveDrawer::Impl {
     GlslOptions go;
     const GlslProgram* generated = nullptr;
   };
-  bool prepare_kept(const Context& ctx, const TextureUnit0& texture, const GlslOptions::FixedFragmentReads& reads, KeptDraw& out) {
-    const KeptInputs inputs{&ctx, ctx.state_version(), ctx.modelview(), ctx.projection(), texture, reads};
+  bool prepare_kept(const Context& ctx, const TextureUnit0& texture, const DriverFixedFunction& fixed, KeptDraw& out) {
+    const KeptInputs inputs{&ctx, ctx.state_version(), ctx.modelview(), ctx.projection(), texture, fixed};
     out.fresh = !(last_kept.program && last_kept.inputs == inputs);
     if (!out.fresh) return true;
     last_kept.program = nullptr;
     out.key = program_key(ctx.state());
-    out.go = options_for(ctx.state(), out.key, false, texture, reads);
+    out.go = options_for(ctx.state(), out.key, false, texture, fixed);
     Program* program = program_for(out.key, out.go, out.generated);
     if (!program) return false;
     last_kept = {inputs, program, out.go.texture0, out.key.lighting && out.key.two_side, out.go.fixed_fragment_reads.secondary_colors};
@@ -444,11 +446,11 @@ struct LiveDrawer::Impl {
   }
 
   // A list primitive kept before (LiveDrawer::draw_kept).
-  bool draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture, const GlslOptions::FixedFragmentReads& reads) {
+  bool draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture, const DriverFixedFunction& fixed) {
     const Kept* k = find_kept(p, ctx);
     if (!k) return false;
     KeptDraw prepared;
-    if (!prepare_kept(ctx, texture, reads, prepared)) return true;  // not drawn, as a primitive whose program failed
+    if (!prepare_kept(ctx, texture, fixed, prepared)) return true;  // not drawn, as a primitive whose program failed
     if (last_kept.texture0 != k->texture0) {
       last_kept.program = nullptr;  // its uniforms were not set
       return false;
@@ -464,7 +466,7 @@ struct LiveDrawer::Impl {
   // diagonals then do not show (smooth, Mesa splits them by whether the draw is clipped);
   // flat under the last-vertex convention, which triangles_for keeps.
   bool draw_kept_run(std::span<const ListPrimitive> members, const Context& ctx, const TextureUnit0& texture,
-                     const GlslOptions::FixedFragmentReads& reads, bool first_vertex_convention) {
+                     const DriverFixedFunction& fixed, bool first_vertex_convention) {
     const RasterState& raster = ctx.raster();
     if (raster.polygon_mode[0] != gl::FILL || raster.polygon_mode[1] != gl::FILL) return false;
     const bool flat = ctx.state().shade_model == gl::FLAT;
@@ -483,7 +485,7 @@ struct LiveDrawer::Impl {
     if (rebuilt) merge(run);
     if (run.index_count == 0) return false;
     KeptDraw prepared;
-    if (!prepare_kept(ctx, texture, reads, prepared)) return true;  // not drawn, as primitives whose program failed
+    if (!prepare_kept(ctx, texture, fixed, prepared)) return true;  // not drawn, as primitives whose program failed
     if (last_kept.texture0 != run_parts.front()->texture0) {
       last_kept.program = nullptr;  // its uniforms were not set
       return false;
@@ -593,7 +595,7 @@ struct LiveDrawer::Impl {
   }
 
   void draw_generated(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-                      const GlslOptions::FixedFragmentReads& reads, const ListPrimitive* keep) {
+                      const DriverFixedFunction& fixed, const ListPrimitive* keep) {
     last_kept.program = nullptr;  // this draw may set the uniforms of that program
     const LightingState& state = capture.states[capture.vertices[prim.first].state];
     bool several = false;
@@ -602,7 +604,7 @@ struct LiveDrawer::Impl {
       several = s != capture.vertices[prim.first].state && !lit_alike(state, capture.states[s]);
     }
     const ShadingKey key = program_key(state);
-    const GlslOptions go = options_for(state, key, several, texture, reads);
+    const GlslOptions go = options_for(state, key, several, texture, fixed);
     const GlslProgram* generated = nullptr;
     Program* program = program_for(key, go, generated);
     if (!program) return;
@@ -680,19 +682,19 @@ struct LiveDrawer::Impl {
                                                                             {4, 3, 15}, {5, 4, 18}, {6, 3, kLitFloats}};
 
   void draw_cpu(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-                const GlslOptions::FixedFragmentReads& reads) {
+                const DriverFixedFunction& fixed) {
     const Driver& d = driver();
     const LightingState& first_state = capture.states[capture.vertices[prim.first].state];
     const bool flat = first_state.shade_model == gl::FLAT;
     const bool compat = profile == Profile::Compatibility;
     const bool textured = !compat && texture.enabled;
     // A compatibility context keeps its fixed fragment stage, which textures by itself; the
-    // program generates the coordinates of the units it reads, some from the eye normal.
+    // program generates the coordinates of the units it fixed, some from the eye normal.
     std::array<UnitTexGen, 4> generation{};
     bool eye_normals = false;
     for (int unit = 0; compat && unit < 4; ++unit) {
-      if (!(reads.texture_units & (1u << unit))) continue;
-      generation[unit] = reads.texture_generation[unit];
+      if (!(fixed.reads.texture_units & (1u << unit))) continue;
+      generation[unit] = fixed.reads.texture_generation[unit];
       eye_normals |= generation_reads_normal(generation[unit]);
     }
     auto& [source, program] = pass_through[{flat && !compat, textured, generation}];
@@ -740,24 +742,24 @@ LiveDrawer::LiveDrawer(Profile profile, LiveMode mode) : impl_(std::make_unique<
 LiveDrawer::~LiveDrawer() = default;
 
 void LiveDrawer::draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-                      const GlslOptions::FixedFragmentReads& reads, const ListPrimitive* keep) {
+                      const DriverFixedFunction& fixed, const ListPrimitive* keep) {
   if (!driver().UseProgram) return;
   ++stats().draws;
   stats().vertices += prim.count;
-  if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim, texture, reads);
-  else impl_->draw_generated(capture, prim, texture, reads, keep);
+  if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim, texture, fixed);
+  else impl_->draw_generated(capture, prim, texture, fixed, keep);
 }
 
 bool LiveDrawer::draw_kept_run(std::span<const ListPrimitive> members, const Context& ctx, const TextureUnit0& texture,
-                               const GlslOptions::FixedFragmentReads& reads, bool first_vertex_convention) {
+                               const DriverFixedFunction& fixed, bool first_vertex_convention) {
   if (!driver().UseProgram || impl_->mode == LiveMode::Cpu || impl_->profile != Profile::Compatibility) return false;
-  return impl_->draw_kept_run(members, ctx, texture, reads, first_vertex_convention);
+  return impl_->draw_kept_run(members, ctx, texture, fixed, first_vertex_convention);
 }
 
 bool LiveDrawer::draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture,
-                           const GlslOptions::FixedFragmentReads& reads) {
+                           const DriverFixedFunction& fixed) {
   if (!driver().UseProgram || impl_->mode == LiveMode::Cpu) return false;
-  return impl_->draw_kept(p, ctx, texture, reads);
+  return impl_->draw_kept(p, ctx, texture, fixed);
 }
 
 void LiveDrawer::forget(std::uint64_t list) {

@@ -83,7 +83,7 @@ std::string Driver::load() {
     if (!fn && missing.empty()) missing = name;
   };
 #define FFL_GL(name) one(name, "gl" #name)
-  FFL_GL(GetIntegerv); FFL_GL(PixelStorei); FFL_GL(IsEnabled); FFL_GL(Enable); FFL_GL(Disable); FFL_GL(GetError); FFL_GL(GetString);
+  FFL_GL(GetIntegerv); FFL_GL(GetFloatv); FFL_GL(PixelStorei); FFL_GL(IsEnabled); FFL_GL(Enable); FFL_GL(Disable); FFL_GL(GetError); FFL_GL(GetString);
   FFL_GL(DrawArrays); FFL_GL(DrawElements); FFL_GL(ActiveTexture); FFL_GL(UseProgram); FFL_GL(GenVertexArrays); FFL_GL(BindVertexArray);
   FFL_GL(DeleteVertexArrays);  FFL_GL(GenBuffers); FFL_GL(DeleteBuffers); FFL_GL(BindBuffer); FFL_GL(BufferData); FFL_GL(BufferSubData);
   FFL_GL(VertexAttribPointer); FFL_GL(EnableVertexAttribArray);

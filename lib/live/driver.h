@@ -26,6 +26,7 @@ void append_stub_calls(std::string& line);
 // The entry points the drawer calls, resolved once per process.
 struct Driver {
   void (*GetIntegerv)(GLenum, GLint*);
+  void (*GetFloatv)(GLenum, GLfloat*);
   void (*PixelStorei)(GLenum, GLint);
   GLboolean (*IsEnabled)(GLenum);
   void (*Enable)(GLenum);

@@ -245,6 +245,10 @@ void in_list_or_now(Call call) {
   }
   call();
 }
+void fixed_function_may_change(bool changes) {
+  if (LiveContext* c = current(); c && changes) c->fragment_reads_changed();
+}
+
 template <class T>
 std::array<T, 4> copied(GLenum pname, const T* values) {
   const bool four = pname == GL_FOG_COLOR || pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_ENV_COLOR ||
@@ -253,19 +257,23 @@ std::array<T, 4> copied(GLenum pname, const T* values) {
   if (values) std::copy(values, values + (four ? 4 : 1), v.begin());
   return v;
 }
-#define FFL_LIST_AWARE(name, params, args)                      \
+// The _THEN forms: when the call runs, `changes` says whether it may change the driver's
+// fixed-function state that ffl's programs follow (LiveContext::fixed_function).
+#define FFL_LIST_AWARE_THEN(name, params, args, changes)        \
   FFL_EXPORT void name params {                                 \
     static Forward forward{#name};                              \
     auto* fn = forward.get<void(*) params>();                   \
-    if (fn) in_list_or_now([=] { fn args; });                   \
+    if (fn) in_list_or_now([=] { fixed_function_may_change(changes); fn args; }); \
   }
-#define FFL_LIST_AWARE_V(name, T, params_head, head)             \
+#define FFL_LIST_AWARE_V_THEN(name, T, params_head, head, changes) \
   FFL_EXPORT void name(FFL_UNPAREN params_head, const T* v) {    \
     static Forward forward{#name};                              \
     auto* fn = forward.get<void (*)(FFL_UNPAREN params_head, const T*)>(); \
     const std::array<T, 4> copy = copied(pname, v);             \
-    if (fn) in_list_or_now([=] { fn(FFL_UNPAREN head, copy.data()); }); \
+    if (fn) in_list_or_now([=] { fixed_function_may_change(changes); fn(FFL_UNPAREN head, copy.data()); }); \
   }
+#define FFL_LIST_AWARE(name, params, args) FFL_LIST_AWARE_THEN(name, params, args, false)
+#define FFL_LIST_AWARE_V(name, T, params_head, head) FFL_LIST_AWARE_V_THEN(name, T, params_head, head, false)
 #define FFL_UNPAREN(...) __VA_ARGS__
 FFL_LIST_AWARE(glBindTexture, (GLenum target, GLuint texture), (target, texture))
 FFL_LIST_AWARE(glTexParameteri, (GLenum target, GLenum pname, GLint param), (target, pname, param))
@@ -273,11 +281,12 @@ FFL_LIST_AWARE(glTexParameterf, (GLenum target, GLenum pname, GLfloat param), (t
 FFL_LIST_AWARE_V(glTexParameteriv, GLint, (GLenum target, GLenum pname), (target, pname))
 FFL_LIST_AWARE_V(glTexParameterfv, GLfloat, (GLenum target, GLenum pname), (target, pname))
 FFL_LIST_AWARE(glBlendFunc, (GLenum sfactor, GLenum dfactor), (sfactor, dfactor))
-FFL_LIST_AWARE(glAlphaFunc, (GLenum func, GLclampf ref), (func, ref))
-FFL_LIST_AWARE(glFogf, (GLenum pname, GLfloat param), (pname, param))
-FFL_LIST_AWARE(glFogi, (GLenum pname, GLint param), (pname, param))
-FFL_LIST_AWARE_V(glFogfv, GLfloat, (GLenum pname), (pname))
-FFL_LIST_AWARE_V(glFogiv, GLint, (GLenum pname), (pname))
+// The alpha test and the fog mode are followed per fragment, where ffl's fragment shader does them.
+FFL_LIST_AWARE_THEN(glAlphaFunc, (GLenum func, GLclampf ref), (func, ref), true)
+FFL_LIST_AWARE_THEN(glFogf, (GLenum pname, GLfloat param), (pname, param), pname == GL_FOG_MODE)
+FFL_LIST_AWARE_THEN(glFogi, (GLenum pname, GLint param), (pname, param), pname == GL_FOG_MODE)
+FFL_LIST_AWARE_V_THEN(glFogfv, GLfloat, (GLenum pname), (pname), pname == GL_FOG_MODE)
+FFL_LIST_AWARE_V_THEN(glFogiv, GLint, (GLenum pname), (pname), pname == GL_FOG_MODE)
 // Per-fragment state and masks.
 FFL_LIST_AWARE(glColorMask, (GLboolean r, GLboolean g, GLboolean b, GLboolean a), (r, g, b, a))
 FFL_LIST_AWARE(glDepthRange, (GLclampd near_value, GLclampd far_value), (near_value, far_value))
@@ -324,27 +333,13 @@ FFL_LIST_AWARE(glCopyTexSubImage2D,
                (GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei w, GLsizei h),
                (target, level, xoffset, yoffset, x, y, w, h))
 // Texture coordinate generation reaches the driver, in its place in a list, and ffl's vertex
-// stages do it from the driver's state (GLSL 1.20's planes): a change of mode, when it runs, has
-// the context ask for the modes again.
-void tex_gen_set(GLenum pname) {
-  if (LiveContext* c = current(); c && pname == GL_TEXTURE_GEN_MODE) c->fragment_reads_changed();
-}
-#define FFL_TEX_GEN(name, T)                                                                  \
-  FFL_EXPORT void name(GLenum coord, GLenum pname, T param) {                                 \
-    static Forward forward{#name};                                                            \
-    auto* fn = forward.get<void (*)(GLenum, GLenum, T)>();                                    \
-    if (fn) in_list_or_now([=] { tex_gen_set(pname); fn(coord, pname, param); });             \
-  }                                                                                           \
-  FFL_EXPORT void name##v(GLenum coord, GLenum pname, const T* v) {                           \
-    static Forward forward{#name "v"};                                                        \
-    auto* fn = forward.get<void (*)(GLenum, GLenum, const T*)>();                             \
-    const std::array<T, 4> copy = copied(pname, v);                                           \
-    if (fn) in_list_or_now([=] { tex_gen_set(pname); fn(coord, pname, copy.data()); });       \
-  }
-FFL_TEX_GEN(glTexGeni, GLint)
-FFL_TEX_GEN(glTexGenf, GLfloat)
-FFL_TEX_GEN(glTexGend, GLdouble)
-#undef FFL_TEX_GEN
+// stages do it from the driver's modes and GLSL 1.20's planes.
+FFL_LIST_AWARE_THEN(glTexGeni, (GLenum coord, GLenum pname, GLint param), (coord, pname, param), pname == GL_TEXTURE_GEN_MODE)
+FFL_LIST_AWARE_THEN(glTexGenf, (GLenum coord, GLenum pname, GLfloat param), (coord, pname, param), pname == GL_TEXTURE_GEN_MODE)
+FFL_LIST_AWARE_THEN(glTexGend, (GLenum coord, GLenum pname, GLdouble param), (coord, pname, param), pname == GL_TEXTURE_GEN_MODE)
+FFL_LIST_AWARE_V_THEN(glTexGeniv, GLint, (GLenum coord, GLenum pname), (coord, pname), pname == GL_TEXTURE_GEN_MODE)
+FFL_LIST_AWARE_V_THEN(glTexGenfv, GLfloat, (GLenum coord, GLenum pname), (coord, pname), pname == GL_TEXTURE_GEN_MODE)
+FFL_LIST_AWARE_V_THEN(glTexGendv, GLdouble, (GLenum coord, GLenum pname), (coord, pname), pname == GL_TEXTURE_GEN_MODE)
 // The raster position takes the modelview, projection and current colour of when it runs.
 #define FFL_LIST_AWARE_N(name, T, n)                                 \
   FFL_EXPORT void name(const T* v) {                                 \

@@ -48,6 +48,16 @@ class LiveApi;
 class LiveDrawer;
 struct TextureUnit0;
 
+// What ffl's programs take from a compatibility driver's fixed-function state: what its fixed
+// fragment stage reads of the vertex outputs (the texture units that texture and how their
+// coordinates are generated, fog, user clip planes), for the vertex stage per vertex; and the
+// steps of that stage which ffl's fragment shader takes on per fragment (fog, alpha test).
+struct DriverFixedFunction {
+  GlslOptions::FixedFragmentReads reads;
+  GlslOptions::FixedFragmentStage stage;
+  friend bool operator==(const DriverFixedFunction&, const DriverFixedFunction&) = default;
+};
+
 // ffl's state for one GL context, with what it tracks of the program's own GL use.
 class LiveContext final : public VertexListener, public ListPrimitiveHandler {
  public:
@@ -79,12 +89,13 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
   // edge flags).
   bool driver_draws(const Context& ctx) const;
 
-  // Compatibility contexts: what GL's fixed fragment stage reads of ffl's vertex outputs (the
-  // texture units enabled, fog, user clip planes), from the driver's enables. Asked again only
-  // after a call that may change them has called fragment_reads_changed.
-  const GlslOptions::FixedFragmentReads& fixed_fragment_reads();
+  // Compatibility contexts: the driver's fixed-function state that ffl's programs follow
+  // (DriverFixedFunction), asked of it. Asked again only after a call that may change it has
+  // called fragment_reads_changed.
+  const DriverFixedFunction& fixed_function();
   void fragment_reads_changed() { fragment_reads_known_ = false; }
-  // GL_FOG, a clip plane or a texture target: an enable that fixed_fragment_reads depends on.
+  // GL_FOG, GL_ALPHA_TEST, a clip plane, a texture target or a coordinate's generation: an
+  // enable that fixed_function depends on.
   static bool read_by_fragment_stage(GLenum cap);
 
   // glGetError in call order over ffl's flag and the driver's: when a call through ffl makes
@@ -116,7 +127,7 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
   bool fragment_reads_known_ = false;
   TextureUnit0 texture_unit0();  // unit 0 as a draw takes it now
   std::optional<ListPrimitive> keeping_;  // the list primitive whose calls run now, kept at its end
-  GlslOptions::FixedFragmentReads fragment_reads_;
+  DriverFixedFunction fixed_function_;
   GLenum earlier_driver_error_ = 0;
   FflContext* capi_ = nullptr;
 };
@@ -140,18 +151,18 @@ class LiveDrawer {
  public:
   LiveDrawer(Profile profile, LiveMode mode);
   ~LiveDrawer();
-  // `reads`: compatibility contexts, what the fixed fragment stage reads (LiveContext). `keep`:
+  // `fixed`: compatibility contexts, the driver's fixed-function state (LiveContext). `keep`:
   // the display-list primitive that `prim` is, to be drawn from buffers of its own from now on.
   void draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-            const GlslOptions::FixedFragmentReads& reads, const ListPrimitive* keep);
+            const DriverFixedFunction& fixed, const ListPrimitive* keep);
   // Draws the list primitive `p` from its own buffers under `ctx`'s state, if it was kept and
   // inherits the same attributes from `ctx` as then; false if the list must run its calls.
   bool draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture,
-                 const GlslOptions::FixedFragmentReads& reads);
+                 const DriverFixedFunction& fixed);
   // Draws a run of kept list primitives (ListPrimitiveHandler::draw_kept_run) in one draw of
   // triangles, where that draws the same; false if the list must go primitive by primitive.
   bool draw_kept_run(std::span<const ListPrimitive> members, const Context& ctx, const TextureUnit0& texture,
-                     const GlslOptions::FixedFragmentReads& reads, bool first_vertex_convention);
+                     const DriverFixedFunction& fixed, bool first_vertex_convention);
   void forget(std::uint64_t list);  // the list's kept primitives and their buffers
 
  private:

@@ -294,7 +294,7 @@ bool LiveContext::arrays_need_driver() const {
 }
 
 bool LiveContext::read_by_fragment_stage(GLenum cap) {
-  return cap == GL_FOG || (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 8) || texture_target(cap) ||
+  return cap == GL_FOG || cap == GL_ALPHA_TEST || (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 8) || texture_target(cap) ||
          (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q);
 }
 
@@ -311,11 +311,19 @@ TexGen tex_gen_of(GLint mode) {
   }
 }
 
+FogMode fog_mode_of(GLint mode) {
+  switch (mode) {
+    case GL_EXP: return FogMode::Exp;
+    case GL_EXP2: return FogMode::Exp2;
+    default: return FogMode::Linear;
+  }
+}
+
 }  // namespace
 
 // Queries that are valid in any compatibility context, so that none sets the driver's error.
-const GlslOptions::FixedFragmentReads& LiveContext::fixed_fragment_reads() {
-  if (fragment_reads_known_) return fragment_reads_;
+const DriverFixedFunction& LiveContext::fixed_function() {
+  if (fragment_reads_known_) return fixed_function_;
   const Driver& d = driver();
   GlslOptions::FixedFragmentReads r;
   GLint units = 1, planes = 6;
@@ -339,9 +347,22 @@ const GlslOptions::FixedFragmentReads& LiveContext::fixed_fragment_reads() {
   r.fog = d.IsEnabled(GL_FOG);
   r.clip_vertex = false;
   for (GLint p = 0; p < planes; ++p) r.clip_vertex = r.clip_vertex || d.IsEnabled(GL_CLIP_PLANE0 + p);
-  fragment_reads_ = r;
+  // The fixed fragment stage's fog and alpha test, for ffl's fragment shader per fragment.
+  GlslOptions::FixedFragmentStage stage;
+  if (r.fog) {
+    GLint mode = GL_EXP;
+    d.GetIntegerv(GL_FOG_MODE, &mode);
+    stage.fog = fog_mode_of(mode);
+  }
+  if (d.IsEnabled(GL_ALPHA_TEST)) {
+    GLint func = GL_ALWAYS;
+    d.GetIntegerv(GL_ALPHA_TEST_FUNC, &func);
+    if (func >= GL_NEVER && func <= GL_ALWAYS) stage.alpha_func = static_cast<AlphaFunc>(func - GL_NEVER);
+    d.GetFloatv(GL_ALPHA_TEST_REF, &stage.alpha_ref);
+  }
+  fixed_function_ = {r, stage};
   fragment_reads_known_ = true;
-  return fragment_reads_;
+  return fixed_function_;
 }
 
 void LiveContext::on_begin(const Context& ctx, GLenum mode) { recorder_.on_begin(ctx, mode); }
@@ -350,8 +371,8 @@ void LiveContext::on_end(const Context&) {
   if (api_->passing_through()) {
     ++(app_program != 0 ? stats().driver_draws : stats().unlit_driver_draws);
   } else if (!capture_.primitives.empty() && capture_.primitives.back().count > 0) {
-    static const GlslOptions::FixedFragmentReads kNone;
-    drawer_->draw(capture_, capture_.primitives.back(), texture_unit0(), profile_ == Profile::Compatibility ? fixed_fragment_reads() : kNone,
+    static const DriverFixedFunction kNone;
+    drawer_->draw(capture_, capture_.primitives.back(), texture_unit0(), profile_ == Profile::Compatibility ? fixed_function() : kNone,
                   keeping_ ? &*keeping_ : nullptr);
   }
   keeping_.reset();
@@ -371,7 +392,7 @@ bool LiveContext::draw_kept(const ListPrimitive& p) {
   // A primitive the driver draws runs its calls (LiveApi::Begin).
   Context& ctx = context();
   if (driver_draws(ctx) || ctx.inside_begin_end()) return false;
-  if (drawer_->draw_kept(p, ctx, texture_unit0(), fixed_fragment_reads())) return true;
+  if (drawer_->draw_kept(p, ctx, texture_unit0(), fixed_function())) return true;
   keeping_ = p;
   return false;
 }
@@ -380,7 +401,7 @@ bool LiveContext::draw_kept_run(std::span<const ListPrimitive> members) {
   keeping_.reset();
   Context& ctx = context();
   if (driver_draws(ctx) || ctx.inside_begin_end()) return false;
-  return drawer_->draw_kept_run(members, ctx, texture_unit0(), fixed_fragment_reads(), first_vertex_convention);
+  return drawer_->draw_kept_run(members, ctx, texture_unit0(), fixed_function(), first_vertex_convention);
 }
 
 void LiveContext::forget(std::uint64_t list) { drawer_->forget(list); }
