@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The live libGL on the GLUT corpus (and compat_tests/live's textured program): each program's
+# The live libGL on the GLUT corpus, compat_tests/live's programs and Debian's glxgears: each program's
 # freeglut build, unmodified, runs in a real window on Xvfb plain (Mesa's fixed function) and
 # with libffl_gl.so preloaded, and its second frame is read back from the window (grab_frame.c):
 # by then libffl_gl draws each display list's primitives from the buffers it kept in the first.
@@ -40,24 +40,21 @@ check_summary() {
   [[ $summary == *"(0 after the first frame)"* ]] || fail "$what: programs compiled after frame 1: $summary"
 }
 printf '  %-18s %-13s %s\n' program FFL_LIGHTING "difference to the plain window"
-# The corpus, and the live libGL's own GLUT programs (compat_tests/live/*.c: textures).
-for reference in "$glut"/glut_*_freeglut "$glut"/live_*_freeglut; do
-  name=${reference##*/}
-  name=${name#glut_}
-  name=${name%_freeglut}
-  programs=$((programs + 1))
-  FFL_GRAB_OUT="$out/$name.plain.png" LD_PRELOAD="$glut/libffl_grab_frame.so" timeout 60 "$reference" >/dev/null 2>"$work/$name.plain.log" ||
-    { fail "$name: the plain run did not draw a frame"; cat "$work/$name.plain.log"; continue; }
+# One program plain and with libffl_gl under each FFL_LIGHTING: `plain` and `with_ffl` are what
+# each run preloads, then the command. 1 if its plain run drew no frame.
+check_modes() {
+  local name=$1 plain=$2 with_ffl=$3 mode log result status
+  shift 3
+  FFL_GRAB_OUT="$out/$name.plain.png" LD_PRELOAD="$plain" timeout 60 "$@" >/dev/null 2>"$work/$name.plain.log" ||
+    { fail "$name: the plain run did not draw a frame"; cat "$work/$name.plain.log"; return 1; }
   for mode in per-vertex cpu off per-fragment; do
     log="$out/$name.$mode.log"
-    if ! FFL_LOG=1 FFL_LIGHTING=$mode FFL_GRAB_OUT="$out/$name.$mode.png" LD_PRELOAD="$live $glut/libffl_grab_frame.so" \
-         timeout 60 "$reference" >/dev/null 2>"$log"; then
+    if ! FFL_LOG=1 FFL_LIGHTING=$mode FFL_GRAB_OUT="$out/$name.$mode.png" LD_PRELOAD="$with_ffl" timeout 60 "$@" >/dev/null 2>"$log"; then
       fail "$name: the run with libffl_gl ($mode) did not draw a frame"; cat "$log"; continue
     fi
     result=$("$glut/ffl_image_diff" "$out/$name.plain.png" "$out/$name.$mode.png" 2>&1)
     status=$?
     printf '  %-18s %-13s %s\n' "$name" "$mode" "$result"
-    summary=$(grep -m 1 "drawn by ffl" "$log")
     case $mode in
       per-fragment)
         if [[ $alike == *" $name "* ]]; then
@@ -70,8 +67,16 @@ for reference in "$glut"/glut_*_freeglut "$glut"/live_*_freeglut; do
       *)
         [ "$status" -eq 0 ] || fail "$name: $mode is more than one level from the plain window" ;;
     esac
-    check_summary "$name ($mode)" "$mode" "$summary"
+    check_summary "$name ($mode)" "$mode" "$(grep -m 1 "drawn by ffl" "$log")"
   done
+}
+# The corpus, and the live libGL's own GLUT programs (compat_tests/live/*.c: textures).
+for reference in "$glut"/glut_*_freeglut "$glut"/live_*_freeglut; do
+  name=${reference##*/}
+  name=${name#glut_}
+  name=${name%_freeglut}
+  programs=$((programs + 1))
+  check_modes "$name" "$glut/libffl_grab_frame.so" "$live $glut/libffl_grab_frame.so" "$reference" || continue
   linked="$glut/glut_${name}_linked"
   [ -x "$linked" ] || continue
   linked_runs=$((linked_runs + 1))
@@ -85,5 +90,17 @@ for reference in "$glut"/glut_*_freeglut "$glut"/live_*_freeglut; do
   printf '  %-18s %-13s %s\n' "$name" "(linked)" "$result"
   check_summary "$name (linked)" per-vertex "$(grep -m 1 "drawn by ffl" "$log")"
 done
+# Debian's own glxgears (mesa-utils), Xlib and GLX without GLUT: its gears turn by the clock,
+# which libfaketime stops, so that every run draws the same frames; the third is compared, by
+# which ffl draws the lists from the buffers it kept. The grabber takes its glXSwapBuffers before
+# libffl_gl does.
+faketime_lib=/usr/lib/x86_64-linux-gnu/faketime/libfaketime.so.1
+if ! command -v glxgears >/dev/null || [ ! -e "$faketime_lib" ]; then
+  fail "glxgears: needs glxgears (mesa-utils) and libfaketime (faketime); ./run installs them"
+else
+  programs=$((programs + 1))
+  FFL_GRAB_FRAMES=3 FAKETIME="2026-01-01 00:00:00" FAKETIME_NO_CACHE=1 \
+    check_modes glxgears "$faketime_lib $glut/libffl_grab_frame.so" "$faketime_lib $glut/libffl_grab_frame.so $live" glxgears
+fi
 echo "live libGL: $programs programs ($linked_runs also linked with -lffl_gl), $failures failures (frames and FFL_LOG output in $out)"
 [ "$programs" -ge 1 ] && [ "$failures" -eq 0 ]

@@ -5,7 +5,9 @@
  * program that draws only on demand draws the frames asked for. With FFL_GRAB_CLOCK=1 it prints,
  * at exit, the wall and process CPU time of the frames after the first (from the end of the first
  * swap to the end of the last), which live_bench.sh turns into frame rates; FFL_GRAB_OUT may then
- * be left unset, so that no frame is read back. */
+ * be left unset, so that no frame is read back.
+ * A program that swaps with glXSwapBuffers itself (Xlib and GLX, no GLUT) is grabbed there, its
+ * frame the size of its viewport; preloaded before libffl_gl, whose glXSwapBuffers counts frames. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <stdio.h>
@@ -13,6 +15,7 @@
 #include <time.h>
 
 #include <GL/gl.h>
+#include <GL/glx.h>
 #include <GL/glut.h>
 #include <png.h>
 
@@ -25,8 +28,7 @@ static double seconds_since(clockid_t clock, const struct timespec* start) {
   return (double)(now.tv_sec - start->tv_sec) + 1e-9 * (double)(now.tv_nsec - start->tv_nsec);
 }
 
-static int write_frame(const char* path) {
-  const int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
+static int write_frame(const char* path, int w, int h) {
   unsigned char* pixels = malloc((size_t)w * (size_t)h * 3);
   png_image image = {0};
   int ok;
@@ -45,14 +47,13 @@ static int write_frame(const char* path) {
   return ok;
 }
 
-void glutSwapBuffers(void) {
-  static void (*real_swap)(void);
-  if (!real_swap) real_swap = (void (*)(void))dlsym(RTLD_NEXT, "glutSwapBuffers");
-  const char* out = getenv("FFL_GRAB_OUT");
+static int in_glut_swap;  /* glutSwapBuffers's own glXSwapBuffers is not a frame of its own */
+
+/* After each frame's swap: the clock, and the exit after the frames asked for. 1 while more are
+ * wanted. */
+static int frame_done(void) {
   const char* frames = getenv("FFL_GRAB_FRAMES");
   const int wanted = frames ? atoi(frames) : 1;
-  if (out && !write_frame(out)) exit(2);
-  real_swap();
   const int clocked = getenv("FFL_GRAB_CLOCK") != NULL;
   if (clocked && frames_written == 0) {
     clock_gettime(CLOCK_MONOTONIC, &wall_start);
@@ -64,5 +65,31 @@ void glutSwapBuffers(void) {
               seconds_since(CLOCK_MONOTONIC, &wall_start), seconds_since(CLOCK_PROCESS_CPUTIME_ID, &cpu_start));
     exit(0);
   }
-  glutPostRedisplay();
+  return 1;
+}
+
+void glutSwapBuffers(void) {
+  static void (*real_swap)(void);
+  if (!real_swap) real_swap = (void (*)(void))dlsym(RTLD_NEXT, "glutSwapBuffers");
+  const char* out = getenv("FFL_GRAB_OUT");
+  if (out && !write_frame(out, glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT))) exit(2);
+  in_glut_swap = 1;
+  real_swap();
+  in_glut_swap = 0;
+  if (frame_done()) glutPostRedisplay();
+}
+
+void glXSwapBuffers(Display* display, GLXDrawable drawable) {
+  static void (*real_swap)(Display*, GLXDrawable);
+  if (!real_swap) real_swap = (void (*)(Display*, GLXDrawable))dlsym(RTLD_NEXT, "glXSwapBuffers");
+  if (in_glut_swap) {
+    real_swap(display, drawable);
+    return;
+  }
+  const char* out = getenv("FFL_GRAB_OUT");
+  GLint viewport[4] = {0, 0, 0, 0};
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  if (out && !write_frame(out, viewport[2], viewport[3])) exit(2);
+  real_swap(display, drawable);
+  frame_done();
 }
