@@ -21,6 +21,7 @@ set(FFL_CORE_SOURCES
   lib/glsl/generator.cpp
   lib/glsl/pass_through.cpp
   lib/glsl/texture_generation.cpp
+  lib/glsl/texture_env.cpp
   lib/glsl/uniforms.cpp
   lib/glsl/sweep.cpp
   lib/capi/gl.cpp
@@ -394,7 +395,9 @@ if(FFL_BUILD_COMPAT_TESTS)
                '$<TARGET_FILE:ffl_live_core_osmesa>' \"$d/core.osmesa.png\"
                FFL_LOG=1 '$<TARGET_FILE:ffl_live_core_ffl>' \"$d/core.ffl.png\" 4 2>\"$d/core.log\" || { cat \"$d/core.log\"; exit 1; }
                cat \"$d/core.log\"; grep -q ' 0 left to the driver' \"$d/core.log\"
-               '$<TARGET_FILE:ffl_image_diff>' \"$d/core.osmesa.png\" \"$d/core.ffl.png\" --heatmap \"$d/core.diff.png\"")
+               '$<TARGET_FILE:ffl_image_diff>' \"$d/core.osmesa.png\" \"$d/core.ffl.png\" --heatmap \"$d/core.diff.png\"
+               FFL_LIGHTING=cpu '$<TARGET_FILE:ffl_live_core_ffl>' \"$d/core.cpu.png\" 2>\"$d/core.cpu.log\" || { cat \"$d/core.cpu.log\"; exit 1; }
+               '$<TARGET_FILE:ffl_image_diff>' \"$d/core.osmesa.png\" \"$d/core.cpu.png\"")
     endif()
     if(TARGET ffl_shape_check)
       # Every GLU quadric and freeglut shape, vertex for vertex against libGLU's and freeglut's calls.

@@ -387,3 +387,66 @@ TEST_CASE("the fixed fragment stage's fog and alpha test, per fragment in GLSL 1
   CHECK(std::system(cmd.c_str()) == 0);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("texture environments: each mode over each base format follows table 3.22, and compiles", "[glsl]") {
+  REQUIRE(std::system("command -v glslangValidator >/dev/null 2>&1") == 0);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ffl_glsl_env_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::vector<ShadingKey> keys = glsl_sweep_keys();
+  std::string files;
+  int count = 0;
+  // What each (mode, base) must leave of the fragment's colour and alpha, by table 3.22.
+  struct Expect {
+    TextureEnv env;
+    TextureBase base;
+    const char* statement;
+  };
+  const Expect kExpect[] = {
+      {TextureEnv::Modulate, TextureBase::Rgb, "primary *= ffl_texel0;"},
+      {TextureEnv::Modulate, TextureBase::Alpha, "primary.a *= ffl_texel0.a;"},
+      {TextureEnv::Replace, TextureBase::Rgba, "primary = ffl_texel0;"},
+      {TextureEnv::Replace, TextureBase::Rgb, "primary.rgb = ffl_texel0.rgb;"},
+      {TextureEnv::Replace, TextureBase::Luminance, "primary.rgb = ffl_texel0.rgb;"},
+      {TextureEnv::Replace, TextureBase::Alpha, "primary.a = ffl_texel0.a;"},
+      {TextureEnv::Replace, TextureBase::Intensity, "primary = ffl_texel0;"},
+      {TextureEnv::Decal, TextureBase::Rgba, "primary.rgb = mix(primary.rgb, ffl_texel0.rgb, ffl_texel0.a);"},
+      {TextureEnv::Add, TextureBase::Rgb, "primary.rgb = min(primary.rgb + ffl_texel0.rgb, 1.0);"},
+      {TextureEnv::Add, TextureBase::Intensity, "primary = min(primary + ffl_texel0, 1.0);"},
+  };
+  for (const Expect& e : kExpect) {
+    for (GlslDialect dialect : {GlslDialect::Glsl120, GlslDialect::Glsl330, GlslDialect::Es300}) {
+      GlslOptions o;
+      o.dialect = dialect;
+      o.mode = count % 2 ? LightingMode::PerFragment : LightingMode::PerVertex;
+      o.texture0 = true;
+      o.texture0_env = e.env;
+      o.texture0_base = e.base;
+      const GlslProgram p = generate_glsl(keys[(count * 31) % keys.size()], o);
+      INFO(p.fragment);
+      const std::size_t at = p.fragment.find(e.statement);
+      CHECK(at != std::string::npos);
+      CHECK(at < p.fragment.find("primary.rgb + secondary"));  // before the colour sum
+      const std::string name = std::to_string(count++);
+      std::ofstream(dir / (name + ".vert")) << p.vertex;
+      std::ofstream(dir / (name + ".frag")) << p.fragment;
+      files += " " + name + ".vert " + name + ".frag";
+    }
+  }
+  // Decal is undefined but for RGB and RGBA: the colour stays the lit one.
+  GlslOptions decal;
+  decal.texture0 = true;
+  decal.texture0_env = TextureEnv::Decal;
+  decal.texture0_base = TextureBase::Luminance;
+  CHECK(generate_glsl(keys[4], decal).fragment.find("primary.rgb = mix") == std::string::npos);
+  // The CPU path's pass-through takes the same statements.
+  LitPassThroughOptions pt{GlslDialect::Glsl330, false, false, true, TextureEnv::Replace, TextureBase::Rgb};
+  const GlslProgram p = lit_pass_through(pt);
+  CHECK(p.fragment.find("p.rgb = t.rgb;") != std::string::npos);
+  std::ofstream(dir / "pass.vert") << p.vertex;
+  std::ofstream(dir / "pass.frag") << p.fragment;
+  files += " pass.vert pass.frag";
+  const std::string cmd = "cd '" + dir.string() + "' && glslangValidator" + files + " > compile.txt 2>&1 || { grep -B1 -A4 ERROR compile.txt | head -n 40; exit 1; }";
+  CHECK(std::system(cmd.c_str()) == 0);
+  std::filesystem::remove_all(dir);
+}

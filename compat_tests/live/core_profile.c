@@ -74,9 +74,60 @@ static void draw_textured_strip(void) {
   glDeleteTextures(1, &texture);
 }
 
+/* A row of lit quads across the top, each textured on unit 0 in another environment and over
+ * another base format, and blended by the alpha that gives: GL_REPLACE over an RGB texture (the
+ * fragment's alpha, 0.6, stays) and over an RGBA one (the texture's), GL_DECAL over RGBA (the
+ * texel laid over the lit colour by its alpha) and GL_ADD over RGB. 2 x 2 textures filtered
+ * linearly, so that each quad is a smooth blend of four texels. */
+static void draw_environments(void) {
+  static const unsigned char rgb[2 * 2 * 3] = {250, 40, 40, 40, 250, 40, 40, 40, 250, 230, 230, 60};
+  static const unsigned char rgba[2 * 2 * 4] = {250, 200, 40, 30, 60, 220, 250, 250, 240, 90, 200, 140, 20, 20, 20, 200};
+  const GLfloat material[] = {0.3f, 0.5f, 0.9f, 0.6f};
+  const struct {
+    GLenum env;
+    int textured_rgba;
+  } quads[] = {{GL_REPLACE, 0}, {GL_REPLACE, 1}, {GL_DECAL, 1}, {GL_ADD, 0}};
+  GLuint textures[2];
+  glGenTextures(2, textures);
+  for (int t = 0; t < 2; ++t) {
+    glBindTexture(GL_TEXTURE_2D, textures[t]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (t) glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    else glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+  }
+  glPushAttrib(GL_ENABLE_BIT | GL_LIGHTING_BIT);
+  glEnable(GL_TEXTURE_2D);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, material);
+  for (int i = 0; i < 4; ++i) {
+    const float x = -2.2f + 1.12f * (float)i;
+    glBindTexture(GL_TEXTURE_2D, textures[quads[i].textured_rgba]);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, (GLint)quads[i].env);
+    glBegin(GL_QUADS);
+    glNormal3f(0.2f, 0.3f, 0.9f);
+    glTexCoord2f(0.25f, 0.25f);
+    glVertex3f(x, 1.15f, 0);
+    glTexCoord2f(0.75f, 0.25f);
+    glVertex3f(x + 1.0f, 1.15f, 0);
+    glTexCoord2f(0.75f, 0.75f);
+    glVertex3f(x + 1.0f, 1.65f, 0);
+    glTexCoord2f(0.25f, 0.75f);
+    glVertex3f(x, 1.65f, 0);
+    glEnd();
+  }
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glPopAttrib();
+  glDeleteTextures(2, textures);
+}
+
 /* The legacy code: two lights, two materials, a smooth sphere of quad strips and a flat-shaded
  * fan, all in immediate mode, with a display list and push/pop attrib on the way, and then the
- * textured strip. */
+ * textured strip and the row of texture environments. */
 static void sphere(float radius, int slices, int stacks) {
   for (int i = 0; i < stacks; ++i) {
     const float a0 = (float)M_PI * i / stacks - (float)M_PI / 2, a1 = (float)M_PI * (i + 1) / stacks - (float)M_PI / 2;
@@ -149,6 +200,7 @@ static void draw_scene(void) {
   glPopAttrib();
   glDeleteLists(list, 1);
   draw_textured_strip();
+  draw_environments();
 }
 
 static int write_png(const char* path, const unsigned char* rgba) {

@@ -39,6 +39,10 @@ using UnitTexGen = std::array<TexGen, 4>;  // s, t, r, q
 // GL_FOG_MODE (Off: GL_FOG disabled) and GL_ALPHA_TEST_FUNC (Always: the test disabled), in GL's
 // order (GL_NEVER + n).
 enum class FogMode : std::uint8_t { Off, Linear, Exp, Exp2 };
+// Texture unit 0's environment where ffl's fragment shader textures (GlslOptions::texture0), and
+// the base internal format of its texture, which GL 2.1's table 3.22 takes the result by.
+enum class TextureEnv : std::uint8_t { Modulate, Replace, Decal, Add };
+enum class TextureBase : std::uint8_t { Rgba, Rgb, Alpha, Luminance, LuminanceAlpha, Intensity };
 enum class AlphaFunc : std::uint8_t { Never, Less, Equal, Lequal, Greater, Notequal, Gequal, Always };
 
 struct GlslOptions {
@@ -92,6 +96,10 @@ struct GlslOptions {
   // projected coordinate, before the colour sum. With fixed_fragment only gl_TexCoord[0] comes
   // from ffl_texcoord0 (through gl_TextureMatrix[0]); GL's fixed fragment stage textures.
   bool texture0 = false;
+  // With texture0 and ffl's own fragment stage: GL_TEXTURE_ENV_MODE in place of GL_MODULATE, by
+  // table 3.22 for the texture's base format.
+  TextureEnv texture0_env = TextureEnv::Modulate;
+  TextureBase texture0_base = TextureBase::Rgba;
 };
 
 // Attribute locations every generated program uses (bind them before linking in GLSL 1.20).
@@ -166,6 +174,8 @@ struct LitPassThroughOptions {
   bool flat = false;
   bool fixed_fragment = false;
   bool texture0 = false;
+  TextureEnv texture0_env = TextureEnv::Modulate;  // with texture0, as GlslOptions's
+  TextureBase texture0_base = TextureBase::Rgba;
   // With fixed_fragment: each unit's coordinate generation, done in the vertex shader; sphere,
   // reflection and normal maps read the eye normal from attribute 6 (vec3 ffl_eye_normal).
   std::array<UnitTexGen, 4> texture_generation{};

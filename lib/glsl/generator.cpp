@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ffl/glsl.h"
+#include "texture_env.h"
 #include "texture_generation.h"
 
 namespace ffl {
@@ -689,9 +690,13 @@ class Generator {
       body.line("vec4 primary = gl_FrontFacing ? ffl_v_front : ffl_v_back;");
       body.line(std::string("vec3 secondary = ") + (sec ? "gl_FrontFacing ? ffl_v_front_secondary : ffl_v_back_secondary" : "vec3(0.0)") + ";");
     }
-    // GL_MODULATE (section 3.8.13): the primary colour times the texel, before the colour sum.
-    if (texture0())
-      body.line(std::string("primary *= ") + (legacy() ? "texture2DProj" : "textureProj") + "(ffl_texture0, ffl_v_texcoord0);");
+    // Unit 0's environment (section 3.8.13, GL_MODULATE unless set otherwise) on the primary
+    // colour, before the colour sum.
+    if (texture0()) {
+      body.line(std::string("vec4 ffl_texel0 = ") + (legacy() ? "texture2DProj" : "textureProj") + "(ffl_texture0, ffl_v_texcoord0);");
+      for (const std::string& line : texture_env_statements(opt_.texture0_env, opt_.texture0_base, "primary", "ffl_texel0"))
+        body.line(line);
+    }
     // GL's colour sum (section 3.9): primary + secondary, then clamped.
     switch (per_fragment() ? opt_.debug : DebugOutput::None) {
       case DebugOutput::None:
@@ -752,7 +757,8 @@ const GlslProgram& GlslCache::get(const ShadingKey& key, const GlslOptions& opti
   id.push_back(std::uint64_t(options.dialect) | std::uint64_t(options.mode) << 4 | std::uint64_t(options.uber) << 8 |
                std::uint64_t(options.uber ? options.max_lights : 0) << 16 | std::uint64_t(options.debug) << 32 |
                std::uint64_t(options.vertex_materials) << 40 | std::uint64_t(options.fixed_fragment) << 41 |
-               std::uint64_t(options.texture0) << 42);
+               std::uint64_t(options.texture0) << 42 | std::uint64_t(options.texture0_env) << 44 |
+               std::uint64_t(options.texture0_base) << 48);
   const GlslOptions::FixedFragmentReads& r = options.fixed_fragment_reads;
   if (options.fixed_fragment)
     id.push_back(std::uint64_t(r.back_colors) | std::uint64_t(r.secondary_colors) << 1 | std::uint64_t(r.fog) << 2 |

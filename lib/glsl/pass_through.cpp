@@ -3,6 +3,7 @@
 #include <string>
 
 #include "ffl/glsl.h"
+#include "texture_env.h"
 #include "texture_generation.h"
 
 namespace ffl {
@@ -10,6 +11,18 @@ namespace ffl {
 const char* const kLitPassThroughAttributes[7] = {"ffl_position",           "ffl_lit_front",          "ffl_lit_back",
                                                   "ffl_lit_front_secondary", "ffl_lit_back_secondary", "ffl_texcoord0",
                                                   "ffl_eye_normal"};
+
+namespace {
+
+// Unit 0's environment on the lit primary colour p, with the texel `sample` gives.
+std::string texturing(const LitPassThroughOptions& o, const std::string& sample) {
+  if (!o.texture0) return "";
+  std::string out = "  vec4 t = " + sample + ";\n";
+  for (const std::string& line : texture_env_statements(o.texture0_env, o.texture0_base, "p", "t")) out += "  " + line + "\n";
+  return out;
+}
+
+}  // namespace
 
 GlslProgram lit_pass_through(const LitPassThroughOptions& o) {
   if (o.dialect == GlslDialect::Glsl120) {
@@ -40,8 +53,7 @@ GlslProgram lit_pass_through(const LitPassThroughOptions& o) {
     if (o.texture0) v += "  gl_TexCoord[0] = ffl_texture_matrix0 * ffl_texcoord0;\n";
     v += "}\n";
     const std::string f = std::string("#version 120\n") + (o.texture0 ? "uniform sampler2D ffl_texture0;\n" : "") +
-                          "void main() {\n  vec4 p = gl_Color;\n" +
-                          (o.texture0 ? "  p *= texture2DProj(ffl_texture0, gl_TexCoord[0]);\n" : "") +
+                          "void main() {\n  vec4 p = gl_Color;\n" + texturing(o, "texture2DProj(ffl_texture0, gl_TexCoord[0])") +
                           "  gl_FragColor = clamp(vec4(p.rgb + gl_SecondaryColor.rgb, p.a), 0.0, 1.0);\n}\n";
     return {v, f, {}};
   }
@@ -62,7 +74,7 @@ GlslProgram lit_pass_through(const LitPassThroughOptions& o) {
   if (o.texture0) v += "  tc = ffl_texture_matrix0 * ffl_texcoord0;\n";
   v += "}\n";
   f += "layout(location = 0) out vec4 color;\nvoid main() {\n  vec4 p = gl_FrontFacing ? f : b;\n";
-  if (o.texture0) f += "  p *= textureProj(ffl_texture0, tc);\n";
+  f += texturing(o, "textureProj(ffl_texture0, tc)");
   f += "  color = clamp(vec4(p.rgb + (gl_FrontFacing ? fs : bs), p.a), 0.0, 1.0);\n}\n";
   return {v, f, {}};
 }

@@ -26,6 +26,17 @@ namespace {
 constexpr int kVertexFloats = 11;  // position, normal, colour; then texture coordinates, where read
 constexpr int kLitFloats = 22;     // position, front, back, front and back secondary, texcoord 0 (CPU path)
 
+// Unit 0's GL_TEXTURE_ENV_MODE as ffl's fragment shaders take it (GL_MODULATE for the others).
+bool known_env_mode(GLenum mode) { return mode == GL_MODULATE || mode == GL_REPLACE || mode == GL_DECAL || mode == GL_ADD; }
+TextureEnv texture_env_of(GLenum mode) {
+  switch (mode) {
+    case GL_REPLACE: return TextureEnv::Replace;
+    case GL_DECAL: return TextureEnv::Decal;
+    case GL_ADD: return TextureEnv::Add;
+    default: return TextureEnv::Modulate;
+  }
+}
+
 // What the drawer changes in the program's context, read before and put back after.
 struct SavedBindings {
   GLint program = 0, vertex_array = 0, array_buffer = 0;
@@ -46,8 +57,9 @@ struct LiveDrawer::Impl {
     UploadedUniforms held;  // and then only the uniforms that changed
   };
   std::map<const GlslProgram*, Program> programs;  // cache entries never move
-  // The CPU path's programs, by GL_FLAT, textured and the units' coordinate generation.
-  std::map<std::tuple<bool, bool, std::array<UnitTexGen, 4>>, std::pair<GlslProgram, Program>> pass_through;
+  // The CPU path's programs, by GL_FLAT, textured (with unit 0's environment and format) and
+  // the units' coordinate generation.
+  std::map<std::tuple<bool, bool, TextureEnv, TextureBase, std::array<UnitTexGen, 4>>, std::pair<GlslProgram, Program>> pass_through;
   GLuint vao = 0;
   mutable bool warned_env_mode = false;
   // ffl's buffers keep their storage: a primitive that fits is copied in, not reallocated.
@@ -186,8 +198,14 @@ struct LiveDrawer::Impl {
       go.fixed_fragment_stage = fixed.stage;
     }
     go.texture0 = go.fixed_fragment ? (fixed.reads.texture_units & 1) != 0 : texture.enabled;
-    if (texture.enabled && !go.fixed_fragment && texture.env_mode != GL_MODULATE && !warned_env_mode) {
-      std::fprintf(stderr, "libffl_gl: GL_TEXTURE_ENV_MODE 0x%04x is drawn as GL_MODULATE, the one mode ffl's shaders have\n",
+    if (go.texture0 && !go.fixed_fragment) {
+      go.texture0_base = texture.base;
+      go.texture0_env = texture_env_of(texture.env_mode);
+    }
+    if (go.texture0 && !go.fixed_fragment && !known_env_mode(texture.env_mode) && !warned_env_mode) {
+      std::fprintf(stderr,
+                   "libffl_gl: GL_TEXTURE_ENV_MODE 0x%04x is drawn as GL_MODULATE; ffl's shaders have GL_MODULATE, GL_REPLACE, "
+                   "GL_DECAL and GL_ADD\n",
                    texture.env_mode);
       warned_env_mode = true;
     }
@@ -697,10 +715,12 @@ struct LiveDrawer::Impl {
       generation[unit] = fixed.reads.texture_generation[unit];
       eye_normals |= generation_reads_normal(generation[unit]);
     }
-    auto& [source, program] = pass_through[{flat && !compat, textured, generation}];
+    const TextureEnv env = textured ? texture_env_of(texture.env_mode) : TextureEnv::Modulate;
+    const TextureBase base = textured ? texture.base : TextureBase::Rgba;
+    auto& [source, program] = pass_through[{flat && !compat, textured, env, base, generation}];
     if (source.vertex.empty()) {
       LitPassThroughOptions o{compat ? GlslDialect::Glsl120 : profile == Profile::Core ? GlslDialect::Glsl330 : GlslDialect::Es300,
-                              flat && !compat, compat, textured};
+                              flat && !compat, compat, textured, env, base};
       o.texture_generation = generation;
       source = lit_pass_through(o);
     }

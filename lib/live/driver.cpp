@@ -93,6 +93,7 @@ std::string Driver::load() {
   FFL_GL(Uniform1fv); FFL_GL(Uniform3fv); FFL_GL(Uniform4fv); FFL_GL(UniformMatrix3fv); FFL_GL(UniformMatrix4fv);
 #undef FFL_GL
   GetTexGeniv = reinterpret_cast<decltype(GetTexGeniv)>(real_symbol("glGetTexGeniv"));
+  GetTexLevelParameteriv = reinterpret_cast<decltype(GetTexLevelParameteriv)>(real_symbol("glGetTexLevelParameteriv"));
   return missing;
 }
 

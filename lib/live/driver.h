@@ -69,6 +69,7 @@ struct Driver {
   PFNGLUNIFORMMATRIX4FVPROC UniformMatrix4fv;
   // Compatibility contexts only: null where the driver has none.
   void (*GetTexGeniv)(GLenum, GLenum, GLint*);
+  void (*GetTexLevelParameteriv)(GLenum, GLint, GLenum, GLint*);  // null on ES 3.0
 
   // Fills every pointer; returns the first name the driver lacks, or empty.
   std::string load();

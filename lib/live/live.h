@@ -138,11 +138,13 @@ LiveContext* current();
 void make_current(const void* handle);
 void forget_context(const void* handle);
 
-// Texture unit 0 at a primitive's end: GL_TEXTURE_2D, the environment mode, the texture matrix.
+// Texture unit 0 at a primitive's end: GL_TEXTURE_2D, the environment mode, the texture matrix,
+// and where ffl's fragment shader textures, the base format of the bound texture.
 struct TextureUnit0 {
   bool enabled;
   GLenum env_mode;
   glm::mat4 matrix;
+  TextureBase base = TextureBase::Rgba;
   friend bool operator==(const TextureUnit0&, const TextureUnit0&) = default;
 };
 

@@ -382,9 +382,50 @@ void LiveContext::on_end(const Context&) {
   if (capture_.states.size() > 64) capture_.states.clear();
 }
 
+namespace {
+
+// The base internal format (GL 2.1 table 3.15) of an internal format as glTexImage2D takes it:
+// the components of GL 1.0 (1 to 4), the base and sized formats. Others (floating-point,
+// compressed, depth) count as RGBA.
+TextureBase texture_base_of(GLint format) {
+  switch (format) {
+    case 1: case GL_LUMINANCE: case GL_LUMINANCE4: case GL_LUMINANCE8: case GL_LUMINANCE12: case GL_LUMINANCE16:
+    case GL_SLUMINANCE: case GL_SLUMINANCE8:
+      return TextureBase::Luminance;
+    case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE4_ALPHA4: case GL_LUMINANCE6_ALPHA2: case GL_LUMINANCE8_ALPHA8:
+    case GL_LUMINANCE12_ALPHA4: case GL_LUMINANCE12_ALPHA12: case GL_LUMINANCE16_ALPHA16: case GL_SLUMINANCE_ALPHA:
+    case GL_SLUMINANCE8_ALPHA8:
+      return TextureBase::LuminanceAlpha;
+    case GL_ALPHA: case GL_ALPHA4: case GL_ALPHA8: case GL_ALPHA12: case GL_ALPHA16:
+      return TextureBase::Alpha;
+    case GL_INTENSITY: case GL_INTENSITY4: case GL_INTENSITY8: case GL_INTENSITY12: case GL_INTENSITY16:
+      return TextureBase::Intensity;
+    case 3: case GL_RGB: case GL_R3_G3_B2: case GL_RGB4: case GL_RGB5: case GL_RGB8: case GL_RGB10: case GL_RGB12:
+    case GL_RGB16: case GL_RGB565: case GL_SRGB: case GL_SRGB8: case GL_RGB16F: case GL_RGB32F: case GL_R11F_G11F_B10F:
+    case GL_RGB9_E5: case GL_RED: case GL_R8: case GL_RG: case GL_RG8:
+      return TextureBase::Rgb;
+    default:
+      return TextureBase::Rgba;
+  }
+}
+
+}  // namespace
+
 TextureUnit0 LiveContext::texture_unit0() {
   Context& ctx = context();
-  return {ctx.IsEnabled(GL_TEXTURE_2D) == GL_TRUE, texture_env_mode0, ctx.texture_matrix()};
+  TextureUnit0 unit{ctx.IsEnabled(GL_TEXTURE_2D) == GL_TRUE, texture_env_mode0, ctx.texture_matrix()};
+  // Where ffl's fragment shader textures (a core or ES context, or per fragment), the bound
+  // texture's format decides the environment's result: asked of the driver at each such draw.
+  const bool ffl_textures = profile_ != Profile::Compatibility || live_mode() == LiveMode::PerFragment;
+  const Driver& d = driver();
+  if (unit.enabled && ffl_textures && d.GetTexLevelParameteriv) {
+    if (active_texture != 0) d.ActiveTexture(GL_TEXTURE0);
+    GLint format = GL_RGBA;
+    d.GetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &format);
+    if (active_texture != 0) d.ActiveTexture(GL_TEXTURE0 + active_texture);
+    unit.base = texture_base_of(format);
+  }
+  return unit;
 }
 
 bool LiveContext::draw_kept(const ListPrimitive& p) {
