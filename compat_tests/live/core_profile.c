@@ -24,9 +24,9 @@
 
 enum { WIDTH = 160, HEIGHT = 120 };
 
-/* A lit strip along the bottom with an 8 x 8 checkerboard on texture unit 0 in GL_MODULATE, its
- * coordinates scaled by the texture matrix; the quad is compiled into a display list, and the
- * texture enable is undone by glPopAttrib. */
+/* A lit strip along the bottom with an 8 x 8 checkerboard on texture unit 0 in GL_MODULATE (as
+ * the glPopAttrib before put it back), its coordinates scaled by the texture matrix; the quad is
+ * compiled into a display list, and the texture enable is undone by glPopAttrib. */
 static void draw_textured_strip(void) {
   static unsigned char texels[8 * 8 * 4];
   for (int i = 0; i < 8 * 8; ++i) {
@@ -58,8 +58,7 @@ static void draw_textured_strip(void) {
   glEnd();
   glEndList();
   glPushAttrib(GL_ENABLE_BIT | GL_TEXTURE_BIT);
-  glEnable(GL_TEXTURE_2D);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glEnable(GL_TEXTURE_2D); /* GL_MODULATE: draw_environments's modes were popped */
   glMatrixMode(GL_TEXTURE);
   glLoadIdentity();
   glScalef(2, 2, 1);
@@ -99,7 +98,7 @@ static void draw_environments(void) {
     if (t) glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
     else glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
   }
-  glPushAttrib(GL_ENABLE_BIT | GL_LIGHTING_BIT);
+  glPushAttrib(GL_ENABLE_BIT | GL_LIGHTING_BIT | GL_TEXTURE_BIT);
   glEnable(GL_TEXTURE_2D);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -120,14 +119,13 @@ static void draw_environments(void) {
     glVertex3f(x, 1.65f, 0);
     glEnd();
   }
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  glPopAttrib();
+  glPopAttrib(); /* and with it GL_TEXTURE_ENV_MODE, back to GL_MODULATE */
   glDeleteTextures(2, textures);
 }
 
 /* The legacy code: two lights, two materials, a smooth sphere of quad strips and a flat-shaded
  * fan, all in immediate mode, with a display list and push/pop attrib on the way, and then the
- * textured strip and the row of texture environments. */
+ * row of texture environments and the textured strip. */
 static void sphere(float radius, int slices, int stacks) {
   for (int i = 0; i < stacks; ++i) {
     const float a0 = (float)M_PI * i / stacks - (float)M_PI / 2, a1 = (float)M_PI * (i + 1) / stacks - (float)M_PI / 2;
@@ -199,8 +197,8 @@ static void draw_scene(void) {
   glPopMatrix();
   glPopAttrib();
   glDeleteLists(list, 1);
-  draw_textured_strip();
   draw_environments();
+  draw_textured_strip();
 }
 
 static int write_png(const char* path, const unsigned char* rgba) {

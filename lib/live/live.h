@@ -80,6 +80,9 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
   // Context's (glEnable, display lists and glPushAttrib keep it).
   GLenum active_texture = 0, client_active_texture = 0;  // unit numbers, 0 for GL_TEXTURE0
   GLenum texture_env_mode0 = 0x2100;                     // GL_MODULATE
+  // Unit 0's mode as each glPushAttrib on ffl's stack found it, with the mask: glPopAttrib of
+  // GL_TEXTURE_BIT puts it back (the driver keeps its own, a compatibility context's).
+  std::vector<std::pair<GLbitfield, GLenum>> pushed_env_modes;
   bool first_vertex_convention = false;                   // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)
   bool arrays_need_driver() const;
   // Whether the driver draws a primitive begun now, whole, in a compatibility context: while the

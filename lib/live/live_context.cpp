@@ -153,15 +153,23 @@ class LiveApi final : public GlApi {
   }
 
   void PushAttrib(GLbitfield mask) override {
+    const float depth = attrib_depth();
     both([&] { ctx_.PushAttrib(mask); }, compat_, [&] { FFL_ALSO("glPushAttrib", void (*)(GLbitfield), mask); });
+    if (attrib_depth() > depth) owner_.pushed_env_modes.emplace_back(mask, owner_.texture_env_mode0);
   }
   // A core or ES driver has no attribute stack: the raster state ffl popped is set again.
   void PopAttrib() override {
+    const float depth = attrib_depth();
     owner_.fragment_reads_changed();
     both([&] { ctx_.PopAttrib(); }, true, [&] {
       if (compat_) FFL_ALSO("glPopAttrib", void (*)());
       else sync_raster();
     });
+    if (attrib_depth() < depth && !owner_.pushed_env_modes.empty()) {
+      const auto [mask, mode] = owner_.pushed_env_modes.back();
+      owner_.pushed_env_modes.pop_back();
+      if (mask & GL_TEXTURE_BIT) owner_.texture_env_mode0 = mode;
+    }
   }
 
   // A primitive the driver draws itself (LiveContext::driver_draws) gets its vertices, each
@@ -244,6 +252,12 @@ class LiveApi final : public GlApi {
     FFL_ALSO("glPolygonOffset", void (*)(GLfloat, GLfloat), r.offset_factor, r.offset_units);
     if (r.scissor[2] > 0 || r.scissor[3] > 0) FFL_ALSO("glScissor", void (*)(GLint, GLint, GLsizei, GLsizei), r.scissor[0], r.scissor[1], r.scissor[2], r.scissor[3]);
     if (r.viewport[2] > 0 || r.viewport[3] > 0) FFL_ALSO("glViewport", void (*)(GLint, GLint, GLsizei, GLsizei), r.viewport[0], r.viewport[1], r.viewport[2], r.viewport[3]);
+  }
+
+  float attrib_depth() {
+    float depth = 0;
+    ctx_.GetFloatv(GL_ATTRIB_STACK_DEPTH, &depth);
+    return depth;
   }
 
   Context& ctx_;
