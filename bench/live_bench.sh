@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The live libGL's frame rate: a gears-like program (samples/glut/gears.c) and 24 teapots of 24
-# materials (bench/glut/teapots.c), unmodified freeglut builds in the same window on Xvfb, timed
-# plain (Mesa's fixed function) and with libffl_gl.so preloaded per vertex and per fragment.
+# materials (bench/glut/teapots.c), unmodified freeglut builds in the same window on Xvfb, and
+# Debian's own glxgears (its clock stopped by libfaketime, so that every frame draws the same
+# gears; the grabber's clock is left running), timed plain (Mesa's fixed function) and with
+# libffl_gl.so preloaded per vertex and per fragment.
 #
 # Each run draws FRAMES frames and the frame grabber (FFL_GRAB_CLOCK) times those after the first,
 # whose compiles are counted apart (FFL_LOG). The runs go in rounds, the order of the modes reversed
@@ -26,14 +28,25 @@ work=$(mktemp -d)
 source "$(dirname "$0")/../compat_tests/glut/xvfb.sh"
 start_xvfb "$work" || exit 1
 
-programs=("gears:$glut/glut_gears_freeglut:2000" "teapots:$glut/bench_teapots_freeglut:40")
+faketime_lib=/usr/lib/x86_64-linux-gnu/faketime/libfaketime.so.1
+programs=("gears:$glut/glut_gears_freeglut:2000" "teapots:$glut/bench_teapots_freeglut:40" "glxgears:$(command -v glxgears):2000")
 modes=(plain per-vertex per-fragment)
 for entry in "${programs[@]}"; do
   binary=${entry#*:}; binary=${binary%:*}
-  [ -x "$binary" ] || { echo "live_bench: $binary is not built (configure with the GLUT corpus and libffl_gl)"; exit 2; }
+  [ -x "$binary" ] || { echo "live_bench: ${entry%%:*} is not there (configure with the GLUT corpus and libffl_gl; ./run installs glxgears)"; exit 2; }
 done
+[ -e "$faketime_lib" ] || { echo "live_bench: needs libfaketime (./run installs faketime)"; exit 2; }
 
-preload_for() { [ "$1" = plain ] && echo "$glut/libffl_grab_frame.so" || echo "$live $glut/libffl_grab_frame.so"; }
+# What a run of program $1 in mode $2 preloads: the grabber, and libffl_gl but plain; glxgears,
+# which swaps by glXSwapBuffers, takes the grabber before libffl_gl, behind its stopped clock.
+preload_for() {
+  if [ "$1" = glxgears ]; then
+    [ "$2" = plain ] && echo "$faketime_lib $glut/libffl_grab_frame.so" || echo "$faketime_lib $glut/libffl_grab_frame.so $live"
+  else
+    [ "$2" = plain ] && echo "$glut/libffl_grab_frame.so" || echo "$live $glut/libffl_grab_frame.so"
+  fi
+}
+export FAKETIME="2026-01-01 00:00:00" FAKETIME_NO_CACHE=1 FAKETIME_DONT_FAKE_MONOTONIC=1  # read by libfaketime alone
 
 failures=0
 declare -A best_fps best_cpu after_first round_fps
@@ -41,7 +54,7 @@ echo "live_bench: checking each mode's first frame against the plain window"
 for entry in "${programs[@]}"; do
   name=${entry%%:*}; binary=${entry#*:}; binary=${binary%:*}
   for mode in "${modes[@]}"; do
-    FFL_LIGHTING=$mode FFL_GRAB_OUT="$out/live_bench/$name.$mode.png" LD_PRELOAD="$(preload_for "$mode")" \
+    FFL_LIGHTING=$mode FFL_GRAB_OUT="$out/live_bench/$name.$mode.png" LD_PRELOAD="$(preload_for "$name" "$mode")" \
       timeout 120 "$binary" >/dev/null 2>"$work/check.log" || { echo "live_bench: $name ($mode) did not draw"; cat "$work/check.log"; exit 1; }
   done
   result=$("$glut/ffl_image_diff" "$out/live_bench/$name.plain.png" "$out/live_bench/$name.per-vertex.png" 2>&1) ||
@@ -57,7 +70,7 @@ for ((round = 1; round <= rounds; round++)); do
     name=${entry%%:*}; frames=${entry##*:}; binary=${entry#*:}; binary=${binary%:*}
     for mode in "${order[@]}"; do
       log="$work/$name.$mode.log"
-      FFL_LOG=1 FFL_LIGHTING=$mode FFL_GRAB_FRAMES=$((frames + 1)) FFL_GRAB_CLOCK=1 LD_PRELOAD="$(preload_for "$mode")" \
+      FFL_LOG=1 FFL_LIGHTING=$mode FFL_GRAB_FRAMES=$((frames + 1)) FFL_GRAB_CLOCK=1 LD_PRELOAD="$(preload_for "$name" "$mode")" \
         timeout 300 "$binary" >/dev/null 2>"$log" || { echo "live_bench: $name ($mode) failed"; cat "$log"; exit 1; }
       read -r n wall cpu < <(sed -n 's/^grab_frame: \([0-9]*\) frames after the first: \([0-9.]*\) s wall, \([0-9.]*\) s cpu$/\1 \2 \3/p' "$log")
       [ -n "${n:-}" ] || { echo "live_bench: $name ($mode) printed no timing"; cat "$log"; exit 1; }
@@ -101,7 +114,7 @@ for entry in "${programs[@]}"; do
     [ "$mode" = plain ] || [ "${after_first[$key]}" = 0 ] || { echo "live_bench: FAIL $name ($mode) compiled programs after frame 1"; failures=$((failures + 1)); }
   done
 done
-echo "target: per vertex at 1.0x plain or more on both programs (the median ratio); 0 compiles after frame 1"
+echo "target: per vertex at 1.0x plain or more on each program (the median ratio); 0 compiles after frame 1"
 for entry in "${programs[@]}"; do
   name=${entry%%:*}
   awk -v a="${median_ratio[$name.per-vertex]}" 'BEGIN { exit !(a >= 1.0) }' &&

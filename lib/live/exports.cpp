@@ -246,7 +246,7 @@ void in_list_or_now(Call call) {
   call();
 }
 void fixed_function_may_change(bool changes) {
-  if (LiveContext* c = current(); c && changes) c->fragment_reads_changed();
+  if (LiveContext* c = current(); c && changes) c->fixed_function_changed();
 }
 
 template <class T>
@@ -471,7 +471,7 @@ void driver_enable(GLenum cap, bool on) {
   auto* fn = (on ? enable : disable).get<void (*)(GLenum)>();
   if (!fn) return;
   in_list_or_now([=] {
-    if (LiveContext* c = current(); c && LiveContext::read_by_fragment_stage(cap)) c->fragment_reads_changed();
+    if (LiveContext* c = current(); c && LiveContext::fixed_function_enable(cap)) c->fixed_function_changed();
     fn(cap);
   });
 }

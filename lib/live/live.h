@@ -94,12 +94,12 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
 
   // Compatibility contexts: the driver's fixed-function state that ffl's programs follow
   // (DriverFixedFunction), asked of it. Asked again only after a call that may change it has
-  // called fragment_reads_changed.
+  // called fixed_function_changed.
   const DriverFixedFunction& fixed_function();
-  void fragment_reads_changed() { fragment_reads_known_ = false; }
+  void fixed_function_changed() { fixed_function_known_ = false; }
   // GL_FOG, GL_ALPHA_TEST, a clip plane, a texture target or a coordinate's generation: an
   // enable that fixed_function depends on.
-  static bool read_by_fragment_stage(GLenum cap);
+  static bool fixed_function_enable(GLenum cap);
 
   // glGetError in call order over ffl's flag and the driver's: when a call through ffl makes
   // ffl's flag go from clear to set, an error the driver already held came first, and is kept
@@ -127,7 +127,7 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
   std::unique_ptr<LiveDrawer> drawer_;
   LiveApi* api_ = nullptr;  // owned by capi_
   bool ffl_error_pending_ = false;
-  bool fragment_reads_known_ = false;
+  bool fixed_function_known_ = false;
   TextureUnit0 texture_unit0();  // unit 0 as a draw takes it now
   std::optional<ListPrimitive> keeping_;  // the list primitive whose calls run now, kept at its end
   DriverFixedFunction fixed_function_;

@@ -160,7 +160,7 @@ class LiveApi final : public GlApi {
   // A core or ES driver has no attribute stack: the raster state ffl popped is set again.
   void PopAttrib() override {
     const float depth = attrib_depth();
-    owner_.fragment_reads_changed();
+    owner_.fixed_function_changed();
     both([&] { ctx_.PopAttrib(); }, true, [&] {
       if (compat_) FFL_ALSO("glPopAttrib", void (*)());
       else sync_raster();
@@ -216,7 +216,7 @@ class LiveApi final : public GlApi {
   // A texture target's enable belongs to the active unit: ffl keeps unit 0's, and a
   // compatibility driver every unit's; a core or ES driver has none.
   void enable(GLenum cap, bool on) {
-    if (LiveContext::read_by_fragment_stage(cap)) owner_.fragment_reads_changed();
+    if (LiveContext::fixed_function_enable(cap)) owner_.fixed_function_changed();
     auto driver = [&] {
       if (on) FFL_ALSO("glEnable", void (*)(GLenum), cap);
       else FFL_ALSO("glDisable", void (*)(GLenum), cap);
@@ -307,7 +307,7 @@ bool LiveContext::arrays_need_driver() const {
   return app_program != 0 || array_in_buffer[0] || array_in_buffer[1] || array_in_buffer[2] || array_in_buffer[3];
 }
 
-bool LiveContext::read_by_fragment_stage(GLenum cap) {
+bool LiveContext::fixed_function_enable(GLenum cap) {
   return cap == GL_FOG || cap == GL_ALPHA_TEST || (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 8) || texture_target(cap) ||
          (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q);
 }
@@ -337,7 +337,7 @@ FogMode fog_mode_of(GLint mode) {
 
 // Queries that are valid in any compatibility context, so that none sets the driver's error.
 const DriverFixedFunction& LiveContext::fixed_function() {
-  if (fragment_reads_known_) return fixed_function_;
+  if (fixed_function_known_) return fixed_function_;
   const Driver& d = driver();
   GlslOptions::FixedFragmentReads r;
   GLint units = 1, planes = 6;
@@ -375,7 +375,7 @@ const DriverFixedFunction& LiveContext::fixed_function() {
     d.GetFloatv(GL_ALPHA_TEST_REF, &stage.alpha_ref);
   }
   fixed_function_ = {r, stage};
-  fragment_reads_known_ = true;
+  fixed_function_known_ = true;
   return fixed_function_;
 }
 
