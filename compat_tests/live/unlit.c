@@ -2,8 +2,9 @@
  * a wall with a base texture on unit 0 and a light map on unit 1, each vertex with both units'
  * coordinates (glMultiTexCoord, a game's way), in immediate mode and again from a display list;
  * quads with a secondary colour added by GL_COLOR_SUM and fogged by their own fog coordinates
- * (GL_FOG_COORD_SRC); a polygon outlined with some edges hidden by glEdgeFlag; and a lit
- * teapot drawn between them. Built against freeglut and run by check_live.sh plain and with
+ * (GL_FOG_COORD_SRC); a polygon outlined with some edges hidden by glEdgeFlag; a Bezier curve
+ * and a colour-mapped patch evaluated point by point with glEvalCoord inside glBegin, as the red
+ * book draws curves; and a lit teapot drawn between them. Built against freeglut and run by check_live.sh plain and with
  * libffl_gl preloaded. */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/freeglut.h>
@@ -147,6 +148,32 @@ static void display(void) {
   glEnd();
   glEdgeFlag(GL_TRUE);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+
+  /* Evaluated inside glBegin: a curve of 30 segments, and a patch whose colours come from a map. */
+  static const GLfloat curve[4][3] = {{1.0f, -2.1f, 0.0f}, {1.3f, -0.3f, 0.0f}, {2.4f, -2.6f, 0.0f}, {2.6f, -0.9f, 0.0f}};
+  static const GLfloat patch[2][2][3] = {{{-2.4f, 0.7f, 0.5f}, {-1.6f, 0.7f, 0.5f}}, {{-2.4f, 1.5f, 0.5f}, {-1.6f, 1.5f, 0.5f}}};
+  static const GLfloat colours[2][2][4] = {{{1, 0, 0, 1}, {0, 1, 0, 1}}, {{0, 0, 1, 1}, {1, 1, 0, 1}}};
+  glMap1f(GL_MAP1_VERTEX_3, 0.0f, 1.0f, 3, 4, &curve[0][0]);
+  glEnable(GL_MAP1_VERTEX_3);
+  glColor3f(0.4f, 1.0f, 0.9f);
+  glBegin(GL_LINE_STRIP);
+  for (int i = 0; i <= 30; ++i) glEvalCoord1f((GLfloat)i / 30.0f);
+  glEnd();
+  glDisable(GL_MAP1_VERTEX_3);
+  glMap2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 3, 2, 0.0f, 1.0f, 6, 2, &patch[0][0][0]);
+  glMap2f(GL_MAP2_COLOR_4, 0.0f, 1.0f, 4, 2, 0.0f, 1.0f, 8, 2, &colours[0][0][0]);
+  glEnable(GL_MAP2_VERTEX_3);
+  glEnable(GL_MAP2_COLOR_4);
+  for (int j = 0; j < 4; ++j) {
+    glBegin(GL_QUAD_STRIP);
+    for (int i = 0; i <= 4; ++i) {
+      glEvalCoord2f((GLfloat)i / 4.0f, (GLfloat)j / 4.0f);
+      glEvalCoord2f((GLfloat)i / 4.0f, (GLfloat)(j + 1) / 4.0f);
+    }
+    glEnd();
+  }
+  glDisable(GL_MAP2_VERTEX_3);
+  glDisable(GL_MAP2_COLOR_4);
   glutSwapBuffers();
 }
 

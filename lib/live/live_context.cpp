@@ -203,10 +203,21 @@ class LiveApi final : public GlApi {
   }
   void MapGrid1f(GLint n, GLfloat u1, GLfloat u2) override { ctx_.MapGrid1f(n, u1, u2); }
   void MapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) override { ctx_.MapGrid2f(un, u1, u2, vn, v1, v2); }
-  void EvalCoord1f(GLfloat u) override { ctx_.EvalCoord1f(u); }
-  void EvalCoord2f(GLfloat u, GLfloat v) override { ctx_.EvalCoord2f(u, v); }
-  void EvalPoint1(GLint i) override { ctx_.EvalPoint1(i); }
-  void EvalPoint2(GLint i, GLint j) override { ctx_.EvalPoint2(i, j); }
+  // Inside a primitive the driver draws, an evaluated vertex goes to it as ffl evaluates it
+  // (forward_evaluated): the driver has no maps of its own.
+  void EvalCoord1f(GLfloat u) override { evaluate([&] { ctx_.EvalCoord1f(u); }); }
+  void EvalCoord2f(GLfloat u, GLfloat v) override { evaluate([&] { ctx_.EvalCoord2f(u, v); }); }
+  void EvalPoint1(GLint i) override { evaluate([&] { ctx_.EvalPoint1(i); }); }
+  void EvalPoint2(GLint i, GLint j) override { evaluate([&] { ctx_.EvalPoint2(i, j); }); }
+  bool forwarding_evaluated() const { return forwarding_evaluated_; }
+  // The evaluated vertex `p` to the driver, with the normal and colour it was evaluated with.
+  void forward_evaluated(const glm::vec4& p) {
+    const glm::vec3& n = ctx_.current_normal();
+    const glm::vec4& c = ctx_.current_color();
+    FFL_ALSO("glNormal3f", void (*)(GLfloat, GLfloat, GLfloat), n.x, n.y, n.z);
+    FFL_ALSO("glColor4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), c.r, c.g, c.b, c.a);
+    FFL_ALSO("glVertex4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), p.x, p.y, p.z, p.w);
+  }
   void EvalMesh1(GLenum m, GLint i1, GLint i2) override { ctx_.EvalMesh1(m, i1, i2); }
   void EvalMesh2(GLenum m, GLint i1, GLint i2, GLint j1, GLint j2) override { ctx_.EvalMesh2(m, i1, i2, j1, j2); }
   GLenum GetError() override { return ctx_.GetError(); }
@@ -254,6 +265,20 @@ class LiveApi final : public GlApi {
     if (r.viewport[2] > 0 || r.viewport[3] > 0) FFL_ALSO("glViewport", void (*)(GLint, GLint, GLsizei, GLsizei), r.viewport[0], r.viewport[1], r.viewport[2], r.viewport[3]);
   }
 
+  // An evaluation, and where the driver draws, the current normal and colour put back in it
+  // after (evaluation leaves them as they were, GL 2.1 section 5.1).
+  template <class Evaluation>
+  void evaluate(Evaluation evaluation) {
+    forwarding_evaluated_ = passing_through_;
+    evaluation();
+    forwarding_evaluated_ = false;
+    if (!passing_through_) return;
+    const glm::vec3& n = ctx_.current_normal();
+    const glm::vec4& c = ctx_.current_color();
+    FFL_ALSO("glNormal3f", void (*)(GLfloat, GLfloat, GLfloat), n.x, n.y, n.z);
+    FFL_ALSO("glColor4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), c.r, c.g, c.b, c.a);
+  }
+
   float attrib_depth() {
     float depth = 0;
     ctx_.GetFloatv(GL_ATTRIB_STACK_DEPTH, &depth);
@@ -264,6 +289,7 @@ class LiveApi final : public GlApi {
   bool compat_, es_;
   LiveContext& owner_;
   bool passing_through_ = false;
+  bool forwarding_evaluated_ = false;
 };
 
 LiveContext::LiveContext(Profile profile) : profile_(profile), drawer_(std::make_unique<LiveDrawer>(profile, live_mode())) {
@@ -380,7 +406,10 @@ const DriverFixedFunction& LiveContext::fixed_function() {
 }
 
 void LiveContext::on_begin(const Context& ctx, GLenum mode) { recorder_.on_begin(ctx, mode); }
-void LiveContext::on_vertex(const Context& ctx, const glm::vec4& p) { recorder_.on_vertex(ctx, p); }
+void LiveContext::on_vertex(const Context& ctx, const glm::vec4& p) {
+  if (api_->forwarding_evaluated()) api_->forward_evaluated(p);
+  recorder_.on_vertex(ctx, p);
+}
 void LiveContext::on_end(const Context&) {
   if (api_->passing_through()) {
     ++(app_program != 0 ? stats().driver_draws : stats().unlit_driver_draws);
