@@ -4,7 +4,8 @@
  * quads with a secondary colour added by GL_COLOR_SUM and fogged by their own fog coordinates
  * (GL_FOG_COORD_SRC); a polygon outlined with some edges hidden by glEdgeFlag; a Bezier curve
  * and a colour-mapped patch evaluated point by point with glEvalCoord inside glBegin, as the red
- * book draws curves; and a lit teapot drawn between them. Built against freeglut and run by check_live.sh plain and with
+ * book draws curves; unlit vertex arrays, freeglut's wire sphere and a strip of glArrayElement
+ * calls with a colour array; and a lit teapot drawn between them. Built against freeglut and run by check_live.sh plain and with
  * libffl_gl preloaded. */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/freeglut.h>
@@ -174,6 +175,25 @@ static void display(void) {
   }
   glDisable(GL_MAP2_VERTEX_3);
   glDisable(GL_MAP2_COLOR_4);
+
+  /* Unlit arrays: freeglut's wire sphere (its own arrays), and glArrayElement inside glBegin. */
+  static const GLfloat strip[6][3] = {{1.8f, -0.2f, 0.5f}, {1.8f, 0.4f, 0.5f}, {2.3f, -0.2f, 0.5f},
+                                      {2.3f, 0.5f, 0.5f},  {2.8f, -0.2f, 0.5f}, {2.8f, 0.4f, 0.5f}};
+  static const GLubyte strip_colours[6][3] = {{255, 60, 0}, {255, 200, 0}, {0, 200, 80}, {0, 120, 255}, {200, 0, 255}, {255, 255, 255}};
+  glColor3f(0.7f, 0.7f, 0.2f);
+  glPushMatrix();
+  glTranslatef(2.2f, 1.3f, 0.0f);
+  glutWireSphere(0.5, 12, 8);
+  glPopMatrix();
+  glVertexPointer(3, GL_FLOAT, 0, strip);
+  glColorPointer(3, GL_UNSIGNED_BYTE, 0, strip_colours);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glBegin(GL_TRIANGLE_STRIP);
+  for (int i = 0; i < 6; ++i) glArrayElement(i);
+  glEnd();
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
   glutSwapBuffers();
 }
 
