@@ -208,7 +208,7 @@ if(FFL_BUILD_GLUT_CORPUS AND FFL_BUILD_TOOLS AND FFL_FREEGLUT_FOUND)
   target_link_libraries(bench_teapots_freeglut PRIVATE ${FFL_FREEGLUT_LIBRARIES} m)
   # And the live libGL's own GLUT programs, freeglut builds only (check_live.sh): textures; fog,
   # a clip plane and two-sided lighting switched within a frame; driver state set in lists.
-  foreach(name textured fog_clip list_state list_pixels forms texgen unlit fog_alpha)
+  foreach(name textured fog_clip list_state list_pixels forms texgen unlit fog_alpha multitexture)
     add_executable(live_${name}_freeglut compat_tests/live/${name}.c)
     target_include_directories(live_${name}_freeglut PRIVATE ${FFL_FREEGLUT_INCLUDE_DIRS})
     target_link_libraries(live_${name}_freeglut PRIVATE ${FFL_FREEGLUT_LIBRARIES} m)

@@ -3,6 +3,7 @@
 // ffl's own vertex array and buffers, and every binding and enable it changes put back after.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdio>
 #include <initializer_list>
 #include <map>
@@ -356,18 +357,58 @@ struct LiveDrawer::Impl {
 
   // The vertices streamed through ffl's buffers, from `data`, and the primitive issued.
   template <class SetUniforms>
+  // `other_units`: the units 1 to 3 whose coordinates follow the layout's in `data`
+  // (append_other_texcoords).
   void stream_and_draw(const Capture& capture, const CapturedPrimitive& prim, GLuint program, int floats_per_vertex,
                        std::initializer_list<Attribute> layout, bool vertex_materials, bool two_side, bool color_sum,
-                       bool flat, bool shared, SetUniforms set_uniforms) {
+                       bool flat, bool shared, SetUniforms set_uniforms, std::uint8_t other_units = 0) {
     ensure_buffers();
     draw_with(
         program, vao, true, two_side, color_sum,
         [&] {
           fill(GL_ARRAY_BUFFER, vbo, data);
           point_attributes(floats_per_vertex, layout, vertex_materials);
+          point_other_texcoords(other_units, floats_per_vertex, floats_per_vertex - 4 * std::popcount(other_units));
           driver().BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.id);
         },
         set_uniforms, [&] { issue(prim, capture, flat, shared); });
+  }
+
+  // The units 1 to 3 (bit u) whose coordinates a draw carries with each vertex: those a
+  // compatibility context's fixed fragment stage textures with, where the program gave any.
+  std::uint8_t other_units(const DriverFixedFunction& fixed, const OtherTexcoords* other) const {
+    if (!other || profile != Profile::Compatibility || mode == LiveMode::PerFragment || !driver().ClientActiveTexture) return 0;
+    return fixed.reads.texture_units & 0xE;
+  }
+  void append_other_texcoords(const OtherTexcoords& other, std::uint32_t vertex, std::uint8_t units) {
+    for (int u = 1; u <= 3; ++u)
+      if (units & (1u << u)) {
+        const glm::vec4& c = other[vertex][u - 1];
+        data.insert(data.end(), {c.s, c.t, c.p, c.q});
+      }
+  }
+  // GLSL 1.20's gl_MultiTexCoordU reads unit u's texture-coordinate array: in ffl's vertex array,
+  // pointed at the coordinates from `offset` floats on where the draw carries them, off for the
+  // others (and left alone while none was ever on).
+  bool other_arrays_on = false;
+  void point_other_texcoords(std::uint8_t units, int floats_per_vertex, int offset) {
+    if (!units && !other_arrays_on) return;
+    const Driver& d = driver();
+    GLint saved = GL_TEXTURE0;
+    d.GetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &saved);
+    for (GLenum u = 1; u <= 3; ++u) {
+      d.ClientActiveTexture(GL_TEXTURE0 + u);
+      if (units & (1u << u)) {
+        d.TexCoordPointer(4, GL_FLOAT, floats_per_vertex * static_cast<GLsizei>(sizeof(float)),
+                          reinterpret_cast<void*>(static_cast<std::uintptr_t>(offset * sizeof(float))));
+        d.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+        offset += 4;
+      } else {
+        d.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+      }
+    }
+    d.ClientActiveTexture(static_cast<GLenum>(saved));
+    other_arrays_on = units != 0;
   }
 
   static void draw_kept_buffers(const Kept& k) {
@@ -613,7 +654,7 @@ struct LiveDrawer::Impl {
   }
 
   void draw_generated(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-                      const DriverFixedFunction& fixed, const ListPrimitive* keep) {
+                      const DriverFixedFunction& fixed, const ListPrimitive* keep, const OtherTexcoords* other) {
     last_kept.program = nullptr;  // this draw may set the uniforms of that program
     const LightingState& state = capture.states[capture.vertices[prim.first].state];
     bool several = false;
@@ -628,16 +669,19 @@ struct LiveDrawer::Impl {
     if (!program) return;
 
     const bool shared = !several && share_elements(capture, prim);
+    const std::uint8_t units = other_units(fixed, other);
     data.clear();
-    auto append = [&](const CapturedVertex& v) {
+    auto append = [&](std::uint32_t i) {
+      const CapturedVertex& v = capture.vertices[i];
       data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.position.w, v.normal.x, v.normal.y, v.normal.z,
                                v.color.r, v.color.g, v.color.b, v.color.a});
       if (go.texture0) data.insert(data.end(), {v.texcoord.s, v.texcoord.t, v.texcoord.p, v.texcoord.q});
+      if (units) append_other_texcoords(*other, i, units);
     };
     if (shared) {
-      for (std::uint32_t i : streamed) append(capture.vertices[i]);
+      for (std::uint32_t i : streamed) append(i);
     } else {
-      for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) append(capture.vertices[i]);
+      for (std::uint32_t i = prim.first; i < prim.first + prim.count; ++i) append(i);
     }
     if (several) {
       materials.clear();
@@ -647,12 +691,12 @@ struct LiveDrawer::Impl {
     const auto uniforms = [&] {
       set_state_uniforms(*program, *generated, state, key, capture.vertices[prim.first].modelview, prim.projection, go, texture);
     };
-    const int floats = kVertexFloats + (go.texture0 ? 4 : 0);
+    const int floats = kVertexFloats + (go.texture0 ? 4 : 0) + 4 * std::popcount(units);
     const std::initializer_list<Attribute> layout = go.texture0 ? kTexturedLayout : kPlainLayout;
     const bool two_side = key.lighting && key.two_side, color_sum = go.fixed_fragment_reads.secondary_colors;
     // A list primitive (a compatibility context's: the driver takes its mode as it is) gets
     // buffers of its own, drawn from again while the list and what it inherits stay the same.
-    if (keep && !several && profile == Profile::Compatibility) {
+    if (keep && !several && !units && profile == Profile::Compatibility) {
       const Driver& d = driver();
       Kept& k = kept[{keep->list, keep->index}];
       if (!k.vertices) {
@@ -689,7 +733,7 @@ struct LiveDrawer::Impl {
       return;
     }
     stream_and_draw(capture, prim, program->id, floats, layout, several, two_side, color_sum, state.shade_model == gl::FLAT, shared,
-                    uniforms);
+                    uniforms, units);
   }
 
   // The CPU path's vertices (kLitPassThroughAttributes), with the eye normal after them where
@@ -700,7 +744,7 @@ struct LiveDrawer::Impl {
                                                                             {4, 3, 15}, {5, 4, 18}, {6, 3, kLitFloats}};
 
   void draw_cpu(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-                const DriverFixedFunction& fixed) {
+                const DriverFixedFunction& fixed, const OtherTexcoords* other) {
     const Driver& d = driver();
     const LightingState& first_state = capture.states[capture.vertices[prim.first].state];
     const bool flat = first_state.shade_model == gl::FLAT;
@@ -710,6 +754,7 @@ struct LiveDrawer::Impl {
     // program generates the coordinates of the units it fixed, some from the eye normal.
     std::array<UnitTexGen, 4> generation{};
     bool eye_normals = false;
+    const std::uint8_t units = other_units(fixed, other);
     for (int unit = 0; compat && unit < 4; ++unit) {
       if (!(fixed.reads.texture_units & (1u << unit))) continue;
       generation[unit] = fixed.reads.texture_generation[unit];
@@ -739,10 +784,12 @@ struct LiveDrawer::Impl {
         const glm::vec3 n = eye_normal(state, v.modelview, v.normal);
         data.insert(data.end(), {n.x, n.y, n.z});
       }
+      if (units) append_other_texcoords(*other, i, units);
     }
     const glm::mat4& modelview = capture.vertices[prim.first].modelview;
-    stream_and_draw(capture, prim, program.id, kLitFloats + (eye_normals ? 3 : 0), eye_normals ? kLitWithNormalLayout : kLitLayout, false,
-                    first_state.lighting && first_state.model.two_side, true, flat, false, [&] {
+    stream_and_draw(capture, prim, program.id, kLitFloats + (eye_normals ? 3 : 0) + 4 * std::popcount(units),
+                    eye_normals ? kLitWithNormalLayout : kLitLayout, false, first_state.lighting && first_state.model.two_side, true,
+                    flat, false, [&] {
                       const glm::mat4 mvp = prim.projection * modelview;
                       d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_modelview_projection"), 1, GL_FALSE, glm::value_ptr(mvp));
                       if (compat)
@@ -750,7 +797,8 @@ struct LiveDrawer::Impl {
                       else
                         d.UniformMatrix4fv(d.GetUniformLocation(program.id, "ffl_texture_matrix0"), 1, GL_FALSE,
                                            glm::value_ptr(texture.matrix));
-                    });
+                    },
+                    units);
   }
 };
 
@@ -762,12 +810,12 @@ LiveDrawer::LiveDrawer(Profile profile, LiveMode mode) : impl_(std::make_unique<
 LiveDrawer::~LiveDrawer() = default;
 
 void LiveDrawer::draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-                      const DriverFixedFunction& fixed, const ListPrimitive* keep) {
+                      const DriverFixedFunction& fixed, const ListPrimitive* keep, const OtherTexcoords* other) {
   if (!driver().UseProgram) return;
   ++stats().draws;
   stats().vertices += prim.count;
-  if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim, texture, fixed);
-  else impl_->draw_generated(capture, prim, texture, fixed, keep);
+  if (impl_->mode == LiveMode::Cpu) impl_->draw_cpu(capture, prim, texture, fixed, other);
+  else impl_->draw_generated(capture, prim, texture, fixed, keep, other);
 }
 
 bool LiveDrawer::draw_kept_run(std::span<const ListPrimitive> members, const Context& ctx, const TextureUnit0& texture,

@@ -94,6 +94,12 @@ std::string Driver::load() {
 #undef FFL_GL
   GetTexGeniv = reinterpret_cast<decltype(GetTexGeniv)>(real_symbol("glGetTexGeniv"));
   GetTexLevelParameteriv = reinterpret_cast<decltype(GetTexLevelParameteriv)>(real_symbol("glGetTexLevelParameteriv"));
+  // The other texture units' coordinate arrays (a compatibility context's), all four or none.
+  ClientActiveTexture = reinterpret_cast<decltype(ClientActiveTexture)>(real_symbol("glClientActiveTexture"));
+  TexCoordPointer = reinterpret_cast<decltype(TexCoordPointer)>(real_symbol("glTexCoordPointer"));
+  EnableClientState = reinterpret_cast<decltype(EnableClientState)>(real_symbol("glEnableClientState"));
+  DisableClientState = reinterpret_cast<decltype(DisableClientState)>(real_symbol("glDisableClientState"));
+  if (!TexCoordPointer || !EnableClientState || !DisableClientState) ClientActiveTexture = nullptr;
   return missing;
 }
 

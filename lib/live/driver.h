@@ -70,6 +70,10 @@ struct Driver {
   // Compatibility contexts only: null where the driver has none.
   void (*GetTexGeniv)(GLenum, GLenum, GLint*);
   void (*GetTexLevelParameteriv)(GLenum, GLint, GLenum, GLint*);  // null on ES 3.0
+  void (*ClientActiveTexture)(GLenum);
+  void (*TexCoordPointer)(GLint, GLenum, GLsizei, const void*);
+  void (*EnableClientState)(GLenum);
+  void (*DisableClientState)(GLenum);
 
   // Fills every pointer; returns the first name the driver lacks, or empty.
   std::string load();

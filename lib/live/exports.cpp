@@ -14,6 +14,7 @@
 #include <cstring>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -538,14 +539,29 @@ FFL_EXPORT void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
   });
 }
 // glMultiTexCoord: unit 0's coordinates are ffl's, as glTexCoord's; the other units' go to the
-// driver, in their place in a display list (between glBegin and glEnd the driver keeps only the
-// last of them: ffl carries unit 0's alone with each vertex).
+// driver, in their place in a display list, and as they run, to the context too, which carries
+// them with each vertex of a lit primitive (LiveContext::set_other_texcoord).
+template <class... C>
+glm::vec4 texcoord_of(C... c) {
+  float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+  int i = 0;
+  ((v[i++] = static_cast<float>(c)), ...);
+  return {v[0], v[1], v[2], v[3]};
+}
+template <class T, std::size_t n>
+glm::vec4 texcoord_of_array(const std::array<T, n>& c) {
+  return std::apply([](auto... e) { return texcoord_of(e...); }, c);
+}
+void note_other_texcoord(GLenum target, const glm::vec4& coord) {
+  if (LiveContext* c = current(); c && target > GL_TEXTURE0 && target <= GL_TEXTURE3) c->set_other_texcoord(target - GL_TEXTURE0, coord);
+}
 #define FFL_MULTI_TEX_COORD(name, ffl_name, params, args)                                \
   FFL_EXPORT void name(GLenum target, FFL_UNPAREN params) {                              \
     if (LiveContext* c = current(); c && target == GL_TEXTURE0) return through_ffl(c, [&] { ffl_name args; }); \
     static Forward forward{#name};                                                       \
     auto* fn = forward.get<void (*)(GLenum, FFL_UNPAREN params)>();                      \
-    if (fn) in_list_or_now([=] { fn(target, FFL_UNPAREN args); });                       \
+    const glm::vec4 coord = texcoord_of args;                                            \
+    if (fn) in_list_or_now([=] { note_other_texcoord(target, coord); fn(target, FFL_UNPAREN args); }); \
   }
 #define FFL_MULTI_TEX_COORD_V(name, ffl_name, T, n)                                      \
   FFL_EXPORT void name(GLenum target, const T* v) {                                      \
@@ -555,7 +571,8 @@ FFL_EXPORT void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
     std::array<T, n> copy{};                                                             \
     if (v) std::copy(v, v + n, copy.begin());                                            \
     const bool given = v != nullptr;                                                     \
-    if (fn) in_list_or_now([=] { fn(target, given ? copy.data() : nullptr); });          \
+    const glm::vec4 coord = texcoord_of_array(copy);                                     \
+    if (fn) in_list_or_now([=] { if (given) note_other_texcoord(target, coord); fn(target, given ? copy.data() : nullptr); }); \
   }
 // Each form of glMultiTexCoord: its suffix, component type and count, parameters and arguments.
 #define FFL_MULTI_TEX_COORD_FORMS(X)                                                                   \

@@ -4,6 +4,7 @@
 // for its key; everything else goes to the system's libGL.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <map>
@@ -48,6 +49,9 @@ class LiveApi;
 class LiveDrawer;
 struct TextureUnit0;
 
+// Texture units 1 to 3's coordinates, one entry a captured vertex.
+using OtherTexcoords = std::vector<std::array<glm::vec4, 3>>;
+
 // What ffl's programs take from a compatibility driver's fixed-function state: what its fixed
 // fragment stage reads of the vertex outputs (the texture units that texture and how their
 // coordinates are generated, fog, user clip planes), for the vertex stage per vertex; and the
@@ -85,6 +89,11 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
   std::vector<std::pair<GLbitfield, GLenum>> pushed_env_modes;
   bool first_vertex_convention = false;                   // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)
   bool arrays_need_driver() const;
+  // The current coordinates of texture units 1 to 3 (glMultiTexCoord, as the call runs), which
+  // each vertex of a lit primitive carries from the first call on (captured_other_texcoords).
+  void set_other_texcoord(GLenum unit, const glm::vec4& coord);
+  // After a compatibility driver's glPopAttrib, which may put them back: read again from it.
+  void reread_other_texcoords();
   // Whether the driver draws a primitive begun now, whole, in a compatibility context: while the
   // program's own shader program is in use (it lights and shades), and with lighting off,
   // where GL's fixed function is all there is to draw and the driver has every attribute ffl
@@ -130,6 +139,9 @@ class LiveContext final : public VertexListener, public ListPrimitiveHandler {
   bool fixed_function_known_ = false;
   TextureUnit0 texture_unit0();  // unit 0 as a draw takes it now
   std::optional<ListPrimitive> keeping_;  // the list primitive whose calls run now, kept at its end
+  std::array<glm::vec4, 3> other_texcoords_{glm::vec4(0, 0, 0, 1), glm::vec4(0, 0, 0, 1), glm::vec4(0, 0, 0, 1)};
+  bool other_texcoords_used_ = false;
+  OtherTexcoords captured_other_texcoords_;  // units 1 to 3 for each vertex of capture_, once used
   DriverFixedFunction fixed_function_;
   GLenum earlier_driver_error_ = 0;
   FflContext* capi_ = nullptr;
@@ -158,8 +170,10 @@ class LiveDrawer {
   ~LiveDrawer();
   // `fixed`: compatibility contexts, the driver's fixed-function state (LiveContext). `keep`:
   // the display-list primitive that `prim` is, to be drawn from buffers of its own from now on.
+  // `other`: units 1 to 3's coordinates for each of capture's vertices, or null where the
+  // program has given none (the driver's current ones then serve).
   void draw(const Capture& capture, const CapturedPrimitive& prim, const TextureUnit0& texture,
-            const DriverFixedFunction& fixed, const ListPrimitive* keep);
+            const DriverFixedFunction& fixed, const ListPrimitive* keep, const OtherTexcoords* other);
   // Draws the list primitive `p` from its own buffers under `ctx`'s state, if it was kept and
   // inherits the same attributes from `ctx` as then; false if the list must run its calls.
   bool draw_kept(const ListPrimitive& p, const Context& ctx, const TextureUnit0& texture,

@@ -162,8 +162,12 @@ class LiveApi final : public GlApi {
     const float depth = attrib_depth();
     owner_.fixed_function_changed();
     both([&] { ctx_.PopAttrib(); }, true, [&] {
-      if (compat_) FFL_ALSO("glPopAttrib", void (*)());
-      else sync_raster();
+      if (compat_) {
+        FFL_ALSO("glPopAttrib", void (*)());
+        owner_.reread_other_texcoords();
+      } else {
+        sync_raster();
+      }
     });
     if (attrib_depth() < depth && !owner_.pushed_env_modes.empty()) {
       const auto [mask, mode] = owner_.pushed_env_modes.back();
@@ -409,16 +413,38 @@ void LiveContext::on_begin(const Context& ctx, GLenum mode) { recorder_.on_begin
 void LiveContext::on_vertex(const Context& ctx, const glm::vec4& p) {
   if (api_->forwarding_evaluated()) api_->forward_evaluated(p);
   recorder_.on_vertex(ctx, p);
+  if (other_texcoords_used_) captured_other_texcoords_.push_back(other_texcoords_);
+}
+
+void LiveContext::reread_other_texcoords() {
+  if (!other_texcoords_used_) return;
+  const Driver& d = driver();
+  for (GLenum unit = 1; unit <= 3; ++unit) {
+    d.ActiveTexture(GL_TEXTURE0 + unit);
+    d.GetFloatv(GL_CURRENT_TEXTURE_COORDS, &other_texcoords_[unit - 1].x);
+  }
+  d.ActiveTexture(GL_TEXTURE0 + active_texture);
+}
+
+void LiveContext::set_other_texcoord(GLenum unit, const glm::vec4& coord) {
+  if (unit < 1 || unit > 3) return;
+  // From the first call on, every captured vertex carries the three; those before it had the
+  // initial (0, 0, 0, 1).
+  if (!other_texcoords_used_) captured_other_texcoords_.assign(capture_.vertices.size(), other_texcoords_);
+  other_texcoords_used_ = true;
+  other_texcoords_[unit - 1] = coord;
 }
 void LiveContext::on_end(const Context&) {
   if (api_->passing_through()) {
     ++(app_program != 0 ? stats().driver_draws : stats().unlit_driver_draws);
   } else if (!capture_.primitives.empty() && capture_.primitives.back().count > 0) {
     static const DriverFixedFunction kNone;
+    const bool other = other_texcoords_used_ && captured_other_texcoords_.size() == capture_.vertices.size();
     drawer_->draw(capture_, capture_.primitives.back(), texture_unit0(), profile_ == Profile::Compatibility ? fixed_function() : kNone,
-                  keeping_ ? &*keeping_ : nullptr);
+                  keeping_ ? &*keeping_ : nullptr, other ? &captured_other_texcoords_ : nullptr);
   }
   keeping_.reset();
+  captured_other_texcoords_.clear();
   capture_.vertices.clear();
   capture_.primitives.clear();
   // The state snapshots are kept while few, so that an unchanged state is not copied again.
