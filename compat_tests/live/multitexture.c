@@ -8,62 +8,17 @@
 #include <GL/freeglut.h>
 #include <GL/glext.h>
 
+#include "brick_wall.h"
+
 static GLuint textures[2], wall;
 
-static void wall_quads(void) {
-  glNormal3f(0.0f, 0.0f, 1.0f);
-  glBegin(GL_QUADS);
-  for (int i = 0; i < 3; ++i) {
-    const float x = -1.5f + (float)i, s = (float)i / 3.0f;
-    glMultiTexCoord2f(GL_TEXTURE0, 0.0f, 0.0f);
-    glMultiTexCoord2f(GL_TEXTURE1, s, 0.0f);
-    glVertex2f(x, -0.5f);
-    glMultiTexCoord2f(GL_TEXTURE0, 2.0f, 0.0f);
-    glMultiTexCoord2f(GL_TEXTURE1, s + 1.0f / 3.0f, 0.0f);
-    glVertex2f(x + 1.0f, -0.5f);
-    glMultiTexCoord2f(GL_TEXTURE0, 2.0f, 1.0f);
-    glMultiTexCoord2f(GL_TEXTURE1, s + 1.0f / 3.0f, 1.0f);
-    glVertex2f(x + 1.0f, 0.5f);
-    glMultiTexCoord2f(GL_TEXTURE0, 0.0f, 1.0f);
-    glMultiTexCoord2f(GL_TEXTURE1, s, 1.0f);
-    glVertex2f(x, 0.5f);
-  }
-  glEnd();
-}
-
 static void init(void) {
-  static unsigned char bricks[16 * 16 * 3], light[16 * 16];
   const GLfloat position[] = {0.5f, 1.0f, 2.0f, 0.0f}, white[] = {1, 1, 1, 1};
-  for (int j = 0; j < 16; ++j)
-    for (int i = 0; i < 16; ++i) {
-      const int mortar = j % 4 == 0 || (i + (j / 4) % 2 * 4) % 8 == 0;
-      unsigned char* b = bricks + 3 * (16 * j + i);
-      b[0] = mortar ? 210 : 190;
-      b[1] = mortar ? 210 : 90;
-      b[2] = mortar ? 200 : 60;
-      const int di = i - 8, dj = j - 8;
-      const int v = 255 - 3 * (di * di + dj * dj);
-      light[16 * j + i] = (unsigned char)(v < 50 ? 50 : v);
-    }
-  glGenTextures(2, textures);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glBindTexture(GL_TEXTURE_2D, textures[0]);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 16, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, bricks);
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, textures[1]);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 16, 16, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, light);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  glActiveTexture(GL_TEXTURE0);
+  make_brick_wall_textures(textures);
 
   wall = glGenLists(1);
   glNewList(wall, GL_COMPILE);
-  wall_quads();
+  brick_wall_quads();
   glEndList();
 
   glClearColor(0.1f, 0.12f, 0.15f, 1.0f);
@@ -76,20 +31,12 @@ static void init(void) {
   glEnable(GL_DEPTH_TEST);
 }
 
-static void both_units(int on) {
-  for (int unit = 1; unit >= 0; --unit) {
-    glActiveTexture(GL_TEXTURE0 + unit);
-    if (on) glEnable(GL_TEXTURE_2D);
-    else glDisable(GL_TEXTURE_2D);
-  }
-}
-
 static void display(void) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  both_units(1);
+  brick_wall_units(1);
   glPushMatrix();
   glTranslatef(0.0f, 1.3f, 0.0f);
-  wall_quads();
+  brick_wall_quads();
   glTranslatef(0.0f, -1.1f, 0.0f);
   glCallList(wall);
   glPopMatrix();
@@ -130,7 +77,7 @@ static void display(void) {
   glVertex2f(-0.5f, 0.5f);
   glEnd();
   glPopMatrix();
-  both_units(0);
+  brick_wall_units(0);
   glutSwapBuffers();
 }
 
