@@ -583,12 +583,9 @@ class Generator {
     }
     if (texture0() && !fixed_fragment()) {
       const UnitTexGen& generation = legacy() ? reads.texture_generation[0] : UnitTexGen{};
-      std::string coordinate = "ffl_texcoord0";
-      if (generates_any(generation)) {
-        coordinate = "ffl_tc0";
-        for (const std::string& s : generated_coordinate(0, generation, coordinate, "ffl_texcoord0", "ffl_position", "eye", "n"))
-          body.line(s);
-      }
+      std::vector<std::string> statements;
+      const std::string coordinate = generated_coordinate(0, generation, "ffl_texcoord0", "ffl_position", "eye", "n", statements);
+      for (const std::string& s : statements) body.line(s);
       body.line("ffl_v_texcoord0 = " + global("ffl_texture_matrix0", UniformField::TextureMatrix0, UniformType::Mat4) + " * " +
                 coordinate + ";");
       outputs += varying(false, "vec4", "ffl_v_texcoord0");
@@ -618,13 +615,11 @@ class Generator {
     for (int unit = 0; unit < 4; ++unit) {
       if (!(reads.texture_units & (1u << unit))) continue;
       const std::string u = std::to_string(unit);
-      std::string coordinate = unit == 0 && texcoord0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u;
-      if (generates_any(reads.texture_generation[unit])) {
-        const std::string name = "ffl_tc" + u;
-        for (const std::string& s : generated_coordinate(unit, reads.texture_generation[unit], name, coordinate, "ffl_position", "eye", "n"))
-          body.line(s);
-        coordinate = name;
-      }
+      std::vector<std::string> statements;
+      const std::string coordinate = generated_coordinate(unit, reads.texture_generation[unit],
+                                                          unit == 0 && texcoord0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u,
+                                                          "ffl_position", "eye", "n", statements);
+      for (const std::string& s : statements) body.line(s);
       body.line("gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * " + coordinate + ";");
     }
     if (reads.fog) body.line("gl_FogFragCoord = abs(eye.z);");

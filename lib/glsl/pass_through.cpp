@@ -38,13 +38,11 @@ GlslProgram lit_pass_through(const LitPassThroughOptions& o) {
       v += "  vec4 eye = ffl_modelview * ffl_position;\n";
       for (int unit = 0; unit < 4; ++unit) {
         const std::string u = std::to_string(unit);
-        std::string coordinate = unit == 0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u;
-        if (generates_any(o.texture_generation[unit])) {
-          for (const std::string& line :
-               generated_coordinate(unit, o.texture_generation[unit], "ffl_tc" + u, coordinate, "ffl_position", "eye", "ffl_eye_normal"))
-            v += "  " + line + "\n";
-          coordinate = "ffl_tc" + u;
-        }
+        std::vector<std::string> statements;
+        const std::string coordinate = generated_coordinate(unit, o.texture_generation[unit],
+                                                            unit == 0 ? "ffl_texcoord0" : "gl_MultiTexCoord" + u, "ffl_position",
+                                                            "eye", "ffl_eye_normal", statements);
+        for (const std::string& line : statements) v += "  " + line + "\n";
         v += "  gl_TexCoord[" + u + "] = gl_TextureMatrix[" + u + "] * " + coordinate + ";\n";
       }
       v += "  gl_FogFragCoord = abs(eye.z);\n  gl_ClipVertex = eye;\n}\n";

@@ -11,24 +11,28 @@ bool any_of(const UnitTexGen& g, std::initializer_list<TexGen> modes) {
   return std::any_of(g.begin(), g.end(), [&](TexGen m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); });
 }
 
+bool generates_any(const UnitTexGen& g) {
+  return any_of(g, {TexGen::ObjectLinear, TexGen::EyeLinear, TexGen::SphereMap, TexGen::ReflectionMap, TexGen::NormalMap});
+}
+
 }  // namespace
 
-bool generates_any(const UnitTexGen& g) { return any_of(g, {TexGen::ObjectLinear, TexGen::EyeLinear, TexGen::SphereMap,
-                                                            TexGen::ReflectionMap, TexGen::NormalMap}); }
 bool generation_reads_eye(const UnitTexGen& g) { return any_of(g, {TexGen::EyeLinear, TexGen::SphereMap, TexGen::ReflectionMap}); }
 bool generation_reads_normal(const UnitTexGen& g) { return any_of(g, {TexGen::SphereMap, TexGen::ReflectionMap, TexGen::NormalMap}); }
 
-std::vector<std::string> generated_coordinate(int unit, const UnitTexGen& g, const std::string& name, const std::string& coordinate,
-                                              const std::string& object, const std::string& eye, const std::string& normal) {
+std::string generated_coordinate(int unit, const UnitTexGen& g, const std::string& coordinate, const std::string& object,
+                                 const std::string& eye, const std::string& normal, std::vector<std::string>& statements) {
+  if (!generates_any(g)) return coordinate;
   const std::string u = std::to_string(unit);
-  std::vector<std::string> out{"vec4 " + name + " = " + coordinate + ";"};
+  const std::string name = "ffl_tc" + u;
+  statements.push_back("vec4 " + name + " = " + coordinate + ";");
   // r = u - 2 n (n . u), u the unit vector from the eye to the vertex: GLSL's reflect.
   const bool sphere = std::find(g.begin(), g.end(), TexGen::SphereMap) != g.end();
   if (sphere || std::find(g.begin(), g.end(), TexGen::ReflectionMap) != g.end())
-    out.push_back("vec3 " + name + "_r = reflect(normalize(" + eye + ".xyz), " + normal + ");");
+    statements.push_back("vec3 " + name + "_r = reflect(normalize(" + eye + ".xyz), " + normal + ");");
   // The sphere map's m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2); s = rx / m + 1/2, t = ry / m + 1/2.
   if (sphere)
-    out.push_back("float " + name + "_m = 2.0 * sqrt(" + name + "_r.x * " + name + "_r.x + " + name + "_r.y * " + name +
+    statements.push_back("float " + name + "_m = 2.0 * sqrt(" + name + "_r.x * " + name + "_r.x + " + name + "_r.y * " + name +
                   "_r.y + (" + name + "_r.z + 1.0) * (" + name + "_r.z + 1.0));");
   static const char* const kComponent[4] = {"s", "t", "p", "q"};  // GLSL's r is the colour's
   static const char* const kPlane[4] = {"S", "T", "R", "Q"};
@@ -38,21 +42,21 @@ std::vector<std::string> generated_coordinate(int unit, const UnitTexGen& g, con
     const std::string plane = std::string(kPlane[c]) + "[" + u + "]";
     switch (g[c]) {
       case TexGen::Off: break;
-      case TexGen::ObjectLinear: out.push_back(target + "dot(gl_ObjectPlane" + plane + ", " + object + ");"); break;
-      case TexGen::EyeLinear: out.push_back(target + "dot(gl_EyePlane" + plane + ", " + eye + ");"); break;
+      case TexGen::ObjectLinear: statements.push_back(target + "dot(gl_ObjectPlane" + plane + ", " + object + ");"); break;
+      case TexGen::EyeLinear: statements.push_back(target + "dot(gl_EyePlane" + plane + ", " + eye + ");"); break;
       // GL defines the sphere map for s and t alone (GL_INVALID_ENUM for r and q).
       case TexGen::SphereMap:
-        if (c < 2) out.push_back(target + name + "_r." + kAxis[c] + " / " + name + "_m + 0.5;");
+        if (c < 2) statements.push_back(target + name + "_r." + kAxis[c] + " / " + name + "_m + 0.5;");
         break;
       case TexGen::ReflectionMap:
-        if (c < 3) out.push_back(target + name + "_r." + kAxis[c] + ";");
+        if (c < 3) statements.push_back(target + name + "_r." + kAxis[c] + ";");
         break;
       case TexGen::NormalMap:
-        if (c < 3) out.push_back(target + normal + "." + kAxis[c] + ";");
+        if (c < 3) statements.push_back(target + normal + "." + kAxis[c] + ";");
         break;
     }
   }
-  return out;
+  return name;
 }
 
 }  // namespace ffl

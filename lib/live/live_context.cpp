@@ -214,12 +214,10 @@ class LiveApi final : public GlApi {
   void EvalPoint1(GLint i) override { evaluate([&] { ctx_.EvalPoint1(i); }); }
   void EvalPoint2(GLint i, GLint j) override { evaluate([&] { ctx_.EvalPoint2(i, j); }); }
   bool forwarding_evaluated() const { return forwarding_evaluated_; }
-  // The evaluated vertex `p` to the driver, with the normal and colour it was evaluated with.
+  // The evaluated vertex `p` to the driver, with the normal and colour it was evaluated with
+  // (ffl's current ones while it evaluates).
   void forward_evaluated(const glm::vec4& p) {
-    const glm::vec3& n = ctx_.current_normal();
-    const glm::vec4& c = ctx_.current_color();
-    FFL_ALSO("glNormal3f", void (*)(GLfloat, GLfloat, GLfloat), n.x, n.y, n.z);
-    FFL_ALSO("glColor4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), c.r, c.g, c.b, c.a);
+    send_current_normal_and_color();
     FFL_ALSO("glVertex4f", void (*)(GLfloat, GLfloat, GLfloat, GLfloat), p.x, p.y, p.z, p.w);
   }
   void EvalMesh1(GLenum m, GLint i1, GLint i2) override { ctx_.EvalMesh1(m, i1, i2); }
@@ -276,7 +274,9 @@ class LiveApi final : public GlApi {
     forwarding_evaluated_ = passing_through_;
     evaluation();
     forwarding_evaluated_ = false;
-    if (!passing_through_) return;
+    if (passing_through_) send_current_normal_and_color();
+  }
+  void send_current_normal_and_color() {
     const glm::vec3& n = ctx_.current_normal();
     const glm::vec4& c = ctx_.current_color();
     FFL_ALSO("glNormal3f", void (*)(GLfloat, GLfloat, GLfloat), n.x, n.y, n.z);
